@@ -1,0 +1,4 @@
+# stringnet::controllers: behaviours on plain data (no Box2D): attacker swarm, StringNet phases,
+# formations, finite-time tracking, DBSCAN, C2GAP assignment solvers (exact, GLPK milp, hierarchical).
+stringnet_library(controllers)
+target_link_libraries(stringnet_controllers PUBLIC stringnet::model PRIVATE glpk::glpk Eigen3::Eigen)

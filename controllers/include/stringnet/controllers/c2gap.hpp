@@ -1,0 +1,54 @@
+#pragma once
+// The connectivity-constrained generalised assignment problem (C2GAP) [C20 §IV-B, eq (2)]:
+// assign each defender (in Open-StringNet order) to a swarm so that swarm k gets exactly
+// size_k defenders forming one contiguous run of the line, minimising
+//   J = Σ_k Σ_{j assigned to k} ‖r_ac,k − r_dj‖.
+// Three solvers behind one interface: `milp` (GLPK), `exact` (search over swarm orders),
+// `hierarchical` (C20 Algorithm 1, leaves solved with `exact`).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "stringnet/controllers/solver_status.hpp"
+#include "stringnet/model/scenario.hpp"
+#include "stringnet/model/vec2.hpp"
+
+namespace stringnet {
+
+struct AssignmentProblem {
+  std::vector<Vec2> defenders;  // positions, in Open-StringNet order
+  struct Swarm {
+    Vec2 center;   // r_ac,k
+    int size = 0;  // R_d(|A_k|): defenders it must get
+  };
+  std::vector<Swarm> swarms;    // sizes sum to defenders.size()
+};
+
+struct AssignmentResult {
+  std::vector<int> swarm_of_defender;  // per defender (line order), the swarm index
+  double cost = 0.0;                   // J
+  double solve_ms = 0.0;               // wall time of the solve [ms]
+};
+
+class AssignmentSolver {
+ public:
+  virtual ~AssignmentSolver() = default;
+  struct Outcome {
+    SolveStatus status = SolveStatus::error;
+    AssignmentResult result;
+    std::string message;  // why, when not optimal
+  };
+  virtual const char* name() const = 0;
+  virtual Outcome solve(const AssignmentProblem& problem, Budget budget) = 0;
+};
+
+/// Makes a solver by kind; `leaf_swarms` is N̲_ac for the hierarchical one.
+std::unique_ptr<AssignmentSolver> make_assignment_solver(AssignmentSolverKind kind,
+                                                         int leaf_swarms = 4);
+
+/// The cost J of an assignment (swarm per defender); checks nothing.
+double assignment_cost(const AssignmentProblem& problem, const std::vector<int>& swarm_of_defender);
+/// True when every swarm gets exactly its size in one contiguous run and every defender one swarm.
+bool is_feasible(const AssignmentProblem& problem, const std::vector<int>& swarm_of_defender);
+
+}  // namespace stringnet

@@ -1,0 +1,16 @@
+# Small programs on the public API; each also runs as a CTest smoke test.
+function(stringnet_add_example name)
+  cmake_parse_arguments(E "" "" "LIBS;ARGS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${E_LIBS})
+  target_compile_definitions(${name} PRIVATE STRINGNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  stringnet_warnings(${name})
+  add_test(NAME example.${name} COMMAND ${name} ${E_ARGS})
+  set_tests_properties(example.${name} PROPERTIES LABELS "example;smoke")
+endfunction()
+
+foreach(ex barrier_physics single_swarm custom_controller multi_swarm)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${ex}.cpp)
+    stringnet_add_example(${ex} LIBS stringnet::sandbox)
+  endif()
+endforeach()

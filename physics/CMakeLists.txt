@@ -1,0 +1,3 @@
+# stringnet::physics: the only library that includes Box2D.
+stringnet_library(physics)
+target_link_libraries(stringnet_physics PUBLIC stringnet::model PRIVATE box2d::box2d)

@@ -1,0 +1,124 @@
+#pragma once
+// The physics layer: the only code of the project that includes Box2D.
+//
+// A World owns one b2World with no gravity. Agents are dynamic discs moving as damped double
+// integrators, r' = v, v' = u − C_D‖v‖v [T21 eq (1)-(3)]: every (sub)step the world applies the
+// force m·u − m·C_D‖v‖v to each disc, with ‖u‖ ≤ ū (the control is clamped here: the speed bound
+// v̄ = sqrt(ū/C_D) then emerges from the drag, there is no velocity clamp).
+//
+// String barriers join two defenders:
+//  - `ideal`: a Box2D distance joint (min length 0, max length R̄_s, no spring) plus a thin
+//    collision segment along the chord between the two defenders, which attackers cannot pass;
+//  - `rope`:  a chain of small links joined by revolute joints (mass and stretch), pinned to the
+//    two defenders; attackers collide with the links.
+// Nothing outside physics/ sees a Box2D pointer: agents and strings are integer ids.
+// Contacts are collected after each step (never state changes inside a Box2D callback).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "stringnet/model/observation.hpp"
+#include "stringnet/model/scenario.hpp"
+#include "stringnet/model/vec2.hpp"
+
+namespace stringnet::physics {
+
+struct WorldDef {
+  double dt = 0.01;             // tick length [s]
+  double drag = 0.2;            // C_D [1/m]
+  int substeps = 1;             // Box2D steps per tick, each of dt/substeps
+  int velocity_iterations = 8;  // Box2D solver iterations
+  int position_iterations = 3;
+};
+
+struct DiscDef {
+  Team team = Team::attacker;
+  Vec2 position;        // [m]
+  Vec2 velocity;        // [m/s]
+  double radius = 0.5;  // [m]
+  double mass = 1.0;    // [kg]
+  double u_max = 1.0;   // ū [m/s²]: controls are clamped to this norm
+};
+
+struct StringDef {
+  int a = -1;  // defender agent ids (World ids, see add_disc)
+  int b = -1;
+  double max_length = 40.0;  // R̄_s [m]
+  BarrierModel model = BarrierModel::ideal;
+  double thickness = 0.1;    // collision radius of the barrier [m]
+  int rope_links = 20;       // rope only
+  double rope_link_mass = 0.05;  // [kg], rope only
+  double rope_slack = 1.0;   // rope length / max_length, rope only
+};
+
+/// An attacker touching a string barrier during the last step.
+struct BarrierContact {
+  int string_id = -1;
+  int agent = -1;   // World agent id of the attacker
+  Vec2 point;       // contact point [m]
+};
+
+/// Two agents touching during the last step.
+struct AgentContact {
+  int a = -1;
+  int b = -1;
+};
+
+class World {
+ public:
+  explicit World(const WorldDef& def);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  /// Adds a disc; returns its agent id (0, 1, 2, ... in creation order).
+  int add_disc(const DiscDef& def);
+  int num_agents() const;
+
+  /// Attaches a string between two defenders; returns a string id that is never reused.
+  int attach_string(const StringDef& def);
+  /// Cuts (destroys) a string. Cutting an unknown or cut id is a programmer error (asserts).
+  void cut_string(int string_id);
+  bool has_string(int string_id) const;
+  /// Ids of the strings attached now, in increasing order.
+  std::vector<int> strings() const;
+  /// End agents of a string (a, b) as given at attach time.
+  std::pair<int, int> string_ends(int string_id) const;
+  /// Distance between the two end discs' centres [m].
+  double string_chord(int string_id) const;
+  /// Polyline of the barrier (2 points for `ideal`, links + 1 for `rope`) [m].
+  std::vector<Vec2> string_polyline(int string_id) const;
+
+  /// Sets the control acceleration of an agent for the next step; clamped to ‖u‖ ≤ ū.
+  void set_control(int agent, Vec2 u);
+  /// The clamped control that will be (was) applied.
+  Vec2 control(int agent) const;
+
+  /// Advances the world by dt (in `substeps` Box2D steps), applying drag and control forces,
+  /// then gathers contacts.
+  void step();
+
+  double time() const;
+  std::int64_t steps() const;
+  Vec2 position(int agent) const;
+  Vec2 velocity(int agent) const;
+  AgentState state(int agent) const;
+
+  const std::vector<BarrierContact>& barrier_contacts() const;
+  const std::vector<AgentContact>& agent_contacts() const;
+
+  /// FNV-1a hash over every body's position, angle and velocity bits (agents and rope links),
+  /// in creation order: the determinism check.
+  std::uint64_t state_hash() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The version of the Box2D library linked in ("2.4.1").
+const char* box2d_version();
+
+}  // namespace stringnet::physics

@@ -1,0 +1,156 @@
+#pragma once
+// The scenario model: everything a run is made of that does not change while it runs
+// (areas, agent parameters, gains, solver choices, seed). Loaded and validated by
+// sandbox/scenario_file.hpp; read by physics, controllers and render; never written after load.
+//
+// Defaults cite their source: [T21] T-RO 2021, [C20] CDC 2020 (the seed paper), [code] the
+// authors' MATLAB configuration (shared/reference/matlab-reference.md §2), [ours] a choice of
+// this project, explained in docs/method.md.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stringnet/model/vec2.hpp"
+
+namespace stringnet {
+
+/// A disc-shaped area (protected area P or a safe area S_m).
+struct DiscArea {
+  Vec2 center;          // [m]
+  double radius = 0.0;  // [m]
+  bool contains(Vec2 p) const { return norm2(p - center) < radius * radius; }
+};
+
+/// What triggers one split-plan entry (SPEC "Scenario files").
+struct SplitTrigger {
+  enum class Kind { time, nearest_defender_within };
+  Kind kind = Kind::time;
+  double value = 0.0;  // simulated time [s] or distance [m]
+};
+
+/// One entry of attackers.split_plan: when `trigger` first holds, the attackers of `swarm`
+/// divide into the parts of `into` (a partition of `swarm`).
+struct SplitPlanEntry {
+  SplitTrigger trigger;
+  std::vector<int> swarm;               // attacker ids
+  std::vector<std::vector<int>> into;   // a partition of swarm
+};
+
+/// Attacker team parameters: the demonstration attacker model of papers.md §2.
+struct AttackerParams {
+  double radius = 0.5;            // ρ_a [m] [T21 §V-A]
+  double mass = 1.0;              // [kg] (forces are m·u; the value only scales impulses) [ours]
+  double u_max = 7.2;             // ū_a [m/s²] (v̄_a = 6 m/s at C_D = 0.2) [T21 §V-A]
+  double sensing_radius = 150.0;  // ϱ_a, range at which an attacker senses defenders [code ρ_c_A]
+  std::vector<Vec2> positions;    // initial positions [m]; ids are indices
+  std::vector<Vec2> velocities;   // initial velocities [m/s] (empty: at rest)
+  std::vector<SplitPlanEntry> split_plan;
+  // Model gains (controllers/attacker_swarm.hpp explains each term).
+  double goal_gain = 0.05;            // k_ag, pull towards P on a PD with v̄_a cruise [ours]
+  double separation_distance = 8.0;   // attackers repel below this distance [m] [ours, ~RA0 of code]
+  double separation_gain = 3.0;       // [ours]
+  double cohesion_gain = 0.05;        // pull towards own sub-swarm centre [ours]
+  double alignment_gain = 0.3;        // velocity alignment with own sub-swarm [ours]
+  double defender_repulsion_range = 60.0;  // R̄_a^d: repulsion from sensed defenders below this [m] [code R_bar_AD ≈ 61]
+  double defender_repulsion_gain = 6.0;    // [ours]
+  double string_repulsion_range = 30.0;    // repulsion from the projection on sensed strings [m] [ours]
+  double string_repulsion_gain = 6.0;      // [ours]
+  double split_lateral_offset = 150.0;     // how far to the side a split sub-swarm's leader aims [m] [ours]
+};
+
+/// Defender team parameters.
+struct DefenderParams {
+  double radius = 0.5;          // ρ_d [m] [T21 §V-A]
+  double mass = 1.0;            // [kg] [ours]
+  double u_max = 22.14;         // ū_d [m/s²] (v̄_d ≈ 10.52 m/s) [code umd]
+  std::vector<Vec2> positions;  // initial positions [m]; ids are indices
+  std::vector<Vec2> velocities; // initial velocities [m/s] (empty: at rest)
+};
+
+enum class BarrierModel { ideal, rope };
+
+/// String-barrier parameters (SPEC "The physical model").
+struct StringParams {
+  double max_length = 40.0;       // R̄_s [m]
+  BarrierModel model = BarrierModel::ideal;
+  double attach_distance = -1.0;  // attach when ‖r_j − r_j'‖ ≤ this; < 0 means R̄_s [code]
+  bool strict_attach = false;     // paper rule: ‖Δr‖ ≤ R̲_s and ‖Δv‖ ≤ ε [T21 §III]
+  double strict_attach_distance = 0.0;  // R̲_s [m]; 0 means 0.95 R̄_s
+  double strict_attach_speed = 1.0;     // ε [m/s]
+  double thickness = 0.1;         // radius of the collision segment [m] [ours]
+  // rope model only
+  int rope_links = 20;            // links per string
+  double rope_link_mass = 0.05;   // [kg] per link
+  double rope_slack = 1.0;        // rope length / R̄_s (1: taut at R̄_s)
+};
+
+enum class AssignmentSolverKind { exact, milp, hierarchical };
+
+/// Defender (herding) parameters: the four phases and the multi-swarm layer.
+struct HerdingParams {
+  AssignmentSolverKind assignment = AssignmentSolverKind::exact;
+  int leaf_swarms = 4;                 // N̲_ac, leaf size of the hierarchical solver [ours]
+  double assignment_budget_s = 1.0;    // time budget per assignment solve [s]
+  double dbscan_phi = 0.1;             // φ in M = diag(1,1,φ,φ) [ours; C20 gives φ < 1 only]
+  int dbscan_min_pts = 3;              // m_pts [C20 §IV-A]
+  double sensing_radius = 1e9;         // ϱ_d: the central sensing zone around P [m] [ours: all sensed]
+  double gather_trigger_radius = 1e9;  // ϱ_d^a: gathering starts when an attacker is this close to P [m]
+  double gather_margin = 16.0;         // ΔT^g_d, lead of the defenders over the attackers [s] [code ΔT_s]
+  double line_spacing = 0.95;          // line slot spacing / R̄_s [ours; T23 R̂ ≤ R̄_sb]
+  double alpha2 = 0.9;                 // α2; α1 = α2/(2−α2) [T21 §V-A]
+  double k0 = -1.0;                    // tracking gain; < 0: C_D v̄_d²/(v̄_d − η̄)^α2 [T21 Thm 3]
+  double u_pos_share = 0.6;            // ū^s1_d / (ū^s1_d + ū^s2_d) [code 7.5 : 5]
+  double b_d = 4.0;                    // b_d, closing tolerance of the net [m] [ours; code uses 15]
+  double seek_distance = -1.0;         // E^s_trans; < 0: 2 ρ_sn [code]
+  double seek_heading = 0.35;          // E^s_rot [rad] [ours]
+  double centre_u_share = 0.6;         // ū^s_df = share·ū_a per channel [code 0.6 ū_a]
+  double herd_speed_share = 0.7;       // ū^h1_df = share·ū_a (< ū_a) [code 0.7 ū_a]
+  double net_margin = 6.0;             // ρ_sn = swarm radius + b_d + margin [m] [ours]
+  double avoid_distance = 6.0;         // defender–defender avoidance starts below this [m]
+  double group_avoid_distance = 25.0;  // other groups' nets are avoided below this [m]
+};
+
+/// Rendering defaults (overridable on the command line).
+struct RenderParams {
+  bool enabled = false;
+  int width = 1280;
+  int height = 720;
+  double fps = 10.0;  // frames per simulated second
+  bool fixed_view = false;
+  Vec2 view_center;           // fixed view centre [m]
+  double view_width = 3400.0; // fixed view width [m]
+};
+
+/// The whole immutable scenario.
+struct Scenario {
+  std::string name;
+  std::uint64_t seed = 1;
+  std::string source_path;  // the file it was loaded from ("" when built in code)
+
+  double dt = 0.01;      // time.dt [s]
+  double t_max = 600.0;  // time.t_max [s]
+  int log_every = 50;    // time.log_every [steps]
+
+  double drag = 0.2;           // world.drag, C_D [1/m] [T21 §V-A]
+  int velocity_iterations = 8; // Box2D solver iterations [Box2D default]
+  int position_iterations = 3;
+  int substeps = 1;            // physics substeps per tick (rope barriers want more)
+
+  DiscArea protected_area;           // P
+  std::vector<DiscArea> safe_areas;  // S_m
+
+  AttackerParams attackers;
+  DefenderParams defenders;
+  StringParams strings;
+  HerdingParams herding;
+  RenderParams render;
+
+  int num_attackers() const { return static_cast<int>(attackers.positions.size()); }
+  int num_defenders() const { return static_cast<int>(defenders.positions.size()); }
+  double attach_distance() const {
+    return strings.attach_distance < 0 ? strings.max_length : strings.attach_distance;
+  }
+};
+
+}  // namespace stringnet

@@ -1,0 +1,2 @@
+// Temporary translation unit (replaced by the sandbox sources).
+namespace stringnet {}

@@ -1,0 +1,28 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+# One Catch2 main shared by every test executable.
+add_library(stringnet_catch_main STATIC catch_main.cpp)
+target_link_libraries(stringnet_catch_main PUBLIC Catch2::Catch2)
+
+# stringnet_add_test(NAME sources... LIBS libs... LABELS labels...)
+function(stringnet_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE stringnet_catch_main ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    STRINGNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STRINGNET_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  stringnet_warnings(${name})
+  catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+if(STRINGNET_TESTS)
+  foreach(area physics controllers render sandbox)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+      add_subdirectory(${area})
+    endif()
+  endforeach()
+endif()
+if(STRINGNET_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
