@@ -16,6 +16,8 @@ class Controller {
   /// Reads the observation, writes this controller's part of `cmd` (and nothing else).
   virtual void act(const Observation& obs, Commands& cmd) = 0;
   virtual std::unique_ptr<Controller> clone() const = 0;
+  /// Moves the events raised since the last call into `out` (split fired, phase change, ...).
+  virtual void drain_events(EventLog& out) {}
 };
 
 }  // namespace stringnet
