@@ -7,4 +7,5 @@ target_compile_definitions(stringnet_sandbox PRIVATE STRINGNET_VERSION="${PROJEC
 
 add_executable(stringnet src/main.cpp)
 target_link_libraries(stringnet PRIVATE stringnet::sandbox)
+target_compile_definitions(stringnet PRIVATE STRINGNET_VERSION="${PROJECT_VERSION}")
 stringnet_warnings(stringnet)

@@ -45,6 +45,8 @@ struct AttackerParams {
   double sensing_radius = 150.0;  // ϱ_a, range at which an attacker senses defenders [code ρ_c_A]
   std::vector<Vec2> positions;    // initial positions [m]; ids are indices
   std::vector<Vec2> velocities;   // initial velocities [m/s] (empty: at rest)
+  double position_jitter = 0.0;   // initial positions moved uniformly within this radius [m],
+                                  // drawn from the seed's "spawn" stream (Monte-Carlo sweeps) [ours]
   std::vector<SplitPlanEntry> split_plan;
   // Model gains (controllers/attacker_swarm.hpp explains each term).
   double goal_gain = 0.05;            // k_ag, pull towards P on a PD with v̄_a cruise [ours]
@@ -66,6 +68,7 @@ struct DefenderParams {
   double u_max = 22.14;         // ū_d [m/s²] (v̄_d ≈ 10.52 m/s) [code umd]
   std::vector<Vec2> positions;  // initial positions [m]; ids are indices
   std::vector<Vec2> velocities; // initial velocities [m/s] (empty: at rest)
+  double position_jitter = 0.0; // as AttackerParams::position_jitter [m] [ours]
 };
 
 enum class BarrierModel { ideal, rope };

@@ -39,6 +39,11 @@ inline Vec2 unit(Vec2 a) {
 inline Vec2 heading(double theta) { return {std::cos(theta), std::sin(theta)}; }
 /// a rotated by +90°.
 constexpr Vec2 perp(Vec2 a) { return {-a.y, a.x}; }
+/// Ω_ū(g) = min(‖g‖, ū)·g/‖g‖, the saturation of [T21 eq (6)].
+inline Vec2 saturate(Vec2 g, double u_bar) {
+  const double n = norm(g);
+  return n > u_bar ? g * (u_bar / n) : g;
+}
 inline bool is_finite(Vec2 a) { return std::isfinite(a.x) && std::isfinite(a.y); }
 
 }  // namespace stringnet

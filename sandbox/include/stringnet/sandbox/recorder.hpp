@@ -1,0 +1,46 @@
+#pragma once
+// The recorder: one folder per run (SPEC "What a run produces"): trajectory.csv, strings.csv,
+// events.jsonl while running; summary.json and manifest.json at the end (summary last, written
+// under a temporary name and renamed, so a killed run never leaves a summary that looks complete).
+#include <cstdio>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "stringnet/model/event.hpp"
+#include "stringnet/model/scenario.hpp"
+#include "stringnet/model/snapshot.hpp"
+
+namespace stringnet {
+
+class Simulation;
+
+class Recorder {
+ public:
+  /// Creates `dir` (and parents) and opens the logs. Writes the resolved scenario document to
+  /// DIR/scenario.json (so `stringnet render DIR` can re-render without the original file).
+  Recorder(const std::string& dir, const nlohmann::json& scenario_doc);
+  ~Recorder();
+  Recorder(const Recorder&) = delete;
+  Recorder& operator=(const Recorder&) = delete;
+
+  /// Appends one logged time: a trajectory row per agent and a strings row per string.
+  void log_state(const Snapshot& snap);
+  /// Appends events, one JSON object per line.
+  void log_events(const EventLog& events);
+  /// Closes the logs and writes manifest.json, then summary.json (last).
+  void finish(const nlohmann::json& summary, const nlohmann::json& manifest);
+
+  const std::string& dir() const { return dir_; }
+
+ private:
+  std::string dir_;
+  std::FILE* trajectory_ = nullptr;
+  std::FILE* strings_ = nullptr;
+  std::FILE* events_ = nullptr;
+};
+
+/// Writes `text` to `path` atomically (temporary name, then rename).
+void write_file_atomic(const std::string& path, const std::string& text);
+
+}  // namespace stringnet

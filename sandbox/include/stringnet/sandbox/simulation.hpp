@@ -1,0 +1,140 @@
+#pragma once
+// The step loop (DESIGN "One tick"): observe, perceive, allocate, control, act, step, record.
+// A Simulation owns the physics World, the controllers (whose memory is the controller state)
+// and the run's bookkeeping (strings, outcome, invariants). The Recorder writes the logs.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stringnet/controllers/controller.hpp"
+#include "stringnet/model/event.hpp"
+#include "stringnet/model/scenario.hpp"
+#include "stringnet/model/snapshot.hpp"
+#include "stringnet/physics/world.hpp"
+
+namespace stringnet {
+
+class DefenderTeam;
+
+enum class Outcome { running, herded, breached, timeout };
+const char* outcome_name(Outcome o);
+
+/// Wall time spent in each stage of the tick [s] (printed by `run --profile`).
+struct StageProfile {
+  double observe = 0, perceive = 0, allocate = 0, control = 0, act = 0, step = 0, record = 0;
+  double total() const { return observe + perceive + allocate + control + act + step + record; }
+};
+
+/// Invariants and safety figures measured while running (SPEC "Invariants").
+struct RunFigures {
+  int breached = 0;                 // attackers that entered P
+  int herded = 0;                   // attackers inside a closed net inside a safe area (now)
+  int string_crossings = 0;         // attackers that crossed a string
+  double max_string_length = 0.0;   // longest string chord seen [m]
+  double max_speed_ratio_attacker = 0.0;  // max ‖v‖/v̄_a
+  double max_speed_ratio_defender = 0.0;  // max ‖v‖/v̄_d
+  double max_u_attacker = 0.0;      // max applied ‖u‖ [m/s²]
+  double max_u_defender = 0.0;
+  // Critical distance ratios [T21 §V, papers.md §1.7]: minimum allowed distance (the contact
+  // distance of the two discs) over the smallest distance seen; all below 1 means no contact.
+  double ratio_dd = 0.0;  // Δ_d^d
+  double ratio_da = 0.0;  // Δ_d^a
+  double ratio_aa = 0.0;  // Δ_a^a
+  int nonfinite_states = 0;         // NaN/Inf positions or velocities seen (must stay 0)
+  int attach_rejected = 0;          // attach requests that failed the attach rule
+};
+
+/// A phase change of a defender group, for the summary's phase timeline.
+struct PhaseMark {
+  int group = 0;
+  Phase phase = Phase::gathering;
+  double t = 0.0;
+};
+
+class Simulation {
+ public:
+  /// Builds the world from the scenario. `attackers` defaults to the AttackerSwarm model,
+  /// `defenders` to the DefenderTeam (StringNet herding). `plain` picks the plain controllers.
+  explicit Simulation(const Scenario& scenario, std::unique_ptr<Controller> attackers = nullptr,
+                      std::unique_ptr<Controller> defenders = nullptr);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// One tick. Does nothing once finished().
+  void tick();
+  /// Ticks until the outcome is decided or t_max.
+  void run_to_end();
+  bool finished() const { return outcome_ != Outcome::running; }
+  Outcome outcome() const { return outcome_; }
+
+  double time() const;
+  std::int64_t steps() const { return steps_; }
+  const Scenario& scenario() const { return scenario_; }
+  const Observation& observation() const { return obs_; }
+  const Commands& commands() const { return cmd_; }
+  const RunFigures& figures() const { return figures_; }
+  const StageProfile& profile() const { return profile_; }
+  const std::vector<PhaseMark>& phase_marks() const { return phase_marks_; }
+  /// Events raised during the last tick (phase, split, assignment, strings, breach, herded).
+  const EventLog& tick_events() const { return tick_events_; }
+  /// The state as plain data (agents with group/phase, strings, swarms, groups).
+  Snapshot snapshot() const;
+  /// Hash of the physics state (bodies' bits): equal for equal runs.
+  std::uint64_t state_hash() const { return world_.state_hash(); }
+  physics::World& world() { return world_; }
+  /// The defender team when the default defender controller is used, else nullptr.
+  const DefenderTeam* team() const;
+
+  /// The applied attach rule: can a string join defenders a and b now?
+  bool may_attach(int a, int b) const;
+
+ private:
+  void observe();
+  void perceive();
+  void allocate();
+  void control();
+  void act();
+  void step();
+  void record();
+  void check_invariants(const Observation& before);
+  void decide_outcome();
+  void emit(const std::string& type, nlohmann::json data);
+
+  Scenario scenario_;
+  physics::World world_;
+  std::unique_ptr<Controller> attackers_;
+  std::unique_ptr<Controller> defenders_;
+  DefenderTeam* team_ = nullptr;  // defenders_ when it is a DefenderTeam
+  int first_defender_ = 0;        // World id of defender 0 (attackers come first)
+  std::map<StringLink, int> string_ids_;  // attached strings → World string id
+  Observation obs_;
+  Commands cmd_;
+  std::vector<bool> breached_;
+  std::vector<bool> herded_;
+  std::vector<bool> crossed_;
+  RunFigures figures_;
+  StageProfile profile_;
+  std::vector<PhaseMark> phase_marks_;
+  EventLog tick_events_;
+  Outcome outcome_ = Outcome::running;
+  std::int64_t steps_ = 0;
+};
+
+/// Builds the default controllers by name: "stringnet" (AttackerSwarm + DefenderTeam) or
+/// "plain" (PlainAttackers + HoldDefenders).
+std::pair<std::unique_ptr<Controller>, std::unique_ptr<Controller>> make_controllers(
+    const Scenario& scenario, const std::string& name);
+
+/// The polygons of the Closed-StringNets in a set of strings: each cycle of the string graph
+/// (every member of degree 2), as defender ids in cycle order.
+std::vector<std::vector<int>> closed_nets(const std::vector<StringLink>& strings, int num_defenders);
+
+/// Even-odd point-in-polygon test.
+bool inside_polygon(Vec2 p, const std::vector<Vec2>& polygon);
+
+}  // namespace stringnet

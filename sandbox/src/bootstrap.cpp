@@ -1,2 +1,0 @@
-// Temporary translation unit (replaced by the sandbox sources).
-namespace stringnet {}
