@@ -1,0 +1,797 @@
+// Scenario files (SPEC "Scenario files", docs/scenario-format.md): a valid file loads with its
+// values and the model's defaults; every kind of bad input is an InputError naming the file, the
+// full field path and the problem, and nothing else ever escapes the loader.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "stringnet/sandbox/scenario_file.hpp"
+
+using namespace stringnet;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSource = STRINGNET_SOURCE_DIR;
+const std::string kFixture = kSource + "/tests/sandbox/fixtures/minimal.json";
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+json fixture() { return json::parse(slurp(kFixture)); }
+
+/// A copy of `doc` with the value at JSON pointer `pointer` replaced.
+json with(json doc, const std::string& pointer, const json& value) {
+  doc[json::json_pointer(pointer)] = value;
+  return doc;
+}
+
+/// A copy of `doc` without the value at `pointer`.
+json without(json doc, const std::string& pointer) {
+  const json::json_pointer p(pointer);
+  json& parent = doc[p.parent_pointer()];
+  if (parent.is_array())
+    parent.erase(std::stoul(p.back()));
+  else
+    parent.erase(p.back());
+  return doc;
+}
+
+/// "/attackers/split_plan/0/trigger" → "attackers.split_plan[0].trigger".
+std::string field_path(const std::string& pointer) {
+  std::string path;
+  std::stringstream in(pointer.substr(1));
+  for (std::string part; std::getline(in, part, '/');) {
+    const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+    path += index ? "[" + part + "]" : (path.empty() ? "" : ".") + part;
+  }
+  return path;
+}
+
+/// The InputError `doc` is rejected with (fails the test when it loads).
+InputError rejection(const json& doc) {
+  try {
+    (void)scenario_from_json(doc, "case.json");
+  } catch (const InputError& e) {
+    return e;
+  }
+  FAIL("the document was accepted: " << doc.dump());
+  throw std::logic_error("unreachable");
+}
+
+void check_rejected(const json& doc, const std::string& field, const std::string& problem) {
+  const InputError e = rejection(doc);
+  INFO("message: " << e.what());
+  CHECK(e.file() == "case.json");
+  CHECK(e.field() == field);
+  CHECK_THAT(e.problem(), Catch::Contains(problem));
+  CHECK_THAT(std::string(e.what()), Catch::StartsWith("case.json: " + field + ": "));
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::path(STRINGNET_BINARY_DIR) / "test-runs" / "scenario_file";
+  fs::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+InputError file_rejection(const std::string& path) {
+  try {
+    (void)load_scenario_file(path);
+  } catch (const InputError& e) {
+    return e;
+  }
+  FAIL("the file was accepted: " << path);
+  throw std::logic_error("unreachable");
+}
+
+}  // namespace
+
+TEST_CASE("the minimal fixture loads with its values and the model's defaults", "[sandbox]") {
+  const Scenario s = load_scenario_file(kFixture);
+  const Scenario defaults;
+  CHECK(s.name == "minimal");
+  CHECK(s.seed == 7);
+  CHECK(s.source_path == kFixture);
+  CHECK(s.dt == 0.02);
+  CHECK(s.t_max == 60.0);
+  CHECK(s.log_every == 10);
+  CHECK(s.drag == 0.2);
+  CHECK(s.protected_area.center == Vec2{0, 0});
+  CHECK(s.protected_area.radius == 20.0);
+  REQUIRE(s.safe_areas.size() == 1);
+  CHECK(s.safe_areas[0].center == Vec2{300, 300});
+  CHECK(s.safe_areas[0].radius == 60.0);
+  REQUIRE(s.num_attackers() == 3);
+  CHECK(s.attackers.positions[2] == Vec2{4.0, 406.928});
+  REQUIRE(s.attackers.velocities.size() == 3);
+  CHECK(s.attackers.velocities[1] == Vec2{0, -1});
+  CHECK(s.attackers.u_max == 7.2);
+  CHECK(s.attackers.sensing_radius == 150.0);
+  REQUIRE(s.num_defenders() == 4);
+  CHECK(s.defenders.positions[3] == Vec2{60, 40});
+  CHECK(s.defenders.velocities.empty());
+  CHECK(s.defenders.u_max == 22.14);
+  CHECK(s.strings.max_length == 40.0);
+  CHECK(s.strings.model == BarrierModel::ideal);
+  CHECK(s.herding.assignment == AssignmentSolverKind::exact);
+  CHECK(s.herding.dbscan_phi == 0.1);
+
+  REQUIRE(s.attackers.split_plan.size() == 2);
+  const SplitPlanEntry& first = s.attackers.split_plan[0];
+  CHECK(first.trigger.kind == SplitTrigger::Kind::nearest_defender_within);
+  CHECK(first.trigger.value == 80.0);
+  CHECK(first.swarm == std::vector<int>{0, 1, 2});
+  CHECK(first.into == std::vector<std::vector<int>>{{0}, {1, 2}});
+  CHECK(s.attackers.split_plan[1].trigger.kind == SplitTrigger::Kind::time);
+  CHECK(s.attackers.split_plan[1].trigger.value == 30.0);
+
+  // Everything the file does not give keeps the model's default.
+  CHECK(s.velocity_iterations == defaults.velocity_iterations);
+  CHECK(s.substeps == defaults.substeps);
+  CHECK(s.attackers.mass == defaults.attackers.mass);
+  CHECK(s.attackers.goal_gain == defaults.attackers.goal_gain);
+  CHECK(s.attackers.split_lateral_offset == defaults.attackers.split_lateral_offset);
+  CHECK(s.defenders.mass == defaults.defenders.mass);
+  CHECK(s.strings.attach_distance == defaults.strings.attach_distance);
+  CHECK(s.strings.rope_links == defaults.strings.rope_links);
+  CHECK(s.herding.gather_margin == defaults.herding.gather_margin);
+  CHECK(s.herding.line_spacing == defaults.herding.line_spacing);
+  CHECK(s.herding.leaf_swarms == defaults.herding.leaf_swarms);
+  CHECK(s.render.fps == defaults.render.fps);
+  CHECK(s.render.width == defaults.render.width);
+  CHECK(s.render.view_center == defaults.render.view_center);
+}
+
+TEST_CASE("optional keys are read into the model", "[sandbox]") {
+  json doc = fixture();
+  doc["world"]["substeps"] = 4;
+  doc["attackers"]["goal_gain"] = 0.25;
+  doc["defenders"]["mass"] = 2.5;
+  doc["strings"]["model"] = "rope";
+  doc["strings"]["rope_links"] = 12;
+  doc["strings"]["strict_attach"] = true;
+  doc["herding"]["assignment"] = "hierarchical";
+  doc["herding"]["gather_margin"] = 9.0;
+  doc["render"] = {{"fps", 25}, {"view_center", {10, -20}}, {"fixed_view", true}, {"width", 640}};
+  const Scenario s = scenario_from_json(doc, "case.json");
+  CHECK(s.substeps == 4);
+  CHECK(s.attackers.goal_gain == 0.25);
+  CHECK(s.defenders.mass == 2.5);
+  CHECK(s.strings.model == BarrierModel::rope);
+  CHECK(s.strings.rope_links == 12);
+  CHECK(s.strings.strict_attach);
+  CHECK(s.herding.assignment == AssignmentSolverKind::hierarchical);
+  CHECK(s.herding.gather_margin == 9.0);
+  CHECK(s.render.fps == 25.0);
+  CHECK(s.render.view_center == Vec2{10, -20});
+  CHECK(s.render.fixed_view);
+  CHECK(s.render.width == 640);
+  CHECK(s.render.height == Scenario{}.render.height);
+}
+
+TEST_CASE("every required key, removed, is an error naming it", "[sandbox]") {
+  const std::vector<std::string> required = {"/name",
+                                             "/seed",
+                                             "/time",
+                                             "/time/dt",
+                                             "/time/t_max",
+                                             "/time/log_every",
+                                             "/world",
+                                             "/world/drag",
+                                             "/protected_area",
+                                             "/protected_area/center",
+                                             "/protected_area/radius",
+                                             "/safe_areas",
+                                             "/safe_areas/0/center",
+                                             "/safe_areas/0/radius",
+                                             "/attackers",
+                                             "/attackers/radius",
+                                             "/attackers/u_max",
+                                             "/attackers/sensing_radius",
+                                             "/attackers/positions",
+                                             "/attackers/split_plan/0/trigger",
+                                             "/attackers/split_plan/0/swarm",
+                                             "/attackers/split_plan/0/into",
+                                             "/defenders",
+                                             "/defenders/radius",
+                                             "/defenders/u_max",
+                                             "/defenders/positions",
+                                             "/strings",
+                                             "/strings/max_length",
+                                             "/strings/model",
+                                             "/herding",
+                                             "/herding/assignment",
+                                             "/herding/dbscan_phi"};
+  const json doc = fixture();
+  for (const std::string& pointer : required) {
+    json broken = doc;
+    const json::json_pointer p(pointer);
+    broken[p.parent_pointer()].erase(p.back());
+    INFO("removed " << pointer);
+    check_rejected(broken, field_path(pointer), "is missing");
+  }
+  // Optional keys may go.
+  for (const char* pointer : {"/attackers/velocities", "/attackers/split_plan"}) {
+    json fine = doc;
+    const json::json_pointer p(pointer);
+    fine[p.parent_pointer()].erase(p.back());
+    CHECK_NOTHROW(scenario_from_json(fine, "case.json"));
+  }
+}
+
+TEST_CASE("wrong JSON types name the field and what was found", "[sandbox]") {
+  const json doc = fixture();
+  struct Case {
+    std::string pointer;
+    json value;
+    std::string field, problem;
+  };
+  const std::vector<Case> cases = {
+      {"/time/dt", "0.01", "time.dt", "must be a number, got string \"0.01\""},
+      {"/attackers/u_max", nullptr, "attackers.u_max", "must be a number, got null"},
+      {"/world/drag", true, "world.drag", "must be a number, got boolean"},
+      {"/name", 3, "name", "must be a string, got number 3"},
+      {"/name", "", "name", "must not be empty"},
+      {"/seed", -1, "seed", "must be >= 0, got -1"},
+      {"/seed", 2.5, "seed", "must be an integer"},
+      {"/time/log_every", 2.5, "time.log_every", "must be an integer, got 2.5"},
+      {"/time", json::array(), "time", "must be an object, got array of 0"},
+      {"/protected_area/center",
+       {1.0},
+       "protected_area.center",
+       "must be [x, y] (an array of 2 numbers), got array of 1"},
+      {"/protected_area/center",
+       {1.0, "a"},
+       "protected_area.center[1]",
+       "must be a number, got string"},
+      {"/safe_areas", json::object(), "safe_areas", "must be an array, got object"},
+      {"/safe_areas", json::array(), "safe_areas", "must have at least one safe area"},
+      {"/safe_areas/0", 5, "safe_areas[0]", "must be an object, got number 5"},
+      {"/attackers/positions", json::object(), "attackers.positions",
+       "must be an array, got object"},
+      {"/attackers/positions/1", {1, 2, 3}, "attackers.positions[1]", "must be [x, y]"},
+      {"/attackers/positions/2/0", "4", "attackers.positions[2][0]",
+       "must be a number, got string"},
+      {"/attackers/velocities/0", 1.0, "attackers.velocities[0]", "must be [x, y]"},
+      {"/attackers/split_plan", json::object(), "attackers.split_plan", "must be an array"},
+      {"/attackers/split_plan/0/swarm/1", "1", "attackers.split_plan[0].swarm[1]",
+       "must be a number"},
+      {"/attackers/split_plan/0/swarm/1", 1.5, "attackers.split_plan[0].swarm[1]",
+       "must be an integer"},
+      {"/attackers/split_plan/0/into/1", 1, "attackers.split_plan[0].into[1]", "must be an array"},
+      {"/attackers/split_plan/0/trigger", 80, "attackers.split_plan[0].trigger",
+       "must be an object"},
+      {"/strings/model", "elastic", "strings.model",
+       "unknown value \"elastic\" (expected ideal | rope)"},
+      {"/strings/model", 1, "strings.model", "must be a string"},
+      {"/herding/assignment", "greedy", "herding.assignment",
+       "unknown value \"greedy\" (expected exact | milp | hierarchical)"},
+      {"/render", 5, "render", "must be an object, got number 5"},
+      {"/render/enabled", 1, "render.enabled", "must be true or false, got number 1"},
+      {"/strings/rope_links", 1e10, "strings.rope_links", "must be in [-2147483648, 2147483647]"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.pointer << " = " << c.value.dump());
+    check_rejected(with(doc, c.pointer, c.value), c.field, c.problem);
+  }
+}
+
+TEST_CASE("numbers must be finite: NaN, Inf and 1e999 are rejected with the field", "[sandbox]") {
+  const json doc = fixture();
+  const double inf = std::numeric_limits<double>::infinity(),
+               nan = std::numeric_limits<double>::quiet_NaN();
+  check_rejected(with(doc, "/time/dt", nan), "time.dt", "must be finite, got nan");
+  check_rejected(with(doc, "/attackers/u_max", inf), "attackers.u_max", "must be finite, got inf");
+  check_rejected(with(doc, "/defenders/positions/1/1", -inf), "defenders.positions[1][1]",
+                 "must be finite");
+  check_rejected(with(doc, "/herding/k0", nan), "herding.k0", "must be finite");
+
+  // In a file: nlohmann refuses 1e999 while parsing; the loader still names the field.
+  // The message points at the number: line and column (1-based) of its first character.
+  const auto where = [](const std::string& text, std::size_t offset) {
+    const std::size_t line_start = text.rfind('\n', offset) + 1;
+    return "(line " +
+           std::to_string(
+               1 + std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n')) +
+           ", column " + std::to_string(offset - line_start + 1) + ")";
+  };
+  std::string text = with(doc, "/attackers/u_max", "@HUGE@").dump(2);
+  std::size_t offset = text.find("\"@HUGE@\"");
+  text.replace(offset, 8, "1e999");
+  InputError e = file_rejection(write_temp("huge.json", text));
+  CHECK(e.field() == "attackers.u_max");
+  CHECK(e.problem() == "must be finite, got 1e999 " + where(text, offset));
+  text = with(doc, "/attackers/positions/1/0", "@HUGE@").dump(2);
+  offset = text.find("\"@HUGE@\"");
+  text.replace(offset, 8, "-1e999");
+  e = file_rejection(write_temp("huge_position.json", text));
+  CHECK(e.field() == "attackers.positions[1][0]");
+  CHECK(e.problem() == "must be finite, got -1e999 " + where(text, offset));
+}
+
+TEST_CASE("values out of range are rejected with the bound and the value", "[sandbox]") {
+  const json doc = fixture();
+  for (const char* pointer :
+       {"/time/dt", "/time/t_max", "/time/log_every", "/world/drag", "/protected_area/radius",
+        "/safe_areas/0/radius", "/attackers/radius", "/attackers/u_max",
+        "/attackers/sensing_radius", "/defenders/radius", "/defenders/u_max", "/strings/max_length",
+        "/attackers/mass", "/world/substeps", "/render/fps", "/strings/thickness",
+        "/herding/assignment_budget_s"}) {
+    INFO(pointer);
+    check_rejected(with(doc, pointer, -1), field_path(pointer), "must be > 0, got -1");
+    check_rejected(with(doc, pointer, 0), field_path(pointer), "must be > 0, got 0");
+  }
+  struct Case {
+    std::string pointer;
+    json value;
+    std::string problem;
+  };
+  const std::vector<Case> cases = {
+      {"/herding/dbscan_phi", -0.1, "must be >= 0, got -0.1"},
+      {"/herding/line_spacing", 0, "must be in (0, 1], got 0"},
+      {"/herding/line_spacing", 1.5, "must be in (0, 1], got 1.5"},
+      {"/herding/alpha2", 1, "must be in (0, 1), got 1"},
+      {"/herding/alpha2", 0, "must be in (0, 1), got 0"},
+      {"/herding/leaf_swarms", 1, "must be >= 2, got 1"},
+      {"/herding/dbscan_min_pts", 1, "must be >= 2, got 1"},
+      {"/herding/herd_speed_share", 1, "must be in (0, 1), got 1"},
+      {"/herding/gather_margin", -1, "must be >= 0, got -1"},
+      {"/attackers/goal_gain", -0.5, "must be >= 0, got -0.5"},
+      {"/attackers/position_jitter", -1, "must be >= 0"},
+      {"/render/width", 721, "must be an even positive integer, got 721"},
+      {"/render/height", 0, "must be > 0, got 0"},
+      {"/strings/attach_distance", 41, "must be <= strings.max_length (40), got 41"},
+      {"/strings/strict_attach_distance", 50, "must be <= strings.max_length (40), got 50"},
+      {"/attackers/split_plan/1/trigger/time", -1, "must be >= 0, got -1"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.pointer << " = " << c.value.dump());
+    check_rejected(with(doc, c.pointer, c.value), field_path(c.pointer), c.problem);
+  }
+  // 1e9 steps is the most a run may have.
+  check_rejected(with(with(doc, "/time/t_max", 1e8), "/time/dt", 0.01), "time.t_max",
+                 "t_max/dt = 10000000000 steps, more than 1e9");
+  CHECK_NOTHROW(
+      scenario_from_json(with(with(doc, "/time/t_max", 1e7), "/time/dt", 0.01), "case.json"));
+  // Sentinel values documented as "< 0: automatic" are accepted.
+  CHECK_NOTHROW(scenario_from_json(with(doc, "/strings/attach_distance", -1), "case.json"));
+  CHECK_NOTHROW(scenario_from_json(with(doc, "/herding/k0", -1), "case.json"));
+}
+
+TEST_CASE("team sizes, velocities and starting positions are checked", "[sandbox]") {
+  const json doc = fixture();
+  check_rejected(with(doc, "/attackers/positions", json::array()), "attackers.positions",
+                 "must give at least 1 attacker, got 0");
+  check_rejected(without(doc, "/attackers/velocities/0"), "attackers.velocities",
+                 "has 2 entries, but there are 3 attackers");
+  json three = doc;
+  three["defenders"]["positions"].erase(3);
+  CHECK_NOTHROW(scenario_from_json(three, "case.json"));
+  three["defenders"]["positions"].erase(2);
+  check_rejected(three, "defenders.positions", "must give at least 3 defenders, got 2");
+  check_rejected(with(doc, "/defenders/velocities", {{0, 0}}), "defenders.velocities",
+                 "has 1 entries, but there are 4 defenders");
+  // An attacker may not start inside P; a defender may.
+  check_rejected(with(doc, "/attackers/positions/1", {5.0, 5.0}), "attackers.positions[1]",
+                 "starts inside protected_area");
+  CHECK_NOTHROW(scenario_from_json(with(doc, "/defenders/positions/0", {1.0, 1.0}), "case.json"));
+}
+
+TEST_CASE("the split plan: ids in range, into a partition of swarm, swarm a known part",
+          "[sandbox]") {
+  const json doc = fixture();
+  const std::string plan = "/attackers/split_plan";
+  struct Case {
+    std::string pointer;
+    json value;
+    std::string field, problem;
+  };
+  const std::vector<Case> cases = {
+      {plan + "/1/into/0/0", 25, "attackers.split_plan[1].into[0][0]",
+       "attacker id 25 out of range 0..2"},
+      {plan + "/0/swarm/2", -1, "attackers.split_plan[0].swarm[2]",
+       "attacker id -1 out of range 0..2"},
+      {plan + "/0/swarm", {0, 1, 1}, "attackers.split_plan[0].swarm[2]", "id 1 appears twice"},
+      {plan + "/0/swarm", json::array(), "attackers.split_plan[0].swarm", "must not be empty"},
+      {plan + "/0/into",
+       {{0, 1}, {1, 2}},
+       "attackers.split_plan[0].into[1][0]",
+       "is not a partition of swarm: id 1 appears twice"},
+      {plan + "/0/into",
+       {{0}, {1}},
+       "attackers.split_plan[0].into",
+       "is not a partition of swarm: id 2 missing"},
+      {plan + "/1/into",
+       {{1}, {2, 0}},
+       "attackers.split_plan[1].into[1][1]",
+       "is not a partition of swarm: id 0 is not in swarm"},
+      {plan + "/0/into",
+       {{0}, json::array(), {1, 2}},
+       "attackers.split_plan[0].into[1]",
+       "is empty"},
+      {plan + "/0/into",
+       {{0, 1, 2}},
+       "attackers.split_plan[0].into",
+       "must have at least 2 parts, got 1"},
+      {plan + "/1",
+       {{"trigger", {{"time", 1}}}, {"swarm", {0, 2}}, {"into", {{0}, {2}}}},
+       "attackers.split_plan[1].swarm",
+       "is neither the whole attacker set nor a part"},
+      {plan + "/1/trigger",
+       {{"time", 3}, {"nearest_defender_within", 5}},
+       "attackers.split_plan[1].trigger",
+       "must have exactly one of time | nearest_defender_within, got both"},
+      {plan + "/1/trigger", json::object(), "attackers.split_plan[1].trigger", "got neither"},
+      {plan + "/1/trigger",
+       {{"_note", "no trigger"}},
+       "attackers.split_plan[1].trigger",
+       "got neither"},
+      {plan + "/0/trigger/nearest_defender_within", -5,
+       "attackers.split_plan[0].trigger.nearest_defender_within", "must be >= 0, got -5"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.pointer << " = " << c.value.dump());
+    check_rejected(with(doc, c.pointer, c.value), c.field, c.problem);
+  }
+  // A swarm splits once.
+  json twice = doc;
+  twice["attackers"]["split_plan"].push_back(doc["attackers"]["split_plan"][0]);
+  check_rejected(twice, "attackers.split_plan[2].swarm",
+                 "already split by attackers.split_plan[0]");
+  // Entries may come in any order: the part {1, 2} is split before the entry that makes it.
+  json reversed = doc;
+  std::swap(reversed["attackers"]["split_plan"][0], reversed["attackers"]["split_plan"][1]);
+  CHECK(scenario_from_json(reversed, "case.json").attackers.split_plan[0].swarm ==
+        std::vector<int>{1, 2});
+  // Entries that would refer to each other cannot both be valid: a part is smaller than its swarm.
+  json mutual = doc;
+  mutual["attackers"]["split_plan"] = json::parse(R"([
+      {"trigger": {"time": 1}, "swarm": [1, 2], "into": [[1], [2]]},
+      {"trigger": {"time": 2}, "swarm": [1], "into": [[1, 2], [0]]}])");
+  check_rejected(mutual, "attackers.split_plan[1].into[0][1]", "id 2 is not in swarm");
+}
+
+TEST_CASE("unknown keys are errors; annotations are allowed anywhere", "[sandbox]") {
+  const json doc = fixture();
+  check_rejected(with(doc, "/nmae", "x"), "nmae", "unknown key (did you mean \"name\"?)");
+  check_rejected(with(doc, "/attackers/u_mx", 7), "attackers.u_mx",
+                 "unknown key (did you mean \"u_max\"?)");
+  check_rejected(with(doc, "/herding/zzzzzzzz", 1), "herding.zzzzzzzz",
+                 "unknown key (expected one of: assignment,");
+  check_rejected(with(doc, "/safe_areas/0/colour", "red"), "safe_areas[0].colour", "unknown key");
+  check_rejected(with(doc, "/attackers/split_plan/0/when", 1), "attackers.split_plan[0].when",
+                 "unknown key");
+  check_rejected(with(doc, "/attackers/split_plan/0/trigger/at", 1),
+                 "attackers.split_plan[0].trigger.at", "unknown key");
+  check_rejected(with(doc, "/time/t_max_", 1), "time.t_max_", "unknown key");
+
+  json annotated = doc;
+  for (const char* pointer :
+       {"/_source", "/comment", "/source", "/time/comment", "/herding/_source",
+        "/safe_areas/0/source", "/attackers/split_plan/1/trigger/_why", "/render/_note",
+        "/attackers/_source/u_max"})
+    annotated = with(annotated, pointer, "T21 §V-A");
+  annotated["strings"]["_source"] = {{"max_length", "R̄_s [T21 §V-A]"},
+                                     {"nested", {1, 2, {{"x", 3}}}}};
+  CHECK_NOTHROW(scenario_from_json(annotated, "case.json"));
+}
+
+TEST_CASE("spawn places a compact hexagonal block, deterministically, at the given spacing",
+          "[sandbox]") {
+  json doc = fixture();
+  doc["attackers"].erase("positions");
+  doc["attackers"].erase("velocities");
+  doc["attackers"].erase("split_plan");
+  doc["attackers"]["spawn"] = {{"center", {10.0, 500.0}}, {"count", 7}, {"spacing", 10.0}};
+  const Scenario seven = scenario_from_json(doc, "case.json");
+  REQUIRE(seven.num_attackers() == 7);
+  const Vec2 c{10.0, 500.0};
+  CHECK(seven.attackers.positions[0] == c);
+  for (int i = 1; i < 7; ++i)
+    CHECK(distance(seven.attackers.positions[i], c) == Approx(10.0).epsilon(1e-12));
+  CHECK(seven.attackers.positions[1].x ==
+        Approx(20.0));  // first neighbour on +x, then counter-clockwise
+  CHECK(seven.attackers.positions[1].y == Approx(500.0));
+
+  for (int count : {1, 2, 19, 50, 200, 1000}) {
+    doc["attackers"]["spawn"]["count"] = count;
+    const Scenario a = scenario_from_json(doc, "case.json"),
+                   b = scenario_from_json(doc, "case.json");
+    INFO("count " << count);
+    REQUIRE(a.num_attackers() == count);
+    CHECK(a.attackers.positions == b.attackers.positions);  // bit for bit
+    double nearest = 1e300, farthest = 0.0;
+    for (int i = 0; i < count; ++i) {
+      const Vec2 p = a.attackers.positions[i];
+      if (i > 0)  // placed nearest to the centre first
+        CHECK(distance(p, c) >= distance(a.attackers.positions[i - 1], c) - 1e-9);
+      farthest = std::max(farthest, distance(p, c));
+      for (int j = i + 1; j < count; ++j)
+        nearest = std::min(nearest, distance(p, a.attackers.positions[j]));
+    }
+    if (count > 1) CHECK(nearest == Approx(10.0).epsilon(1e-12));
+    // Compact: n sites of a hexagonal lattice fill a disc of area n·(√3/2)s².
+    CHECK(farthest <= 10.0 * (std::sqrt(count * std::sqrt(3.0) / (2.0 * std::numbers::pi)) + 1.0));
+    // The n sites nearest to the centre: every lattice site nearer than the farthest one placed is
+    // placed (counted here by brute force over the lattice).
+    int nearer_sites = 0, nearer_placed = 0;
+    for (int ia = -40; ia <= 40; ++ia)
+      for (int ib = -40; ib <= 40; ++ib)
+        if (10.0 * std::hypot(ia + 0.5 * ib, std::sqrt(3.0) / 2.0 * ib) < farthest - 1e-6)
+          ++nearer_sites;
+    for (const Vec2 p : a.attackers.positions)
+      nearer_placed += distance(p, c) < farthest - 1e-6 ? 1 : 0;
+    CHECK(nearer_placed == nearer_sites);
+  }
+
+  json defenders = fixture();
+  defenders["defenders"].erase("positions");
+  defenders["defenders"]["spawn"] = {{"center", {0.0, -100.0}}, {"count", 5}, {"spacing", 30.0}};
+  CHECK(scenario_from_json(defenders, "case.json").num_defenders() == 5);
+}
+
+TEST_CASE("a bad spawn names the field", "[sandbox]") {
+  json doc = fixture();
+  doc["defenders"].erase("positions");
+  doc["defenders"]["spawn"] = {{"center", {0.0, -100.0}}, {"count", 5}, {"spacing", 30.0}};
+  check_rejected(with(doc, "/defenders/spawn/count", 0), "defenders.spawn.count",
+                 "must be > 0, got 0");
+  check_rejected(with(doc, "/defenders/spawn/count", 2), "defenders.spawn.count",
+                 "must give at least 3 defenders, got 2");
+  check_rejected(with(doc, "/defenders/spawn/count", 2.5), "defenders.spawn.count",
+                 "must be an integer");
+  check_rejected(with(doc, "/defenders/spawn/count", 5000000), "defenders.spawn.count",
+                 "must be <= 1000000");
+  check_rejected(with(doc, "/defenders/spawn/spacing", -1), "defenders.spawn.spacing",
+                 "must be > 0, got -1");
+  check_rejected(with(doc, "/defenders/spawn/spacing", 0), "defenders.spawn.spacing",
+                 "must be > 0, got 0");
+  check_rejected(with(doc, "/defenders/spawn/center", "origin"), "defenders.spawn.center",
+                 "must be [x, y]");
+  check_rejected(without(doc, "/defenders/spawn/center"), "defenders.spawn.center", "is missing");
+  check_rejected(with(doc, "/defenders/spawn/radius", 3), "defenders.spawn.radius", "unknown key");
+  check_rejected(with(doc, "/defenders/spawn", 5), "defenders.spawn", "must be an object");
+  check_rejected(with(doc, "/defenders/positions", {{0, 0}, {1, 1}, {2, 2}}), "defenders.spawn",
+                 "cannot be given together with defenders.positions");
+  check_rejected(with(doc, "/defenders/velocities", {{0, 0}}), "defenders.velocities",
+                 "has 1 entries, but there are 5");
+  // A spawned attacker inside P is named by its id.
+  json attackers = fixture();
+  attackers["attackers"].erase("positions");
+  attackers["attackers"].erase("velocities");
+  attackers["attackers"]["spawn"] = {{"center", {0.0, 22.0}}, {"count", 7}, {"spacing", 4.0}};
+  check_rejected(attackers, "attackers.spawn",
+                 "attacker 5 at (-2, 18.5358983848622) starts inside protected_area");
+}
+
+TEST_CASE("JSON syntax errors give line and column; unreadable files say so", "[sandbox]") {
+  InputError e =
+      file_rejection(write_temp("syntax.json", "{\n  \"name\": \"x\",\n  \"seed\" 1\n}\n"));
+  CHECK(e.field().empty());
+  CHECK_THAT(e.problem(), Catch::StartsWith("invalid JSON at line 3, column 10: "));
+  CHECK_THAT(std::string(e.what()), Catch::Contains("syntax.json: invalid JSON at line 3"));
+
+  e = file_rejection(write_temp("truncated.json", "{\n  \"name\": \"x\",\n"));
+  CHECK_THAT(e.problem(), Catch::StartsWith("invalid JSON at line 3, column 1: "));
+  e = file_rejection(write_temp("empty.json", ""));
+  CHECK_THAT(e.problem(), Catch::StartsWith("invalid JSON at line 1, column 1: "));
+  e = file_rejection(write_temp("trailing.json", slurp(kFixture) + "\n}"));
+  CHECK_THAT(e.problem(), Catch::StartsWith("invalid JSON at line "));
+  e = file_rejection(write_temp("array.json", "[1, 2]"));
+  CHECK_THAT(e.problem(), Catch::StartsWith("the document must be a JSON object, got array of 2"));
+
+  // A repeated key would silently replace the first value: it is an error.
+  e = file_rejection(write_temp("duplicate.json", "{\"attackers\": {\"u_max\": 1, \"u_max\": 2}}"));
+  CHECK(e.field() == "attackers.u_max");
+  CHECK(e.problem() == "appears twice in the same object");
+
+  e = file_rejection("/no/such/dir/scenario.json");
+  CHECK(e.file() == "/no/such/dir/scenario.json");
+  CHECK(e.problem() == "cannot open file");
+  CHECK(std::string(e.what()) == "/no/such/dir/scenario.json: cannot open file");
+  e = file_rejection(kSource + "/tests/sandbox/fixtures");
+  CHECK_THAT(e.problem(), Catch::StartsWith("cannot open file"));
+}
+
+TEST_CASE("apply_override sets values by key path and rejects unknown keys", "[sandbox]") {
+  json doc = fixture();
+  apply_override(doc, "herding.assignment=milp", "case.json");
+  apply_override(doc, "attackers.u_max=8", "case.json");
+  apply_override(doc, "herding.gather_margin=10.5", "case.json");  // absent, but a field: created
+  apply_override(doc, "render.fps=25", "case.json");               // absent section: created
+  apply_override(doc, "safe_areas[0].radius=99", "case.json");
+  apply_override(doc, "attackers.positions[1]=[9, 400]", "case.json");
+  apply_override(doc, "name=my run", "case.json");  // not JSON: a plain string
+  apply_override(doc, "seed=42", "case.json");
+  apply_override(doc, "strings.strict_attach=true", "case.json");
+  const Scenario s = scenario_from_json(doc, "case.json");
+  CHECK(s.herding.assignment == AssignmentSolverKind::milp);
+  CHECK(s.attackers.u_max == 8.0);
+  CHECK(s.herding.gather_margin == 10.5);
+  CHECK(s.render.fps == 25.0);
+  CHECK(s.safe_areas[0].radius == 99.0);
+  CHECK(s.attackers.positions[1] == Vec2{9, 400});
+  CHECK(s.name == "my run");
+  CHECK(s.seed == 42);
+  CHECK(s.strings.strict_attach);
+
+  // The value is validated with the document.
+  json bad = fixture();
+  apply_override(bad, "time.dt=fast", "case.json");
+  check_rejected(bad, "time.dt", "must be a number, got string \"fast\"");
+
+  const auto rejected = [&](const std::string& assignment, const std::string& field) {
+    json d = fixture();
+    try {
+      apply_override(d, assignment, "case.json");
+      FAIL("accepted " << assignment);
+    } catch (const InputError& e) {
+      CHECK(e.file() == "case.json");
+      CHECK(e.field() == field);
+    }
+  };
+  rejected("herding.gather_marginn=1", "herding.gather_marginn");
+  rejected("hearding.assignment=milp", "hearding.assignment");
+  rejected("safe_areas[5].radius=1", "safe_areas[5].radius");
+  rejected("safe_areas[0].colour=1", "safe_areas[0].colour");
+  rejected("seed.x=1", "seed.x");
+  rejected("render..fps=1", "render..fps");
+  rejected("safe_areas[x].radius=1", "safe_areas[x].radius");
+  rejected("=1", "");
+  rejected("herding.assignment", "herding.assignment");
+}
+
+TEST_CASE("no input crashes the loader: every value replaced by every kind of bad value",
+          "[sandbox]") {
+  const json doc = fixture();
+  std::vector<std::string> pointers;
+  const std::function<void(const json&, const std::string&)> walk = [&](const json& v,
+                                                                        const std::string& at) {
+    if (!at.empty()) pointers.push_back(at);
+    if (v.is_object())
+      for (const auto& [k, child] : v.items()) walk(child, at + "/" + k);
+    if (v.is_array())
+      for (std::size_t i = 0; i < v.size(); ++i) walk(v[i], at + "/" + std::to_string(i));
+  };
+  walk(doc, "");
+  const std::vector<json> bad = {"x",
+                                 nullptr,
+                                 json::array(),
+                                 json::object(),
+                                 -1,
+                                 0,
+                                 2.5,
+                                 1e308,
+                                 std::numeric_limits<double>::infinity(),
+                                 std::numeric_limits<double>::quiet_NaN(),
+                                 true,
+                                 4294967296.0,
+                                 -2147483649.0,
+                                 {1, 2},
+                                 {{1, 2}}};
+  int rejected = 0, accepted = 0;
+  for (const std::string& pointer : pointers) {
+    for (const json& value : bad) {
+      try {
+        (void)scenario_from_json(with(doc, pointer, value), "case.json");
+        ++accepted;
+      } catch (const InputError&) {
+        ++rejected;
+      }
+    }
+    try {
+      (void)scenario_from_json(without(doc, pointer), "case.json");
+    } catch (const InputError&) {
+    }
+  }
+  CHECK(rejected > 10 * static_cast<int>(pointers.size()));
+  CHECK(accepted > 0);
+}
+
+namespace {
+
+/// The fields of the model structs, read from scenario.hpp: (struct, field).
+std::vector<std::pair<std::string, std::string>> model_fields() {
+  std::vector<std::pair<std::string, std::string>> fields;
+  std::istringstream in(slurp(kSource + "/sandbox/model/stringnet/model/scenario.hpp"));
+  const std::regex open(R"(^struct (\w+) \{)"),
+      member(R"(^\s+[\w:]+(<.*>)?\s+(\w+)\s*(=[^;]*)?;\s*$)");
+  std::string current;
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, open)) current = m[1];
+    if (line.rfind("};", 0) == 0) current.clear();
+    const std::string code = line.substr(0, line.find("//"));
+    if (!current.empty() && code.find('(') == std::string::npos &&
+        std::regex_match(code, m, member))
+      fields.emplace_back(current, m[2]);
+  }
+  return fields;
+}
+
+}  // namespace
+
+TEST_CASE("every field of the scenario model is a key of the format and is documented",
+          "[sandbox]") {
+  const std::map<std::string, std::string> sections = {
+      {"AttackerParams", "attackers"},
+      {"DefenderParams", "defenders"},
+      {"StringParams", "strings"},
+      {"HerdingParams", "herding"},
+      {"RenderParams", "render"},
+      {"DiscArea", "protected_area"},
+      {"SplitPlanEntry", "attackers.split_plan[0]"}};
+  const std::map<std::string, std::string> scenario_keys = {
+      {"name", "name"},
+      {"seed", "seed"},
+      {"dt", "time.dt"},
+      {"t_max", "time.t_max"},
+      {"log_every", "time.log_every"},
+      {"drag", "world.drag"},
+      {"velocity_iterations", "world.velocity_iterations"},
+      {"position_iterations", "world.position_iterations"},
+      {"substeps", "world.substeps"},
+      {"protected_area", "protected_area"},
+      {"safe_areas", "safe_areas"},
+      {"attackers", "attackers"},
+      {"defenders", "defenders"},
+      {"strings", "strings"},
+      {"herding", "herding"},
+      {"render", "render"}};
+  const std::string docs = slurp(kSource + "/docs/scenario-format.md");
+  const auto fields = model_fields();
+  REQUIRE(fields.size() > 80);
+  for (const auto& [type, field] : fields) {
+    INFO(type << "::" << field);
+    std::string key;
+    if (type == "Scenario") {
+      if (field == "source_path") continue;  // set by the loader, not a key
+      const auto it = scenario_keys.find(field);
+      if (it == scenario_keys.end())
+        FAIL("new Scenario field: give it a key in scenario_file.cpp and here");
+      key = it->second;
+    } else if (type == "SplitTrigger") {
+      continue;  // kind and value are written as {time: t} | {nearest_defender_within: d}
+    } else {
+      const auto it = sections.find(type);
+      if (it == sections.end()) FAIL("new struct in scenario.hpp: map it to a section here");
+      key = it->second + "." + field;
+    }
+    json doc = fixture();
+    CHECK_NOTHROW(apply_override(doc, key + "=0", "case.json"));  // a key of the format
+    const std::string documented = std::regex_replace(key, std::regex(R"(\[0\])"), "[]");
+    CHECK_THAT(docs, Catch::Contains("`" + documented + "`"));
+  }
+}
+
+TEST_CASE("the complete example of docs/scenario-format.md is valid", "[sandbox]") {
+  const std::string docs = slurp(kSource + "/docs/scenario-format.md");
+  const std::size_t heading = docs.find("## Complete example");
+  REQUIRE(heading != std::string::npos);
+  const std::size_t begin = docs.find("```json\n", heading);
+  REQUIRE(begin != std::string::npos);
+  const std::size_t end = docs.find("\n```", begin + 8);
+  REQUIRE(end != std::string::npos);
+  const std::string text = docs.substr(begin + 8, end - begin - 8);
+  const Scenario s = scenario_from_json(json::parse(text), "docs/scenario-format.md");
+  CHECK(s.num_attackers() == 12);
+  CHECK(s.num_defenders() == 6);
+  CHECK(s.attackers.split_plan.size() == 2);
+}
