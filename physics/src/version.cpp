@@ -1,17 +1,9 @@
-#include <box2d/b2_common.h>
-
-#include <cstdio>
-
 #include "stringnet/physics/world.hpp"
 
 namespace stringnet::physics {
 
-const char* box2d_version() {
-  static char text[32] = {};
-  if (text[0] == 0)
-    std::snprintf(text, sizeof text, "%d.%d.%d", b2_version.major, b2_version.minor,
-                  b2_version.revision);
-  return text;
-}
+// The version of the Box2D package found by CMake (box2dConfigVersion.cmake). The library's own
+// b2_version variable is not used: the 2.4.1 release still reports {2, 4, 0} there.
+const char* box2d_version() { return STRINGNET_BOX2D_VERSION; }
 
 }  // namespace stringnet::physics

@@ -8,13 +8,19 @@
 //
 // String barriers join two defenders:
 //  - `ideal`: a Box2D distance joint (min length 0, max length R̄_s, no spring) plus a thin
-//    collision segment along the chord between the two defenders, which attackers cannot pass;
+//    collision segment along the chord between the two defenders, which attackers cannot pass.
+//    The segment is a kinematic body moved onto the chord every substep: it is massless and
+//    infinitely stiff for the attackers, and its reaction on the defenders is neglected;
 //  - `rope`:  a chain of small links joined by revolute joints (mass and stretch), pinned to the
-//    two defenders; attackers collide with the links.
+//    two defenders; attackers collide with the links and pull on the defenders through them. The
+//    rope alone limits the distance (no distance joint); its stretch falls as 1/substeps², use
+//    WorldDef::substeps = 4 for ≤ 1% under heavy loads (docs/benchmarks.md "Physics").
+// Collision filtering: discs collide with discs; barriers collide with attackers only.
 // Nothing outside physics/ sees a Box2D pointer: agents and strings are integer ids.
 // Contacts are collected after each step (never state changes inside a Box2D callback).
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "stringnet/model/observation.hpp"
@@ -51,14 +57,15 @@ struct StringDef {
   double rope_slack = 1.0;   // rope length / max_length, rope only
 };
 
-/// An attacker touching a string barrier during the last step.
+/// An attacker touching a string barrier during the last step (in any of its substeps); one per
+/// (string, attacker), sorted by string id then agent id.
 struct BarrierContact {
   int string_id = -1;
   int agent = -1;   // World agent id of the attacker
   Vec2 point;       // contact point [m]
 };
 
-/// Two agents touching during the last step.
+/// Two agents touching during the last step (any substep); a < b, sorted, one per pair.
 struct AgentContact {
   int a = -1;
   int b = -1;
@@ -88,7 +95,8 @@ class World {
   std::pair<int, int> string_ends(int string_id) const;
   /// Distance between the two end discs' centres [m].
   double string_chord(int string_id) const;
-  /// Polyline of the barrier (2 points for `ideal`, links + 1 for `rope`) [m].
+  /// Polyline of the barrier (2 points for `ideal`: the two defender centres; links + 1 for
+  /// `rope`: the joint points, from end a to end b) [m].
   std::vector<Vec2> string_polyline(int string_id) const;
 
   /// Sets the control acceleration of an agent for the next step; clamped to ‖u‖ ≤ ū.
@@ -109,8 +117,9 @@ class World {
   const std::vector<BarrierContact>& barrier_contacts() const;
   const std::vector<AgentContact>& agent_contacts() const;
 
-  /// FNV-1a hash over every body's position, angle and velocity bits (agents and rope links),
-  /// in creation order: the determinism check.
+  /// FNV-1a hash over every body's position, angle and velocity bits (float bit patterns):
+  /// agents in id order, then each string's bodies (segment or links) in string-id order.
+  /// The determinism check.
   std::uint64_t state_hash() const;
 
  private:

@@ -1,0 +1,286 @@
+// The World: discs moving as damped double integrators on Box2D, string barriers, contacts.
+#include <algorithm>
+#include <bit>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+
+#include "world_impl.hpp"
+
+namespace stringnet::physics {
+
+namespace detail {
+
+Impl::Impl(const WorldDef& d)
+    : def(d), h(d.dt / static_cast<double>(d.substeps)), world(b2Vec2(0.0f, 0.0f)) {
+  // Agents are under drag and control forces all the time: sleeping would buy nothing and
+  // would freeze a disc whose control is momentarily zero.
+  world.SetAllowSleeping(false);
+}
+
+const Agent& Impl::agent(int id) const {
+  assert(id >= 0 && id < static_cast<int>(agents.size()) && "unknown agent id");
+  return agents[static_cast<std::size_t>(id)];
+}
+
+String& Impl::string(int id) {
+  auto it = strings.find(id);
+  assert(it != strings.end() && "unknown or cut string id");
+  return it->second;
+}
+
+const String& Impl::string(int id) const {
+  auto it = strings.find(id);
+  assert(it != strings.end() && "unknown or cut string id");
+  return it->second;
+}
+
+// v' = u − C_D‖v‖v [T21 eq (1)-(3)]: the force m·u − m·C_D‖v‖v, with v read at this substep.
+void Impl::apply_forces() {
+  const double c_d = def.drag;
+  for (Agent& a : agents) {
+    const Vec2 v = from_b2(a.body->GetLinearVelocity());
+    const double speed = std::sqrt(norm2(v));
+    a.force = a.mass * (a.u - c_d * speed * v);
+    a.body->ApplyForceToCenter(to_b2(a.force), false);
+  }
+}
+
+// Reads the touching contacts after a substep (never inside a Box2D callback).
+void Impl::gather_contacts() {
+  for (b2Contact* c = world.GetContactList(); c != nullptr; c = c->GetNext()) {
+    if (!c->IsTouching()) continue;
+    const std::uintptr_t ta = c->GetFixtureA()->GetUserData().pointer;
+    const std::uintptr_t tb = c->GetFixtureB()->GetUserData().pointer;
+    const Kind ka = tag_kind(ta);
+    const Kind kb = tag_kind(tb);
+    if (ka == Kind::agent && kb == Kind::agent) {
+      const int i = tag_id(ta);
+      const int j = tag_id(tb);
+      agent_contacts.push_back({std::min(i, j), std::max(i, j)});
+    } else if ((ka == Kind::barrier && kb == Kind::agent) ||
+               (ka == Kind::agent && kb == Kind::barrier)) {
+      b2WorldManifold m;
+      c->GetWorldManifold(&m);
+      const int string_id = tag_id(ka == Kind::barrier ? ta : tb);
+      const int agent_id = tag_id(ka == Kind::agent ? ta : tb);
+      barrier_contacts.push_back({string_id, agent_id, from_b2(m.points[0])});
+    }
+  }
+}
+
+// One entry per (string, attacker) and per pair of agents, in increasing order: the first one
+// met (earliest substep, then Box2D's contact order, which is deterministic) is kept.
+void Impl::finish_contacts() {
+  std::stable_sort(barrier_contacts.begin(), barrier_contacts.end(),
+                   [](const BarrierContact& x, const BarrierContact& y) {
+                     return x.string_id != y.string_id ? x.string_id < y.string_id
+                                                       : x.agent < y.agent;
+                   });
+  barrier_contacts.erase(std::unique(barrier_contacts.begin(), barrier_contacts.end(),
+                                     [](const BarrierContact& x, const BarrierContact& y) {
+                                       return x.string_id == y.string_id && x.agent == y.agent;
+                                     }),
+                         barrier_contacts.end());
+  std::sort(agent_contacts.begin(), agent_contacts.end(),
+            [](const AgentContact& x, const AgentContact& y) {
+              return x.a != y.a ? x.a < y.a : x.b < y.b;
+            });
+  agent_contacts.erase(std::unique(agent_contacts.begin(), agent_contacts.end(),
+                                   [](const AgentContact& x, const AgentContact& y) {
+                                     return x.a == y.a && x.b == y.b;
+                                   }),
+                       agent_contacts.end());
+}
+
+}  // namespace detail
+
+struct World::Impl : detail::Impl {
+  using detail::Impl::Impl;
+};
+
+World::World(const WorldDef& def) {
+  assert(def.dt > 0.0 && def.substeps >= 1 && def.drag >= 0.0);
+  assert(def.velocity_iterations >= 1 && def.position_iterations >= 0);
+  impl_ = std::make_unique<Impl>(def);
+}
+
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+int World::add_disc(const DiscDef& def) {
+  assert(def.radius > 0.0 && def.mass > 0.0 && def.u_max >= 0.0);
+  detail::Impl& w = *impl_;
+  const int id = static_cast<int>(w.agents.size());
+
+  b2BodyDef bd;
+  bd.type = b2_dynamicBody;
+  bd.position = detail::to_b2(def.position);
+  bd.linearVelocity = detail::to_b2(def.velocity);
+  bd.fixedRotation = true;  // discs do not spin: the agent model is a point mass
+  bd.allowSleep = false;
+  b2Body* body = w.world.CreateBody(&bd);
+
+  b2CircleShape circle;
+  circle.m_radius = static_cast<float>(def.radius);
+  b2FixtureDef fd;
+  fd.shape = &circle;
+  fd.density = static_cast<float>(def.mass / (std::numbers::pi * def.radius * def.radius));
+  fd.friction = 0.0f;
+  fd.restitution = 0.0f;
+  fd.filter.categoryBits = def.team == Team::attacker ? detail::attacker_bit : detail::defender_bit;
+  fd.filter.maskBits = def.team == Team::attacker
+                           ? (detail::attacker_bit | detail::defender_bit | detail::barrier_bit)
+                           : (detail::attacker_bit | detail::defender_bit);
+  fd.userData.pointer = detail::make_tag(detail::Kind::agent, id);
+  body->CreateFixture(&fd);
+  // The density gives m only up to float rounding of π r²: set the mass exactly.
+  b2MassData md;
+  md.mass = static_cast<float>(def.mass);
+  md.center.SetZero();
+  md.I = 0.0f;
+  body->SetMassData(&md);
+
+  detail::Agent a;
+  a.body = body;
+  a.team = def.team;
+  a.mass = static_cast<double>(body->GetMass());
+  a.u_max = def.u_max;
+  w.agents.push_back(a);
+  return id;
+}
+
+int World::num_agents() const { return static_cast<int>(impl_->agents.size()); }
+
+int World::attach_string(const StringDef& def) {
+  detail::Impl& w = *impl_;
+  assert(def.a != def.b && "a string joins two different defenders");
+  assert(w.agent(def.a).team == Team::defender && w.agent(def.b).team == Team::defender);
+  assert(def.max_length > 0.0 && def.thickness > 0.0);
+  assert(def.model == BarrierModel::ideal ||
+         (def.rope_links >= 1 && def.rope_link_mass > 0.0 && def.rope_slack > 0.0));
+  const int id = w.next_string_id++;
+  detail::String s;
+  s.id = id;
+  s.def = def;
+  if (def.model == BarrierModel::ideal)
+    detail::build_ideal(w, s);
+  else
+    detail::build_rope(w, s);
+  w.strings.emplace(id, std::move(s));
+  return id;
+}
+
+void World::cut_string(int string_id) {
+  detail::Impl& w = *impl_;
+  detail::destroy_string(w, w.string(string_id));
+  w.strings.erase(string_id);
+}
+
+bool World::has_string(int string_id) const { return impl_->strings.count(string_id) != 0; }
+
+std::vector<int> World::strings() const {
+  std::vector<int> ids;
+  ids.reserve(impl_->strings.size());
+  for (const auto& [id, s] : impl_->strings) ids.push_back(id);
+  return ids;
+}
+
+std::pair<int, int> World::string_ends(int string_id) const {
+  const detail::String& s = impl_->string(string_id);
+  return {s.def.a, s.def.b};
+}
+
+double World::string_chord(int string_id) const {
+  const detail::String& s = impl_->string(string_id);
+  return distance(position(s.def.a), position(s.def.b));
+}
+
+std::vector<Vec2> World::string_polyline(int string_id) const {
+  const detail::String& s = impl_->string(string_id);
+  if (s.def.model == BarrierModel::ideal) return {position(s.def.a), position(s.def.b)};
+  return detail::rope_polyline(s);
+}
+
+void World::set_control(int agent, Vec2 u) {
+  assert(is_finite(u) && "control must be finite");
+  detail::Impl& w = *impl_;
+  assert(agent >= 0 && agent < static_cast<int>(w.agents.size()) && "unknown agent id");
+  detail::Agent& a = w.agents[static_cast<std::size_t>(agent)];
+  // ‖u‖ ≤ ū [T21 eq (3)] (the square root only when clamping: this runs for every agent)
+  const double n2 = norm2(u);
+  a.u = n2 > a.u_max * a.u_max ? u * (a.u_max / std::sqrt(n2)) : u;
+}
+
+Vec2 World::control(int agent) const { return impl_->agent(agent).u; }
+
+void World::step() {
+  detail::Impl& w = *impl_;
+  w.barrier_contacts.clear();
+  w.agent_contacts.clear();
+  const float h = static_cast<float>(w.h);
+  for (int k = 0; k < w.def.substeps; ++k) {
+    w.apply_forces();
+    for (auto& [id, s] : w.strings)
+      if (s.def.model == BarrierModel::ideal) detail::update_ideal(w, s);
+    w.world.Step(h, w.def.velocity_iterations, w.def.position_iterations);
+    w.gather_contacts();
+  }
+  w.finish_contacts();
+  ++w.steps;
+}
+
+double World::time() const { return static_cast<double>(impl_->steps) * impl_->def.dt; }
+std::int64_t World::steps() const { return impl_->steps; }
+
+Vec2 World::position(int agent) const {
+  return detail::from_b2(impl_->agent(agent).body->GetPosition());
+}
+
+Vec2 World::velocity(int agent) const {
+  return detail::from_b2(impl_->agent(agent).body->GetLinearVelocity());
+}
+
+AgentState World::state(int agent) const { return {position(agent), velocity(agent)}; }
+
+const std::vector<BarrierContact>& World::barrier_contacts() const {
+  return impl_->barrier_contacts;
+}
+const std::vector<AgentContact>& World::agent_contacts() const { return impl_->agent_contacts; }
+
+namespace {
+
+// FNV-1a, 64 bit.
+struct Fnv1a {
+  std::uint64_t value = 14695981039346656037ull;
+  void add(float x) {
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
+    for (int i = 0; i < 4; ++i) {
+      value ^= (bits >> (8 * i)) & 0xffu;
+      value *= 1099511628211ull;
+    }
+  }
+  void add(const b2Body* b) {
+    add(b->GetPosition().x);
+    add(b->GetPosition().y);
+    add(b->GetAngle());
+    add(b->GetLinearVelocity().x);
+    add(b->GetLinearVelocity().y);
+    add(b->GetAngularVelocity());
+  }
+};
+
+}  // namespace
+
+std::uint64_t World::state_hash() const {
+  Fnv1a f;
+  for (const detail::Agent& a : impl_->agents) f.add(a.body);
+  for (const auto& [id, s] : impl_->strings) {
+    if (s.segment != nullptr) f.add(s.segment);
+    for (const b2Body* link : s.links) f.add(link);
+  }
+  return f.value;
+}
+
+}  // namespace stringnet::physics
