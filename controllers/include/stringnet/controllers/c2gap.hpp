@@ -51,4 +51,14 @@ double assignment_cost(const AssignmentProblem& problem, const std::vector<int>&
 /// True when every swarm gets exactly its size in one contiguous run and every defender one swarm.
 bool is_feasible(const AssignmentProblem& problem, const std::vector<int>& swarm_of_defender);
 
+/// "" when the problem is well-formed, else what is wrong (a swarm of size ≤ 0, sizes that do not
+/// sum to the number of defenders, a non-finite position). Every solver returns status `error`
+/// with this message on a malformed problem.
+std::string check_problem(const AssignmentProblem& problem);
+/// The assignment that lays the swarms' runs along the line in `order` (a permutation of the
+/// swarm indices, leftmost first): a feasible assignment is exactly such an ordering.
+std::vector<int> assignment_of_order(const AssignmentProblem& problem, const std::vector<int>& order);
+/// The swarm order along the line of a feasible assignment (the inverse of assignment_of_order).
+std::vector<int> order_of_assignment(const std::vector<int>& swarm_of_defender);
+
 }  // namespace stringnet

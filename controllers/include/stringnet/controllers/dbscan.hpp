@@ -7,6 +7,12 @@
 // 0, 1, ... in increasing order of their smallest member index; noise is -1. A border point
 // (a non-core point within ε of a core point) joins the cluster of its lowest-index core
 // neighbour, so the result does not depend on traversal order.
+//
+// The neighbourhood is closed: q ∈ N(p) when d(p, q) ≤ ε (Ester et al. 1996 and scikit-learn;
+// C20 writes < ε, which differs only for pairs at exactly distance ε). ε must be positive with ε²
+// finite; otherwise there is no neighbourhood and every point is noise (DbscanClusterer reports
+// status `error`). Coordinates may be huge: cell indices are 64-bit and the cell side grows so
+// that they cannot overflow.
 #include <vector>
 
 #include "stringnet/controllers/solver_status.hpp"
@@ -31,7 +37,8 @@ struct ClusterResult {
   int num_clusters = 0;
 };
 
-/// Runs exact DBSCAN. Never fails on finite input; asserts finite input.
+/// Runs exact DBSCAN. Never fails on finite input; asserts finite input and φ ≥ 0.
+/// n = 0 gives empty vectors and no cluster; m_pts ≤ 1 makes every point core.
 ClusterResult dbscan(const std::vector<ClusterPoint>& points, const DbscanParams& params);
 
 /// The Clusterer interface (DESIGN "Interfaces").
