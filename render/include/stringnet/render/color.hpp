@@ -1,0 +1,26 @@
+#pragma once
+// An 8-bit RGBA colour (straight, not premultiplied alpha), the colour type of the draw list.
+#include <algorithm>
+#include <cstdint>
+
+namespace stringnet::render {
+
+struct Rgba {
+  std::uint8_t r = 0, g = 0, b = 0, a = 255;
+  constexpr bool operator==(const Rgba&) const = default;
+};
+
+/// A colour from 0xRRGGBB and an alpha in [0, 255].
+constexpr Rgba rgb(std::uint32_t hex, std::uint8_t alpha = 255) {
+  return {static_cast<std::uint8_t>((hex >> 16) & 0xFF), static_cast<std::uint8_t>((hex >> 8) & 0xFF),
+          static_cast<std::uint8_t>(hex & 0xFF), alpha};
+}
+
+/// The same colour with its alpha multiplied by `factor` in [0, 1].
+constexpr Rgba faded(Rgba c, double factor) {
+  const double f = std::clamp(factor, 0.0, 1.0);
+  c.a = static_cast<std::uint8_t>(c.a * f + 0.5);
+  return c;
+}
+
+}  // namespace stringnet::render

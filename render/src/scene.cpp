@@ -1,0 +1,343 @@
+// The paper scene (scene.hpp): papers.md §7, C20 Fig. 3.
+#include "stringnet/render/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+
+namespace stringnet::render {
+
+double nice_length(double max_length) {
+  if (!(max_length > 0.0)) return 0.0;
+  const double p = std::pow(10.0, std::floor(std::log10(max_length)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * p <= max_length * (1.0 + 1e-12)) return m * p;
+  return p;
+}
+
+std::string format_length(double meters) {
+  char buf[32];
+  if (meters >= 1000.0)
+    std::snprintf(buf, sizeof buf, "%g km", meters / 1000.0);
+  else
+    std::snprintf(buf, sizeof buf, "%g m", meters);
+  return buf;
+}
+
+namespace {
+
+/// prefix + number (written so that GCC 12 raises no false -Wrestrict on operator+).
+std::string numbered(const char* prefix, long n) {
+  std::string out(prefix);
+  out += std::to_string(n);
+  return out;
+}
+
+/// Everything the builders below share.
+struct Ctx {
+  const Scenario& scenario;
+  const Snapshot& snapshot;
+  const Style& style;
+  const View& view;
+  double s;  // ui scale
+  DrawList& out;
+};
+
+/// Width of a text line in pixels, estimated at 0.62 em per character (DejaVu Sans averages
+/// below that), for sizing the translucent panels behind text.
+double estimated_width(const std::string& text, double size_px) {
+  return static_cast<double>(text.size()) * 0.62 * size_px;
+}
+
+/// A filled disc area with a dark outline and a label inside (or beside it when it is small).
+void add_area(Ctx& c, const DiscArea& area, Rgba fill, Rgba outline, const std::string& label) {
+  Disc d;
+  d.center = area.center;
+  d.radius = area.radius;
+  d.min_radius_px = 4.0 * c.s;
+  d.fill = fill;
+  d.outline = outline;
+  d.outline_px = c.style.area_outline_px * c.s;
+  c.out.add(layer::areas, d);
+
+  const double size = c.style.area_label_px * c.s;
+  const Vec2 p = c.view.to_pixel(area.center);
+  const double r_px = std::max(to_pixels(c.view, area.radius, Space::world), d.min_radius_px);
+  Text t;
+  t.text = label;
+  t.size_px = size;
+  t.color = c.style.area_label;
+  if (r_px >= 0.9 * size) {
+    t.pos = p;
+    t.halign = HAlign::center;
+    t.valign = VAlign::middle;
+  } else {
+    t.pos = p + Vec2{0.75 * r_px + 2.0 * c.s, -0.75 * r_px - 2.0 * c.s};
+    t.halign = HAlign::left;
+    t.valign = VAlign::bottom;
+  }
+  c.out.add(layer::area_labels, t);
+}
+
+void add_trails(Ctx& c, const Trails& trails) {
+  for (const AgentSnapshot& a : c.snapshot.agents) {
+    const std::deque<Vec2>& tr = trails.trail(a.team, a.id);
+    if (tr.empty()) continue;
+    const Rgba base = a.team == Team::attacker ? c.style.trail_attacker : c.style.trail_defender;
+    const int n = static_cast<int>(tr.size());  // segments: tr[i] -> tr[i+1], last -> a.r
+    for (int i = 0; i < n; ++i) {
+      const Vec2 p0 = tr[static_cast<std::size_t>(i)];
+      const Vec2 p1 = i + 1 < n ? tr[static_cast<std::size_t>(i + 1)] : a.r;
+      if (norm2(p1 - p0) == 0.0) continue;
+      Segment seg;
+      seg.a = p0;
+      seg.b = p1;
+      seg.color = faded(base, static_cast<double>(i + 1) / n);  // oldest faintest
+      seg.width_px = c.style.trail_width_px * c.s;
+      c.out.add(layer::trails, seg);
+    }
+  }
+}
+
+void add_swarms(Ctx& c) {
+  const double mpp = c.view.meters_per_pixel();
+  for (const SwarmSnapshot& sw : c.snapshot.swarms) {
+    Circle circle;
+    circle.center = sw.center;
+    // ρ_ac,k is measured between centres; the circle encloses the discs too.
+    const double r = sw.radius + c.scenario.attackers.radius + c.style.swarm_margin_m;
+    circle.radius = std::max(r, (c.style.agent_min_radius_px + 4.0) * c.s * mpp);
+    circle.color = c.style.swarm_circle;
+    circle.width_px = c.style.swarm_width_px * c.s;
+    circle.dash = {c.style.swarm_dash_pattern.on_px * c.s, c.style.swarm_dash_pattern.off_px * c.s};
+    c.out.add(layer::swarms, circle);
+    if (c.style.swarm_labels) {
+      const double r_px = circle.radius / mpp;
+      Text t;
+      t.text = numbered("A", sw.id + 1);
+      t.size_px = c.style.swarm_label_px * c.s;
+      t.color = c.style.swarm_label;
+      t.pos = c.view.to_pixel(sw.center) + Vec2{0.72 * r_px + 2.0 * c.s, -0.72 * r_px - 1.0 * c.s};
+      t.valign = VAlign::bottom;
+      c.out.add(layer::swarms, t);
+    }
+  }
+}
+
+void add_strings(Ctx& c) {
+  std::map<int, Vec2> defender_at;
+  for (const AgentSnapshot& a : c.snapshot.agents)
+    if (a.team == Team::defender) defender_at[a.id] = a.r;
+  for (const StringLink& link : c.snapshot.strings) {
+    const auto ia = defender_at.find(link.a);
+    const auto ib = defender_at.find(link.b);
+    if (ia == defender_at.end() || ib == defender_at.end()) continue;
+    // C20 Fig. 3: a wide solid blue stroke with a thinner white dashed stroke on top.
+    Segment body;
+    body.a = ia->second;
+    body.b = ib->second;
+    body.color = c.style.string_body;
+    body.width_px = c.style.string_width_px * c.s;
+    c.out.add(layer::strings, body);
+    Segment dash = body;
+    dash.color = c.style.string_dash;
+    dash.width_px = c.style.string_dash_width_px * c.s;
+    dash.dash = {c.style.string_dash_pattern.on_px * c.s, c.style.string_dash_pattern.off_px * c.s};
+    c.out.add(layer::string_dashes, dash);
+  }
+}
+
+void add_agents(Ctx& c) {
+  for (Team team : {Team::attacker, Team::defender}) {
+    for (const AgentSnapshot& a : c.snapshot.agents) {
+      if (a.team != team) continue;
+      const bool att = team == Team::attacker;
+      Disc d;
+      d.center = a.r;
+      d.radius = att ? c.scenario.attackers.radius : c.scenario.defenders.radius;
+      d.min_radius_px = c.style.agent_min_radius_px * c.s;
+      d.fill = att ? c.style.attacker : c.style.defender;
+      d.outline = att ? c.style.attacker_outline : c.style.defender_outline;
+      d.outline_px = c.style.agent_outline_px * c.s;
+      c.out.add(layer::agents, d);
+    }
+  }
+}
+
+/// A translucent rounded-less panel in pixel space.
+void add_panel(Ctx& c, Vec2 lo, Vec2 hi, bool outline) {
+  Polygon p;
+  p.points = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
+  p.fill = c.style.panel_fill;
+  if (outline) {
+    p.outline = c.style.panel_outline;
+    p.outline_px = std::max(1.0, c.s);
+  }
+  c.out.add(layer::overlay, p);
+}
+
+Text label(Vec2 pos, std::string text, Rgba color, double size_px) {
+  Text t;
+  t.pos = pos;
+  t.text = std::move(text);
+  t.color = color;
+  t.size_px = size_px;
+  return t;
+}
+
+/// Top left: the time, then one line per group: a phase-coloured square, "D<k> (<n>)", phase.
+void add_hud(Ctx& c) {
+  const double f = c.style.font_px * c.s;
+  const double line = 1.45 * f;
+  const double pad = 8.0 * c.s;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "t = %.1f s", c.snapshot.t);
+  std::vector<std::pair<std::string, const GroupSnapshot*>> lines;
+  lines.emplace_back(buf, nullptr);
+  std::vector<const GroupSnapshot*> groups;
+  for (const GroupSnapshot& g : c.snapshot.groups) groups.push_back(&g);
+  std::sort(groups.begin(), groups.end(), [](auto* a, auto* b) { return a->id < b->id; });
+  for (const GroupSnapshot* g : groups) {
+    std::string txt = numbered("D", g->id + 1);
+    txt += " (";
+    txt += std::to_string(g->defenders.size());
+    txt += ")  ";
+    txt += phase_name(g->phase);
+    if (g->phase == Phase::enclosing && g->closed) txt += ", closed";
+    lines.emplace_back(txt, g);
+  }
+  if (groups.empty()) lines.emplace_back(phase_name(Phase::gathering), nullptr);
+
+  const double chip = 0.7 * f;
+  double width = 0.0;
+  for (const auto& [txt, g] : lines)
+    width = std::max(width, estimated_width(txt, f) + (g ? chip + 0.5 * f : 0.0));
+  const Vec2 lo{pad * 0.5, pad * 0.5};
+  add_panel(c, lo, {lo.x + width + pad, lo.y + line * static_cast<double>(lines.size()) + 0.6 * pad}, false);
+  double y = lo.y + 0.5 * pad;
+  for (const auto& [txt, g] : lines) {
+    double x = lo.x + 0.5 * pad;
+    const double baseline = y + 0.5 * line + 0.36 * f;
+    if (g) {
+      Polygon sq;
+      const double top = baseline - 0.5 * (0.73 * f) - 0.5 * chip;  // centred on the caps
+      sq.points = {{x, top}, {x + chip, top}, {x + chip, top + chip}, {x, top + chip}};
+      sq.fill = c.style.phase_color(g->phase);
+      c.out.add(layer::overlay_items, sq);
+      x += chip + 0.5 * f;
+    }
+    c.out.add(layer::overlay_text, label({x, baseline}, txt, c.style.text, f));
+    y += line;
+  }
+}
+
+/// Bottom left: a bar of a nice round length with end ticks and its length above.
+void add_scale_bar(Ctx& c) {
+  const double mpp = c.view.meters_per_pixel();
+  const double target_px = 0.2 * c.view.width_px;
+  const double len_m = nice_length(target_px * mpp);
+  if (!(len_m > 0.0)) return;
+  const double len_px = len_m / mpp;
+  const double f = c.style.font_px * c.s;
+  const double x0 = 12.0 * c.s, y = c.view.height_px - 12.0 * c.s;
+  const double tick = 6.0 * c.s, w = std::max(1.0, 1.6 * c.s);
+  add_panel(c, {x0 - 5.0 * c.s, y - tick - 1.3 * f - 4.0 * c.s},
+            {x0 + len_px + 5.0 * c.s, y + 5.0 * c.s}, false);
+  auto stroke = [&](Vec2 a, Vec2 b) {
+    Segment sgm;
+    sgm.a = a;
+    sgm.b = b;
+    sgm.space = Space::pixel;
+    sgm.color = c.style.scale_bar_color;
+    sgm.width_px = w;
+    c.out.add(layer::overlay_items, sgm);
+  };
+  stroke({x0, y}, {x0 + len_px, y});
+  stroke({x0 + 0.5 * w, y + 0.5 * w}, {x0 + 0.5 * w, y - tick});
+  stroke({x0 + len_px - 0.5 * w, y + 0.5 * w}, {x0 + len_px - 0.5 * w, y - tick});
+  Text t = label({x0 + 0.5 * len_px, y - 0.5 * tick - 2.0 * c.s}, format_length(len_m), c.style.text, f);
+  t.halign = HAlign::center;
+  t.valign = VAlign::bottom;
+  c.out.add(layer::overlay_text, t);
+}
+
+/// Bottom right: defender, attacker, string, swarm (C20 Fig. 3 has its legend there too).
+void add_legend(Ctx& c) {
+  const double f = c.style.font_px * c.s;
+  const double row = 1.5 * f;
+  const double pad = 7.0 * c.s;
+  const double sym = 26.0 * c.s;
+  const char* names[4] = {"defender", "attacker", "string", "swarm"};
+  double text_w = 0.0;
+  for (const char* n : names) text_w = std::max(text_w, estimated_width(n, f));
+  const double w = pad + sym + 0.4 * f + text_w + pad;
+  const double h = pad + 4 * row + pad * 0.5;
+  const Vec2 hi{c.view.width_px - 8.0 * c.s, c.view.height_px - 8.0 * c.s};
+  const Vec2 lo = hi - Vec2{w, h};
+  add_panel(c, lo, hi, true);
+  for (int i = 0; i < 4; ++i) {
+    const double cy = lo.y + pad + (i + 0.5) * row;
+    const Vec2 sc{lo.x + pad + 0.5 * sym, cy};
+    if (i < 2) {
+      Disc d;
+      d.center = sc;
+      d.space = Space::pixel;
+      d.radius = c.style.agent_min_radius_px * c.s * 1.4;
+      d.fill = i == 0 ? c.style.defender : c.style.attacker;
+      d.outline = i == 0 ? c.style.defender_outline : c.style.attacker_outline;
+      d.outline_px = c.style.agent_outline_px * c.s;
+      c.out.add(layer::overlay_items, d);
+    } else if (i == 2) {
+      Segment body;
+      body.space = Space::pixel;
+      body.a = sc - Vec2{0.5 * sym, 0};
+      body.b = sc + Vec2{0.5 * sym, 0};
+      body.color = c.style.string_body;
+      body.width_px = c.style.string_width_px * c.s;
+      c.out.add(layer::overlay_items, body);
+      Segment dash = body;
+      dash.color = c.style.string_dash;
+      dash.width_px = c.style.string_dash_width_px * c.s;
+      dash.dash = {c.style.string_dash_pattern.on_px * c.s, c.style.string_dash_pattern.off_px * c.s};
+      c.out.add(layer::overlay_items, dash);
+    } else {
+      Circle circle;
+      circle.space = Space::pixel;
+      circle.center = sc;
+      circle.radius = 0.42 * row;
+      circle.color = c.style.swarm_circle;
+      circle.width_px = c.style.swarm_width_px * c.s;
+      circle.dash = {0.5 * c.style.swarm_dash_pattern.on_px * c.s, 0.5 * c.style.swarm_dash_pattern.off_px * c.s};
+      c.out.add(layer::overlay_items, circle);
+    }
+    Text t = label({lo.x + pad + sym + 0.4 * f, cy}, names[i], c.style.text, f);
+    t.valign = VAlign::middle;
+    c.out.add(layer::overlay_text, t);
+  }
+}
+
+}  // namespace
+
+DrawList build_draw_list(const Scenario& scenario, const Snapshot& snapshot, const Style& style,
+                         const Camera& camera, const Trails& trails) {
+  DrawList out;
+  out.view = camera.view();
+  out.background = style.background;
+  Ctx c{scenario, snapshot, style, out.view, ui_scale(out.view.height_px), out};
+
+  for (std::size_t m = 0; m < scenario.safe_areas.size(); ++m)
+    add_area(c, scenario.safe_areas[m], style.safe_fill, style.safe_outline, numbered("S", static_cast<long>(m) + 1));
+  add_area(c, scenario.protected_area, style.protected_fill, style.protected_outline, "P");
+  if (style.trails) add_trails(c, trails);
+  add_swarms(c);
+  add_strings(c);
+  add_agents(c);
+  if (style.hud) add_hud(c);
+  if (style.scale_bar) add_scale_bar(c);
+  if (style.legend) add_legend(c);
+  return out;
+}
+
+}  // namespace stringnet::render

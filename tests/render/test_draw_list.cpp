@@ -1,0 +1,373 @@
+// The draw list of known states, the camera, trails and tessellation: no OpenGL involved.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "scenes.hpp"
+#include "stringnet/render/frame_sink.hpp"
+#include "stringnet/render/mesh.hpp"
+#include "stringnet/render/scene.hpp"
+
+using namespace stringnet;
+using namespace stringnet::render;
+
+namespace {
+
+template <class T>
+std::vector<const T*> with_color(const DrawList& dl, Rgba c) {
+  std::vector<const T*> out;
+  for (const T* p : dl.template all<T>()) {
+    if constexpr (std::is_same_v<T, Disc> || std::is_same_v<T, Polygon>) {
+      if (p->fill == c) out.push_back(p);
+    } else {
+      if (p->color == c) out.push_back(p);
+    }
+  }
+  return out;
+}
+
+int z_of(const DrawList& dl, const void* shape) {
+  for (const Primitive& p : dl.items)
+    if (std::visit([&](const auto& s) { return static_cast<const void*>(&s) == shape; }, p.shape)) return p.z;
+  return -1;
+}
+
+bool has_text(const DrawList& dl, const std::string& s) {
+  for (const Text* t : dl.all<Text>())
+    if (t->text == s) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("draw list of an open line facing a swarm has the paper's primitives", "[render][draw_list]") {
+  const scenes::Scene sc = scenes::open_line();
+  const Style style = paper_style();
+  const Camera cam = Camera::fixed(1280, 720, {0.0, 200.0}, 800.0);
+  const Trails trails = scenes::trails_of(sc);
+  const DrawList dl = build_draw_list(sc.scenario, sc.snapshot, style, cam, trails);
+  const double s = ui_scale(720);
+  REQUIRE(s == 1.0);
+
+  CHECK(dl.background == style.background);
+  CHECK(dl.view.center == Vec2{0.0, 200.0});
+
+  // Agents: 10 blue defenders and 10 red attackers, world-space discs at the snapshot positions.
+  const auto defenders = with_color<Disc>(dl, style.defender);
+  const auto attackers = with_color<Disc>(dl, style.attacker);
+  // + one legend symbol each (pixel space)
+  REQUIRE(defenders.size() == 11);
+  REQUIRE(attackers.size() == 11);
+  int world_defenders = 0;
+  for (const Disc* d : defenders) {
+    if (d->space != Space::world) continue;
+    ++world_defenders;
+    CHECK(d->radius == sc.scenario.defenders.radius);
+    CHECK(d->min_radius_px == style.agent_min_radius_px);
+    CHECK(d->outline == style.defender_outline);
+    const bool found = std::any_of(sc.snapshot.agents.begin(), sc.snapshot.agents.end(), [&](const AgentSnapshot& a) {
+      return a.team == Team::defender && a.r == d->center;
+    });
+    CHECK(found);
+  }
+  CHECK(world_defenders == 10);
+
+  // Areas: P periwinkle with a dark outline, two light-green safe areas, labelled.
+  const auto p = with_color<Disc>(dl, style.protected_fill);
+  REQUIRE(p.size() == 1);
+  CHECK(p[0]->center == sc.scenario.protected_area.center);
+  CHECK(p[0]->radius == sc.scenario.protected_area.radius);
+  CHECK(p[0]->outline == style.protected_outline);
+  CHECK(p[0]->outline_px > 0.0);
+  CHECK(with_color<Disc>(dl, style.safe_fill).size() == 2);
+  CHECK(has_text(dl, "P"));
+  CHECK(has_text(dl, "S1"));
+  CHECK(has_text(dl, "S2"));
+
+  // Strings: 9 links, each a wide blue solid stroke with a thinner white dashed stroke on top.
+  std::vector<const Segment*> bodies, dashes;
+  for (const Segment* g : dl.all<Segment>()) {
+    if (g->space != Space::world) continue;
+    if (g->color == style.string_body) bodies.push_back(g);
+    if (g->color == style.string_dash) dashes.push_back(g);
+  }
+  REQUIRE(bodies.size() == 9);
+  REQUIRE(dashes.size() == 9);
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    CHECK_FALSE(bodies[i]->dash.dashed());
+    CHECK(dashes[i]->dash.dashed());
+    CHECK(bodies[i]->width_px > dashes[i]->width_px);
+    CHECK(dashes[i]->a == bodies[i]->a);
+    CHECK(z_of(dl, dashes[i]) > z_of(dl, bodies[i]));
+  }
+
+  // The swarm's red dashed circle encloses its attackers.
+  std::vector<const Circle*> swarm;
+  for (const Circle* c : dl.all<Circle>())
+    if (c->space == Space::world) swarm.push_back(c);
+  REQUIRE(swarm.size() == 1);
+  CHECK(swarm[0]->color == style.swarm_circle);
+  CHECK(swarm[0]->dash.dashed());
+  CHECK(swarm[0]->center == sc.snapshot.swarms[0].center);
+  CHECK(swarm[0]->radius > sc.snapshot.swarms[0].radius);
+  CHECK(has_text(dl, "A1"));
+
+  // Trails: fading segments under the agents, older ones fainter.
+  std::vector<const Segment*> trail;
+  for (const Segment* g : dl.all<Segment>())
+    if (g->space == Space::world && g->color.r == style.trail_attacker.r && g->color.g == style.trail_attacker.g &&
+        g->color.a < 255)
+      trail.push_back(g);
+  // 10 attackers × 24 samples one second apart (the last sample is the current position).
+  REQUIRE(trail.size() == 10 * 24);
+  for (std::size_t i = 1; i < 24; ++i) CHECK(trail[i]->color.a >= trail[i - 1]->color.a);
+  CHECK(trail[0]->color.a < trail[23]->color.a);
+  CHECK(trail[23]->b == sc.snapshot.agents[0].r);
+
+  // Overlay: time, group phase, scale bar and legend.
+  CHECK(has_text(dl, "t = 74.5 s"));
+  CHECK(has_text(dl, "D1 (10)  seeking"));
+  CHECK(has_text(dl, "defender"));
+  CHECK(has_text(dl, "attacker"));
+  CHECK(has_text(dl, "string"));
+  CHECK(has_text(dl, "swarm"));
+  CHECK(has_text(dl, "100 m"));  // 0.2 × 800 m = 160 m -> 100 m
+
+  // Z-order: areas < trails < swarm circles < strings < agents < overlay.
+  CHECK(z_of(dl, p[0]) < z_of(dl, trail[0]));
+  CHECK(z_of(dl, trail[0]) < z_of(dl, swarm[0]));
+  CHECK(z_of(dl, swarm[0]) < z_of(dl, bodies[0]));
+  CHECK(z_of(dl, bodies[0]) < z_of(dl, attackers[0]));
+  for (const Text* t : dl.all<Text>())
+    if (t->text == "defender") CHECK(z_of(dl, t) > z_of(dl, attackers[0]));
+}
+
+TEST_CASE("closed nets, two groups and the phase text", "[render][draw_list]") {
+  const scenes::Scene sc = scenes::two_groups();
+  const Camera cam = Camera::fixed(640, 360, {0.0, 200.0}, 900.0);
+  const DrawList dl = build_draw_list(sc.scenario, sc.snapshot, paper_style(), cam, Trails());
+  // 5 strings of the closed pentagon + 6 of the open line of 7.
+  int bodies = 0;
+  for (const Segment* g : dl.all<Segment>())
+    if (g->space == Space::world && g->color == paper_style().string_body) ++bodies;
+  CHECK(bodies == 11);
+  CHECK(has_text(dl, "D1 (5)  herding"));
+  CHECK(has_text(dl, "D2 (7)  seeking"));
+  CHECK(has_text(dl, "A1"));
+  CHECK(has_text(dl, "A2"));
+  // The phase chips use T21 Fig. 7's colours.
+  CHECK(with_color<Polygon>(dl, paper_style().phase_color(Phase::herding)).size() == 1);
+  CHECK(with_color<Polygon>(dl, paper_style().phase_color(Phase::seeking)).size() == 1);
+}
+
+TEST_CASE("style switches remove the overlay", "[render][draw_list]") {
+  const scenes::Scene sc = scenes::closed_herding();
+  Style style = paper_style();
+  style.hud = style.legend = style.scale_bar = style.trails = style.swarm_labels = false;
+  const DrawList dl = build_draw_list(sc.scenario, sc.snapshot, style, Camera::fixed(320, 180, {}, 1000.0), Trails());
+  for (const Primitive& p : dl.items) CHECK(p.z < layer::overlay);
+  // Texts left: the area labels only.
+  CHECK(dl.all<Text>().size() == 3);
+}
+
+TEST_CASE("nice lengths for the scale bar", "[render][draw_list]") {
+  CHECK(nice_length(128.0) == Approx(100.0));
+  CHECK(nice_length(250.0) == Approx(200.0));
+  CHECK(nice_length(999.0) == Approx(500.0));
+  CHECK(nice_length(5.0) == Approx(5.0));
+  CHECK(nice_length(0.3) == Approx(0.2));
+  CHECK(format_length(200.0) == "200 m");
+  CHECK(format_length(2000.0) == "2 km");
+  CHECK(format_length(500.0) == "500 m");
+}
+
+TEST_CASE("the following camera frames agents and P at the frame's aspect", "[render][camera]") {
+  const scenes::Scene sc = scenes::open_line();
+  Camera cam(1280, 720);
+  cam.update(sc.scenario, sc.snapshot);
+  const View& v = cam.view();
+  CHECK(v.width_px == 1280);
+  CHECK(v.height_m() == Approx(v.width_m * 720.0 / 1280.0));
+  for (const AgentSnapshot& a : sc.snapshot.agents) {
+    const Vec2 p = v.to_pixel(a.r);
+    CHECK(p.x > 0.0);
+    CHECK(p.x < 1280.0);
+    CHECK(p.y > 0.0);
+    CHECK(p.y < 720.0);
+  }
+  const Vec2 pc = v.to_pixel(sc.scenario.protected_area.center + Vec2{0.0, -sc.scenario.protected_area.radius});
+  CHECK(pc.y < 720.0);
+  // The framed box (agents + P) with the margin fills the frame in its tighter direction.
+  const Box box = framing_box(sc.scenario, sc.snapshot);
+  const double need_w = std::max(box.size().x, box.size().y * 1280.0 / 720.0) * (1.0 + 2.0 * cam.params().margin);
+  CHECK(v.width_m == Approx(need_w));
+}
+
+TEST_CASE("herding groups pull their closest safe area into the frame", "[render][camera]") {
+  scenes::Scene sc = scenes::closed_herding();
+  const Box b = framing_box(sc.scenario, sc.snapshot);
+  const DiscArea& s1 = sc.scenario.safe_areas[0];
+  CHECK(b.hi.x >= s1.center.x + s1.radius);
+  CHECK(b.hi.y >= s1.center.y + s1.radius);
+  const DiscArea& s2 = sc.scenario.safe_areas[1];
+  CHECK(b.lo.x > s2.center.x);  // the other one is not needed
+  sc.snapshot.groups[0].phase = Phase::enclosing;
+  CHECK(framing_box(sc.scenario, sc.snapshot).hi.y < s1.center.y + s1.radius);
+}
+
+TEST_CASE("the camera smooths exponentially and never loses an agent", "[render][camera]") {
+  scenes::Scene sc = scenes::closing_net();
+  CameraParams params;
+  params.smoothing_time_s = 2.0;
+  Camera cam(640, 360, params);
+  cam.update(sc.scenario, sc.snapshot);
+  const Vec2 c0 = cam.view().center;
+
+  // Move everything 30 m right over 1 s: the centre follows by 1 − e^(−1/2) of the way to the
+  // new target (the box stays inside the smoothed view, so no jump).
+  Snapshot next = sc.snapshot;
+  next.t += 1.0;
+  for (AgentSnapshot& a : next.agents) a.r.x += 30.0;
+  Camera probe(640, 360, params);
+  probe.update(sc.scenario, next);
+  const Vec2 target = probe.view().center;
+  cam.update(sc.scenario, next);
+  const double k = 1.0 - std::exp(-0.5);
+  CHECK(cam.view().center.x == Approx(c0.x + (target.x - c0.x) * k));
+
+  // A far jump: the view grows at once to keep every agent in the frame.
+  Snapshot far = next;
+  far.t += 0.1;
+  far.agents[0].r = {3000.0, 2000.0};
+  cam.update(sc.scenario, far);
+  for (const AgentSnapshot& a : far.agents) {
+    const Vec2 p = cam.view().to_pixel(a.r);
+    CHECK(p.x >= 0.0);
+    CHECK(p.x <= 640.0);
+    CHECK(p.y >= 0.0);
+    CHECK(p.y <= 360.0);
+  }
+}
+
+TEST_CASE("the fixed camera comes from the scenario's render parameters", "[render][camera]") {
+  RenderParams rp;
+  rp.fixed_view = true;
+  rp.view_center = {10.0, 20.0};
+  rp.view_width = 3400.0;
+  Camera cam = Camera::from_render_params(rp, 1280, 720);
+  CHECK(cam.is_fixed());
+  const scenes::Scene sc = scenes::open_line();
+  cam.update(sc.scenario, sc.snapshot);
+  CHECK(cam.view().center == Vec2{10.0, 20.0});
+  CHECK(cam.view().width_m == 3400.0);
+  CHECK(cam.view().to_pixel({10.0, 20.0}) == Vec2{640.0, 360.0});
+  CHECK(cam.view().to_world({640.0, 0.0}).y == Approx(20.0 + 0.5 * 3400.0 * 720.0 / 1280.0));
+  rp.fixed_view = false;
+  CHECK_FALSE(Camera::from_render_params(rp, 1280, 720).is_fixed());
+}
+
+TEST_CASE("agents keep a minimum size on screen at any zoom", "[render][mesh]") {
+  const scenes::Scene sc = scenes::open_line();
+  const Camera cam = Camera::fixed(1280, 720, {0.0, 0.0}, 100000.0);  // 0.5 m is 0.006 px here
+  Style style = paper_style();
+  style.hud = style.legend = style.scale_bar = style.trails = style.swarm_labels = false;
+  DrawList dl = build_draw_list(sc.scenario, sc.snapshot, style, cam, Trails());
+  DrawList only;
+  only.view = dl.view;
+  const Disc* d = with_color<Disc>(dl, style.defender).front();
+  Disc plain = *d;
+  plain.outline_px = 0.0;
+  only.add(0, plain);
+  Mesh mesh;
+  tessellate(only, nullptr, mesh);
+  const Vec2 c = only.view.to_pixel(d->center);
+  double rmin = 1e9;
+  for (const Vertex& v : mesh.vertices) {
+    const double r = std::hypot(v.x - c.x, v.y - c.y);
+    if (r > 1e-3) rmin = std::min(rmin, r);
+  }
+  CHECK(rmin == Approx(style.agent_min_radius_px).margin(1e-3));
+}
+
+TEST_CASE("tessellation: circle accuracy, dashes, z-order", "[render][mesh]") {
+  for (double r : {1.0, 3.0, 10.0, 100.0, 1000.0}) {
+    const int n = circle_segments(r);
+    CHECK(n % 4 == 0);
+    CHECK(r * (1.0 - std::cos(std::numbers::pi / n)) <= 0.1 + 1e-12);
+  }
+  DrawList dl;
+  dl.view = View{{0.0, 0.0}, 100.0, 100, 100};
+  Segment s;
+  s.space = Space::pixel;
+  s.a = {10.0, 50.0};
+  s.b = {90.0, 50.0};  // 80 px
+  s.width_px = 2.0;
+  s.dash = {6.0, 4.0};  // floor((80 + 4) / 10) = 8 dashes
+  dl.add(5, s);
+  Polygon sq;
+  sq.points = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  sq.fill = rgb(0x00FF00);
+  dl.add(1, sq);  // drawn first despite being added last
+  Mesh mesh;
+  tessellate(dl, nullptr, mesh);
+  REQUIRE(mesh.triangles() == 2 + 8 * 2);
+  CHECK(mesh.vertices[0].rgba[1] == 255);
+  // Dashes centred: the first starts at 10 + (80 − 76)/2 = 12 px.
+  float xmin = 1e9f, xmax = -1e9f;
+  for (std::size_t i = 6; i < mesh.vertices.size(); ++i) {
+    xmin = std::min(xmin, mesh.vertices[i].x);
+    xmax = std::max(xmax, mesh.vertices[i].x);
+  }
+  CHECK(xmin == Approx(12.0f));
+  CHECK(xmax == Approx(88.0f));
+}
+
+TEST_CASE("trails keep the last N samples at a minimum interval", "[render][trails]") {
+  Trails trails(3, 1.0);
+  Snapshot s;
+  AgentSnapshot a;
+  a.id = 2;
+  a.team = Team::defender;
+  s.agents.push_back(a);
+  for (int i = 0; i < 10; ++i) {
+    s.t = 0.5 * i;
+    s.agents[0].r = {static_cast<double>(i), 0.0};
+    trails.push(s);
+  }
+  // Samples at t = 0, 1, 2, 3, 4 (every other push); the last 3 kept.
+  const auto& tr = trails.trail(Team::defender, 2);
+  REQUIRE(tr.size() == 3);
+  CHECK(tr[0].x == 4.0);
+  CHECK(tr[2].x == 8.0);
+  CHECK(trails.trail(Team::attacker, 2).empty());
+  CHECK(trails.trail(Team::defender, 7).empty());
+  s.t = 0.0;  // a rewind clears
+  trails.push(s);
+  CHECK(trails.trail(Team::defender, 2).size() == 1);
+}
+
+TEST_CASE("the frame's phase folder is the earliest phase still running", "[render][frames]") {
+  Snapshot s;
+  CHECK(frame_phase(s) == Phase::gathering);
+  GroupSnapshot g;
+  g.phase = Phase::herding;
+  s.groups.push_back(g);
+  g.phase = Phase::enclosing;
+  s.groups.push_back(g);
+  CHECK(frame_phase(s) == Phase::enclosing);
+  s.groups[1].phase = Phase::done;
+  CHECK(frame_phase(s) == Phase::herding);
+  s.groups[0].phase = Phase::done;
+  CHECK(frame_phase(s) == Phase::done);
+  CHECK(std::string(phase_folder(frame_phase(s))) == "4-herding");
+}
+
+TEST_CASE("frame sizes must be even", "[render][frames]") {
+  CHECK_NOTHROW(check_frame_size(1280, 720));
+  CHECK_NOTHROW(check_frame_size(320, 180));
+  CHECK_THROWS_WITH(check_frame_size(321, 180), Catch::Contains("must be even"));
+  CHECK_THROWS_AS(check_frame_size(320, 181), std::invalid_argument);
+  CHECK_THROWS_AS(check_frame_size(0, 180), std::invalid_argument);
+}
