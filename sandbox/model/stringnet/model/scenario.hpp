@@ -112,6 +112,19 @@ struct HerdingParams {
   double net_margin = 6.0;             // ρ_sn = swarm radius + b_d + margin [m] [ours]
   double avoid_distance = 6.0;         // defender–defender avoidance starts below this [m]
   double group_avoid_distance = 25.0;  // other groups' nets are avoided below this [m]
+  // Herding controller details (controllers/defender_team.hpp; docs/method.md "Parameters").
+  double gather_tolerance = 1.0;       // gathering ends when every defender is this close to its slot [m] [ours; code 1e-3 m]
+  double gather_u_share = 0.95;        // ū_g = share·ū_d, along-track bound of the gathering bang-bang; the rest corrects sideways [ours; code plans with 0.8 ū_d]
+  double centre_k1 = -1.0;             // k1 of the seeking centre [T21 eq 14]; < 0: k2²/4 (critical damping) [ours]
+  double centre_k2 = -1.0;             // k2 of the seeking centre; < 0: ū^s1_df/v̄_a (closing speed v̄_a while saturated) [ours]
+  double heading_omega = 0.5;          // bandwidth of the heading loop towards the swarm [rad/s] [ours]
+  double slot_speed_share = 0.9;       // η̄ ≤ share·v̄_d: bound on the seeking line's slot speeds [ours]
+  double herd_k1 = 0.02;               // k1 of the herding centre towards S [T21 eq 23] [code k_DFphir]
+  double herd_k2 = 0.2;                // damping of the herding centre near S [ours; code 0.1 within 3ρ_sn]
+  double herd_ramp = 20.0;             // the herding centre's bound ramps up over this time [s] [code]
+  double pd_k1 = 1.5;                  // position gain of the bounded PD law used far from the slot [T21 eq 19-21] [code k_DDesr]
+  double pd_k2 = 1.0;                  // its velocity gain [code k_DDesv]
+  double ft_radius = 2.0;              // the finite-time law acts alone within this slot error, the PD law beyond twice it [m] [ours]
 };
 
 /// Rendering defaults (overridable on the command line).

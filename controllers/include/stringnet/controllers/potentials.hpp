@@ -1,0 +1,73 @@
+#pragma once
+// Building blocks of the bounded control laws of StringNet herding: the saturation Ω [T21 eq 6],
+// the C¹ blending function σ [T21 eq 5, coefficients from C19 eq 1], the fractional power sig^α,
+// the log-barrier potential W and the pairwise avoidance term u_p [T21 Def. 1, eq 7-8].
+#include "stringnet/model/vec2.hpp"
+
+namespace stringnet {
+
+// Ω_ū(g) = min(‖g‖, ū)·g/‖g‖ [T21 eq 6] is `saturate` in stringnet/model/vec2.hpp. It returns g
+// unchanged when ‖g‖ ≤ ū, so Ω(0) = 0 (the MATLAB reference divides by ‖g‖ unguarded and gives
+// NaN there, matlab-reference.md §9.7).
+
+/// sig^α(x) = x‖x‖^(α−1) [T21 §II notation]; sig^α(0) = 0 for α > 0.
+Vec2 sig(Vec2 x, double alpha);
+
+/// σ(R) over the doublet (R_lo, R_hi) [T21 eq 5; C19 eq 1]: 1 for R ≤ R_lo, 0 for R ≥ R_hi and the
+/// cubic A R³ + B R² + C R + D in between, with zero slope at both ends. Defined with non-strict
+/// inequalities at the ends (the MATLAB code leaves σ stale at R = R_lo exactly, §9.10).
+/// Requires R_lo < R_hi.
+double blend(double R, double R_lo, double R_hi);
+
+/// The potential W of T21 Def. 1 / eq 7, defined on (R_lo∞, R_hi∞) with its minimum ln 2 at R̆.
+///   w0 = R_lo∞, w1 = (R̆ − R_lo∞)/(R_hi∞ − R̆), w2 = w1·R_hi∞,
+///   W(R) = ln(X + 1/X), X = (w2 − w1 R)/(R − w0).
+/// The paper prints X = (w1 R − w2)/(R − w0), which is negative on the interval; the sign inside is
+/// corrected here (same function, same derivative as printed) — papers.md §1.5.
+class LogBarrierPotential {
+ public:
+  /// Requires R_lo_inf < R_rest < R_hi_inf.
+  LogBarrierPotential(double R_lo_inf, double R_rest, double R_hi_inf);
+  double value(double R) const;       // W(R); +∞ outside the open interval
+  double derivative(double R) const;  // ∂W/∂R: < 0 below R̆ (repulsive), > 0 above (attractive)
+  /// D(R) of T21 eq 8: ∂W/∂R clipped to [−ν, ν] (ν replaces the infinite gradient at the ends).
+  double clipped_derivative(double R, double nu) const;
+  double rest() const { return rest_; }
+
+ private:
+  double w0_, w1_, w2_, rest_, hi_;
+};
+
+/// Gains of the pairwise term of T21 eq 8.
+struct PairwiseGains {
+  double zeta = 0.5;  // ζ, relative-velocity damping [1/s]
+  double mu = 1.0;    // μ, gradient gain [m/s²]
+  double nu = 10.0;   // ν, clip of ∂W/∂R (so the gradient part is at most μν)
+};
+
+/// u_p = −ζ(v_ı − v_ȷ) − μ (r_ı − r_ȷ)/R · D(R) [T21 eq 8], for agent ı with respect to object ȷ
+/// at relative position rel_r = r_ı − r_ȷ and relative velocity rel_v = v_ı − v_ȷ.
+Vec2 pairwise_term(Vec2 rel_r, Vec2 rel_v, const LogBarrierPotential& W, const PairwiseGains& g);
+
+/// A repulsive avoidance band: σ(R; R_lo, R_hi)·u_p with the rest distance of W at R_hi, so the
+/// blended term only ever repels (as the attacker–defender term of C19 eq 10). Below R_lo it is
+/// fully on. Used for defender–defender, defender–other-net and centre–area avoidance.
+struct AvoidanceBand {
+  double R_contact = 1.0;  // R_lo∞: the distance W blows up at (e.g. 2ρ_d) [m]
+  double R_lo = 3.0;       // σ = 1 below [m]
+  double R_hi = 6.0;       // σ = 0 above; also W's rest distance R̆ [m]
+  PairwiseGains gains;
+};
+
+/// σ(R)·u_p for the band; zero when R ≥ R_hi. The damping is applied only to the approaching part
+/// of the relative velocity, so the band never slows down agents that are moving apart.
+Vec2 avoidance_term(Vec2 rel_r, Vec2 rel_v, const AvoidanceBand& band);
+
+/// Closest point of the segment [a, b] to p (vector projection with λ clamped to [0, 1]; the
+/// MATLAB reference used slope–intercept forms that fail on vertical strings, §9.11).
+Vec2 closest_point_on_segment(Vec2 p, Vec2 a, Vec2 b);
+
+/// Wraps an angle to (−π, π].
+double wrap_angle(double a);
+
+}  // namespace stringnet

@@ -1,0 +1,82 @@
+#pragma once
+// Swarm identification and tracking for the defenders [C20 §IV-A; T23 §III-B-1].
+//
+// The tracker keeps the attackers partitioned into swarms with stable integer ids. Every update
+// it recomputes each swarm's centre r̂_ac,k (the centroid of the convex hull of its members, as
+// C20 §III-3 uses for the net centre; the mean when the hull is degenerate), its radius
+// ρ_ac,k = max_i ‖r_ai − r̂_ac,k‖ and its mean velocity. DBSCAN runs on a swarm only when its radius
+// exceeds ρ̄_ac,k = (R̄_s/2)·cot(π/N_d)·(|A_k| − 1)/(N_a − 1) [C20 §IV-A], on x = [r; v] with
+// M = diag(1, 1, φ, φ), m_pts and ε_nb = ρ̄_ac (m_pts − 1)/(N_a − 1).
+// - Noise points and clusters smaller than m_pts (C20 assumes none; T23 intercepts them) join the
+//   cluster of their nearest clustered attacker (by position), so every attacker has a swarm.
+// - Ids: the child with the most members keeps the parent's id (ties: the child holding the
+//   smallest attacker id); the others get new ids above every id used so far [T23 §III-B-1].
+//   Swarms never merge (T23 Assumption 4: split attackers never rejoin).
+// - Attackers out of play (Observation::attacker_active false) are dropped from their swarm.
+// The defenders read only sensed positions and velocities, never the attackers' split plan.
+#include <vector>
+
+#include "stringnet/model/observation.hpp"
+#include "stringnet/model/vec2.hpp"
+
+namespace stringnet {
+
+struct TrackedSwarm {
+  int id = 0;
+  int parent = -1;           // the swarm it split from (-1 for the initial swarm)
+  std::vector<int> members;  // attacker ids, ascending
+  Vec2 center;               // r̂_ac,k: centroid of the convex hull of the members [m]
+  Vec2 velocity;             // v_ac,k: mean velocity of the members [m/s]
+  double radius = 0.0;       // ρ_ac,k = max ‖r_ai − r̂_ac,k‖ [m]
+  int size() const { return static_cast<int>(members.size()); }
+};
+
+/// One split: the parent id and the resulting swarms (the parent's id first when it was kept).
+struct SwarmSplit {
+  int parent = -1;
+  std::vector<int> children;  // ids
+  std::vector<int> sizes;     // members per child
+};
+
+struct SwarmTrackingParams {
+  double max_string_length = 40.0;  // R̄_s [m]
+  int num_defenders = 3;            // N_d
+  int num_attackers = 2;            // N_a (all attackers of the scenario)
+  int min_pts = 3;                  // m_pts
+  double phi = 0.1;                 // φ, velocity weight of the DBSCAN metric
+};
+
+class SwarmTracker {
+ public:
+  explicit SwarmTracker(SwarmTrackingParams p);
+
+  /// Updates members, centres and radii; re-clusters swarms whose radius exceeds their bound
+  /// unless their id is in `frozen` (swarms held inside a closed net). Returns the splits.
+  std::vector<SwarmSplit> update(const Observation& obs, const std::vector<int>& frozen = {});
+
+  /// The current (non-empty) swarms, ordered by id.
+  const std::vector<TrackedSwarm>& swarms() const { return swarms_; }
+  const TrackedSwarm* find(int id) const;
+  /// The current swarms that descend from `id` (itself included when it still exists).
+  std::vector<int> descendants(int id) const;
+  /// ρ̄_ac,k for a swarm of `size` attackers [C20 §IV-A].
+  double radius_bound(int size) const;
+  /// Swarm id per attacker (-1 for attackers out of play).
+  std::vector<int> swarm_of_attacker(int num_attackers) const;
+  bool initialised() const { return initialised_; }
+
+ private:
+  void measure(TrackedSwarm& s, const Observation& obs) const;
+  std::vector<std::vector<int>> cluster(const TrackedSwarm& s, const Observation& obs) const;
+
+  SwarmTrackingParams params_;
+  std::vector<TrackedSwarm> swarms_;
+  std::vector<int> parent_of_;  // parent per id ever used (-1 for the root)
+  int next_id_ = 0;
+  bool initialised_ = false;
+};
+
+/// Centroid of the convex hull (area centroid; the mean of the points when the hull has no area).
+Vec2 hull_centroid(const std::vector<Vec2>& points);
+
+}  // namespace stringnet

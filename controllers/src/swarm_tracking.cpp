@@ -1,0 +1,221 @@
+// Swarm identification and tracking [C20 §IV-A; T23 §III-B-1].
+#include "stringnet/controllers/swarm_tracking.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "stringnet/controllers/dbscan.hpp"
+
+namespace stringnet {
+
+Vec2 hull_centroid(const std::vector<Vec2>& pts_in) {
+  const std::size_t n = pts_in.size();
+  if (n == 0) return {};
+  Vec2 mean;
+  for (Vec2 p : pts_in) mean += p;
+  mean = mean / static_cast<double>(n);
+  if (n < 3) return mean;
+  // Andrew's monotone chain, then the area centroid of the hull polygon (coordinates relative to
+  // the mean to keep the shoelace sums well conditioned).
+  std::vector<Vec2> pts;
+  pts.reserve(n);
+  for (Vec2 p : pts_in) pts.push_back(p - mean);
+  std::sort(pts.begin(), pts.end(),
+            [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::vector<Vec2> hull(2 * n);
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    while (k >= 2 && cross(hull[k - 1] - hull[k - 2], pts[i] - hull[k - 2]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = n - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(hull[k - 1] - hull[k - 2], pts[i - 1] - hull[k - 2]) <= 0) --k;
+    hull[k++] = pts[i - 1];
+  }
+  hull.resize(k - 1);
+  double area2 = 0.0;
+  Vec2 c;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Vec2 a = hull[i], b = hull[(i + 1) % hull.size()];
+    const double w = cross(a, b);
+    area2 += w;
+    c += w * (a + b);
+  }
+  double extent = 0.0;
+  for (Vec2 p : pts) extent = std::max(extent, norm(p));
+  if (hull.size() < 3 || std::abs(area2) <= 1e-12 * extent * extent) return mean;
+  return mean + c / (3.0 * area2);
+}
+
+SwarmTracker::SwarmTracker(SwarmTrackingParams p) : params_(p) {}
+
+const TrackedSwarm* SwarmTracker::find(int id) const {
+  for (const TrackedSwarm& s : swarms_)
+    if (s.id == id) return &s;
+  return nullptr;
+}
+
+std::vector<int> SwarmTracker::descendants(int id) const {
+  std::vector<int> out;
+  for (const TrackedSwarm& s : swarms_) {
+    int a = s.id;
+    while (a >= 0 && a != id) a = parent_of_[a];
+    if (a == id) out.push_back(s.id);
+  }
+  return out;
+}
+
+double SwarmTracker::radius_bound(int size) const {
+  if (params_.num_attackers < 2 || params_.num_defenders < 3)
+    return std::numeric_limits<double>::infinity();
+  return swarm_radius_bound(params_.max_string_length, params_.num_defenders, size,
+                            params_.num_attackers);
+}
+
+std::vector<int> SwarmTracker::swarm_of_attacker(int num_attackers) const {
+  std::vector<int> out(num_attackers, -1);
+  for (const TrackedSwarm& s : swarms_)
+    for (int i : s.members)
+      if (i < num_attackers) out[i] = s.id;
+  return out;
+}
+
+void SwarmTracker::measure(TrackedSwarm& s, const Observation& obs) const {
+  std::vector<Vec2> pts;
+  pts.reserve(s.members.size());
+  Vec2 v;
+  for (int i : s.members) {
+    pts.push_back(obs.attackers[i].r);
+    v += obs.attackers[i].v;
+  }
+  s.velocity = s.members.empty() ? Vec2{} : v / static_cast<double>(s.members.size());
+  s.center = hull_centroid(pts);
+  s.radius = 0.0;
+  for (Vec2 p : pts) s.radius = std::max(s.radius, distance(p, s.center));
+}
+
+std::vector<std::vector<int>> SwarmTracker::cluster(const TrackedSwarm& s,
+                                                    const Observation& obs) const {
+  const int n = s.size();
+  std::vector<ClusterPoint> pts(n);
+  for (int k = 0; k < n; ++k) pts[k] = {obs.attackers[s.members[k]].r, obs.attackers[s.members[k]].v};
+  DbscanParams dp;
+  dp.min_pts = params_.min_pts;
+  dp.phi = params_.phi;
+  dp.eps = dbscan_eps(params_.max_string_length, params_.num_defenders, params_.num_attackers,
+                      params_.min_pts);
+  const ClusterResult res = dbscan(pts, dp);
+  std::vector<int> label = res.label;
+  // Clusters with fewer than m_pts members dissolve into noise (C20 assumes none).
+  std::vector<int> count(res.num_clusters, 0);
+  for (int l : label)
+    if (l >= 0) ++count[l];
+  for (int& l : label)
+    if (l >= 0 && count[l] < params_.min_pts) l = -1;
+  const bool any_cluster = std::any_of(label.begin(), label.end(), [](int l) { return l >= 0; });
+  if (!any_cluster) return {s.members};  // no structure found: keep the swarm whole
+  // Noise joins the cluster of its nearest clustered attacker (lowest index on ties): C20 has no
+  // rule for it, and every attacker must stay in some swarm to be herded.
+  std::vector<int> final_label = label;
+  for (int k = 0; k < n; ++k) {
+    if (label[k] >= 0) continue;
+    double best = std::numeric_limits<double>::infinity();
+    for (int m = 0; m < n; ++m) {
+      if (label[m] < 0) continue;
+      const double d = distance(pts[k].r, pts[m].r);
+      if (d < best) {
+        best = d;
+        final_label[k] = label[m];
+      }
+    }
+  }
+  // Groups in increasing order of their smallest member (members are ascending).
+  std::vector<int> remap(res.num_clusters, -1);
+  std::vector<std::vector<int>> groups;
+  for (int k = 0; k < n; ++k) {
+    int& g = remap[final_label[k]];
+    if (g < 0) {
+      g = static_cast<int>(groups.size());
+      groups.emplace_back();
+    }
+    groups[g].push_back(s.members[k]);
+  }
+  return groups;
+}
+
+std::vector<SwarmSplit> SwarmTracker::update(const Observation& obs, const std::vector<int>& frozen) {
+  std::vector<SwarmSplit> splits;
+  const int na = static_cast<int>(obs.attackers.size());
+  auto active = [&](int i) {
+    return i < na && (obs.attacker_active.empty() || obs.attacker_active[i]);
+  };
+  if (!initialised_) {
+    // The attackers start as one swarm [C20 §III-1]; it is re-clustered below if it is not one.
+    TrackedSwarm s;
+    s.id = next_id_++;
+    parent_of_.push_back(-1);
+    for (int i = 0; i < na; ++i)
+      if (active(i)) s.members.push_back(i);
+    if (!s.members.empty()) swarms_.push_back(std::move(s));
+    initialised_ = true;
+  }
+  // Drop attackers out of play, then empty swarms.
+  for (TrackedSwarm& s : swarms_)
+    s.members.erase(std::remove_if(s.members.begin(), s.members.end(),
+                                   [&](int i) { return !active(i); }),
+                    s.members.end());
+  swarms_.erase(std::remove_if(swarms_.begin(), swarms_.end(),
+                               [](const TrackedSwarm& s) { return s.members.empty(); }),
+                swarms_.end());
+  std::vector<TrackedSwarm> next;
+  for (TrackedSwarm& s : swarms_) {
+    measure(s, obs);
+    const bool is_frozen = std::find(frozen.begin(), frozen.end(), s.id) != frozen.end();
+    if (is_frozen || s.size() < 2 * params_.min_pts || s.radius <= radius_bound(s.size())) {
+      next.push_back(std::move(s));
+      continue;
+    }
+    std::vector<std::vector<int>> parts = cluster(s, obs);
+    if (parts.size() < 2) {
+      next.push_back(std::move(s));
+      continue;
+    }
+    // The child with most members keeps the id (ties: the earlier part, i.e. the one holding
+    // the smaller attacker id); the others get fresh ids in part order.
+    std::size_t keep = 0;
+    for (std::size_t k = 1; k < parts.size(); ++k)
+      if (parts[k].size() > parts[keep].size()) keep = k;
+    SwarmSplit split;
+    split.parent = s.id;
+    split.children.push_back(s.id);
+    split.sizes.push_back(static_cast<int>(parts[keep].size()));
+    TrackedSwarm kept;
+    kept.id = s.id;
+    kept.parent = s.parent;
+    kept.members = parts[keep];
+    measure(kept, obs);
+    next.push_back(std::move(kept));
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+      if (k == keep) continue;
+      TrackedSwarm c;
+      c.id = next_id_++;
+      c.parent = s.id;
+      parent_of_.push_back(s.id);
+      c.members = parts[k];
+      measure(c, obs);
+      split.children.push_back(c.id);
+      split.sizes.push_back(c.size());
+      next.push_back(std::move(c));
+    }
+    splits.push_back(std::move(split));
+  }
+  std::sort(next.begin(), next.end(),
+            [](const TrackedSwarm& a, const TrackedSwarm& b) { return a.id < b.id; });
+  swarms_ = std::move(next);
+  return splits;
+}
+
+}  // namespace stringnet

@@ -1,0 +1,371 @@
+// The DefenderTeam on plain data (no Box2D): scripted attackers, defenders integrated with
+// r' = v, v' = u − C_D‖v‖v (RK4), strings attached by the attach rule of the loop.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+
+#include "stringnet/controllers/defender_team.hpp"
+#include "stringnet/controllers/formations.hpp"
+
+using namespace stringnet;
+
+namespace {
+
+void rk4(AgentState& s, Vec2 u, double cd, double dt) {
+  auto acc = [&](Vec2 w) { return u - cd * norm(w) * w; };
+  const Vec2 v = s.v;
+  const Vec2 k1r = v, k1v = acc(v);
+  const Vec2 k2r = v + 0.5 * dt * k1v, k2v = acc(v + 0.5 * dt * k1v);
+  const Vec2 k3r = v + 0.5 * dt * k2v, k3v = acc(v + 0.5 * dt * k2v);
+  const Vec2 k4r = v + dt * k3v, k4v = acc(v + dt * k3v);
+  s.r += (dt / 6) * (k1r + 2.0 * k2r + 2.0 * k3r + k4r);
+  s.v += (dt / 6) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+}
+
+bool inside(Vec2 p, const std::vector<Vec2>& poly) {
+  bool in = false;
+  for (std::size_t i = 0, k = poly.size() - 1; i < poly.size(); k = i++) {
+    const Vec2 a = poly[i], b = poly[k];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+  }
+  return in;
+}
+
+/// A plain-data stand-in for the step loop.
+struct PlainWorld {
+  Scenario sc;
+  Observation obs;
+  std::set<StringLink> strings;
+  // Scripted attacker velocities: (t, attacker id, world) → velocity.
+  std::function<Vec2(double, int, const PlainWorld&)> attacker_velocity;
+  double max_u = 0.0;
+  int rejected = 0;
+  std::vector<StringLink> last_attach;
+
+  explicit PlainWorld(const Scenario& s) : sc(s) {
+    obs.dt = s.dt;
+    for (Vec2 p : s.attackers.positions) obs.attackers.push_back({p, {}});
+    for (Vec2 p : s.defenders.positions) obs.defenders.push_back({p, {}});
+    obs.attacker_active.assign(obs.attackers.size(), true);
+  }
+
+  /// The closed nets as polygons (every member of degree 2 in a cycle).
+  std::vector<std::vector<Vec2>> nets() const {
+    const int nd = static_cast<int>(obs.defenders.size());
+    std::vector<std::vector<int>> adj(nd);
+    for (const StringLink& l : strings) {
+      adj[l.a].push_back(l.b);
+      adj[l.b].push_back(l.a);
+    }
+    std::vector<bool> seen(nd, false);
+    std::vector<std::vector<Vec2>> out;
+    for (int s = 0; s < nd; ++s) {
+      if (seen[s] || adj[s].size() != 2) continue;
+      std::vector<Vec2> poly{obs.defenders[s].r};
+      seen[s] = true;
+      int prev = s, cur = adj[s][0];
+      bool ok = true;
+      while (cur != s) {
+        if (adj[cur].size() != 2 || seen[cur]) {
+          ok = false;
+          break;
+        }
+        seen[cur] = true;
+        poly.push_back(obs.defenders[cur].r);
+        const int nx = adj[cur][0] == prev ? adj[cur][1] : adj[cur][0];
+        prev = cur;
+        cur = nx;
+      }
+      if (ok && poly.size() >= 3) out.push_back(poly);
+    }
+    return out;
+  }
+
+  bool enclosed(int i) const {
+    for (const auto& p : nets())
+      if (inside(obs.attackers[i].r, p)) return true;
+    return false;
+  }
+
+  void step(Controller& team) {
+    Commands cmd;
+    cmd.u_defenders.assign(obs.defenders.size(), {});
+    cmd.u_attackers.assign(obs.attackers.size(), {});
+    team.act(obs, cmd);
+    for (const Vec2& u : cmd.u_defenders) max_u = std::max(max_u, norm(u));
+    for (StringLink l : cmd.cut) strings.erase(make_link(l.a, l.b));
+    last_attach = cmd.attach;
+    for (StringLink l : cmd.attach) {
+      l = make_link(l.a, l.b);
+      if (distance(obs.defenders[l.a].r, obs.defenders[l.b].r) <= sc.attach_distance())
+        strings.insert(l);
+      else
+        ++rejected;
+    }
+    for (std::size_t j = 0; j < obs.defenders.size(); ++j)
+      rk4(obs.defenders[j], saturate(cmd.u_defenders[j], sc.defenders.u_max), sc.drag, sc.dt);
+    std::vector<Vec2> va(obs.attackers.size());
+    for (std::size_t i = 0; i < obs.attackers.size(); ++i)
+      va[i] = attacker_velocity(obs.t, static_cast<int>(i), *this);
+    for (std::size_t i = 0; i < obs.attackers.size(); ++i) {
+      obs.attackers[i].v = va[i];
+      obs.attackers[i].r += sc.dt * va[i];
+    }
+    obs.t += sc.dt;
+    obs.strings.assign(strings.begin(), strings.end());
+  }
+
+  double nearest_defender(Vec2 p) const {
+    double d = 1e18;
+    for (const AgentState& s : obs.defenders) d = std::min(d, distance(s.r, p));
+    return d;
+  }
+  Vec2 defender_mean_velocity() const {
+    Vec2 v;
+    for (const AgentState& s : obs.defenders) v += s.v;
+    return v / static_cast<double>(obs.defenders.size());
+  }
+};
+
+Scenario base_scenario(int nd, int na, Vec2 attackers_at) {
+  Scenario s;
+  s.name = "plain";
+  s.dt = 0.02;
+  s.drag = 0.2;
+  s.protected_area = {{0, 200}, 45.0};
+  s.safe_areas = {{{500, 750}, 108.0}, {{-1500, 1500}, 150.0}};
+  s.strings.max_length = 40.0;
+  const Vec2 around[] = {{-300, -100}, {250, 0}, {-100, 400}, {400, 300}, {0, -200},
+                         {-400, 250},  {150, -300}, {300, -150}, {-250, -250}, {100, 150},
+                         {-150, 100},  {450, 50}};
+  for (int j = 0; j < nd; ++j) s.defenders.positions.push_back(around[j]);
+  // Attackers on a small hexagonal patch (8 m spacing).
+  s.attackers.positions.push_back(attackers_at);
+  int ring = 0;
+  while (static_cast<int>(s.attackers.positions.size()) < na) {
+    ++ring;
+    for (int k = 0; k < 6 * ring && static_cast<int>(s.attackers.positions.size()) < na; ++k)
+      s.attackers.positions.push_back(attackers_at +
+                                      8.0 * ring * heading(2 * std::acos(-1.0) * k / (6 * ring)));
+  }
+  return s;
+}
+
+/// Attackers fly at P at v̄_a until a defender is within `stop_range` of them, then brake to a
+/// halt (scripted risk-averse attackers); inside a closed net they move with the net.
+Vec2 scripted(double t, int i, const PlainWorld& w, Vec2 cruise, double stop_range) {
+  const AgentState& a = w.obs.attackers[i];
+  if (w.enclosed(i)) return w.defender_mean_velocity();
+  if (w.nearest_defender(a.r) < stop_range) return a.v * std::exp(-w.sc.dt / 3.0);
+  (void)t;
+  return cruise;
+}
+
+}  // namespace
+
+TEST_CASE("DefenderTeam gathers in time, seeks, encloses, closes and herds one swarm",
+          "[controllers]") {
+  const Scenario sc = base_scenario(6, 6, {0, 1000});
+  PlainWorld w(sc);
+  const double v_a = std::sqrt(sc.attackers.u_max / sc.drag);
+  const Vec2 to_p = unit(sc.protected_area.center - sc.attackers.positions[0]);
+  w.attacker_velocity = [&](double t, int i, const PlainWorld& pw) {
+    return scripted(t, i, pw, v_a * to_p, 80.0);
+  };
+  DefenderTeam team(sc);
+  std::map<Phase, double> first;
+  double gather_end_lead = -1.0;
+  double closed_at = -1.0, herd_dist0 = -1.0, herd_dist_min = 1e18;
+  bool checked_net = false;
+  for (int k = 0; k < 40000; ++k) {
+    w.step(team);
+    const DefenderGroup& g = team.group_states().front();
+    if (!first.count(g.phase)) first[g.phase] = w.obs.t;
+    if (g.phase == Phase::seeking && gather_end_lead < 0) {
+      // Lead left when the line is formed: time for the attackers' centre to reach the line.
+      Vec2 c;
+      for (const AgentState& a : w.obs.attackers) c += a.r;
+      c = c / 6.0;
+      gather_end_lead = dot(c - team.gathering_plan().center, -to_p) / v_a;
+    }
+    if (g.phase == Phase::herding && !checked_net) {
+      checked_net = true;
+      closed_at = w.obs.t;
+      // Every member within b_d of its closed-circle slot and the closing string attached.
+      CHECK(g.closed);
+      CHECK(w.strings.count(make_link(g.members.front(), g.members.back())) == 1);
+      const TrackedSwarm* s = team.tracker().find(g.swarm);
+      REQUIRE(s);
+      FormationFrame f;
+      f.r = s->center;
+      f.phi = g.phi_e;
+      const int n = static_cast<int>(g.members.size());
+      for (int l = 0; l < n; ++l)
+        CHECK(distance(w.obs.defenders[g.members[l]].r, circle_slot(f, n, l, g.rho_sn).r) <=
+              sc.herding.b_d + 0.5);
+      for (int i = 0; i < 6; ++i) CHECK(w.enclosed(i));
+      herd_dist0 = distance(g.r_df, sc.safe_areas[0].center);
+    }
+    if (g.phase == Phase::herding || g.phase == Phase::done)
+      herd_dist_min = std::min(herd_dist_min, distance(g.r_df, sc.safe_areas[0].center));
+    if (g.phase == Phase::done) break;
+  }
+  const DefenderGroup& g = team.group_states().front();
+  INFO("gathering plan lead " << team.gathering_plan().lead << " t_gather "
+                              << team.gathering_plan().t_gather);
+  REQUIRE(first.count(Phase::seeking));
+  REQUIRE(first.count(Phase::enclosing));
+  REQUIRE(first.count(Phase::herding));
+  CHECK(team.gathering_plan().feasible);
+  // Gathered in time: the line was complete before the attackers reached it.
+  CHECK(gather_end_lead > 0.25 * sc.herding.gather_margin);
+  CHECK(first[Phase::seeking] <= team.gathering_plan().t_gather + sc.herding.gather_margin);
+  CHECK(first[Phase::enclosing] > first[Phase::seeking]);
+  CHECK(closed_at > first[Phase::enclosing]);
+  // Herded to the closest safe area: the centre approached it and the swarm ended inside.
+  CHECK(g.safe_area == 0);
+  CHECK(herd_dist_min < 0.25 * herd_dist0);
+  CHECK(g.phase == Phase::done);
+  for (const AgentState& a : w.obs.attackers) CHECK(sc.safe_areas[0].contains(a.r));
+  CHECK(w.max_u <= sc.defenders.u_max + 1e-9);
+  CHECK(w.rejected == 0);
+  // Timeline and snapshot.
+  const auto tl = team.timelines();
+  REQUIRE(tl.size() == 1);
+  CHECK(tl[0].second.size() == 5);
+  Snapshot snap;
+  for (int i = 0; i < 6; ++i) {
+    AgentSnapshot a;
+    a.id = i;
+    a.team = Team::attacker;
+    snap.agents.push_back(a);
+  }
+  for (int j = 0; j < 6; ++j) {
+    AgentSnapshot a;
+    a.id = j;
+    a.team = Team::defender;
+    snap.agents.push_back(a);
+  }
+  team.fill_snapshot(snap);
+  REQUIRE(snap.groups.size() == 1);
+  CHECK(snap.groups[0].closed);
+  CHECK(snap.swarms.size() == 1);
+  for (const AgentSnapshot& a : snap.agents) {
+    CHECK(a.group == 0);
+    CHECK(a.phase == Phase::done);
+  }
+  EventLog ev;
+  team.drain_events(ev);
+  int phases = 0;
+  for (const Event& e : ev) phases += e.type == "phase";
+  CHECK(phases == 4);
+  EventLog again;
+  team.drain_events(again);
+  CHECK(again.empty());
+}
+
+TEST_CASE("DefenderTeam splits into groups of the swarms' sizes along contiguous runs",
+          "[controllers]") {
+  const Scenario sc = base_scenario(10, 10, {0, 1000});
+  PlainWorld w(sc);
+  const double v_a = std::sqrt(sc.attackers.u_max / sc.drag);
+  const std::set<int> left{0, 2, 4, 6};
+  w.attacker_velocity = [&](double t, int i, const PlainWorld& pw) {
+    Vec2 cruise = v_a * Vec2{0, -1};
+    if (t > 5.0) cruise = v_a * unit(left.count(i) ? Vec2{-1, -1.2} : Vec2{1, -1.2});
+    return scripted(t, i, pw, cruise, 80.0);
+  };
+  DefenderTeam team(sc);
+  std::vector<int> line_order;
+  bool split_seen = false;
+  for (int k = 0; k < 20000 && !split_seen; ++k) {
+    w.step(team);
+    if (team.gathering_planned() && line_order.empty())
+      line_order = team.group_states().front().members;
+    split_seen = team.group_states().size() >= 2;
+  }
+  REQUIRE(split_seen);
+  const auto& groups = team.group_states();
+  REQUIRE(groups.size() == 2);
+  std::vector<int> sizes;
+  for (const DefenderGroup& g : groups) {
+    const TrackedSwarm* s = team.tracker().find(g.swarm);
+    REQUIRE(s);
+    CHECK(static_cast<int>(g.members.size()) == s->size());  // R_d(|A_k|) = |A_k| (N_d = N_a)
+    sizes.push_back(static_cast<int>(g.members.size()));
+    CHECK(g.phase == Phase::seeking);
+    // A contiguous run of the gathering line, in line order.
+    auto it = std::find(line_order.begin(), line_order.end(), g.members.front());
+    REQUIRE(it != line_order.end());
+    for (std::size_t l = 0; l < g.members.size(); ++l, ++it) {
+      REQUIRE(it != line_order.end());
+      CHECK(*it == g.members[l]);
+    }
+  }
+  std::sort(sizes.begin(), sizes.end());
+  CHECK(sizes == std::vector<int>{4, 6});
+  // The left swarm went to the run on the left end of the line (slot 1 is on the left of φ,
+  // and φ points up towards the attackers, so slot 1 is on the −x side).
+  for (const DefenderGroup& g : groups) {
+    const TrackedSwarm* s = team.tracker().find(g.swarm);
+    const bool is_left = left.count(s->members.front()) > 0;
+    CHECK((g.members.front() == line_order.front()) == is_left);
+  }
+  EventLog ev;
+  team.drain_events(ev);
+  bool assignment = false, group_split = false, swarm_split = false;
+  for (const Event& e : ev) {
+    if (e.type == "assignment") {
+      assignment = true;
+      CHECK(e.data.at("status") == "optimal");
+      CHECK(e.data.at("groups").size() == 2);
+    }
+    group_split = group_split || e.type == "group_split";
+    swarm_split = swarm_split || e.type == "swarm_split";
+  }
+  CHECK(assignment);
+  CHECK(group_split);
+  CHECK(swarm_split);
+  // The string between the two runs is cut on the next tick.
+  w.step(team);
+  const DefenderGroup& a = groups[0];
+  const DefenderGroup& b = groups[1];
+  for (int x : a.members)
+    for (int y : b.members) CHECK(w.strings.count(make_link(x, y)) == 0);
+  // Each group then encloses its own swarm.
+  for (int k = 0; k < 20000; ++k) {
+    w.step(team);
+    bool both = true;
+    for (const DefenderGroup& g : team.group_states()) both = both && g.closed;
+    if (both) break;
+  }
+  for (const DefenderGroup& g : team.group_states()) CHECK(g.closed);
+  CHECK(w.max_u <= sc.defenders.u_max + 1e-9);
+}
+
+TEST_CASE("a cloned DefenderTeam steps identically", "[controllers]") {
+  const Scenario sc = base_scenario(6, 6, {0, 1000});
+  PlainWorld w(sc);
+  const double v_a = std::sqrt(sc.attackers.u_max / sc.drag);
+  w.attacker_velocity = [&](double t, int i, const PlainWorld& pw) {
+    return scripted(t, i, pw, v_a * Vec2{0, -1}, 80.0);
+  };
+  DefenderTeam team(sc);
+  for (int k = 0; k < 3000; ++k) w.step(team);
+  std::unique_ptr<Controller> copy = team.clone();
+  PlainWorld w2 = w;
+  for (int k = 0; k < 6000; ++k) {
+    w.step(team);
+    w2.step(*copy);
+    for (std::size_t j = 0; j < w.obs.defenders.size(); ++j) {
+      REQUIRE(w.obs.defenders[j].r == w2.obs.defenders[j].r);
+      REQUIRE(w.obs.defenders[j].v == w2.obs.defenders[j].v);
+    }
+    REQUIRE(w.strings == w2.strings);
+  }
+  CHECK(team.group_states().front().phase == static_cast<const DefenderTeam&>(*copy).group_states().front().phase);
+}

@@ -1,0 +1,178 @@
+// The gathering plan [T21 §III-A, Alg. 1; C20 §III-1]: Hungarian, crossing-free bottleneck slot
+// assignment against brute force, and the bisection on the gathering point.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <random>
+
+#include "stringnet/controllers/gathering.hpp"
+#include "stringnet/controllers/min_time.hpp"
+
+using namespace stringnet;
+
+namespace {
+
+double uniform(std::mt19937_64& g, double lo, double hi) {
+  return lo + (hi - lo) * (static_cast<double>(g() >> 11) * 0x1.0p-53);
+}
+
+struct Instance {
+  std::vector<Vec2> starts, goals;
+  std::vector<std::vector<double>> T;
+};
+
+/// n defenders scattered in a box below a horizontal line of n slots (as around P).
+Instance make_instance(int n, std::mt19937_64& g, double u = 21.03, double cd = 0.2) {
+  Instance I;
+  for (int j = 0; j < n; ++j) I.starts.push_back({uniform(g, -400, 400), uniform(g, -400, 300)});
+  for (int l = 0; l < n; ++l) I.goals.push_back({0.5 * (n - 2 * l - 1) * 38.0, 450.0});
+  I.T.assign(n, std::vector<double>(n));
+  for (int j = 0; j < n; ++j)
+    for (int l = 0; l < n; ++l) I.T[j][l] = min_time_straight(distance(I.starts[j], I.goals[l]), u, cd);
+  return I;
+}
+
+bool crossing_free(const Instance& I, const std::vector<int>& slot) {
+  for (std::size_t j = 0; j < slot.size(); ++j)
+    for (std::size_t k = j + 1; k < slot.size(); ++k)
+      if (segments_cross(I.starts[j], I.goals[slot[j]], I.starts[k], I.goals[slot[k]])) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("Hungarian method returns the minimum-cost assignment (brute force)", "[controllers]") {
+  std::mt19937_64 g(7);
+  for (int trial = 0; trial < 50; ++trial) {
+    const int n = 1 + trial % 7;
+    std::vector<std::vector<double>> C(n, std::vector<double>(n));
+    for (auto& row : C)
+      for (double& c : row) c = uniform(g, 0, 100);
+    if (n > 2) C[0][1] = std::numeric_limits<double>::infinity();  // a forbidden pair
+    const std::vector<int> a = hungarian(C);
+    double cost = 0;
+    for (int i = 0; i < n; ++i) cost += C[i][a[i]];
+    std::vector<int> p(n);
+    std::iota(p.begin(), p.end(), 0);
+    double best = std::numeric_limits<double>::infinity();
+    do {
+      double c = 0;
+      for (int i = 0; i < n; ++i) c += C[i][p[i]];
+      best = std::min(best, c);
+    } while (std::next_permutation(p.begin(), p.end()));
+    CHECK(cost == Approx(best));
+  }
+}
+
+TEST_CASE("segment crossing test", "[controllers]") {
+  CHECK(segments_cross({0, 0}, {2, 2}, {0, 2}, {2, 0}));
+  CHECK_FALSE(segments_cross({0, 0}, {1, 0}, {0, 1}, {1, 1}));
+  CHECK_FALSE(segments_cross({0, 0}, {1, 1}, {2, 2}, {3, 0}));
+  CHECK_FALSE(segments_cross({0, 0}, {2, 0}, {2, 0}, {3, 5}));  // touching at an end point
+}
+
+TEST_CASE("slot assignment: crossing-free and the smallest latest arrival (brute force, n <= 7)",
+          "[controllers]") {
+  std::mt19937_64 g(2024);
+  int heuristic_optimal = 0, total = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 2 + trial % 6;  // 2..7
+    const Instance I = make_instance(n, g);
+    // Brute force over all permutations: crossing-free, then (latest, total distance).
+    std::vector<int> p(n);
+    std::iota(p.begin(), p.end(), 0);
+    double best_latest = std::numeric_limits<double>::infinity(), best_total = best_latest;
+    double unconstrained = best_latest;
+    do {
+      double latest = 0, tot = 0;
+      for (int j = 0; j < n; ++j) {
+        latest = std::max(latest, I.T[j][p[j]]);
+        tot += distance(I.starts[j], I.goals[p[j]]);
+      }
+      unconstrained = std::min(unconstrained, latest);
+      if (!crossing_free(I, p)) continue;
+      if (latest < best_latest - 1e-9 || (latest < best_latest + 1e-9 && tot < best_total)) {
+        best_latest = latest;
+        best_total = tot;
+      }
+    } while (std::next_permutation(p.begin(), p.end()));
+    const SlotAssignment a = assign_slots(I.starts, I.goals, I.T);
+    INFO("trial " << trial << " n " << n);
+    REQUIRE(a.exact);
+    CHECK(a.crossing_free);
+    CHECK(crossing_free(I, a.slot_of_defender));
+    CHECK(a.latest == Approx(best_latest).epsilon(1e-9));
+    CHECK(a.total_distance == Approx(best_total).epsilon(1e-9));
+    CHECK(a.latest >= unconstrained - 1e-9);
+    // The threshold heuristic alone (used above the exhaustive limit) is crossing-free too.
+    const SlotAssignment h = assign_slots(I.starts, I.goals, I.T, 0);
+    CHECK_FALSE(h.exact);
+    CHECK(crossing_free(I, h.slot_of_defender));
+    CHECK(h.latest >= best_latest - 1e-9);
+    heuristic_optimal += h.latest < best_latest + 1e-9;
+    ++total;
+  }
+  // Measured: the heuristic finds the optimum in all of these instances; require most of them.
+  CHECK(heuristic_optimal >= 0.9 * total);
+}
+
+TEST_CASE("slot assignment for 18 defenders is a crossing-free permutation", "[controllers]") {
+  std::mt19937_64 g(99);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Instance I = make_instance(18, g);
+    const SlotAssignment a = assign_slots(I.starts, I.goals, I.T);
+    std::vector<int> s = a.slot_of_defender;
+    std::sort(s.begin(), s.end());
+    for (int l = 0; l < 18; ++l) CHECK(s[l] == l);
+    CHECK(crossing_free(I, a.slot_of_defender));
+    double latest = 0;
+    for (int j = 0; j < 18; ++j) latest = std::max(latest, I.T[j][a.slot_of_defender[j]]);
+    CHECK(a.latest == Approx(latest));
+  }
+}
+
+TEST_CASE("gathering bisection returns a lead within 0.5 s of the margin [T21 Alg. 1]",
+          "[controllers]") {
+  std::mt19937_64 g(5);
+  const Vec2 P{0, 200};
+  GatheringParams gp;
+  gp.spacing = 39.9;
+  gp.u_max = 0.95 * 22.14;
+  gp.drag = 0.2;
+  gp.attacker_speed = 6.0;
+  gp.margin = 16.0;
+  gp.protected_radius = 45.0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const int n = trial % 2 == 0 ? 6 : 18;
+    std::vector<AgentState> d;
+    for (int j = 0; j < n; ++j) d.push_back({{uniform(g, -500, 500), uniform(g, -400, 500)}, {}});
+    const Vec2 acom{uniform(g, -300, 300), 1050.0};
+    const GatheringPlan plan = plan_gathering(d, acom, P, gp);
+    INFO("trial " << trial);
+    REQUIRE(plan.feasible);
+    CHECK(std::abs(plan.lead - gp.margin) < 0.5);
+    CHECK(plan.lead >= gp.margin - 1e-9);  // the returned end keeps the lead
+    // The centre is on the expected path, the line perpendicular to it and facing the attackers.
+    const Vec2 e = (P - acom) / distance(P, acom);
+    CHECK(distance(plan.center, acom + plan.gamma * e) < 1e-9);
+    CHECK(std::cos(plan.phi) == Approx(-e.x).margin(1e-12));
+    CHECK(std::sin(plan.phi) == Approx(-e.y).margin(1e-12));
+    for (int l = 0; l + 1 < n; ++l) {
+      CHECK(distance(plan.slots[l], plan.slots[l + 1]) == Approx(gp.spacing));
+      CHECK(dot(plan.slots[l + 1] - plan.slots[l], e) == Approx(0.0).margin(1e-9));
+    }
+    CHECK(plan.lead == Approx(plan.gamma / gp.attacker_speed - plan.t_gather));
+    CHECK(plan.gamma <= plan.path_length - gp.protected_radius + 1e-9);
+  }
+}
+
+TEST_CASE("gathering plan: infeasible when the attackers are too close", "[controllers]") {
+  GatheringParams gp;
+  std::vector<AgentState> d{{{-900, -900}, {}}, {{900, -900}, {}}, {{0, -1000}, {}}};
+  const GatheringPlan plan = plan_gathering(d, {0, 400}, {0, 200}, gp);
+  CHECK_FALSE(plan.feasible);
+  CHECK(plan.gamma == Approx(200.0 - gp.protected_radius));
+}

@@ -1,0 +1,103 @@
+// Swarm identification and tracking [C20 §IV-A; T23 §III-B-1].
+#include <catch2/catch.hpp>
+
+#include "stringnet/controllers/dbscan.hpp"
+#include "stringnet/controllers/swarm_tracking.hpp"
+
+using namespace stringnet;
+
+namespace {
+
+/// n attackers on a hexagonal patch of spacing 8 m around c, all with velocity v.
+std::vector<AgentState> patch(int n, Vec2 c, Vec2 v) {
+  std::vector<AgentState> a;
+  int ring = 0;
+  a.push_back({c, v});
+  while (static_cast<int>(a.size()) < n) {
+    ++ring;
+    for (int k = 0; k < 6 * ring && static_cast<int>(a.size()) < n; ++k)
+      a.push_back({c + 8.0 * ring * heading(2 * 3.14159265358979 * k / (6 * ring)), v});
+  }
+  return a;
+}
+
+Observation obs_of(const std::vector<AgentState>& a) {
+  Observation o;
+  o.attackers = a;
+  o.attacker_active.assign(a.size(), true);
+  return o;
+}
+
+SwarmTrackingParams params(int na) { return {40.0, na, na, 3, 0.1}; }
+
+}  // namespace
+
+TEST_CASE("hull centroid is the area centroid of the convex hull", "[controllers]") {
+  // A square with extra points clustered near one corner: the mean moves, the hull centroid not.
+  std::vector<Vec2> p{{0, 0}, {10, 0}, {10, 10}, {0, 10}, {1, 1}, {1.5, 1}, {1, 1.5}};
+  const Vec2 c = hull_centroid(p);
+  CHECK(c.x == Approx(5.0));
+  CHECK(c.y == Approx(5.0));
+  CHECK(hull_centroid({{2, 2}}) == Vec2{2, 2});
+  const Vec2 line = hull_centroid({{0, 0}, {1, 1}, {2, 2}});  // no area: the mean
+  CHECK(line.x == Approx(1.0));
+}
+
+TEST_CASE("one compact swarm stays one swarm with id 0", "[controllers]") {
+  SwarmTracker tr(params(10));
+  const auto splits = tr.update(obs_of(patch(10, {0, 1000}, {0, -6})));
+  CHECK(splits.empty());
+  REQUIRE(tr.swarms().size() == 1);
+  CHECK(tr.swarms()[0].id == 0);
+  CHECK(tr.swarms()[0].size() == 10);
+  CHECK(tr.swarms()[0].radius < tr.radius_bound(10));
+  CHECK(tr.swarms()[0].velocity.y == Approx(-6.0));
+}
+
+TEST_CASE("a split is found, ids stay stable, the larger child keeps the id", "[controllers]") {
+  const int na = 10;
+  SwarmTracker tr(params(na));
+  auto a = patch(na, {0, 1000}, {0, -6});
+  tr.update(obs_of(a));
+  // Attackers 0, 2, 4, 6 move 150 m to the right; the rest stay.
+  for (int i : {0, 2, 4, 6}) a[i].r += Vec2{150, 0};
+  const auto splits = tr.update(obs_of(a));
+  REQUIRE(splits.size() == 1);
+  CHECK(splits[0].parent == 0);
+  CHECK(splits[0].children == std::vector<int>{0, 1});
+  CHECK(splits[0].sizes == std::vector<int>{6, 4});
+  REQUIRE(tr.swarms().size() == 2);
+  CHECK(tr.find(0)->members == std::vector<int>{1, 3, 5, 7, 8, 9});
+  CHECK(tr.find(1)->members == std::vector<int>{0, 2, 4, 6});
+  CHECK(tr.descendants(0) == std::vector<int>{0, 1});
+  CHECK(tr.descendants(1) == std::vector<int>{1});
+  // Again: nothing changes.
+  CHECK(tr.update(obs_of(a)).empty());
+  CHECK(tr.find(1)->members == std::vector<int>{0, 2, 4, 6});
+  const auto of = tr.swarm_of_attacker(na);
+  CHECK(of[0] == 1);
+  CHECK(of[1] == 0);
+}
+
+TEST_CASE("noise joins the nearest cluster, inactive attackers are dropped, frozen swarms stay",
+          "[controllers]") {
+  const int na = 12;
+  SwarmTracker tr(params(na));
+  auto a = patch(na, {0, 0}, {0, 0});
+  tr.update(obs_of(a));
+  // Two clusters of 5 and 6 far apart, plus attacker 11 alone near the second.
+  for (int i = 0; i < 5; ++i) a[i].r = Vec2{0, 0} + 8.0 * i * Vec2{1, 0};
+  for (int i = 5; i < 11; ++i) a[i].r = Vec2{500, 0} + 8.0 * (i - 5) * Vec2{0, 1};
+  a[11].r = {560, 200};
+  Observation o = obs_of(a);
+  SwarmTracker frozen = tr;
+  CHECK(frozen.update(o, {0}).empty());  // frozen: no split
+  const auto splits = tr.update(o);
+  REQUIRE(splits.size() == 1);
+  REQUIRE(tr.swarms().size() == 2);
+  CHECK(tr.find(0)->size() == 7);  // 6 + the noise point
+  CHECK(tr.find(1)->size() == 5);
+  o.attacker_active[11] = false;
+  tr.update(o);
+  CHECK(tr.find(0)->size() == 6);
+}
