@@ -48,17 +48,34 @@ struct AttackerParams {
   double position_jitter = 0.0;   // initial positions moved uniformly within this radius [m],
                                   // drawn from the seed's "spawn" stream (Monte-Carlo sweeps) [ours]
   std::vector<SplitPlanEntry> split_plan;
-  // Model gains (controllers/attacker_swarm.hpp explains each term).
-  double goal_gain = 0.05;            // k_ag, pull towards P on a PD with v̄_a cruise [ours]
-  double separation_distance = 8.0;   // attackers repel below this distance [m] [ours, ~RA0 of code]
-  double separation_gain = 3.0;       // [ours]
-  double cohesion_gain = 0.05;        // pull towards own sub-swarm centre [ours]
-  double alignment_gain = 0.3;        // velocity alignment with own sub-swarm [ours]
+  // Model gains (controllers/attacker_swarm.hpp and docs/method.md "Attacker model" explain
+  // each term). Goal: a velocity loop on the cruise velocity towards P (or a detour waypoint).
+  double goal_gain = 0.4;             // k_g, velocity-loop gain of the goal term [1/s] [ours]
+  double cruise_speed_share = 0.9;    // χ_v: cruise speed v_c = χ_v·v̄_a [ours]
+  double goal_u_share = 0.8;          // χ_g: the goal term is saturated at χ_g·ū_a [code 0.8 ū_a]
+  // Flocking within a sub-swarm: the T21 pairwise term on W [T21 eq (7)-(8)].
+  double separation_distance = 10.0;  // R̆_a, nominal spacing (minimum of W) [m] [ours; code RA0 ≈ 10]
+  double attacker_min_distance = 3.0; // R_lo∞ of W between attackers [m] [ours; code R_m_AA ≈ 6]
+  double neighbour_range = 20.0;      // attackers interact below this distance [m] [code R_u_AA ≈ 22.5]
+  double neighbour_band = 5.0;        // σ blends the pairwise term over the last metres of a range [m] [code 3.5]
+  double separation_gain = 3.0;       // μ_a [m²/s²] [ours]
+  double alignment_gain = 0.3;        // ζ_a, velocity alignment with the own flock group [1/s] [ours]
+  double cohesion_gain = 0.05;        // k_c, pull towards own sub-swarm centre [1/s²] [ours]
+  double cohesion_max = 2.0;          // ū_coh, bound of the cohesion term [m/s²] [ours]
+  double split_gap = 20.0;            // attackers of different sub-swarms repel below this [m] [ours; > ε_nb ≈ 13.3]
+  // Defenders and strings: σ-blended T21 barrier with damping of the closing speed [C19 eq (10)-(11)].
   double defender_repulsion_range = 60.0;  // R̄_a^d: repulsion from sensed defenders below this [m] [code R_bar_AD ≈ 61]
-  double defender_repulsion_gain = 6.0;    // [ours]
+  double defender_min_distance = 8.4;      // R_lo∞ of W against defenders [m] [code R_m_AD ≈ 8.37]
+  double defender_repulsion_gain = 6.0;    // μ_d [m²/s²] [ours]
+  double defender_damping = 0.5;           // ζ_d, gain on the closing speed [1/s] [code k_ADv = 0.5]
   double string_repulsion_range = 30.0;    // repulsion from the projection on sensed strings [m] [ours]
-  double string_repulsion_gain = 6.0;      // [ours]
-  double split_lateral_offset = 150.0;     // how far to the side a split sub-swarm's leader aims [m] [ours]
+  double string_min_distance = 3.0;        // R_lo∞ of W against strings [m] [ours]
+  double string_repulsion_gain = 6.0;      // μ_s [m²/s²] [ours]
+  double string_damping = 0.5;             // ζ_s [1/s] [code k_ADv = 0.5]
+  double repulsion_band = 10.0;            // width of the σ band of defender/string repulsion [m] [ours; code 5]
+  double net_damping = 0.5;                // k_n: inside a closed net, v → v_net at this rate [1/s] [ours]
+  // Splitting (ours; papers.md §2.5).
+  double split_lateral_offset = 150.0;     // how far beyond the defenders on its side a split part aims [m] [ours]
 };
 
 /// Defender team parameters.

@@ -1,0 +1,120 @@
+#pragma once
+// The attackers' demonstration model (papers.md §2; docs/method.md "Attacker model"), with the
+// split law of this project (the papers give none, papers.md §2.5 and §8 item 2).
+//
+// Each active attacker i of flock group g (its sub-swarm, and the closed net it is in, if any)
+// gets, before the saturation Ω_ū_a [T21 eq (6)]:
+//   u_goal   Ω_{χ_g ū_a}(k_g (v_c ĝ − v_i)): a velocity loop on the cruise velocity
+//            v_c = χ_v v̄_a along ĝ, the unit vector from the group's centre to its target (P,
+//            or the detour waypoint of a sub-swarm that has just split) [C19 eq (7) γ-agent;
+//            code: PD saturated at 0.8 ū_a];
+//   u_flock  Σ_{i' in g} σ(R)[−ζ_a (v_i − v_i') − μ_a ê min(W'_a(R), 0)]: the T21 pairwise term
+//            [T21 eq (8)] on the T21 potential W [T21 eq (7)] (minimum at the nominal spacing,
+//            only its repulsive side), blended by σ [T21 eq (5)] over the neighbour range:
+//            separation and alignment within the flock group;
+//   u_apart  Σ_{i' not in g} σ(R)[−μ_a ê min(W'_gap(R), 0)]: repulsion only, from attackers of
+//            other groups, up to the gap split_gap > ε_nb (no cohesion or alignment across
+//            sub-swarms: split attackers never rejoin [T23 Assumption 4]);
+//   u_coh    Ω_{ū_coh}(k_c (c_g − r_i)): cohesion towards the group centre, so that a sub-swarm
+//            stays one compact swarm [T21 §II-B connectivity region];
+//   u_def    Σ_{sensed defenders} σ(R)[−μ_d ê W'_d(R) + ζ_d ċ ê]: repulsion from sensed
+//            defenders [C19 eq (10)], ċ the closing speed (damped only while closing, as the
+//            code's approach test);
+//   u_str    the same on the projection of r_i on each sensed string (a β-agent [C19 §III-A,
+//            eq (11)]), λ clamped to [0, 1];
+//   + C_D‖v_i‖v_i, drag compensation [C19 eq (12), code].
+// Each object's barrier term μ|W'| is clipped at ū_a (the ν clip of [T21 eq (8)]). σ, W and the
+// avoidance band are the shared building blocks of potentials.hpp.
+//
+// An attacker inside a closed net (inside a cycle of the string graph) drops u_goal and gets
+// k_n (v_net − v_i) instead, v_net the mean velocity of the net's defenders: the risk-averse
+// attacker keeps away from the strings and moves with the net rather than pressing on it.
+// Breached attackers (inactive and inside P) get u = 0; herded ones (inactive elsewhere) keep the
+// in-net behaviour.
+#include <memory>
+#include <vector>
+
+#include "stringnet/controllers/controller.hpp"
+#include "stringnet/model/scenario.hpp"
+
+namespace stringnet {
+
+/// The closed nets an attacker can be caught in (exposed for tests).
+namespace attacker_model {
+
+/// The closed nets of a string graph: the fundamental cycles of its spanning forest, each as the
+/// defender ids in cycle order. A point is enclosed by the strings iff it is inside (even-odd) one
+/// of them: every bounded face is a sum (mod 2) of fundamental cycles, so a point inside a face
+/// is inside an odd number of them.
+std::vector<std::vector<int>> string_cycles(const std::vector<StringLink>& strings,
+                                            int num_defenders);
+
+/// Even-odd point-in-polygon test.
+bool inside_polygon(Vec2 p, const std::vector<Vec2>& polygon);
+
+}  // namespace attacker_model
+
+/// The attacker swarm controller. Deterministic (no random numbers); its whole memory is the
+/// split-plan progress and the sub-swarms, copied by clone().
+class AttackerSwarm final : public Controller {
+ public:
+  /// What an attacker is doing this tick.
+  enum class Mode {
+    cruise,  // flying at P with its flock group
+    detour,  // its sub-swarm steers for the waypoint beside the defenders after a split
+    in_net,  // inside a closed net: risk-averse, moves with the net
+    out,     // breached: u = 0
+  };
+
+  /// A sub-swarm: a part of the attackers made by the split plan (index 0 is the whole set at t =
+  /// 0).
+  struct SubSwarm {
+    std::vector<int> members;  // attacker ids, sorted
+    int entry = -1;            // the split-plan entry that made it (-1: the initial swarm)
+    double t_split = 0.0;      // when it was made [s]
+    bool detour = false;       // steering for `waypoint` (else for P)
+    Vec2 waypoint;             // the detour waypoint [m]
+    Vec2 detour_direction;     // unit vector from its centre to the waypoint when made
+    int side = 0;              // +1: went left of the approach axis, −1: right, 0: straight
+  };
+
+  explicit AttackerSwarm(const Scenario& scenario);
+
+  /// Writes cmd.u_attackers[i] (‖u‖ ≤ ū_a) for every attacker; fires the split-plan entries whose
+  /// trigger holds (events for drain_events).
+  void act(const Observation& obs, Commands& cmd) override;
+  std::unique_ptr<Controller> clone() const override;
+  /// {"type": "split", t, data {"entry", "swarm", "into", "sizes", "trigger", "sub_swarms"}} per
+  /// fired entry: ground truth of the attackers' plan, for analysis (the defenders never read it).
+  void drain_events(EventLog& out) override;
+
+  /// Current sub-swarm index per attacker.
+  const std::vector<int>& sub_swarm_of() const { return sub_swarm_of_; }
+  const std::vector<SubSwarm>& sub_swarms() const { return swarms_; }
+  /// Mode per attacker at the last act().
+  const std::vector<Mode>& modes() const { return modes_; }
+  /// Per split-plan entry: fired yet, and when [s] (NaN before).
+  const std::vector<bool>& fired() const { return fired_; }
+  const std::vector<double>& fired_at() const { return fired_at_; }
+
+ private:
+  void fire_split_plan(const Observation& obs);
+  void split(int entry, int parent, const Observation& obs);
+  bool trigger_holds(const SplitPlanEntry& e, int swarm, const Observation& obs) const;
+  int find_swarm(const std::vector<int>& sorted_ids) const;
+  bool is_active(const Observation& obs, int i) const;
+
+  AttackerParams p_;    // the model's parameters (positions and split plan included)
+  DiscArea goal_;       // P
+  double drag_ = 0.2;   // C_D [1/m]
+  double v_bar_ = 6.0;  // v̄_a = sqrt(ū_a / C_D) [m/s]
+  int n_ = 0;           // N_a
+  std::vector<int> sub_swarm_of_;
+  std::vector<SubSwarm> swarms_;
+  std::vector<Mode> modes_;
+  std::vector<bool> fired_;
+  std::vector<double> fired_at_;
+  EventLog pending_;
+};
+
+}  // namespace stringnet

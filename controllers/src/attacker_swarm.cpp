@@ -1,0 +1,467 @@
+// The attacker swarm: goal seeking, flocking, repulsion from defenders and strings, the split
+// plan and the in-net behaviour (controllers/attacker_swarm.hpp, docs/method.md "Attacker model").
+#include "stringnet/controllers/attacker_swarm.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "stringnet/controllers/potentials.hpp"
+
+namespace stringnet {
+
+namespace {
+
+constexpr double kTimeTolerance = 1e-9;  // a time trigger t fires at the first obs.t ≥ t − this [s]
+
+/// ê = (r_i − r_o)/R, or a fixed direction when the two points coincide.
+Vec2 away(Vec2 delta, double r, Vec2 fallback) { return r > 1e-12 ? delta / r : fallback; }
+
+Vec2 centroid(const std::vector<Vec2>& pts) {
+  Vec2 c;
+  for (Vec2 p : pts) c += p;
+  return pts.empty() ? c : c / static_cast<double>(pts.size());
+}
+
+/// λ of the nearest point of the segment [a, b] to p (clamped to [0, 1]).
+double segment_lambda(Vec2 point, Vec2 a, Vec2 b) {
+  const double l2 = norm2(b - a);
+  return l2 > 0.0 ? dot(point - a, b - a) / l2 : 0.0;
+}
+
+/// A repulsive avoidance band against defenders or strings [C19 eq (10)-(11)], its barrier
+/// bounded by ū_a: μν = ū_a.
+AvoidanceBand repulsion_band(double r_contact, double range, double band, double gain,
+                             double damping, double u_bar) {
+  AvoidanceBand b;
+  b.R_contact = r_contact;
+  b.R_hi = range;
+  b.R_lo = range - band;
+  b.gains.mu = gain;
+  b.gains.zeta = damping;
+  b.gains.nu = gain > 0.0 ? u_bar / gain : 0.0;
+  return b;
+}
+
+}  // namespace
+
+AttackerSwarm::AttackerSwarm(const Scenario& scenario)
+    : p_(scenario.attackers),
+      goal_(scenario.protected_area),
+      drag_(scenario.drag),
+      v_bar_(std::sqrt(scenario.attackers.u_max / std::max(scenario.drag, 1e-12))),
+      n_(scenario.num_attackers()) {
+  assert(scenario.drag > 0.0);
+  // W needs R_lo∞ < R̆ [T21 Def. 1]; σ needs a band inside its range.
+  auto require = [](bool ok, const char* field, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("attackers.") + field + ": " + what);
+  };
+  require(p_.attacker_min_distance < p_.separation_distance, "attacker_min_distance",
+          "must be below separation_distance");
+  require(p_.attacker_min_distance < p_.split_gap, "attacker_min_distance",
+          "must be below split_gap");
+  require(p_.defender_min_distance < p_.defender_repulsion_range, "defender_min_distance",
+          "must be below defender_repulsion_range");
+  require(p_.string_min_distance < p_.string_repulsion_range, "string_min_distance",
+          "must be below string_repulsion_range");
+  require(p_.neighbour_band > 0.0 && p_.repulsion_band > 0.0, "neighbour_band, repulsion_band",
+          "must be positive");
+  sub_swarm_of_.assign(static_cast<std::size_t>(n_), 0);
+  SubSwarm all;
+  all.members.resize(static_cast<std::size_t>(n_));
+  std::iota(all.members.begin(), all.members.end(), 0);
+  swarms_.push_back(std::move(all));
+  modes_.assign(static_cast<std::size_t>(n_), Mode::cruise);
+  // The plan's sets are compared as sorted sets; check each `into` partitions its `swarm`
+  // (the scenario loader reports bad plans to the user; this guards programmatic scenarios).
+  for (std::size_t e = 0; e < p_.split_plan.size(); ++e) {
+    SplitPlanEntry& entry = p_.split_plan[e];
+    const std::string where = "attackers.split_plan[" + std::to_string(e) + "]";
+    std::sort(entry.swarm.begin(), entry.swarm.end());
+    std::vector<int> all_parts;
+    for (auto& part : entry.into) {
+      if (part.empty()) throw std::invalid_argument(where + ".into: an empty part");
+      std::sort(part.begin(), part.end());
+      all_parts.insert(all_parts.end(), part.begin(), part.end());
+    }
+    std::sort(all_parts.begin(), all_parts.end());
+    if (entry.into.empty() || all_parts != entry.swarm ||
+        std::adjacent_find(entry.swarm.begin(), entry.swarm.end()) != entry.swarm.end() ||
+        entry.swarm.empty() || entry.swarm.front() < 0 || entry.swarm.back() >= n_)
+      throw std::invalid_argument(where + ": `into` must split `swarm` (distinct attacker ids " +
+                                  "0.." + std::to_string(n_ - 1) + ") into parts");
+  }
+  fired_.assign(p_.split_plan.size(), false);
+  fired_at_.assign(p_.split_plan.size(), std::numeric_limits<double>::quiet_NaN());
+}
+
+std::unique_ptr<Controller> AttackerSwarm::clone() const {
+  return std::make_unique<AttackerSwarm>(*this);
+}
+
+void AttackerSwarm::drain_events(EventLog& out) {
+  out.insert(out.end(), pending_.begin(), pending_.end());
+  pending_.clear();
+}
+
+bool AttackerSwarm::is_active(const Observation& obs, int i) const {
+  return obs.attacker_active.empty() || obs.attacker_active[static_cast<std::size_t>(i)];
+}
+
+int AttackerSwarm::find_swarm(const std::vector<int>& sorted_ids) const {
+  for (std::size_t k = 0; k < swarms_.size(); ++k)
+    if (swarms_[k].members == sorted_ids) return static_cast<int>(k);
+  return -1;
+}
+
+bool AttackerSwarm::trigger_holds(const SplitPlanEntry& e, int swarm,
+                                  const Observation& obs) const {
+  switch (e.trigger.kind) {
+    case SplitTrigger::Kind::time:
+      return obs.t >= e.trigger.value - kTimeTolerance;
+    case SplitTrigger::Kind::nearest_defender_within: {
+      const double d2 = e.trigger.value * e.trigger.value;
+      for (int i : swarms_[static_cast<std::size_t>(swarm)].members) {
+        if (!is_active(obs, i)) continue;
+        for (const AgentState& d : obs.defenders)
+          if (norm2(d.r - obs.attackers[static_cast<std::size_t>(i)].r) <= d2) return true;
+      }
+      return false;
+    }
+  }
+  return false;
+}
+
+void AttackerSwarm::fire_split_plan(const Observation& obs) {
+  // An entry fires the first tick its trigger holds while its `swarm` exists as a sub-swarm; an
+  // entry whose swarm is made by a later-listed entry waits for it, so entries may fire in any
+  // order, several in one tick.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (std::size_t e = 0; e < p_.split_plan.size(); ++e) {
+      if (fired_[e]) continue;
+      const int k = find_swarm(p_.split_plan[e].swarm);
+      if (k < 0 || !trigger_holds(p_.split_plan[e], k, obs)) continue;
+      split(static_cast<int>(e), k, obs);
+      changed = true;
+    }
+  }
+}
+
+void AttackerSwarm::split(int entry, int parent, const Observation& obs) {
+  const SplitPlanEntry& plan = p_.split_plan[static_cast<std::size_t>(entry)];
+  const std::size_t m = plan.into.size();
+  const int nd = static_cast<int>(obs.defenders.size());
+  auto positions_of = [&](const std::vector<int>& ids) {
+    std::vector<Vec2> pts;
+    for (int i : ids)
+      if (is_active(obs, i)) pts.push_back(obs.attackers[static_cast<std::size_t>(i)].r);
+    if (pts.empty())
+      for (int i : ids) pts.push_back(obs.attackers[static_cast<std::size_t>(i)].r);
+    return pts;
+  };
+
+  // The approach axis: from the parent's centre c_S to P; n̂ points to its left.
+  const Vec2 c_parent = centroid(positions_of(swarms_[static_cast<std::size_t>(parent)].members));
+  Vec2 axis = unit(goal_.center - c_parent);
+  if (norm2(axis) == 0.0) axis = {0.0, 1.0};
+  const Vec2 left = perp(axis);
+
+  // The defenders the parent swarm sees (its members share what they sense): those within the
+  // sensing radius of a member, the two ends of every string within it, and, since a seen barrier
+  // is seen to continue, every defender joined to a seen one by strings.
+  std::vector<bool> seen_defender(obs.defenders.size(), false);
+  for (int i : swarms_[static_cast<std::size_t>(parent)].members) {
+    if (!is_active(obs, i)) continue;
+    const Vec2 r = obs.attackers[static_cast<std::size_t>(i)].r;
+    for (std::size_t j = 0; j < obs.defenders.size(); ++j)
+      if (distance(r, obs.defenders[j].r) <= p_.sensing_radius) seen_defender[j] = true;
+    for (const StringLink& l : obs.strings) {
+      if (l.a < 0 || l.b < 0 || l.a >= nd || l.b >= nd) continue;
+      const Vec2 q = closest_point_on_segment(r, obs.defenders[l.a].r, obs.defenders[l.b].r);
+      if (distance(r, q) <= p_.sensing_radius) seen_defender[l.a] = seen_defender[l.b] = true;
+    }
+  }
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const StringLink& l : obs.strings) {
+      if (l.a < 0 || l.b < 0 || l.a >= nd || l.b >= nd) continue;
+      if (seen_defender[l.a] != seen_defender[l.b]) {
+        seen_defender[l.a] = seen_defender[l.b] = true;
+        grew = true;
+      }
+    }
+  }
+
+  // Rank the parts by the lateral coordinate of their centres: the leftmost goes left, the
+  // rightmost right; with m parts, part of rank q gets the side weight λ = (2q − (m − 1))/(m − 1)
+  // (a middle part of an odd split keeps heading for P).
+  std::vector<Vec2> centres(m);
+  std::vector<double> lateral(m);
+  for (std::size_t q = 0; q < m; ++q) {
+    centres[q] = centroid(positions_of(plan.into[q]));
+    lateral[q] = dot(centres[q] - c_parent, left);
+  }
+  std::vector<std::size_t> order(m);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t x, std::size_t y) { return lateral[x] < lateral[y]; });
+
+  std::vector<SubSwarm> parts(m);
+  for (std::size_t rank = 0; rank < m; ++rank) {
+    const std::size_t q = order[rank];
+    SubSwarm& part = parts[q];
+    part.members = plan.into[q];
+    part.entry = entry;
+    part.t_split = obs.t;
+    const double lambda = m < 2 ? 0.0
+                                : (2.0 * static_cast<double>(rank) - static_cast<double>(m - 1)) /
+                                      static_cast<double>(m - 1);
+    part.side = lambda > 1e-12 ? 1 : (lambda < -1e-12 ? -1 : 0);
+    if (part.side == 0) continue;
+    // Coordinates along the axis (a) and to the side the part goes (s' = side·lateral).
+    const double side = part.side;
+    const double a_part = dot(centres[q] - c_parent, axis);
+    const double s_part = side * lateral[q];
+    // Of the seen defenders ahead of the part, the one farthest out on its side is the end of
+    // the defender line it sees.
+    bool seen = false;
+    double s_end = 0.0, a_end = 0.0;
+    for (std::size_t j = 0; j < obs.defenders.size(); ++j) {
+      const Vec2 rel = obs.defenders[j].r - c_parent;
+      const double a_d = dot(rel, axis);
+      const double s_d = side * dot(rel, left);
+      if (!seen_defender[j] || a_d <= a_part) continue;
+      if (!seen || s_d > s_end) {
+        seen = true;
+        s_end = s_d;
+        a_end = a_d;
+      }
+    }
+    // The waypoint: split_lateral_offset (scaled by |λ|) beyond the end of the line it sees,
+    // alongside that end; with no defender in sight, as far ahead as to the side.
+    const double offset = std::abs(lambda) * p_.split_lateral_offset;
+    const double s_way = (seen ? std::max(s_end, s_part) : s_part) + offset;
+    const double a_way = seen ? a_end : a_part + offset;
+    part.waypoint = c_parent + a_way * axis + (side * s_way) * left;
+    part.detour_direction = unit(part.waypoint - centres[q]);
+    part.detour = norm2(part.detour_direction) > 0.0;
+  }
+
+  // Identity: the part with most members keeps the parent's index (ties: the first listed), the
+  // others are appended in the order of `into` (as the defenders' swarm ids, SPEC multi-swarm).
+  std::size_t keep = 0;
+  for (std::size_t q = 1; q < m; ++q)
+    if (parts[q].members.size() > parts[keep].members.size()) keep = q;
+  std::vector<int> index_of(m);
+  for (std::size_t q = 0; q < m; ++q) {
+    if (q == keep) {
+      index_of[q] = parent;
+    } else {
+      index_of[q] = static_cast<int>(swarms_.size());
+      swarms_.push_back(SubSwarm{});
+    }
+  }
+  nlohmann::json into = nlohmann::json::array(), sizes = nlohmann::json::array(),
+                 ids = nlohmann::json::array(), sides = nlohmann::json::array(),
+                 waypoints = nlohmann::json::array();
+  const std::vector<int> parent_members = swarms_[static_cast<std::size_t>(parent)].members;
+  for (std::size_t q = 0; q < m; ++q) {
+    for (int i : parts[q].members) sub_swarm_of_[static_cast<std::size_t>(i)] = index_of[q];
+    into.push_back(parts[q].members);
+    sizes.push_back(parts[q].members.size());
+    ids.push_back(index_of[q]);
+    sides.push_back(parts[q].side);
+    waypoints.push_back(parts[q].detour
+                            ? nlohmann::json::array({parts[q].waypoint.x, parts[q].waypoint.y})
+                            : nlohmann::json());
+    swarms_[static_cast<std::size_t>(index_of[q])] = std::move(parts[q]);
+  }
+  fired_[static_cast<std::size_t>(entry)] = true;
+  fired_at_[static_cast<std::size_t>(entry)] = obs.t;
+  Event ev;
+  ev.t = obs.t;
+  ev.type = "split";
+  ev.data = {{"entry", entry},
+             {"swarm", parent_members},
+             {"into", into},
+             {"sizes", sizes},
+             {"trigger",
+              plan.trigger.kind == SplitTrigger::Kind::time ? "time" : "nearest_defender_within"},
+             {"sub_swarms", ids},
+             {"sides", sides},
+             {"waypoints", waypoints}};
+  pending_.push_back(std::move(ev));
+}
+
+void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
+  assert(static_cast<int>(obs.attackers.size()) == n_);
+  const std::size_t n = static_cast<std::size_t>(n_);
+  const int nd = static_cast<int>(obs.defenders.size());
+  if (cmd.u_attackers.size() < n) cmd.u_attackers.resize(n);
+
+  fire_split_plan(obs);
+
+  // Who is out (breached: inactive inside P), and which closed net each attacker is inside.
+  const auto cycles = attacker_model::string_cycles(obs.strings, nd);
+  std::vector<std::vector<Vec2>> polygons(cycles.size());
+  std::vector<Vec2> net_velocity(cycles.size());
+  for (std::size_t c = 0; c < cycles.size(); ++c) {
+    for (int j : cycles[c]) {
+      polygons[c].push_back(obs.defenders[static_cast<std::size_t>(j)].r);
+      net_velocity[c] += obs.defenders[static_cast<std::size_t>(j)].v;
+    }
+    net_velocity[c] = net_velocity[c] / static_cast<double>(cycles[c].size());
+  }
+  std::vector<bool> out(n, false);
+  std::vector<int> net_of(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 r = obs.attackers[i].r;
+    out[i] = !is_active(obs, static_cast<int>(i)) && goal_.contains(r);
+    if (out[i]) continue;
+    for (std::size_t c = 0; c < polygons.size() && net_of[i] < 0; ++c)
+      if (attacker_model::inside_polygon(r, polygons[c])) net_of[i] = static_cast<int>(c);
+  }
+
+  // Flock groups: attackers of one sub-swarm in the same closed net (or free). Their centre is
+  // the virtual leader the goal direction and the cohesion refer to.
+  std::map<std::pair<int, int>, int> group_index;
+  std::vector<int> group_of(n, -1);
+  std::vector<Vec2> group_centre;
+  std::vector<int> group_size;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (out[i]) continue;
+    const auto key = std::make_pair(sub_swarm_of_[i], net_of[i]);
+    auto [it, inserted] = group_index.try_emplace(key, static_cast<int>(group_centre.size()));
+    if (inserted) {
+      group_centre.emplace_back();
+      group_size.push_back(0);
+    }
+    group_of[i] = it->second;
+    group_centre[static_cast<std::size_t>(it->second)] += obs.attackers[i].r;
+    ++group_size[static_cast<std::size_t>(it->second)];
+  }
+  for (std::size_t g = 0; g < group_centre.size(); ++g)
+    group_centre[g] = group_centre[g] / static_cast<double>(group_size[g]);
+
+  // Targets: a detouring sub-swarm aims at its waypoint until its free part has passed the line
+  // through the waypoint normal to the detour direction; then, like every other, at P.
+  std::vector<Vec2> target(swarms_.size(), goal_.center);
+  for (std::size_t k = 0; k < swarms_.size(); ++k) {
+    SubSwarm& s = swarms_[k];
+    if (!s.detour) continue;
+    const auto it = group_index.find({static_cast<int>(k), -1});
+    if (it != group_index.end() &&
+        dot(s.waypoint - group_centre[static_cast<std::size_t>(it->second)], s.detour_direction) <=
+            0.0)
+      s.detour = false;
+    if (s.detour) target[k] = s.waypoint;
+  }
+
+  // The T21 potentials W [T21 eq (7)]: between attackers of a flock group, minimum at the
+  // nominal spacing (only its repulsive side is used); across groups, minimum at the split gap.
+  // Defenders and strings: avoidance bands whose W has its minimum at the end of the range, so
+  // the repulsion vanishes there, C¹ with σ.
+  const double u_bar = p_.u_max;
+  const LogBarrierPotential w_flock(p_.attacker_min_distance, p_.separation_distance,
+                                    2.0 * p_.neighbour_range);
+  const LogBarrierPotential w_gap(p_.attacker_min_distance, p_.split_gap, 2.0 * p_.split_gap);
+  const double nu_a = p_.separation_gain > 0.0 ? u_bar / p_.separation_gain : 0.0;
+  const AvoidanceBand band_def =
+      repulsion_band(p_.defender_min_distance, p_.defender_repulsion_range, p_.repulsion_band,
+                     p_.defender_repulsion_gain, p_.defender_damping, u_bar);
+  const AvoidanceBand band_str =
+      repulsion_band(p_.string_min_distance, p_.string_repulsion_range, p_.repulsion_band,
+                     p_.string_repulsion_gain, p_.string_damping, u_bar);
+  const double v_cruise = p_.cruise_speed_share * v_bar_;
+  const double reach = std::max(p_.neighbour_range, p_.split_gap);
+
+  for (std::size_t i = 0; i < n; ++i) {
+    if (out[i]) {
+      cmd.u_attackers[i] = {};
+      modes_[i] = Mode::out;
+      continue;
+    }
+    const Vec2 r = obs.attackers[i].r, v = obs.attackers[i].v;
+    const int g = group_of[i];
+    const int k = sub_swarm_of_[i];
+    const bool in_net = net_of[i] >= 0 || !is_active(obs, static_cast<int>(i));
+    Vec2 u;
+
+    if (in_net) {
+      // Risk-averse in-net attacker: no goal; move with the net (v_net = 0 for a herded attacker
+      // found in no net) and let the string and defender repulsion keep it off the strings.
+      const Vec2 v_net =
+          net_of[i] >= 0 ? net_velocity[static_cast<std::size_t>(net_of[i])] : Vec2{};
+      u += p_.net_damping * (v_net - v);
+      modes_[i] = Mode::in_net;
+    } else {
+      // Goal: velocity loop on v_c ĝ, ĝ from the group centre to the target [C19 eq (7); code PD].
+      const Vec2 g_hat =
+          unit(target[static_cast<std::size_t>(k)] - group_centre[static_cast<std::size_t>(g)]);
+      u += saturate(p_.goal_gain * (v_cruise * g_hat - v), p_.goal_u_share * u_bar);
+      modes_[i] = swarms_[static_cast<std::size_t>(k)].detour ? Mode::detour : Mode::cruise;
+    }
+
+    // Cohesion towards the group centre.
+    u += saturate(p_.cohesion_gain * (group_centre[static_cast<std::size_t>(g)] - r),
+                  p_.cohesion_max);
+
+    // Other attackers: flocking within the group, repulsion only across groups.
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i || out[j]) continue;
+      const Vec2 delta = r - obs.attackers[j].r;
+      if (std::abs(delta.x) >= reach || std::abs(delta.y) >= reach) continue;
+      const double dist = norm(delta);
+      const Vec2 e = away(delta, dist, j > i ? Vec2{-1.0, 0.0} : Vec2{1.0, 0.0});
+      if (group_of[j] == g) {
+        // Separation (the repulsive side of W, below the nominal spacing) and alignment, σ-blended
+        // over the neighbour range [T21 eq (8)].
+        const double sigma =
+            blend(dist, p_.neighbour_range - p_.neighbour_band, p_.neighbour_range);
+        if (sigma > 0.0)
+          u += sigma *
+               (-p_.alignment_gain * (v - obs.attackers[j].v) -
+                p_.separation_gain * std::min(w_flock.clipped_derivative(dist, nu_a), 0.0) * e);
+      } else {
+        const double sigma = blend(dist, p_.split_gap - p_.neighbour_band, p_.split_gap);
+        if (sigma > 0.0)
+          u -= sigma * p_.separation_gain * std::min(w_gap.clipped_derivative(dist, nu_a), 0.0) * e;
+      }
+    }
+
+    // Sensed defenders [C19 eq (10)].
+    for (const AgentState& d : obs.defenders) {
+      const Vec2 delta = r - d.r;
+      if (norm2(delta) > p_.sensing_radius * p_.sensing_radius) continue;
+      u += avoidance_term(delta, v - d.v, band_def);
+    }
+
+    // Sensed strings, through the attacker's projection on each (a β-agent) [C19 eq (11)]; the
+    // projection moves with the string's material point, v_a + λ(v_b − v_a).
+    for (const StringLink& s : obs.strings) {
+      if (s.a < 0 || s.b < 0 || s.a >= nd || s.b >= nd) continue;
+      const AgentState& da = obs.defenders[static_cast<std::size_t>(s.a)];
+      const AgentState& db = obs.defenders[static_cast<std::size_t>(s.b)];
+      const Vec2 q = closest_point_on_segment(r, da.r, db.r);
+      const Vec2 delta = r - q;
+      if (norm2(delta) > p_.sensing_radius * p_.sensing_radius) continue;
+      const Vec2 v_q = da.v + segment_lambda(q, da.r, db.r) * (db.v - da.v);
+      u += avoidance_term(delta, v - v_q, band_str);
+    }
+
+    // Drag compensation, then the saturation Ω_ū_a [T21 eq (6); C19 eq (12)].
+    u += drag_ * norm(v) * v;
+    u = saturate(u, u_bar);
+    assert(is_finite(u));
+    cmd.u_attackers[i] = is_finite(u) ? u : Vec2{};
+  }
+}
+
+}  // namespace stringnet

@@ -1,0 +1,6 @@
+# The attacker swarm model (controllers/attacker_swarm.hpp): included from
+# tests/controllers/CMakeLists.txt.
+stringnet_add_test(test_attacker_swarm
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_attacker_swarm.cpp
+  LIBS stringnet::controllers
+  LABELS controllers)
