@@ -384,6 +384,8 @@ void DefenderTeam::start_gathering(const Observation& obs) {
   g.phi = plan_.phi;
   g.phi_dot = 0.0;
   g.gather_start = obs.t;
+  event(obs.t, "phase", {{"group", g.id}, {"from", "none"}, {"to", "gathering"}});
+  g.timeline.front().t = obs.t;
   // Past this time the attackers are at the line: gathering stops waiting for stragglers.
   g.gather_deadline = obs.t + plan_.t_gather + p_.h.gather_margin;
   nlohmann::json slots = nlohmann::json::array();
@@ -582,7 +584,9 @@ void DefenderTeam::control_gathering(DefenderGroup& g, const Observation& obs, C
       const double v_along = dot(s.v, e);
       const Vec2 v_lat = s.v - v_along * e;
       const double a = bang_bang_accel(L, v_along, p_.u_gather, p_.drag);
-      u = saturate(a * e + saturate(-2.0 * v_lat, u_lat_max) + u_col, p_.u_d);
+      // Avoidance first, the bang-bang and the sideways correction in what is left.
+      const Vec2 col = saturate(u_col, p_.u_d);
+      u = col + saturate(a * e + saturate(-2.0 * v_lat, u_lat_max), p_.u_d - norm(col));
     }
     cmd.u_defenders[j] = u;
   }
@@ -776,15 +780,22 @@ void DefenderTeam::control_herding(DefenderGroup& g, const Observation& obs, Com
     hold(g, obs, cmd);
     return;
   }
-  const Vec2 goal = p_.safe_areas[g.safe_area].center;
   if (g.phase == Phase::herding) {
     const TrackedSwarm* s = tracker_.find(g.swarm);
     bool all_safe = true;
     if (s)
       for (int i : s->members)
         all_safe = all_safe && p_.safe_areas[g.safe_area].contains(obs.attackers[i].r);
-    if (all_safe) set_phase(g, Phase::done, obs.t);
+    if (all_safe) {
+      // Done: the net holds where it is, moved in just enough for the whole net (ρ_sn + b_d)
+      // to lie inside the safe area, leaving the rest of it to other groups.
+      const DiscArea& S = p_.safe_areas[g.safe_area];
+      g.hold_point =
+          S.center + saturate(g.r_df - S.center, std::max(0.0, S.radius - g.rho_sn - p_.h.b_d));
+      set_phase(g, Phase::done, obs.t);
+    }
   }
+  const Vec2 goal = g.phase == Phase::done ? g.hold_point : p_.safe_areas[g.safe_area].center;
   // u_df = Ω_ū^h1(−k1(r_df − r_sa) + avoidance) [T21 eq 23], plus damping once in the linear
   // zone of the attraction [code: within 3ρ_sn], the bound ramped up over herd_ramp [code].
   const Vec2 e = g.r_df - goal;

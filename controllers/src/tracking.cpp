@@ -83,6 +83,17 @@ double decay_constant(double k0, double a2, double q1, double q2, int ns, int np
   return c;
 }
 
+/// The two channels with avoidance first: u_col takes what it needs of ū1 and the position
+/// tracking term gets the rest (T21 adds them inside one saturation, where a large tracking
+/// error can swamp the avoidance; T21 Thm 2 assumes ν large enough to dominate instead). While the
+/// avoidance uses a fraction s of ū1, the velocity tracking term is scaled by 1 − s, so it does not
+/// push back into the obstacle. With u_col = 0 this is exactly Ω_ū1(c_pos) + Ω_ū2(c_vel + c_drag).
+Vec2 channels(Vec2 c_pos, Vec2 u_col, Vec2 c_vel, Vec2 c_drag, const TrackingBudget& b) {
+  const Vec2 col = saturate(u_col, b.u1);
+  const double used = b.u1 > 0 ? norm(col) / b.u1 : 1.0;
+  return col + saturate(c_pos, b.u1 - norm(col)) + saturate((1.0 - used) * c_vel + c_drag, b.u2);
+}
+
 }  // namespace
 
 double tracking_gain(double drag, double v_bar_d, double eta_bar, double alpha2) {
@@ -113,9 +124,8 @@ Vec2 finite_time_tracking(Vec2 r, Vec2 v, const Slot& slot, Vec2 u_col, const Tr
   // The budget stays within u_max by construction (the MATLAB reference let feed-forward + ū1 + ū2
   // exceed ū_d, matlab-reference.md §9.8).
   const TrackingBudget b = split_budget(slot, g, drag, u_max);
-  const Vec2 c1 = -g.k0 * sig(p, g.alpha1()) + u_col;
-  const Vec2 c2 = -g.k0 * sig(v_err, g.alpha2) + drag * (norm(v) * v - norm(slot.v) * slot.v);
-  return b.ff + saturate(c1, b.u1) + saturate(c2, b.u2);
+  return b.ff + channels(-g.k0 * sig(p, g.alpha1()), u_col, -g.k0 * sig(v_err, g.alpha2),
+                         drag * (norm(v) * v - norm(slot.v) * slot.v), b);
 }
 
 Vec2 bounded_pd_tracking(Vec2 r, Vec2 v, const Slot& slot, Vec2 u_col, const TrackingGains& g,
@@ -123,9 +133,8 @@ Vec2 bounded_pd_tracking(Vec2 r, Vec2 v, const Slot& slot, Vec2 u_col, const Tra
   const TrackingBudget b = split_budget(slot, g, drag, u_max);
   // T21 eq 19-21: Ω_ū1(−k1 r̃ + u_col) + Ω_ū2(−k2 ṽ + drag), with the slot's drag moved to the
   // feed-forward as in the finite-time law.
-  const Vec2 c1 = -g.k1 * (r - slot.r) + u_col;
-  const Vec2 c2 = -g.k2 * (v - slot.v) + drag * (norm(v) * v - norm(slot.v) * slot.v);
-  return b.ff + saturate(c1, b.u1) + saturate(c2, b.u2);
+  return b.ff + channels(-g.k1 * (r - slot.r), u_col, -g.k2 * (v - slot.v),
+                         drag * (norm(v) * v - norm(slot.v) * slot.v), b);
 }
 
 Vec2 slot_tracking(Vec2 r, Vec2 v, const Slot& slot, Vec2 u_col, const TrackingGains& g,

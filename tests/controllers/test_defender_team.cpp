@@ -262,7 +262,7 @@ TEST_CASE("DefenderTeam gathers in time, seeks, encloses, closes and herds one s
   team.drain_events(ev);
   int phases = 0;
   for (const Event& e : ev) phases += e.type == "phase";
-  CHECK(phases == 4);
+  CHECK(phases == 5);  // none → gathering → seeking → enclosing → herding → done
   EventLog again;
   team.drain_events(again);
   CHECK(again.empty());

@@ -54,6 +54,7 @@ struct DefenderGroup {
   bool closed = false;       // closing string attached
   int safe_area = -1;        // ς(k)
   double herd_start = 0.0;   // [s]
+  Vec2 hold_point;           // where a done group's net holds [m]
   std::vector<PhaseStart> timeline;
 };
 

@@ -37,6 +37,9 @@ double tracking_gain(double drag, double v_bar_d, double eta_bar, double alpha2)
 Vec2 tracking_surface(Vec2 r_err, Vec2 v_err, double k0, double alpha2);
 
 /// The feed-forward η̇ + C_D‖η‖η of a slot.
+/// In both laws below the avoidance term u_col has priority inside the ū1 channel (the tracking
+/// term gets what it leaves), and the velocity tracking term is attenuated while it acts; with
+/// u_col = 0 the laws are exactly as written.
 Vec2 tracking_feedforward(const Slot& slot, double drag);
 
 /// The law of T21 eq 17-18 (with the feed-forward above) for a defender at (r, v) tracking
