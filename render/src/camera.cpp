@@ -97,13 +97,16 @@ void Camera::update(const Scenario& scenario, const Snapshot& snapshot) {
     const double k = 1.0 - std::exp(-(snapshot.t - last_t_) / params_.smoothing_time_s);
     view_.center += (target.center - view_.center) * k;
     view_.width_m *= std::exp(k * std::log(target.width_m / view_.width_m));
-    // The lag must never hide an agent: when the smoothed view misses part of the box
-    // (with a quarter of the margin), grow it at once to the union of view and box.
-    Box need = box;
+    // The lag must never hide an agent: when the smoothed view misses one (with a quarter of
+    // the margin), it grows at once to the union of view and agents. Areas (a safe area that
+    // becomes relevant when herding starts) come in smoothly.
+    Box agents;
+    for (const AgentSnapshot& a : snapshot.agents) agents.add(a.r);
+    Box need = agents;
     const Vec2 pad = box.size() * (0.25 * params_.margin);
-    need.add(box.lo - pad);
-    need.add(box.hi + pad);
-    if (!contains(view_, need)) {
+    need.add(agents.lo - pad);
+    need.add(agents.hi + pad);
+    if (!agents.empty() && !contains(view_, need)) {
       Box u = need;
       const Vec2 half{0.5 * view_.width_m, 0.5 * view_.height_m()};
       u.add(view_.center - half);

@@ -139,6 +139,7 @@ struct Rasterizer::Impl {
   std::string renderer;
 
   void make_current() {
+    if (OSMesaGetCurrentContext() == ctx) return;
     if (!OSMesaMakeCurrent(ctx, default_buffer.data(), GL_UNSIGNED_BYTE, 1, 1))
       throw std::runtime_error("rasterizer: OSMesaMakeCurrent failed");
   }

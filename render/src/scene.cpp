@@ -166,7 +166,7 @@ void add_agents(Ctx& c) {
   }
 }
 
-/// A translucent rounded-less panel in pixel space.
+/// A translucent rectangular panel (pixel space) behind overlay text.
 void add_panel(Ctx& c, Vec2 lo, Vec2 hi, bool outline) {
   Polygon p;
   p.points = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};

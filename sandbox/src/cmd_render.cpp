@@ -267,7 +267,11 @@ int do_render(const RenderArgs& a) {
     render::FrameSink sink(out, scenario, width, height);
     const double t0 = states.front().t, t1 = states.back().t;
     const long frames = static_cast<long>(std::floor((t1 - t0) * fps + 1e-9)) + 1;
-    for (long i = 0; i < frames; ++i) sink.add(snapshot_at(states, t0 + static_cast<double>(i) / fps));
+    for (long i = 0; i < frames; ++i) {
+      sink.add(snapshot_at(states, t0 + static_cast<double>(i) / fps));
+      if (frames >= 200 && (i + 1) % (frames / 10) == 0 && i + 1 < frames)
+        std::fprintf(stderr, "render: %ld/%ld frames\n", i + 1, frames);
+    }
     const render::FrameStats st = sink.finish();
     std::fprintf(stderr, "render: %d frames %dx%d from %zu logged times (%.1f frames/s) -> %s\n", st.frames,
                  st.width, st.height, states.size(), st.fps, (out / "frames").c_str());

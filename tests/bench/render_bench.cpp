@@ -10,6 +10,7 @@
 // (set LP_NUM_THREADS to choose llvmpipe's raster threads). Prints a table and one JSON line.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -27,6 +28,13 @@ using namespace stringnet::render;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+
+/// CPU time of the whole process (all threads, llvmpipe's included) [ms].
+double cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
 
 double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
 
@@ -64,12 +72,15 @@ int main(int argc, char** argv) {
   opt.samples = samples;
   FrameStats stats;
   std::string renderer;
+  double cpu_per_frame = 0.0;
   {
+    const double cpu0 = cpu_ms();
     FrameSink sink(dir, sc.scenario, width, height, opt);
     renderer = sink.renderer();
     sink.add(frame(sc, 0));  // warm up: shader JIT, glyph atlas (counted: it is part of a run)
     for (int i = 1; i < frames; ++i) sink.add(frame(sc, i));
     stats = sink.finish();
+    cpu_per_frame = (cpu_ms() - cpu0) / frames;
   }
 
   // 2. The stages alone, on this thread.
@@ -118,8 +129,8 @@ int main(int argc, char** argv) {
 
   std::printf("render_bench: %dx%d, %d× MSAA, %s, LP_NUM_THREADS=%s\n", width, height, raster.samples(),
               renderer.c_str(), lp ? lp : "(default)");
-  std::printf("  end to end (FrameSink, %d frames): %.1f frames/s (%.2f ms/frame)\n", stats.frames, stats.fps,
-              1000.0 / stats.fps);
+  std::printf("  end to end (FrameSink, %d frames): %.1f frames/s (%.2f ms/frame), CPU %.2f ms/frame "
+              "(all threads)\n", stats.frames, stats.fps, 1000.0 / stats.fps, cpu_per_frame);
   std::printf("  stages, median ms/frame: draw list %.2f, tessellate %.2f, raster+resolve %.2f, readback %.2f, "
               "PNG encode %.2f (sum %.2f)\n",
               median(t_list), median(t_tess), median(t_raster), median(t_read), median(t_png),
@@ -128,10 +139,10 @@ int main(int argc, char** argv) {
               "time ratio %.3f, size ratio %.2f\n",
               kept.size(), opt.png.compression_level, fast_ms, fast_bytes, default_ms, default_bytes,
               fast_ms / default_ms, static_cast<double>(fast_bytes) / static_cast<double>(default_bytes));
-  std::printf("{\"width\":%d,\"height\":%d,\"samples\":%d,\"frames\":%d,\"fps\":%.2f,\"list_ms\":%.3f,"
+  std::printf("{\"width\":%d,\"height\":%d,\"samples\":%d,\"frames\":%d,\"fps\":%.2f,\"cpu_ms_per_frame\":%.3f,\"list_ms\":%.3f,"
               "\"tess_ms\":%.3f,\"raster_ms\":%.3f,\"readback_ms\":%.3f,\"png_ms\":%.3f,\"png_fast_ms\":%.3f,"
               "\"png_default_ms\":%.3f,\"png_time_ratio\":%.3f,\"png_size_ratio\":%.3f}\n",
-              width, height, raster.samples(), stats.frames, stats.fps, median(t_list), median(t_tess),
+              width, height, raster.samples(), stats.frames, stats.fps, cpu_per_frame, median(t_list), median(t_tess),
               median(t_raster), median(t_read), median(t_png), fast_ms, default_ms, fast_ms / default_ms,
               static_cast<double>(fast_bytes) / static_cast<double>(default_bytes));
   std::filesystem::remove_all(dir);

@@ -251,6 +251,26 @@ TEST_CASE("the camera smooths exponentially and never loses an agent", "[render]
   }
 }
 
+TEST_CASE("a safe area that becomes relevant enters the frame smoothly", "[render][camera]") {
+  scenes::Scene sc = scenes::closed_herding();
+  sc.snapshot.groups[0].phase = Phase::enclosing;  // S1 not framed yet
+  Camera cam(640, 360);
+  cam.update(sc.scenario, sc.snapshot);
+  const double w0 = cam.view().width_m;
+  Snapshot next = sc.snapshot;
+  next.t += 0.25;
+  next.groups[0].phase = Phase::herding;  // now S1 is the herding goal
+  Camera probe(640, 360);
+  probe.update(sc.scenario, next);
+  const double target = probe.view().width_m;
+  REQUIRE(target > 1.2 * w0);
+  cam.update(sc.scenario, next);
+  // log-width moves by k = 1 − e^(−0.25/τ) of the way: no jump to the target.
+  const double k = 1.0 - std::exp(-0.25 / cam.params().smoothing_time_s);
+  CHECK(cam.view().width_m == Approx(w0 * std::pow(target / w0, k)));
+  CHECK(cam.view().width_m < 0.5 * (w0 + target));
+}
+
 TEST_CASE("the fixed camera comes from the scenario's render parameters", "[render][camera]") {
   RenderParams rp;
   rp.fixed_view = true;

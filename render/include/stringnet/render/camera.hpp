@@ -3,7 +3,7 @@
 // fixed_view, view_center, view_width) or following the action: it frames every agent, P and
 // the safe areas that herding groups head to, with a margin, at the frame's aspect ratio, and
 // moves there smoothly (exponential smoothing in simulated time) while never letting an agent
-// leave the frame.
+// leave the frame (areas may enter it smoothly).
 #include "stringnet/model/scenario.hpp"
 #include "stringnet/model/snapshot.hpp"
 #include "stringnet/render/draw_list.hpp"
@@ -23,7 +23,7 @@ struct Box {
 
 struct CameraParams {
   double margin = 0.08;           // share of the framed box added on each side
-  double smoothing_time_s = 2.0;  // τ of the exponential smoothing [simulated s]
+  double smoothing_time_s = 3.0;  // τ of the exponential smoothing [simulated s]
   double min_width_m = 60.0;      // never zoom in further than this [m across]
 };
 
