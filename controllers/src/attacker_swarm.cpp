@@ -309,7 +309,7 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
   fire_split_plan(obs);
 
   // Who is out (breached: inactive inside P), and which closed net each attacker is inside.
-  const auto cycles = attacker_model::string_cycles(obs.strings, nd);
+  const auto cycles = string_cycles(obs.strings, nd);
   std::vector<std::vector<Vec2>> polygons(cycles.size());
   std::vector<Vec2> net_velocity(cycles.size());
   for (std::size_t c = 0; c < cycles.size(); ++c) {
@@ -326,7 +326,7 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
     out[i] = !is_active(obs, static_cast<int>(i)) && goal_.contains(r);
     if (out[i]) continue;
     for (std::size_t c = 0; c < polygons.size() && net_of[i] < 0; ++c)
-      if (attacker_model::inside_polygon(r, polygons[c])) net_of[i] = static_cast<int>(c);
+      if (inside_polygon(r, polygons[c])) net_of[i] = static_cast<int>(c);
   }
 
   // Flock groups: attackers of one sub-swarm in the same closed net (or free). Their centre is

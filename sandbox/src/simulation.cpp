@@ -6,13 +6,9 @@
 #include <cmath>
 #include <set>
 
-// TEMPORARY (removed when the herding controllers land): build with the plain controllers.
-#if __has_include("stringnet/controllers/attacker_swarm.hpp") && \
-    __has_include("stringnet/controllers/defender_team.hpp")
 #include "stringnet/controllers/attacker_swarm.hpp"
 #include "stringnet/controllers/defender_team.hpp"
-#define STRINGNET_HAVE_HERDING 1
-#endif
+#include "stringnet/controllers/net_geometry.hpp"
 #include "stringnet/controllers/plain.hpp"
 #include "stringnet/model/random.hpp"
 
@@ -64,11 +60,7 @@ std::pair<std::unique_ptr<Controller>, std::unique_ptr<Controller>> make_control
   if (name == "plain")
     return {std::make_unique<PlainAttackers>(scenario), std::make_unique<HoldDefenders>(scenario)};
   assert(name == "stringnet");
-#ifdef STRINGNET_HAVE_HERDING
   return {std::make_unique<AttackerSwarm>(scenario), std::make_unique<DefenderTeam>(scenario)};
-#else
-  return {std::make_unique<PlainAttackers>(scenario), std::make_unique<HoldDefenders>(scenario)};
-#endif
 }
 
 Simulation::Simulation(const Scenario& scenario, std::unique_ptr<Controller> attackers,
@@ -79,9 +71,7 @@ Simulation::Simulation(const Scenario& scenario, std::unique_ptr<Controller> att
   auto defaults = make_controllers(scenario_, "stringnet");
   attackers_ = attackers ? std::move(attackers) : std::move(defaults.first);
   defenders_ = defenders ? std::move(defenders) : std::move(defaults.second);
-#ifdef STRINGNET_HAVE_HERDING
   team_ = dynamic_cast<DefenderTeam*>(defenders_.get());
-#endif
 
   // Initial positions, jittered from the seed's "spawn" stream (the only use of that stream).
   std::mt19937_64 spawn = random_stream(scenario_.seed, "spawn");
@@ -144,15 +134,11 @@ void Simulation::observe() {
 }
 
 void Simulation::perceive() {
-#ifdef STRINGNET_HAVE_HERDING
   if (team_) team_->perceive(obs_);
-#endif
 }
 
 void Simulation::allocate() {
-#ifdef STRINGNET_HAVE_HERDING
   if (team_) team_->allocate(obs_);
-#endif
 }
 
 void Simulation::control() {
@@ -160,11 +146,9 @@ void Simulation::control() {
   std::fill(cmd_.u_attackers.begin(), cmd_.u_attackers.end(), Vec2{});
   std::fill(cmd_.u_defenders.begin(), cmd_.u_defenders.end(), Vec2{});
   attackers_->act(obs_, cmd_);
-#ifdef STRINGNET_HAVE_HERDING
   if (team_)
     team_->control(obs_, cmd_);
   else
-#endif
     defenders_->act(obs_, cmd_);
   attackers_->drain_events(tick_events_);
   defenders_->drain_events(tick_events_);
@@ -293,7 +277,7 @@ void Simulation::decide_outcome() {
     }
   }
   // Herded: inside a closed net whose... centre is inside a safe area (the attacker's centre).
-  const auto nets = closed_nets(obs_.strings, scenario_.num_defenders());
+  const auto nets = string_cycles(obs_.strings, scenario_.num_defenders());
   std::vector<std::vector<Vec2>> polys;
   for (const auto& net : nets) {
     std::vector<Vec2> poly;
@@ -376,54 +360,8 @@ Snapshot Simulation::snapshot() const {
     s.agents.push_back({j, Team::defender, obs_.defenders[j].r, obs_.defenders[j].v,
                         world_.control(first_defender_ + j), -1, Phase::gathering});
   s.strings = obs_.strings;
-#ifdef STRINGNET_HAVE_HERDING
   if (team_) team_->fill_snapshot(s);
-#endif
   return s;
-}
-
-// --- geometry helpers -------------------------------------------------------------------------
-
-std::vector<std::vector<int>> closed_nets(const std::vector<StringLink>& strings, int num_defenders) {
-  std::vector<std::vector<int>> adj(num_defenders);
-  for (const StringLink& l : strings) {
-    if (l.a < 0 || l.b < 0 || l.a >= num_defenders || l.b >= num_defenders) continue;
-    adj[l.a].push_back(l.b);
-    adj[l.b].push_back(l.a);
-  }
-  std::vector<bool> seen(num_defenders, false);
-  std::vector<std::vector<int>> nets;
-  for (int start = 0; start < num_defenders; ++start) {
-    if (seen[start] || adj[start].size() != 2) continue;
-    // Walk the component; it is a closed net when every member has degree 2 and we return.
-    std::vector<int> cycle{start};
-    seen[start] = true;
-    int prev = start, cur = adj[start][0];
-    bool ok = true;
-    while (cur != start) {
-      if (adj[cur].size() != 2 || seen[cur]) {
-        ok = false;
-        break;
-      }
-      seen[cur] = true;
-      cycle.push_back(cur);
-      const int next = adj[cur][0] == prev ? adj[cur][1] : adj[cur][0];
-      prev = cur;
-      cur = next;
-    }
-    if (ok && cycle.size() >= 3) nets.push_back(std::move(cycle));
-  }
-  return nets;
-}
-
-bool inside_polygon(Vec2 p, const std::vector<Vec2>& poly) {
-  bool in = false;
-  const std::size_t n = poly.size();
-  for (std::size_t i = 0, k = n - 1; i < n; k = i++) {
-    const Vec2 a = poly[i], b = poly[k];
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
-  }
-  return in;
 }
 
 }  // namespace stringnet

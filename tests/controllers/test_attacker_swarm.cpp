@@ -15,7 +15,6 @@
 #include "stringnet/controllers/potentials.hpp"
 
 using namespace stringnet;
-namespace am = stringnet::attacker_model;
 
 namespace {
 
@@ -170,18 +169,18 @@ void add_line(World& w, int n, double y, double spacing) {
 TEST_CASE("the closed nets of a string graph", "[attacker]") {
   // A path has no cycle; a ring has one; a ring with a chord (theta graph) has two.
   std::vector<StringLink> path{{0, 1}, {1, 2}, {2, 3}};
-  CHECK(am::string_cycles(path, 4).empty());
+  CHECK(stringnet::string_cycles(path, 4).empty());
   std::vector<StringLink> ring{{0, 1}, {1, 2}, {2, 3}, {0, 3}};
-  auto cycles = am::string_cycles(ring, 4);
+  auto cycles = stringnet::string_cycles(ring, 4);
   REQUIRE(cycles.size() == 1);
   CHECK(cycles[0].size() == 4);
   std::vector<Vec2> square{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
   std::vector<Vec2> poly;
   for (int j : cycles[0]) poly.push_back(square[static_cast<std::size_t>(j)]);
-  CHECK(am::inside_polygon({5, 5}, poly));
-  CHECK_FALSE(am::inside_polygon({15, 5}, poly));
+  CHECK(stringnet::inside_polygon({5, 5}, poly));
+  CHECK_FALSE(stringnet::inside_polygon({15, 5}, poly));
   std::vector<StringLink> theta{{0, 1}, {0, 2}, {0, 3}, {1, 2}, {2, 3}};
-  CHECK(am::string_cycles(theta, 4).size() == 2);
+  CHECK(stringnet::string_cycles(theta, 4).size() == 2);
 }
 
 TEST_CASE("no defenders: the swarm flies to P at ≤ v̄_a and stays one compact swarm", "[attacker]") {
@@ -480,7 +479,7 @@ TEST_CASE("inside a closed net the attackers stay inside and off the strings and
     min_d = std::min(min_d, w.min_string_distance());
     std::vector<Vec2> poly;
     for (const AgentState& d : w.obs.defenders) poly.push_back(d.r);
-    for (const AgentState& at : w.obs.attackers) inside = inside && am::inside_polygon(at.r, poly);
+    for (const AgentState& at : w.obs.attackers) inside = inside && stringnet::inside_polygon(at.r, poly);
   }
   INFO("net velocity (" << v_net.x << ", " << v_net.y << "), min string distance " << min_d);
   CHECK(inside);

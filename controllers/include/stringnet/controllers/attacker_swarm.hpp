@@ -35,24 +35,11 @@
 #include <vector>
 
 #include "stringnet/controllers/controller.hpp"
+#include "stringnet/controllers/net_geometry.hpp"
 #include "stringnet/model/scenario.hpp"
 
 namespace stringnet {
 
-/// The closed nets an attacker can be caught in (exposed for tests).
-namespace attacker_model {
-
-/// The closed nets of a string graph: the fundamental cycles of its spanning forest, each as the
-/// defender ids in cycle order. A point is enclosed by the strings iff it is inside (even-odd) one
-/// of them: every bounded face is a sum (mod 2) of fundamental cycles, so a point inside a face
-/// is inside an odd number of them.
-std::vector<std::vector<int>> string_cycles(const std::vector<StringLink>& strings,
-                                            int num_defenders);
-
-/// Even-odd point-in-polygon test.
-bool inside_polygon(Vec2 p, const std::vector<Vec2>& polygon);
-
-}  // namespace attacker_model
 
 /// The attacker swarm controller. Deterministic (no random numbers); its whole memory is the
 /// split-plan progress and the sub-swarms, copied by clone().

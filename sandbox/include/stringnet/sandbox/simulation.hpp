@@ -130,11 +130,5 @@ class Simulation {
 std::pair<std::unique_ptr<Controller>, std::unique_ptr<Controller>> make_controllers(
     const Scenario& scenario, const std::string& name);
 
-/// The polygons of the Closed-StringNets in a set of strings: each cycle of the string graph
-/// (every member of degree 2), as defender ids in cycle order.
-std::vector<std::vector<int>> closed_nets(const std::vector<StringLink>& strings, int num_defenders);
-
-/// Even-odd point-in-polygon test.
-bool inside_polygon(Vec2 p, const std::vector<Vec2>& polygon);
 
 }  // namespace stringnet

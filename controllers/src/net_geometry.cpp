@@ -1,11 +1,10 @@
-// The closed nets of a string graph, for the attackers' in-net behaviour
-// (controllers/attacker_swarm.hpp).
+// The closed nets of a string graph (controllers/net_geometry.hpp).
 #include <queue>
 #include <utility>
 
-#include "stringnet/controllers/attacker_swarm.hpp"
+#include "stringnet/controllers/net_geometry.hpp"
 
-namespace stringnet::attacker_model {
+namespace stringnet {
 
 std::vector<std::vector<int>> string_cycles(const std::vector<StringLink>& strings,
                                             int num_defenders) {
@@ -69,4 +68,4 @@ bool inside_polygon(Vec2 p, const std::vector<Vec2>& polygon) {
   return inside;
 }
 
-}  // namespace stringnet::attacker_model
+}  // namespace stringnet

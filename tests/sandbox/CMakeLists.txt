@@ -1,0 +1,34 @@
+# Sandbox tests: scenario files, the CLI contract, the loop, whole-scenario outcomes.
+include(${CMAKE_CURRENT_SOURCE_DIR}/scenario_file.cmake OPTIONAL)
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(CHECK_RUN ${PROJECT_SOURCE_DIR}/tools/check_run.py)
+set(SCENARIOS ${PROJECT_SOURCE_DIR}/assets/scenarios)
+set(RUNS ${PROJECT_BINARY_DIR}/test-runs)
+
+stringnet_add_test(test_sandbox
+  SOURCES test_cli.cpp test_simulation.cpp
+  LIBS stringnet::sandbox
+  LABELS sandbox)
+target_compile_definitions(test_sandbox PRIVATE STRINGNET_EXE="$<TARGET_FILE:stringnet>"
+                           STRINGNET_TEST_RUNS="${RUNS}")
+add_dependencies(test_sandbox stringnet)
+
+# Whole scenarios: run, then the independent check of the logs (shared tools/check_run.py),
+# then the scenario's own expectations (check_scenario.py).
+function(stringnet_scenario_test name scenario)
+  cmake_parse_arguments(S "" "TIMEOUT" "RUN_ARGS;CHECK_ARGS;EXPECT_ARGS" ${ARGN})
+  add_test(NAME scenario.${name}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenario_test.py
+            --stringnet $<TARGET_FILE:stringnet> --check-run ${CHECK_RUN}
+            --scenario ${scenario} --out ${RUNS}/${name}
+            --run-args "${S_RUN_ARGS}" --check-args "${S_CHECK_ARGS}" ${S_EXPECT_ARGS})
+  if(NOT S_TIMEOUT)
+    set(S_TIMEOUT 900)
+  endif()
+  set_tests_properties(scenario.${name} PROPERTIES LABELS "scenario;slow" TIMEOUT ${S_TIMEOUT})
+endfunction()
+
+stringnet_scenario_test(plain_minimal ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/minimal.json
+  RUN_ARGS "--controllers plain --t-max 20"
+  EXPECT_ARGS --outcome timeout)

@@ -1,0 +1,174 @@
+#!/usr/bin/env python3
+"""Whole-scenario test: run stringnet, check the logs independently, check the expectations.
+
+usage: scenario_test.py --stringnet EXE --check-run check_run.py --scenario S.json --out DIR
+                        [--run-args "..."] [--check-args "..."] [--outcome herded|breached|timeout]
+                        [--splits "5+13,6+7"] [--nets "5,6,7"] [--closest-safe] [--ratios-below-one]
+                        [--seeds A..B --jitter M]   (a sweep of jittered runs instead of one run)
+Exits 0 when every expectation holds; prints what failed otherwise.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import shlex
+import subprocess
+import sys
+
+
+def run(cmd):
+    print("+", " ".join(shlex.quote(c) for c in cmd), flush=True)
+    return subprocess.run(cmd).returncode
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def final_nets(out_dir):
+    """Closed nets (cycles of the string graph) at the last logged time, with their member ids."""
+    rows = list(csv.DictReader(open(os.path.join(out_dir, "strings.csv"))))
+    if not rows:
+        return []
+    t_last = max(float(r["t"]) for r in rows)
+    adj = {}
+    for r in rows:
+        if abs(float(r["t"]) - t_last) > 1e-9:
+            continue
+        a, b = int(r["a"]), int(r["b"])
+        adj.setdefault(a, []).append(b)
+        adj.setdefault(b, []).append(a)
+    nets, seen = [], set()
+    for s in sorted(adj):
+        if s in seen or len(adj[s]) != 2:
+            continue
+        cyc, prev, cur, ok = [s], s, adj[s][0], True
+        seen.add(s)
+        while cur != s:
+            if len(adj.get(cur, [])) != 2 or cur in seen:
+                ok = False
+                break
+            seen.add(cur)
+            cyc.append(cur)
+            nxt = adj[cur][0] if adj[cur][0] != prev else adj[cur][1]
+            prev, cur = cur, nxt
+        if ok and len(cyc) >= 3:
+            nets.append(cyc)
+    return nets
+
+
+def check_single(args, scenario, out_dir, failures):
+    summary = load(os.path.join(out_dir, "summary.json"))
+    if args.outcome and summary["outcome"] != args.outcome:
+        failures.append(f"outcome {summary['outcome']}, expected {args.outcome}")
+    if summary.get("string_crossings", 0) != 0:
+        failures.append(f"{summary['string_crossings']} string crossings")
+    if summary.get("nonfinite_states", 0) != 0:
+        failures.append("non-finite states")
+    if args.ratios_below_one:
+        for k, v in summary["critical_ratios"].items():
+            if v >= 1.0:
+                failures.append(f"critical ratio {k} = {v:.3f} >= 1")
+    if args.splits:
+        want = [sorted(int(x) for x in s.split("+")) for s in args.splits.split(",")]
+        got = [sorted(s["sizes"]) for s in summary.get("splits", [])]
+        if got != want:
+            failures.append(f"identified splits {got}, expected {want}")
+    if args.nets or args.closest_safe:
+        nets = final_nets(out_dir)
+        sizes = sorted(len(n) for n in nets)
+        if args.nets:
+            want = sorted(int(x) for x in args.nets.split(","))
+            if sizes != want:
+                failures.append(f"closed nets of sizes {sizes} at the end, expected {want}")
+        if args.closest_safe:
+            check_closest_safe(scenario, out_dir, summary, failures)
+    return summary
+
+
+def check_closest_safe(scenario, out_dir, summary, failures):
+    """Each group ends in the safe area closest to where its herding started."""
+    safes = scenario["safe_areas"]
+    rows = list(csv.DictReader(open(os.path.join(out_dir, "trajectory.csv"))))
+    start, end = {}, {}
+    for r in rows:
+        if r["team"] != "defender" or r["phase"] not in ("herding", "done"):
+            continue
+        g = int(r["group"])
+        t = float(r["t"])
+        p = (float(r["x"]), float(r["y"]))
+        start.setdefault(g, {}).setdefault(t, []).append(p)
+        end.setdefault(g, {})[t] = end.get(g, {}).get(t, []) + [p]
+    for g in start:
+        t0 = min(start[g])
+        t1 = max(end[g])
+        c0 = centroid(start[g][t0])
+        c1 = centroid(end[g][t1])
+        near = min(range(len(safes)), key=lambda m: dist(c0, safes[m]["center"]))
+        if dist(c1, safes[near]["center"]) > safes[near]["radius"]:
+            failures.append(f"group {g} did not end in its closest safe area S{near + 1}")
+
+
+def centroid(ps):
+    return (sum(p[0] for p in ps) / len(ps), sum(p[1] for p in ps) / len(ps))
+
+
+def dist(a, b):
+    return math.hypot(a[0] - b[0], a[1] - b[1])
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--stringnet", required=True)
+    ap.add_argument("--check-run", required=True)
+    ap.add_argument("--scenario", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--run-args", default="")
+    ap.add_argument("--check-args", default="")
+    ap.add_argument("--outcome")
+    ap.add_argument("--splits")
+    ap.add_argument("--nets")
+    ap.add_argument("--closest-safe", action="store_true")
+    ap.add_argument("--ratios-below-one", action="store_true")
+    ap.add_argument("--seeds")
+    ap.add_argument("--jitter", type=float, default=0.0)
+    args = ap.parse_args()
+    scenario = load(args.scenario)
+    failures = []
+    if args.seeds:
+        # A sweep of jittered runs: every run must meet the single-run expectations.
+        cmd = [args.stringnet, "sweep", args.scenario, "--seeds", args.seeds, "--jobs", "2",
+               "--keep-runs", "--out", args.out,
+               "--set", f"attackers.position_jitter={args.jitter}",
+               "--set", f"defenders.position_jitter={args.jitter}"] + shlex.split(args.run_args)
+        if run(cmd) != 0:
+            failures.append("sweep failed")
+        runs_dir = os.path.join(args.out, "runs")
+        for d in sorted(os.listdir(runs_dir)) if os.path.isdir(runs_dir) else []:
+            rd = os.path.join(runs_dir, d)
+            doc = load(os.path.join(rd, "scenario.json"))
+            if run([sys.executable, args.check_run, os.path.join(rd, "scenario.json"), rd]
+                   + shlex.split(args.check_args)) != 0:
+                failures.append(f"{d}: check_run failed")
+            f = []
+            check_single(args, doc, rd, f)
+            failures += [f"{d}: {x}" for x in f]
+    else:
+        cmd = [args.stringnet, "run", args.scenario, "--out", args.out, "--quiet"] + shlex.split(args.run_args)
+        if run(cmd) != 0:
+            failures.append("run failed")
+        else:
+            if run([sys.executable, args.check_run, args.scenario, args.out] + shlex.split(args.check_args)) != 0:
+                failures.append("check_run failed")
+            check_single(args, scenario, args.out, failures)
+    if failures:
+        print("FAILED:\n  " + "\n  ".join(failures))
+        return 1
+    print("scenario expectations hold")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

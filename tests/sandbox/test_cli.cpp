@@ -1,0 +1,130 @@
+// The command-line contract (SPEC "The command line"): exit codes 0/1/2, messages that name the
+// file and the field, no output folder on bad input.
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run_cli(const std::string& args) {
+  const std::string cmd = std::string(STRINGNET_EXE) + " " + args + " 2>&1";
+  Result r;
+  std::FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int raw = pclose(p);
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return r;
+}
+
+const std::string kFixture = std::string(STRINGNET_SOURCE_DIR) + "/tests/sandbox/fixtures/minimal.json";
+
+nlohmann::json fixture() {
+  std::ifstream in(kFixture);
+  return nlohmann::json::parse(in);
+}
+
+std::string write_temp(const std::string& name, const nlohmann::json& doc) {
+  const fs::path dir = fs::path(STRINGNET_TEST_RUNS) / "cli";
+  fs::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream(path) << doc.dump(2);
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("help and version exit 0", "[cli]") {
+  CHECK(run_cli("--help").status == 0);
+  CHECK(run_cli("run --help").status == 0);
+  CHECK(run_cli("sweep --help").status == 0);
+  const Result v = run_cli("--version");
+  CHECK(v.status == 0);
+  CHECK(v.output.find("stringnet") != std::string::npos);
+}
+
+TEST_CASE("usage errors are bad input (exit 2)", "[cli]") {
+  CHECK(run_cli("").status == 2);
+  CHECK(run_cli("frobnicate").status == 2);
+  CHECK(run_cli("run").status == 2);
+  CHECK(run_cli("run " + kFixture + " --no-such-flag").status == 2);
+  const Result missing = run_cli("run /no/such/file.json");
+  CHECK(missing.status == 2);
+  CHECK(missing.output.find("/no/such/file.json") != std::string::npos);
+  CHECK(run_cli("run " + kFixture + " --render --no-render").status == 2);
+  CHECK(run_cli("sweep " + kFixture + " --seeds 5..2 --out " + STRINGNET_TEST_RUNS + "/cli/sw").status == 2);
+}
+
+TEST_CASE("validate accepts the fixture and the shipped scenarios", "[cli]") {
+  CHECK(run_cli("validate " + kFixture).status == 0);
+  for (const char* s : {"paper_18v18", "reference_8v6"})
+    CHECK(run_cli("validate " + std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/" + s + ".json")
+              .status == 0);
+}
+
+TEST_CASE("a scenario without a required key is bad input naming the key", "[cli]") {
+  for (const char* key : {"name", "seed", "time", "world", "protected_area", "safe_areas",
+                          "attackers", "defenders", "strings", "herding"}) {
+    nlohmann::json doc = fixture();
+    doc.erase(key);
+    const std::string path = write_temp(std::string("no_") + key + ".json", doc);
+    const Result r = run_cli("validate " + path);
+    INFO(r.output);
+    CHECK(r.status == 2);
+    CHECK(r.output.find(key) != std::string::npos);
+    CHECK(r.output.find(path) != std::string::npos);
+  }
+  nlohmann::json doc = fixture();
+  doc["strings"].erase("max_length");
+  const Result r = run_cli("validate " + write_temp("no_max_length.json", doc));
+  CHECK(r.status == 2);
+  CHECK(r.output.find("strings.max_length") != std::string::npos);
+}
+
+TEST_CASE("bad input writes no output folder", "[cli]") {
+  nlohmann::json doc = fixture();
+  doc["time"]["dt"] = -0.01;
+  const std::string path = write_temp("negative_dt.json", doc);
+  const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "negative_dt_out";
+  fs::remove_all(out);
+  const Result r = run_cli("run " + path + " --out " + out.string());
+  CHECK(r.status == 2);
+  CHECK(r.output.find("time.dt") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+  CHECK(run_cli("run " + kFixture + " --width 641 --height 360 --out " + out.string()).status == 2);
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("run writes every output and a summary that says what happened", "[cli]") {
+  const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "plain_run";
+  fs::remove_all(out);
+  const Result r = run_cli("run " + kFixture + " --controllers plain --t-max 5 --quiet --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  for (const char* f : {"summary.json", "trajectory.csv", "strings.csv", "events.jsonl",
+                        "manifest.json", "scenario.json"})
+    CHECK(fs::exists(out / f));
+  std::ifstream in(out / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  CHECK(s["outcome"] == "timeout");
+  CHECK(s["sim_time_s"].get<double>() == Approx(5.0).margin(1e-6));
+  CHECK(s["string_crossings"] == 0);
+  std::ifstream tr(out / "trajectory.csv");
+  std::string header;
+  std::getline(tr, header);
+  CHECK(header == "t,id,team,x,y,vx,vy,ux,uy,group,phase");
+}

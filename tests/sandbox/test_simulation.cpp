@@ -1,0 +1,82 @@
+// The step loop: determinism, the geometry of closed nets, the attach rule, the invariants.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "stringnet/sandbox/run.hpp"
+#include "stringnet/sandbox/scenario_file.hpp"
+#include "stringnet/sandbox/simulation.hpp"
+#include "stringnet/controllers/net_geometry.hpp"
+
+using namespace stringnet;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kFixture = std::string(STRINGNET_SOURCE_DIR) + "/tests/sandbox/fixtures/minimal.json";
+const std::string kPaper = std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/paper_18v18.json";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("closed nets are the cycles of the string graph", "[sandbox]") {
+  // 0-1-2-0 is a triangle; 3-4-5 is an open line; 6-7-8-9-6 a square.
+  std::vector<StringLink> s = {make_link(0, 1), make_link(1, 2), make_link(2, 0), make_link(3, 4),
+                               make_link(4, 5), make_link(6, 7), make_link(7, 8), make_link(8, 9),
+                               make_link(9, 6)};
+  const auto nets = string_cycles(s, 10);
+  REQUIRE(nets.size() == 2);
+  CHECK(nets[0].size() == 3);
+  CHECK(nets[1].size() == 4);
+  CHECK(string_cycles({make_link(0, 1), make_link(1, 2)}, 3).empty());
+}
+
+TEST_CASE("the same scenario and seed give the same state, step for step", "[sandbox][determinism]") {
+  const Scenario sc = load_scenario_file(kPaper);
+  Simulation a(sc), b(sc);
+  for (int k = 0; k < 1500; ++k) {
+    a.tick();
+    b.tick();
+  }
+  CHECK(a.state_hash() == b.state_hash());
+  CHECK(a.snapshot().strings == b.snapshot().strings);
+  Scenario other = sc;
+  other.seed = sc.seed + 1;
+  other.attackers.position_jitter = 1.0;
+  Simulation c(other);
+  for (int k = 0; k < 1500; ++k) c.tick();
+  CHECK(c.state_hash() != a.state_hash());
+}
+
+TEST_CASE("two runs write bit-identical logs", "[sandbox][determinism]") {
+  Scenario sc = load_scenario_file(kPaper);
+  sc.t_max = 60.0;
+  std::ifstream in(kPaper);
+  const auto doc = nlohmann::json::parse(in);
+  const fs::path root = fs::path(STRINGNET_TEST_RUNS) / "determinism";
+  for (const char* d : {"a", "b"}) {
+    RunOptions opt;
+    opt.out_dir = (root / d).string();
+    opt.quiet = true;
+    run_scenario(sc, doc, opt);
+  }
+  for (const char* f : {"trajectory.csv", "strings.csv", "events.jsonl"})
+    CHECK(slurp(root / "a" / f) == slurp(root / "b" / f));
+}
+
+TEST_CASE("strings attach only within the attach distance", "[sandbox]") {
+  Scenario sc = load_scenario_file(kFixture);
+  Simulation sim(sc, nullptr, nullptr);
+  const auto& d = sim.observation().defenders;
+  for (int a = 0; a < sc.num_defenders(); ++a)
+    for (int b = a + 1; b < sc.num_defenders(); ++b)
+      CHECK(sim.may_attach(a, b) == (distance(d[a].r, d[b].r) <= sc.attach_distance()));
+}
