@@ -7,11 +7,16 @@
 #include "stringnet/controllers/versions.hpp"
 #include "stringnet/model/random.hpp"
 #include "stringnet/physics/world.hpp"
+#include "stringnet/render/frame_sink.hpp"
 #include "stringnet/sandbox/recorder.hpp"
 
 namespace stringnet {
 
 namespace {
+
+/// Playback rate of video.mp4: frames are taken every 1/fps simulated seconds, so the video runs
+/// at kVideoFps/fps times real time.
+constexpr double kVideoFps = 30.0;
 
 double round_to(double x, double q) { return std::round(x / q) * q; }
 
@@ -86,6 +91,24 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc, cons
   Simulation sim(scenario, std::move(attackers), std::move(defenders));
   std::unique_ptr<Recorder> rec;
   if (!options.out_dir.empty()) rec = std::make_unique<Recorder>(options.out_dir, doc);
+  std::unique_ptr<render::FrameSink> frames;
+  if (options.render && !options.out_dir.empty()) {
+    frames = std::make_unique<render::FrameSink>(options.out_dir, scenario, options.width,
+                                                 options.height);
+    if (!frames->enabled() && !options.quiet)
+      std::fprintf(stderr, "stringnet: built without OSMesa (STRINGNET_RENDER=OFF): no frames\n");
+  }
+  // A frame every 1/fps simulated seconds, the first at t = 0 (ticks are counted, not
+  // accumulated, so the frame times do not drift).
+  const double frame_dt = 1.0 / options.fps;
+  std::int64_t frames_added = 0;
+  auto maybe_frame = [&] {
+    if (!frames) return;
+    if (sim.time() + 0.5 * scenario.dt >= frames_added * frame_dt || sim.finished()) {
+      frames->add(sim.snapshot());
+      ++frames_added;
+    }
+  };
 
   nlohmann::json split_events = nlohmann::json::object();
   nlohmann::json summary_events;
@@ -95,6 +118,7 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc, cons
 
   const int log_every = std::max(1, scenario.log_every);
   if (rec) rec->log_state(sim.snapshot());
+  maybe_frame();
   double next_progress = 0.0;
   while (!sim.finished()) {
     sim.tick();
@@ -103,6 +127,7 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc, cons
       rec->log_events(sim.tick_events());
       if (sim.steps() % log_every == 0 || sim.finished()) rec->log_state(sim.snapshot());
     }
+    maybe_frame();
     if (!options.quiet && sim.time() >= next_progress) {
       std::fprintf(stderr, "\r%s: t = %7.1f s  breached %d  herded %d/%d", scenario.name.c_str(),
                    sim.time(), sim.figures().breached, sim.figures().herded, scenario.num_attackers());
@@ -133,12 +158,24 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc, cons
                  p.observe, p.perceive, p.allocate, p.control, p.act, p.step, p.record, p.total(),
                  wall_s);
   }
+  std::string renderer = "none";
+  if (frames) {
+    const render::FrameStats fs = frames->finish();
+    renderer = frames->renderer();
+    result.summary["render"] = {{"frames", fs.frames}, {"width", fs.width}, {"height", fs.height},
+                                {"fps", fs.fps}};
+    if (frames->enabled()) {
+      const render::VideoResult v = render::encode_video(options.out_dir, kVideoFps);
+      result.summary["render"]["video"] = v.encoded ? "video.mp4" : "";
+      if (!v.encoded && !options.quiet) std::fprintf(stderr, "stringnet: no video: %s\n", v.message.c_str());
+    }
+  }
   if (rec) {
     nlohmann::json manifest;
     manifest["project"] = {{"name", "stringnet"}, {"version", STRINGNET_VERSION}};
     manifest["box2d"] = physics::box2d_version();
     manifest["glpk"] = glpk_version();
-    manifest["renderer"] = options.render ? "osmesa" : "none";
+    manifest["renderer"] = renderer;
     manifest["scenario"] = {{"name", scenario.name}, {"file", scenario.source_path},
                             {"hash_fnv1a64", hash_hex(doc.dump())}};
     manifest["seed"] = scenario.seed;

@@ -22,7 +22,7 @@ function(stringnet_scenario_test name scenario)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenario_test.py
             --stringnet $<TARGET_FILE:stringnet> --check-run ${CHECK_RUN}
             --scenario ${scenario} --out ${RUNS}/${name}
-            --run-args "${S_RUN_ARGS}" --check-args "${S_CHECK_ARGS}" ${S_EXPECT_ARGS})
+            "--run-args=${S_RUN_ARGS}" "--check-args=${S_CHECK_ARGS}" ${S_EXPECT_ARGS})
   if(NOT S_TIMEOUT)
     set(S_TIMEOUT 900)
   endif()
@@ -32,3 +32,18 @@ endfunction()
 stringnet_scenario_test(plain_minimal ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/minimal.json
   RUN_ARGS "--controllers plain --t-max 20"
   EXPECT_ARGS --outcome timeout)
+
+# The authors' code configuration (8 attackers, 6 defenders): herded, every invariant kept.
+stringnet_scenario_test(reference_8v6 ${SCENARIOS}/reference_8v6.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --nets 6)
+# ... and with 20 random jitters of the initial positions (20 m, both teams).
+stringnet_scenario_test(reference_8v6_jitter ${SCENARIOS}/reference_8v6.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --seeds 1..20 --jitter 20
+  TIMEOUT 1800)
+# The seed paper's run (CDC 2020 §V): two identified splits (5 + 13, then 6 + 7), three closed
+# nets of 5, 6 and 7 defenders, each herded to its closest safe area, nobody in P, no crossing.
+stringnet_scenario_test(paper_18v18 ${SCENARIOS}/paper_18v18.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --splits 5+13,6+7 --nets 5,6,7 --closest-safe)

@@ -73,7 +73,7 @@ def check_single(args, scenario, out_dir, failures):
                 failures.append(f"critical ratio {k} = {v:.3f} >= 1")
     if args.splits:
         want = [sorted(int(x) for x in s.split("+")) for s in args.splits.split(",")]
-        got = [sorted(s["sizes"]) for s in summary.get("splits", [])]
+        got = [sorted(c["size"] for c in s["children"]) for s in summary.get("splits", [])]
         if got != want:
             failures.append(f"identified splits {got}, expected {want}")
     if args.nets or args.closest_safe:
