@@ -42,10 +42,10 @@ nlohmann::json summary_of(const Simulation& sim, double wall_s) {
   s["max_control"] = {{"attacker", f.max_u_attacker}, {"defender", f.max_u_defender}};
   s["nonfinite_states"] = f.nonfinite_states;
   s["attach_rejected"] = f.attach_rejected;
-  // Per group: the time each phase started.
+  // Per group: the phases it went through, in order, with the time each started.
   nlohmann::json groups = nlohmann::json::object();
   for (const PhaseMark& m : sim.phase_marks())
-    groups[std::to_string(m.group)][phase_name(m.phase)] = round_to(m.t, 1e-3);
+    groups[std::to_string(m.group)].push_back({{"phase", phase_name(m.phase)}, {"t", round_to(m.t, 1e-3)}});
   s["phase_timeline"] = groups;
   s["splits"] = nlohmann::json::array();
   s["attacker_splits"] = nlohmann::json::array();
