@@ -43,7 +43,9 @@ stringnet_scenario_test(reference_8v6_jitter ${SCENARIOS}/reference_8v6.json
   EXPECT_ARGS --outcome herded --ratios-below-one --seeds 1..20 --jitter 20
   TIMEOUT 1800)
 # The seed paper's run (CDC 2020 §V): two identified splits (5 + 13, then 6 + 7), three closed
-# nets of 5, 6 and 7 defenders, each herded to its closest safe area, nobody in P, no crossing.
+# nets of 5, 6 and 7 defenders, each herded to its closest safe area (the 5 to S2, the 6 and the
+# 7 to S1, as in the paper's Fig. 3), nobody in P, no crossing.
 stringnet_scenario_test(paper_18v18 ${SCENARIOS}/paper_18v18.json
   CHECK_ARGS "--require-herded"
-  EXPECT_ARGS --outcome herded --ratios-below-one --splits 5+13,6+7 --nets 5,6,7 --closest-safe)
+  EXPECT_ARGS --outcome herded --ratios-below-one --splits 5+13,6+7 --nets 5,6,7 --closest-safe
+              --safe-by-size 5:2,6:1,7:1)

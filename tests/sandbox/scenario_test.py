@@ -85,6 +85,8 @@ def check_single(args, scenario, out_dir, failures):
                 failures.append(f"closed nets of sizes {sizes} at the end, expected {want}")
         if args.closest_safe:
             check_closest_safe(scenario, out_dir, summary, failures)
+        if args.safe_by_size:
+            check_safe_by_size(scenario, out_dir, nets, args.safe_by_size, failures)
     return summary
 
 
@@ -111,6 +113,23 @@ def check_closest_safe(scenario, out_dir, summary, failures):
             failures.append(f"group {g} did not end in its closest safe area S{near + 1}")
 
 
+def check_safe_by_size(scenario, out_dir, nets, spec, failures):
+    """The closed net of each size ends inside the named safe area (1-based)."""
+    rows = list(csv.DictReader(open(os.path.join(out_dir, "trajectory.csv"))))
+    t_last = max(float(r["t"]) for r in rows)
+    pos = {int(r["id"]): (float(r["x"]), float(r["y"])) for r in rows
+           if r["team"] == "defender" and abs(float(r["t"]) - t_last) < 1e-9}
+    want = dict((int(a), int(b)) for a, b in (x.split(":") for x in spec.split(",")))
+    for net in nets:
+        m = want.get(len(net))
+        if m is None:
+            continue
+        c = centroid([pos[j] for j in net])
+        safe = scenario["safe_areas"][m - 1]
+        if dist(c, safe["center"]) > safe["radius"]:
+            failures.append(f"the net of {len(net)} ended at ({c[0]:.0f}, {c[1]:.0f}), not in S{m}")
+
+
 def centroid(ps):
     return (sum(p[0] for p in ps) / len(ps), sum(p[1] for p in ps) / len(ps))
 
@@ -132,6 +151,7 @@ def main():
     ap.add_argument("--nets")
     ap.add_argument("--closest-safe", action="store_true")
     ap.add_argument("--ratios-below-one", action="store_true")
+    ap.add_argument("--safe-by-size", help='e.g. "5:2,6:1,7:1": the net of 5 ends in S2, ...')
     ap.add_argument("--seeds")
     ap.add_argument("--jitter", type=float, default=0.0)
     args = ap.parse_args()
