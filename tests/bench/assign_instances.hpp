@@ -51,10 +51,10 @@ inline std::vector<int> random_sizes(int total, int num_swarms, int min_size, st
 }
 
 /// N_d defenders on the line y = 0 at spacing `spacing` (0.95 R̄_s with R̄_s = 10 m), centred on
-/// x = 0, and K swarm centres uniform in x ∈ [−1.2 L, 1.2 L], y ∈ [0.2 L, 1.2 L] (L the half
-/// length of the line), with random sizes ≥ min_size summing to N_d.
+/// x = 0, and K swarm centres uniform in x ∈ [−spread·L, spread·L], y ∈ [0.2 L, 1.2 L] (L the
+/// half length of the line), with random sizes ≥ min_size summing to N_d.
 inline AssignmentProblem random_instance(int num_defenders, int num_swarms, std::uint64_t seed,
-                                         int min_size = 3, double spacing = 9.5) {
+                                         int min_size = 3, double spread = 1.2, double spacing = 9.5) {
   std::mt19937_64 rng(seed);
   AssignmentProblem p;
   const double half = 0.5 * (num_defenders - 1) * spacing;
@@ -62,7 +62,7 @@ inline AssignmentProblem random_instance(int num_defenders, int num_swarms, std:
   const double l = std::max(half, spacing);
   for (int size : random_sizes(num_defenders, num_swarms, min_size, rng)) {
     AssignmentProblem::Swarm s;
-    s.center = {(2.4 * uniform01(rng) - 1.2) * l, (0.2 + uniform01(rng)) * l};
+    s.center = {spread * (2.0 * uniform01(rng) - 1.0) * l, (0.2 + uniform01(rng)) * l};
     s.size = size;
     p.swarms.push_back(s);
   }
