@@ -16,8 +16,10 @@
 // Memory is O(n): the points are sorted by cell (a counting sort when the occupied bounding box
 // has O(n) cells, a comparison sort otherwise), and no neighbour list is ever stored:
 //   1. core pass: count neighbours per point, stopping at m_pts (dense points stop early);
-//   2. union-find over core–core neighbour pairs, each unordered pair of cells visited once, and a
-//      pair of cells skipped when all its core points already share one root;
+//   2. union-find over core–core neighbour pairs: first within each cell (stopping once the
+//      cell's core points are one set), then between neighbouring cells, each unordered pair of
+//      cells once; two cells that are each one set need a single neighbour pair (or none, when
+//      they already share a root), so dense regions cost O(1) per pair of cells;
 //   3. border pass: each non-core point scans its 3×3 block for its lowest-index core neighbour;
 //   4. labels: clusters numbered in order of their smallest member index.
 #include "stringnet/controllers/dbscan.hpp"
