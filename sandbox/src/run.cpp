@@ -89,6 +89,7 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc, cons
     if (!defenders) defenders = std::move(made.second);
   }
   Simulation sim(scenario, std::move(attackers), std::move(defenders));
+  sim.set_profiling(options.profile);
   std::unique_ptr<Recorder> rec;
   if (!options.out_dir.empty()) rec = std::make_unique<Recorder>(options.out_dir, doc);
   std::unique_ptr<render::FrameSink> frames;
@@ -148,11 +149,11 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc, cons
   for (const char* k : {"splits", "attacker_splits", "assignments"})
     result.summary[k] = summary_events[k];
   const StageProfile& p = sim.profile();
-  result.summary["profile_s"] = {{"observe", p.observe}, {"perceive", p.perceive},
-                                 {"allocate", p.allocate}, {"control", p.control},
-                                 {"act", p.act},         {"step", p.step},
-                                 {"record", p.record}};
   if (options.profile) {
+    result.summary["profile_s"] = {{"observe", p.observe}, {"perceive", p.perceive},
+                                   {"allocate", p.allocate}, {"control", p.control},
+                                   {"act", p.act},         {"step", p.step},
+                                   {"record", p.record}};
     std::fprintf(stderr, "profile [s]: observe %.3f perceive %.3f allocate %.3f control %.3f act %.3f "
                  "step %.3f record %.3f (total %.3f, wall %.3f)\n",
                  p.observe, p.perceive, p.allocate, p.control, p.act, p.step, p.record, p.total(),

@@ -230,19 +230,19 @@ void Simulation::check_invariants(const Observation& before) {
     figures_.max_u_defender =
         std::max(figures_.max_u_defender, norm(world_.control(first_defender_ + j)));
   }
-  // Critical distance ratios (contact distance / smallest distance).
+  // Critical distance ratios (contact distance / smallest distance), from squared distances.
+  double dd2 = 1e300, da2 = 1e300, aa2 = 1e300;
   for (int j = 0; j < nd; ++j) {
-    for (int k = j + 1; k < nd; ++k)
-      figures_.ratio_dd = std::max(figures_.ratio_dd,
-                                   2 * rd / distance(obs_.defenders[j].r, obs_.defenders[k].r));
-    for (int i = 0; i < na; ++i)
-      figures_.ratio_da = std::max(figures_.ratio_da,
-                                   (ra + rd) / distance(obs_.defenders[j].r, obs_.attackers[i].r));
+    const Vec2 rj = obs_.defenders[j].r;
+    for (int k = j + 1; k < nd; ++k) dd2 = std::min(dd2, norm2(rj - obs_.defenders[k].r));
+    for (int i = 0; i < na; ++i) da2 = std::min(da2, norm2(rj - obs_.attackers[i].r));
   }
   for (int i = 0; i < na; ++i)
     for (int k = i + 1; k < na; ++k)
-      figures_.ratio_aa = std::max(figures_.ratio_aa,
-                                   2 * ra / distance(obs_.attackers[i].r, obs_.attackers[k].r));
+      aa2 = std::min(aa2, norm2(obs_.attackers[i].r - obs_.attackers[k].r));
+  figures_.ratio_dd = std::max(figures_.ratio_dd, 2 * rd / std::sqrt(dd2));
+  figures_.ratio_da = std::max(figures_.ratio_da, (ra + rd) / std::sqrt(da2));
+  figures_.ratio_aa = std::max(figures_.ratio_aa, 2 * ra / std::sqrt(aa2));
   // Strings: longest chord, and crossings: an attacker that changes side of a string present
   // before and after the step, inside its span at both times (as tools/check_run.py judges).
   // A rope bends, so its chord is no barrier line: rope runs are judged by breaches alone.
@@ -317,31 +317,29 @@ void Simulation::record() {
 void Simulation::tick() {
   if (finished()) return;
   tick_events_.clear();
-  auto t0 = Clock::now();
-  perceive();
-  profile_.perceive += seconds_since(t0);
-  t0 = Clock::now();
-  allocate();
-  profile_.allocate += seconds_since(t0);
-  t0 = Clock::now();
-  control();
-  profile_.control += seconds_since(t0);
-  t0 = Clock::now();
-  act();
-  profile_.act += seconds_since(t0);
-  t0 = Clock::now();
-  const Observation before = obs_;
-  step();
-  ++steps_;
-  profile_.step += seconds_since(t0);
-  t0 = Clock::now();
-  observe();
-  profile_.observe += seconds_since(t0);
-  t0 = Clock::now();
-  check_invariants(before);
-  decide_outcome();
-  record();
-  profile_.record += seconds_since(t0);
+  // Each stage timed into the profile when profiling is on (clock reads cost ~10% of a small
+  // scenario's tick on this machine kind, so they are off by default).
+  auto stage = [this](double& acc, auto&& body) {
+    if (!profiling_) return body();
+    const auto t0 = Clock::now();
+    body();
+    acc += seconds_since(t0);
+  };
+  stage(profile_.perceive, [&] { perceive(); });
+  stage(profile_.allocate, [&] { allocate(); });
+  stage(profile_.control, [&] { control(); });
+  stage(profile_.act, [&] { act(); });
+  before_ = obs_;
+  stage(profile_.step, [&] {
+    step();
+    ++steps_;
+  });
+  stage(profile_.observe, [&] { observe(); });
+  stage(profile_.record, [&] {
+    check_invariants(before_);
+    decide_outcome();
+    record();
+  });
 }
 
 void Simulation::run_to_end() {

@@ -27,13 +27,15 @@ int main(int argc, char** argv) {
     for (int rep = 0; rep < 3; ++rep) {
       const auto t0 = std::chrono::steady_clock::now();
       stringnet::Simulation sim(sc);
+      sim.set_profiling(rep == 0);  // the first run gives the profile, the others the time
       sim.run_to_end();
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (wall < best) {
-        best = wall;
+      if (rep == 0) {
         prof = sim.profile();
         t_end = sim.time();
         outcome = stringnet::outcome_name(sim.outcome());
+      } else {
+        best = std::min(best, wall);
       }
     }
     std::printf("%-16s %8s %10.1f %10.3f %8.0fx  %.3f/%.3f/%.3f/%.3f/%.3f/%.3f\n", sc.name.c_str(),

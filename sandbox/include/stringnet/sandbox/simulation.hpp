@@ -79,6 +79,8 @@ class Simulation {
   const Commands& commands() const { return cmd_; }
   const RunFigures& figures() const { return figures_; }
   const StageProfile& profile() const { return profile_; }
+  /// Times every stage of every tick into profile() (off by default: clock reads are not free).
+  void set_profiling(bool on) { profiling_ = on; }
   const std::vector<PhaseMark>& phase_marks() const { return phase_marks_; }
   /// Events raised during the last tick (phase, split, assignment, strings, breach, herded).
   const EventLog& tick_events() const { return tick_events_; }
@@ -113,7 +115,9 @@ class Simulation {
   int first_defender_ = 0;        // World id of defender 0 (attackers come first)
   std::map<StringLink, int> string_ids_;  // attached strings → World string id
   Observation obs_;
+  Observation before_;  // the observation before the step (for the crossing check)
   Commands cmd_;
+  bool profiling_ = false;
   std::vector<bool> breached_;
   std::vector<bool> herded_;
   std::vector<bool> crossed_;

@@ -27,7 +27,9 @@ constexpr Vec2 operator*(double s, Vec2 v) { return {s * v.x, s * v.y}; }
 constexpr double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 /// z-component of the 3-D cross product a × b.
 constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+// sqrt(x² + y²), not std::hypot: hypot guards against overflow at ~5x the cost, and no quantity
+// here comes near 1e154.
+inline double norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 constexpr double norm2(Vec2 a) { return a.x * a.x + a.y * a.y; }
 inline double distance(Vec2 a, Vec2 b) { return norm(a - b); }
 /// Unit vector of a, or zero when a is (numerically) zero.
