@@ -47,15 +47,17 @@ Vec2 brake(const AgentState& s, double drag, double u_max) {
   return saturate(drag * norm(s.v) * s.v - 2.0 * s.v, u_max);
 }
 
-/// R_d per swarm [C20 §IV-B]: |A_k| defenders when the counts match (C20 assumes N_d = N_a);
-/// otherwise proportional to |A_k| by largest remainders, with at least 3 per swarm (a closed
-/// net needs 3). Requires 3·K ≤ m.
-std::vector<int> allocate_defenders(int m, const std::vector<int>& sizes) {
+}  // namespace
+
+// --- allocation helpers ----------------------------------------------------------------
+
+std::vector<int> defenders_per_swarm(int m, const std::vector<int>& sizes) {
   const int K = static_cast<int>(sizes.size());
+  assert(3 * K <= m || K <= 1);
   int N = 0;
   for (int n : sizes) N += n;
+  if (N == m) return sizes;  // R_d(|A_k|) = |A_k| [C20 §IV-B]
   std::vector<int> R(K);
-  if (N == m) return sizes;
   std::vector<double> target(K);
   for (int k = 0; k < K; ++k) {
     target[k] = static_cast<double>(m) * sizes[k] / std::max(N, 1);
@@ -81,7 +83,43 @@ std::vector<int> allocate_defenders(int m, const std::vector<int>& sizes) {
   return R;
 }
 
-}  // namespace
+AssignmentChain solve_with_fallback(const AssignmentProblem& problem, AssignmentSolverKind first,
+                                    int leaf_swarms, Budget budget, Vec2 line_axis) {
+  const std::vector<AssignmentSolverKind> order{AssignmentSolverKind::milp,
+                                                AssignmentSolverKind::exact,
+                                                AssignmentSolverKind::hierarchical};
+  std::size_t c = 0;
+  while (c < order.size() && order[c] != first) ++c;
+  AssignmentChain out;
+  for (; c < order.size(); ++c) {
+    std::unique_ptr<AssignmentSolver> s = make_assignment_solver(order[c], leaf_swarms);
+    const AssignmentSolver::Outcome o = s->solve(problem, budget);
+    if ((o.status == SolveStatus::optimal || o.status == SolveStatus::feasible) &&
+        is_feasible(problem, o.result.swarm_of_defender)) {
+      out.result = o.result;
+      out.solver = solver_kind_name(order[c]);
+      out.status = status_name(o.status);
+      return out;
+    }
+    out.failures.push_back({solver_kind_name(order[c]), status_name(o.status),
+                            o.message.empty() ? std::string("infeasible result") : o.message});
+  }
+  // Last resort: contiguous runs in the order the swarms appear along the line.
+  const int K = static_cast<int>(problem.swarms.size());
+  std::vector<int> by_angle(K);
+  for (int k = 0; k < K; ++k) by_angle[k] = k;
+  auto key = [&](int k) {
+    const double d = dot(problem.swarms[k].center, line_axis);
+    return std::isfinite(d) ? d : -std::numeric_limits<double>::infinity();
+  };
+  std::stable_sort(by_angle.begin(), by_angle.end(), [&](int a, int b) { return key(a) > key(b); });
+  for (int k : by_angle)
+    for (int r = 0; r < problem.swarms[k].size; ++r) out.result.swarm_of_defender.push_back(k);
+  out.result.cost = assignment_cost(problem, out.result.swarm_of_defender);
+  out.solver = "angle_order";
+  out.status = "feasible";
+  return out;
+}
 
 // --- construction ---------------------------------------------------------------------------
 
@@ -245,55 +283,22 @@ bool DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarm_ids
   }
   std::vector<int> sizes;
   for (int id : swarm_ids) sizes.push_back(tracker_.find(id)->size());
-  const std::vector<int> R = allocate_defenders(m, sizes);
+  const std::vector<int> R = defenders_per_swarm(m, sizes);
 
   AssignmentProblem problem;
   for (int j : parent.members) problem.defenders.push_back(obs.defenders[j].r);
   for (std::size_t k = 0; k < swarm_ids.size(); ++k)
     problem.swarms.push_back({tracker_.find(swarm_ids[k])->center, R[k]});
 
-  // The scenario's solver first, then the ones below it: milp → exact → hierarchical → a
-  // contiguous split in angle order (always feasible).
-  const std::vector<AssignmentSolverKind> chain{AssignmentSolverKind::milp,
-                                                AssignmentSolverKind::exact,
-                                                AssignmentSolverKind::hierarchical};
-  std::size_t first = 0;
-  while (first < chain.size() && chain[first] != p_.h.assignment) ++first;
-  AssignmentResult result;
-  std::string solver = "angle_order";
-  std::string status = "feasible";
-  bool solved = false;
-  for (std::size_t c = first; c < chain.size() && !solved; ++c) {
-    std::unique_ptr<AssignmentSolver> s = make_assignment_solver(chain[c], p_.h.leaf_swarms);
-    const AssignmentSolver::Outcome out = s->solve(problem, Budget{p_.h.assignment_budget_s});
-    const bool ok = (out.status == SolveStatus::optimal || out.status == SolveStatus::feasible) &&
-                    is_feasible(problem, out.result.swarm_of_defender);
-    if (ok) {
-      result = out.result;
-      solver = solver_kind_name(chain[c]);
-      status = status_name(out.status);
-      solved = true;
-    } else {
-      event(obs.t, "solver_fallback",
-            {{"solver", solver_kind_name(chain[c])},
-             {"status", status_name(out.status)},
-             {"why", out.message.empty() ? std::string("infeasible result") : out.message}});
-    }
-  }
-  if (!solved) {
-    // Contiguous runs in the order the swarms appear along the line: sort by the projection of
-    // their centres on the line axis ô(φ + π/2) (slot 1 is on the + side).
-    const Vec2 axis = heading(parent.phi + pi / 2);
-    std::vector<int> order(swarm_ids.size());
-    for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<int>(k);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return dot(problem.swarms[a].center, axis) > dot(problem.swarms[b].center, axis);
-    });
-    result.swarm_of_defender.clear();
-    for (int k : order)
-      for (int r = 0; r < R[k]; ++r) result.swarm_of_defender.push_back(k);
-    result.cost = assignment_cost(problem, result.swarm_of_defender);
-  }
+  // The scenario's solver first, then the ones below it (solve_with_fallback).
+  const AssignmentChain chain = solve_with_fallback(problem, p_.h.assignment, p_.h.leaf_swarms,
+                                                    Budget{p_.h.assignment_budget_s},
+                                                    heading(parent.phi + pi / 2));
+  for (const AssignmentChain::Failure& f : chain.failures)
+    event(obs.t, "solver_fallback", {{"solver", f.solver}, {"status", f.status}, {"why", f.why}});
+  const AssignmentResult& result = chain.result;
+  const std::string& solver = chain.solver;
+  const std::string& status = chain.status;
 
   // Runs → groups. The run of the swarm that kept the parent's swarm id keeps the group id.
   std::vector<DefenderGroup> made;
@@ -749,7 +754,7 @@ Vec2 DefenderTeam::centre_avoidance(const DefenderGroup& g, Vec2 goal) const {
   // centre round the disc towards its goal (the radial term alone can stall it in front of P).
   AvoidanceBand band;
   band.R_contact = 0.0;
-  band.R_hi = 2.0 * std::max(p_.h.group_avoid_distance, 1.0);
+  band.R_hi = std::max(2.0 * p_.h.group_avoid_distance, g.rho_sn);
   band.R_lo = 0.25 * band.R_hi;
   band.gains = {0.5, p_.u_h, 2.0};
   auto disc = [&](Vec2 c, double radius, Vec2 v_other) {
@@ -798,18 +803,22 @@ void DefenderTeam::control_herding(DefenderGroup& g, const Observation& obs, Com
   const Vec2 goal = g.phase == Phase::done ? g.hold_point : p_.safe_areas[g.safe_area].center;
   // u_df = Ω_ū^h1(−k1(r_df − r_sa) + avoidance) [T21 eq 23], plus damping once in the linear
   // zone of the attraction [code: within 3ρ_sn], the bound ramped up over herd_ramp [code].
+  // The avoidance has priority over the attraction (T21 eq 23 saturates their sum, where the
+  // attraction, k1‖r_df − r_s‖ ≫ ū^h1_df far from S, swamps it and the net is dragged across P).
   const Vec2 e = g.r_df - goal;
-  Vec2 u0 = -p_.h.herd_k1 * e;
-  if (norm(e) * p_.h.herd_k1 < p_.u_h) u0 -= p_.h.herd_k2 * g.v_df;
-  u0 += centre_avoidance(g, goal);
+  Vec2 attraction = -p_.h.herd_k1 * e;
+  if (norm(e) * p_.h.herd_k1 < p_.u_h) attraction -= p_.h.herd_k2 * g.v_df;
   const double ramp = p_.h.herd_ramp > 0 ? std::min(1.0, (obs.t - g.herd_start) / p_.h.herd_ramp) : 1.0;
-  const Vec2 u_df = saturate(u0, ramp * p_.u_h);
+  const double bound = ramp * p_.u_h;
+  const Vec2 col = saturate(centre_avoidance(g, goal), bound);
+  const Vec2 u_df = col + saturate(attraction, bound - norm(col));
   const Vec2 a_df = u_df - p_.drag * norm(g.v_df) * g.v_df;
   FormationFrame f{g.r_df, g.v_df, a_df, g.phi, 0.0, 0.0};
-  // ‖η̇‖ ≤ ‖u_df‖ + C_D‖v_df‖² ≤ 2ū^h1_df; the rest is the tracking budget.
+  // The feed-forward η̇ + C_D‖η‖η is exactly u_df here (η = v_df), at most ū^h1_df: the rest of
+  // ū_d is the tracking budget.
   const TrackingGains k =
       gains(std::min(std::sqrt(p_.u_h / p_.drag), p_.h.slot_speed_share * p_.v_d),
-            p_.u_d - 2.0 * p_.u_h);
+            p_.u_d - p_.u_h);
   for (int l = 0; l < n; ++l) {
     const int j = g.members[l];
     const Slot slot = circle_slot(f, n, l, g.rho_sn);

@@ -369,3 +369,48 @@ TEST_CASE("a cloned DefenderTeam steps identically", "[controllers]") {
   }
   CHECK(team.group_states().front().phase == static_cast<const DefenderTeam&>(*copy).group_states().front().phase);
 }
+
+TEST_CASE("R_d: |A_k| defenders per swarm when the counts match, else proportional with >= 3",
+          "[controllers]") {
+  CHECK(defenders_per_swarm(18, {5, 13}) == std::vector<int>{5, 13});
+  CHECK(defenders_per_swarm(13, {6, 7}) == std::vector<int>{6, 7});
+  CHECK(defenders_per_swarm(8, {6}) == std::vector<int>{8});
+  CHECK(defenders_per_swarm(12, {4, 4, 8}) == std::vector<int>{3, 3, 6});
+  CHECK(defenders_per_swarm(10, {3, 3, 12}) == std::vector<int>{3, 3, 4});
+  CHECK(defenders_per_swarm(9, {3, 3, 12}) == std::vector<int>{3, 3, 3});
+  CHECK(defenders_per_swarm(20, {5, 10}) == std::vector<int>{7, 13});
+  for (int m = 6; m < 30; ++m) {
+    const std::vector<int> R = defenders_per_swarm(m, {3, 7});
+    CHECK(R[0] + R[1] == m);
+    CHECK(R[0] >= 3);
+    CHECK(R[1] >= R[0]);
+  }
+}
+
+TEST_CASE("assignment falls back down the solver chain to contiguous runs in angle order",
+          "[controllers]") {
+  AssignmentProblem p;
+  for (int j = 0; j < 6; ++j) p.defenders.push_back({-100.0 + 40.0 * j, 0.0});
+  p.swarms.push_back({{-100, 200}, 3});
+  p.swarms.push_back({{100, 200}, 3});
+  // Well-formed: the first solver answers.
+  const AssignmentChain ok =
+      solve_with_fallback(p, AssignmentSolverKind::exact, 4, Budget{1.0}, Vec2{-1, 0});
+  CHECK(ok.failures.empty());
+  CHECK(ok.solver == "exact");
+  CHECK(ok.result.swarm_of_defender == std::vector<int>{0, 0, 0, 1, 1, 1});
+  // A non-finite swarm centre makes every solver refuse the problem: milp, exact and hierarchical
+  // fail in turn, and the runs follow the order of the centres along the line axis.
+  p.swarms[1].center = {std::nan(""), 200.0};
+  const AssignmentChain fb =
+      solve_with_fallback(p, AssignmentSolverKind::milp, 4, Budget{1.0}, Vec2{-1, 0});
+  REQUIRE(fb.failures.size() == 3);
+  CHECK(fb.failures[0].solver == "milp");
+  CHECK(fb.failures[1].solver == "exact");
+  CHECK(fb.failures[2].solver == "hierarchical");
+  CHECK(fb.solver == "angle_order");
+  CHECK(is_feasible(p, fb.result.swarm_of_defender));
+  // Starting lower in the chain skips the solvers above.
+  CHECK(solve_with_fallback(p, AssignmentSolverKind::hierarchical, 4, Budget{1.0}, Vec2{-1, 0})
+            .failures.size() == 1);
+}

@@ -20,6 +20,7 @@
 #include <utility>
 #include <vector>
 
+#include "stringnet/controllers/c2gap.hpp"
 #include "stringnet/controllers/controller.hpp"
 #include "stringnet/controllers/gathering.hpp"
 #include "stringnet/controllers/swarm_tracking.hpp"
@@ -27,6 +28,28 @@
 #include "stringnet/model/scenario.hpp"
 
 namespace stringnet {
+
+/// R_d per swarm [C20 §IV-B] for a group of m defenders and swarms of the given sizes: |A_k| each
+/// when the counts match (C20 assumes N_d = N_a); otherwise proportional to |A_k| by largest
+/// remainders, with at least 3 per swarm (a closed net needs 3; requires 3·K ≤ m). Ties go to the
+/// earlier swarm.
+std::vector<int> defenders_per_swarm(int m, const std::vector<int>& sizes);
+
+/// One C2GAP solve with the fallback chain: `first`, then the solvers below it in the order
+/// milp → exact → hierarchical, then contiguous runs in the order of the swarm centres along
+/// `line_axis` (slot 1 on its + side), which is always feasible. A solver fails when its status is
+/// not optimal/feasible or its result is not a feasible assignment.
+struct AssignmentChain {
+  AssignmentResult result;
+  std::string solver;  // the one that produced `result` ("angle_order" for the last resort)
+  std::string status;  // its status
+  struct Failure {
+    std::string solver, status, why;
+  };
+  std::vector<Failure> failures;  // the solvers tried before, in order
+};
+AssignmentChain solve_with_fallback(const AssignmentProblem& problem, AssignmentSolverKind first,
+                                    int leaf_swarms, Budget budget, Vec2 line_axis);
 
 /// When a group entered each of its phases.
 struct PhaseStart {
