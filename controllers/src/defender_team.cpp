@@ -235,10 +235,12 @@ void DefenderTeam::allocate(const Observation& obs) {
     if (g.phase == Phase::gathering || g.closed || g.phase == Phase::herding ||
         g.phase == Phase::done || g.swarm < 0)
       continue;
-    // The swarms that came out of this group's swarm and no other group has taken.
+    // The swarms that came out of this group's swarm and no other group has taken (nor was
+    // given up for lack of defenders).
     std::vector<int> desc = tracker_.descendants(g.swarm);
     desc.erase(std::remove_if(desc.begin(), desc.end(),
                               [&](int id) {
+                                if (std::count(unassigned_.begin(), unassigned_.end(), id)) return true;
                                 for (const DefenderGroup& o : groups_)
                                   if (o.id != g.id && o.swarm == id) return true;
                                 return false;
@@ -259,7 +261,7 @@ void DefenderTeam::allocate(const Observation& obs) {
   }
 }
 
-bool DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarm_ids_in,
+void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarm_ids_in,
                                const Observation& obs) {
   const DefenderGroup parent = groups_[gi];
   const int m = static_cast<int>(parent.members.size());
@@ -271,15 +273,17 @@ bool DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarm_ids
   });
   const int K_max = m / 3;
   if (static_cast<int>(swarm_ids.size()) > K_max) {
-    for (std::size_t k = K_max; k < swarm_ids.size(); ++k)
+    for (std::size_t k = std::max(K_max, 1); k < swarm_ids.size(); ++k) {
       event(obs.t, "swarm_unassigned", {{"swarm", swarm_ids[k]}, {"group", parent.id},
                                         {"reason", "fewer than 3 defenders per swarm"}});
+      unassigned_.push_back(swarm_ids[k]);
+    }
     swarm_ids.resize(std::max(K_max, 1));
   }
   std::sort(swarm_ids.begin(), swarm_ids.end());
   if (swarm_ids.size() < 2) {
     groups_[gi].swarm = swarm_ids[0];
-    return false;
+    return;
   }
   std::vector<int> sizes;
   for (int id : swarm_ids) sizes.push_back(tracker_.find(id)->size());
@@ -354,7 +358,6 @@ bool DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarm_ids
         {{"solver", solver}, {"status", status}, {"cost", result.cost},
          {"solve_ms", result.solve_ms}, {"parent_group", parent.id}, {"groups", groups_json}});
   event(obs.t, "group_split", {{"parent", parent.id}, {"children", children_json}});
-  return true;
 }
 
 // --- control ------------------------------------------------------------------------------

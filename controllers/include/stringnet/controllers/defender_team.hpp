@@ -162,14 +162,15 @@ class DefenderTeam final : public Controller {
   void request_attach(const Observation& obs, Commands& cmd, int a, int b) const;
   /// Integrates a virtual agent with drag over one tick (RK4, control held) [T21 eq 13].
   void integrate_centre(DefenderGroup& g, Vec2 u_df) const;
-  /// The new groups for one assignment; returns false when nothing changed.
-  bool split_group(std::size_t gi, const std::vector<int>& swarm_ids, const Observation& obs);
+  /// Re-assigns group gi over the given swarms: C2GAP, then one new group per run.
+  void split_group(std::size_t gi, const std::vector<int>& swarm_ids, const Observation& obs);
 
   Params p_;
   SwarmTracker tracker_;
   std::vector<DefenderGroup> groups_;
   GatheringPlan plan_;
   bool planned_ = false;
+  std::vector<int> unassigned_;  // swarms no group could take (fewer than 3 defenders each)
   int next_group_id_ = 1;
   EventLog events_;
 };
