@@ -134,7 +134,7 @@ struct Rasterizer::Impl {
   int atlas_version = -1, atlas_size = 0;
   std::unique_ptr<Font> font;
   Mesh mesh;
-  std::size_t vbo_capacity = 0;
+  std::vector<PixelRect> rects;  // where the multisample buffer is cleared and resolved
   RasterTimings timings;
   std::string renderer;
 
@@ -259,11 +259,25 @@ struct Rasterizer::Impl {
     t0 = std::chrono::steady_clock::now();
     make_current();
     upload_atlas();
-    gl.glBindFramebuffer(GL_FRAMEBUFFER, samples > 0 ? ms_fbo : resolve_fbo);
-    glViewport(0, 0, width, height);
     const Rgba bg = list.background;
     glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, bg.a / 255.0f);
+    glViewport(0, 0, width, height);
+    glDisable(GL_SCISSOR_TEST);
+    gl.glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
     glClear(GL_COLOR_BUFFER_BIT);
+    if (samples > 0) {
+      // Clearing and resolving 4 samples per pixel is most of llvmpipe's cost for these mostly
+      // empty frames (docs/benchmarks.md "Rendering"); do both only where triangles can land.
+      // The rest of the resolved frame keeps the background it was just cleared to.
+      rects = touched_rects(mesh, width, height);
+      gl.glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo);
+      glEnable(GL_SCISSOR_TEST);
+      for (const PixelRect& r : rects) {
+        glScissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+        glClear(GL_COLOR_BUFFER_BIT);
+      }
+      glDisable(GL_SCISSOR_TEST);
+    }
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glEnable(GL_BLEND);
@@ -283,7 +297,8 @@ struct Rasterizer::Impl {
     if (samples > 0) {
       gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
       gl.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
-      gl.glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      for (const PixelRect& r : rects)
+        gl.glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
     glFinish();
     timings.raster_ms = ms_since(t0);

@@ -391,3 +391,75 @@ TEST_CASE("frame sizes must be even", "[render][frames]") {
   CHECK_THROWS_AS(check_frame_size(320, 181), std::invalid_argument);
   CHECK_THROWS_AS(check_frame_size(0, 180), std::invalid_argument);
 }
+
+TEST_CASE("the touched rectangles cover every triangle and nothing far from one", "[render][mesh]") {
+  const scenes::Scene sc = scenes::paper_run();
+  Camera cam(1280, 720);
+  cam.update(sc.scenario, sc.snapshot);
+  Style style = paper_style();
+  style.hud = style.legend = style.scale_bar = false;
+  const DrawList dl = build_draw_list(sc.scenario, sc.snapshot, style, cam, scenes::trails_of(sc));
+  Mesh mesh;
+  tessellate(dl, nullptr, mesh);
+  const std::vector<PixelRect> rects = touched_rects(mesh, 1280, 720, 32, 24);
+  REQUIRE_FALSE(rects.empty());
+  CHECK(rects.size() <= 24);
+  long area = 0;
+  for (const PixelRect& r : rects) {
+    CHECK(r.x0 >= 0);
+    CHECK(r.y0 >= 0);
+    CHECK(r.x1 <= 1280);
+    CHECK(r.y1 <= 720);
+    area += r.area();
+  }
+  CHECK(area < 1280L * 720L / 4);  // three small nets, P, S1, S2 in a wide view
+  // Every vertex on screen, and its 1-pixel neighbourhood, lies in a rectangle.
+  long misses = 0;
+  for (const Vertex& v : mesh.vertices) {
+    if (v.x < 0 || v.y < 0 || v.x >= 1280 || v.y >= 720) continue;
+    for (double dx : {-1.0, 1.0})
+      for (double dy : {-1.0, 1.0}) {
+        const double x = std::clamp(v.x + dx, 0.0, 1279.0), y = std::clamp(v.y + dy, 0.0, 719.0);
+        const bool inside = std::any_of(rects.begin(), rects.end(), [&](const PixelRect& r) {
+          return x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1;
+        });
+        misses += !inside;
+      }
+  }
+  CHECK(misses == 0);
+  // Rectangles do not overlap (each pixel is resolved once).
+  int overlaps = 0;
+  for (std::size_t i = 0; i < rects.size(); ++i)
+    for (std::size_t j = i + 1; j < rects.size(); ++j) {
+      const PixelRect &a = rects[i], &b = rects[j];
+      overlaps += !(a.x1 <= b.x0 || b.x1 <= a.x0 || a.y1 <= b.y0 || b.y1 <= a.y0);
+    }
+  CHECK(overlaps == 0);
+  // No triangles: nothing to resolve; a frame-filling mesh: one rectangle; too many: whole frame.
+  CHECK(touched_rects(Mesh{}, 1280, 720).empty());
+  DrawList big;
+  big.view = View{{0.0, 0.0}, 10.0, 1280, 720};
+  Disc d;
+  d.radius = 1000.0;
+  big.add(0, d);
+  tessellate(big, nullptr, mesh);
+  const auto one = touched_rects(mesh, 1280, 720);
+  REQUIRE(one.size() == 1);
+  CHECK(one[0].area() == 1280L * 720L);
+  DrawList dots;
+  dots.view = View{{0.0, 0.0}, 1280.0, 1280, 720};
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 6; ++j) {
+      Disc p;
+      p.space = Space::pixel;
+      p.center = {64.0 + 128.0 * i, 60.0 + 120.0 * j};
+      p.radius = 2.0;
+      dots.add(0, p);
+    }
+  tessellate(dots, nullptr, mesh);
+  const auto full = touched_rects(mesh, 1280, 720, 32, 24);  // 60 separate tiles > 24
+  REQUIRE(full.size() <= 24);
+  long covered = 0;
+  for (const PixelRect& r : full) covered += r.area();
+  CHECK(covered >= 60L * 32 * 32);
+}

@@ -27,4 +27,19 @@ int circle_segments(double r_px);
 /// Tessellates `list` into `out` (cleared first). `font` may be null: text is then skipped.
 void tessellate(const DrawList& list, Font* font, Mesh& out);
 
+/// A rectangle of pixels [x0, x1) × [y0, y1).
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  long area() const { return static_cast<long>(x1 - x0) * (y1 - y0); }
+};
+
+/// The pixels a mesh can touch, as few rectangles of whole `tile`-pixel tiles (each triangle's
+/// bounding box grown by 1 px, clipped to width × height; tiles merged into row spans, equal spans
+/// of consecutive rows into one rectangle). Everything outside them keeps the background, so the
+/// rasteriser clears and resolves its multisample buffer only there. When that would take more
+/// than `max_rects` rectangles, one rectangle per tile row from its first to its last touched tile
+/// is used; and when even that is too many, the whole frame.
+std::vector<PixelRect> touched_rects(const Mesh& mesh, int width, int height, int tile = 32,
+                                     std::size_t max_rects = 24);
+
 }  // namespace stringnet::render
