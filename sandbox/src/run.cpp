@@ -59,6 +59,9 @@ void collect_summary_events(const EventLog& events, nlohmann::json& s) {
     if (e.type == "swarm_split") {
       nlohmann::json j = e.data;
       j["t"] = t;
+      j["sizes"] = nlohmann::json::array();
+      for (const auto& c : e.data.value("children", nlohmann::json::array()))
+        j["sizes"].push_back(c.value("size", 0));
       s["splits"].push_back(j);
     } else if (e.type == "split") {
       nlohmann::json j = e.data;

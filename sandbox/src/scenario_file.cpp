@@ -516,6 +516,9 @@ const std::vector<Field>& fields() {
       {"herding.herd_k1", optional, number(AT(herding.herd_k1), non_negative())},
       {"herding.herd_k2", optional, number(AT(herding.herd_k2), non_negative())},
       {"herding.herd_ramp", optional, number(AT(herding.herd_ramp), non_negative())},
+      {"herding.pd_k1", optional, number(AT(herding.pd_k1), positive())},
+      {"herding.pd_k2", optional, number(AT(herding.pd_k2), positive())},
+      {"herding.ft_radius", optional, number(AT(herding.ft_radius), positive())},
 
       {"render.enabled", optional, flag(AT(render.enabled))},
       {"render.width", optional, even_size(AT(render.width))},
