@@ -125,6 +125,7 @@ void main() {
 
 struct Rasterizer::Impl {
   int width = 0, height = 0, samples = 0, channels = 3;
+  bool touched_only = true;
   OSMesaContext ctx = nullptr;
   std::vector<unsigned char> default_buffer;  // the context's own (unused) 1×1 colour buffer
   Gl gl;
@@ -269,7 +270,7 @@ struct Rasterizer::Impl {
       // Clearing and resolving 4 samples per pixel is most of llvmpipe's cost for these mostly
       // empty frames (docs/benchmarks.md "Rendering"); do both only where triangles can land.
       // The rest of the resolved frame keeps the background it was just cleared to.
-      rects = touched_rects(mesh, width, height);
+      rects = touched_only ? touched_rects(mesh, width, height) : std::vector<PixelRect>{{0, 0, width, height}};
       gl.glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo);
       glEnable(GL_SCISSOR_TEST);
       for (const PixelRect& r : rects) {
@@ -340,6 +341,7 @@ Rasterizer::Rasterizer(int width, int height, RasterizerOptions options) : impl_
   impl_->width = width;
   impl_->height = height;
   impl_->channels = options.channels;
+  impl_->touched_only = options.resolve_touched_only;
   impl_->init(options);
 }
 

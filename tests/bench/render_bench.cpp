@@ -5,7 +5,8 @@
 //   2. the stages alone, one thread: draw list, tessellation, raster (incl. MSAA resolve),
 //      readback, PNG encode;
 //   3. the PNG encoder (level 1, no filter) against libpng's defaults (level 6, adaptive
-//      filters) on the same rendered frames: time per frame and size.
+//      filters) on the same rendered frames: time per frame and size;
+//   4. the grid of zlib levels and row filters behind that choice.
 // Usage: render_bench [frames=300] [width=1280] [height=720] [samples=4]
 // (set LP_NUM_THREADS to choose llvmpipe's raster threads). Prints a table and one JSON line.
 #include <algorithm>
@@ -111,6 +112,23 @@ int main(int argc, char** argv) {
     if (i % 10 == 0) kept.push_back(img);
   }
 
+  // 2b. The raster stage with the whole multisample buffer cleared and resolved every frame.
+  std::vector<double> t_full;
+  {
+    RasterizerOptions full{samples, 3, ""};
+    full.resolve_touched_only = false;
+    Rasterizer rf(width, height, full);
+    Camera cf(width, height, opt.camera);
+    Trails tf(opt.trail_length, opt.trail_interval_s);
+    for (int i = 0; i < stage_frames; ++i) {
+      const Snapshot s = frame(sc, i);
+      cf.update(sc.scenario, s);
+      tf.push(s);
+      rf.draw(build_draw_list(sc.scenario, s, opt.style, cf, tf), img);
+      if (i >= 3) t_full.push_back(rf.last_timings().raster_ms);
+    }
+  }
+
   // 3. PNG: ours vs libpng defaults on the same frames (best of 3 passes).
   auto encode_pass = [&](const PngOptions& o, std::size_t& bytes) {
     double best = 1e300;
@@ -135,16 +153,29 @@ int main(int argc, char** argv) {
               "PNG encode %.2f (sum %.2f)\n",
               median(t_list), median(t_tess), median(t_raster), median(t_read), median(t_png),
               median(t_list) + median(t_tess) + median(t_raster) + median(t_read) + median(t_png));
+  std::printf("  raster+resolve with the whole MSAA buffer cleared and resolved: %.2f ms (touched tiles only: %.2f)\n",
+              median(t_full), median(t_raster));
   std::printf("  PNG on %zu frames: level %d/no filter %.2f ms, %zu B; libpng defaults %.2f ms, %zu B; "
               "time ratio %.3f, size ratio %.2f\n",
               kept.size(), opt.png.compression_level, fast_ms, fast_bytes, default_ms, default_bytes,
               fast_ms / default_ms, static_cast<double>(fast_bytes) / static_cast<double>(default_bytes));
   std::printf("{\"width\":%d,\"height\":%d,\"samples\":%d,\"frames\":%d,\"fps\":%.2f,\"cpu_ms_per_frame\":%.3f,\"list_ms\":%.3f,"
-              "\"tess_ms\":%.3f,\"raster_ms\":%.3f,\"readback_ms\":%.3f,\"png_ms\":%.3f,\"png_fast_ms\":%.3f,"
+              "\"tess_ms\":%.3f,\"raster_ms\":%.3f,\"raster_full_resolve_ms\":%.3f,\"readback_ms\":%.3f,\"png_ms\":%.3f,\"png_fast_ms\":%.3f,"
               "\"png_default_ms\":%.3f,\"png_time_ratio\":%.3f,\"png_size_ratio\":%.3f}\n",
               width, height, raster.samples(), stats.frames, stats.fps, cpu_per_frame, median(t_list), median(t_tess),
-              median(t_raster), median(t_read), median(t_png), fast_ms, default_ms, fast_ms / default_ms,
+              median(t_raster), median(t_full), median(t_read), median(t_png), fast_ms, default_ms, fast_ms / default_ms,
               static_cast<double>(fast_bytes) / static_cast<double>(default_bytes));
+
+  // 4. The choice of level and filter: the grid on the same frames.
+  std::printf("  PNG grid (ms per frame, size vs libpng defaults):\n");
+  const char* filter_names[] = {"none", "sub", "up", "avg", "paeth", "adaptive"};
+  for (int level : {1, 2, 3, 6})
+    for (PngFilter f : {PngFilter::none, PngFilter::sub, PngFilter::up, PngFilter::adaptive}) {
+      std::size_t bytes = 0;
+      const double t = encode_pass(PngOptions{level, f, false}, bytes);
+      std::printf("    level %d %-8s %6.2f ms (%.3fx)  %7zu B (%.2fx)\n", level, filter_names[static_cast<int>(f)], t,
+                  t / default_ms, bytes, static_cast<double>(bytes) / static_cast<double>(default_bytes));
+    }
   std::filesystem::remove_all(dir);
   return 0;
 }

@@ -15,6 +15,9 @@ struct RasterizerOptions {
   int samples = 4;        // MSAA samples (clamped to GL_MAX_SAMPLES; 1 or 0: none)
   int channels = 3;       // of the images produced: 3 (RGB) or 4 (RGBA)
   std::string font_path;  // "" = default_font_path()
+  /// Clear and resolve the multisample buffer only where triangles land (mesh.hpp
+  /// touched_rects); the frames are the same either way, false is for benchmarking.
+  bool resolve_touched_only = true;
 };
 
 /// Wall time of the stages of the last draw [ms].
