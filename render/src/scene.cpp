@@ -126,6 +126,23 @@ void add_swarms(Ctx& c) {
   }
 }
 
+/// A string barrier from a to b, as C20 Fig. 3 draws it: a wide solid blue stroke with a thinner
+/// white dashed stroke on top.
+void add_string(Ctx& c, Vec2 a, Vec2 b, Space space, int z_body, int z_dash) {
+  Segment body;
+  body.a = a;
+  body.b = b;
+  body.space = space;
+  body.color = c.style.string_body;
+  body.width_px = c.style.string_width_px * c.s;
+  c.out.add(z_body, body);
+  Segment dash = body;
+  dash.color = c.style.string_dash;
+  dash.width_px = c.style.string_dash_width_px * c.s;
+  dash.dash = {c.style.string_dash_pattern.on_px * c.s, c.style.string_dash_pattern.off_px * c.s};
+  c.out.add(z_dash, dash);
+}
+
 void add_strings(Ctx& c) {
   std::map<int, Vec2> defender_at;
   for (const AgentSnapshot& a : c.snapshot.agents)
@@ -134,18 +151,7 @@ void add_strings(Ctx& c) {
     const auto ia = defender_at.find(link.a);
     const auto ib = defender_at.find(link.b);
     if (ia == defender_at.end() || ib == defender_at.end()) continue;
-    // C20 Fig. 3: a wide solid blue stroke with a thinner white dashed stroke on top.
-    Segment body;
-    body.a = ia->second;
-    body.b = ib->second;
-    body.color = c.style.string_body;
-    body.width_px = c.style.string_width_px * c.s;
-    c.out.add(layer::strings, body);
-    Segment dash = body;
-    dash.color = c.style.string_dash;
-    dash.width_px = c.style.string_dash_width_px * c.s;
-    dash.dash = {c.style.string_dash_pattern.on_px * c.s, c.style.string_dash_pattern.off_px * c.s};
-    c.out.add(layer::string_dashes, dash);
+    add_string(c, ia->second, ib->second, Space::world, layer::strings, layer::string_dashes);
   }
 }
 
@@ -290,18 +296,8 @@ void add_legend(Ctx& c) {
       d.outline_px = c.style.agent_outline_px * c.s;
       c.out.add(layer::overlay_items, d);
     } else if (i == 2) {
-      Segment body;
-      body.space = Space::pixel;
-      body.a = sc - Vec2{0.5 * sym, 0};
-      body.b = sc + Vec2{0.5 * sym, 0};
-      body.color = c.style.string_body;
-      body.width_px = c.style.string_width_px * c.s;
-      c.out.add(layer::overlay_items, body);
-      Segment dash = body;
-      dash.color = c.style.string_dash;
-      dash.width_px = c.style.string_dash_width_px * c.s;
-      dash.dash = {c.style.string_dash_pattern.on_px * c.s, c.style.string_dash_pattern.off_px * c.s};
-      c.out.add(layer::overlay_items, dash);
+      add_string(c, sc - Vec2{0.5 * sym, 0}, sc + Vec2{0.5 * sym, 0}, Space::pixel, layer::overlay_items,
+                 layer::overlay_items);
     } else {
       Circle circle;
       circle.space = Space::pixel;
