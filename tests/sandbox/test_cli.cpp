@@ -128,3 +128,45 @@ TEST_CASE("run writes every output and a summary that says what happened", "[cli
   std::getline(tr, header);
   CHECK(header == "t,id,team,x,y,vx,vy,ux,uy,group,phase");
 }
+
+TEST_CASE("cluster and assign follow the command-line contract", "[cli]") {
+  const fs::path dir = fs::path(STRINGNET_TEST_RUNS) / "cli";
+  fs::create_directories(dir);
+  // Two clumps 100 m apart and one far point: two clusters and one noise point.
+  {
+    std::ofstream csv(dir / "points.csv");
+    csv << "x,y\n0,0\n1,0\n0,1\n100,0\n101,0\n100,1\n500,500\n";
+  }
+  const Result c = run_cli("cluster --input " + (dir / "points.csv").string() +
+                           " --eps 2 --min-pts 3 --stats");
+  INFO(c.output);
+  REQUIRE(c.status == 0);
+  CHECK(c.output.find("index,label,core") != std::string::npos);
+  CHECK(c.output.find("6,-1,0") != std::string::npos);
+  CHECK(c.output.find("\"clusters\":2") != std::string::npos);
+  {
+    std::ofstream bad(dir / "bad_points.csv");
+    bad << "x,y\n0,0\n1,zero\n";
+  }
+  const Result cb = run_cli("cluster --input " + (dir / "bad_points.csv").string() + " --eps 2 --min-pts 3");
+  CHECK(cb.status == 2);
+  CHECK(cb.output.find("bad_points.csv") != std::string::npos);
+
+  // Four defenders on a line, a swarm of 1 on the left and one of 3 on the right.
+  nlohmann::json problem = {{"defenders", {{0, 0}, {10, 0}, {20, 0}, {30, 0}}},
+                            {"swarms", {{{"center", {30, 10}}, {"size", 3}},
+                                        {{"center", {-5, 10}}, {"size", 1}}}}};
+  const std::string pj = write_temp("problem.json", problem);
+  for (const char* solver : {"exact", "milp", "hierarchical"}) {
+    const Result a = run_cli(std::string("assign --input ") + pj + " --solver " + solver);
+    INFO(solver << ": " << a.output);
+    REQUIRE(a.status == 0);
+    const auto out = nlohmann::json::parse(a.output);
+    CHECK(out["swarm_of_defender"] == nlohmann::json({1, 0, 0, 0}));
+    CHECK(out["status"] == "optimal");
+  }
+  problem["swarms"][0]["size"] = 2;  // sizes no longer sum to the defenders
+  const Result ab = run_cli("assign --input " + write_temp("bad_problem.json", problem) + " --solver exact");
+  CHECK(ab.status == 2);
+  CHECK(run_cli("assign --input " + pj + " --solver simplex").status == 2);
+}
