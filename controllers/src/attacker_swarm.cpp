@@ -6,7 +6,6 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -308,61 +307,88 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
 
   fire_split_plan(obs);
 
-  // Who is out (breached: inactive inside P), and which closed net each attacker is inside.
-  const auto cycles = string_cycles(obs.strings, nd);
-  std::vector<std::vector<Vec2>> polygons(cycles.size());
-  std::vector<Vec2> net_velocity(cycles.size());
-  for (std::size_t c = 0; c < cycles.size(); ++c) {
+  // Who is out (breached: inactive inside P), and which closed net each attacker is inside. The
+  // nets (cycles of the string graph) change only when a string is attached or cut.
+  const std::vector<std::vector<int>>& cycles = nets_.cycles(obs.strings, nd);
+  const std::size_t nc = cycles.size();
+  polygons_.resize(nc);
+  net_box_.resize(nc);
+  net_velocity_.assign(nc, Vec2{});
+  for (std::size_t c = 0; c < nc; ++c) {
+    std::vector<Vec2>& poly = polygons_[c];
+    poly.clear();
+    NetBox& box = net_box_[c];
+    box.lo = box.hi = obs.defenders[static_cast<std::size_t>(cycles[c].front())].r;
     for (int j : cycles[c]) {
-      polygons[c].push_back(obs.defenders[static_cast<std::size_t>(j)].r);
-      net_velocity[c] += obs.defenders[static_cast<std::size_t>(j)].v;
+      const Vec2 r = obs.defenders[static_cast<std::size_t>(j)].r;
+      poly.push_back(r);
+      box.lo = {std::min(box.lo.x, r.x), std::min(box.lo.y, r.y)};
+      box.hi = {std::max(box.hi.x, r.x), std::max(box.hi.y, r.y)};
+      net_velocity_[c] += obs.defenders[static_cast<std::size_t>(j)].v;
     }
-    net_velocity[c] = net_velocity[c] / static_cast<double>(cycles[c].size());
+    net_velocity_[c] = net_velocity_[c] / static_cast<double>(cycles[c].size());
   }
-  std::vector<bool> out(n, false);
-  std::vector<int> net_of(n, -1);
+  out_.assign(n, false);
+  net_of_.assign(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 r = obs.attackers[i].r;
-    out[i] = !is_active(obs, static_cast<int>(i)) && goal_.contains(r);
-    if (out[i]) continue;
-    for (std::size_t c = 0; c < polygons.size() && net_of[i] < 0; ++c)
-      if (inside_polygon(r, polygons[c])) net_of[i] = static_cast<int>(c);
+    out_[i] = !is_active(obs, static_cast<int>(i)) && goal_.contains(r);
+    if (out_[i]) continue;
+    for (std::size_t c = 0; c < nc && net_of_[i] < 0; ++c) {
+      // Outside the net's y-range no edge straddles the ray (the even-odd test is false
+      // exactly); beyond its x-range the ray meets no edge.
+      const NetBox& box = net_box_[c];
+      if (r.y < box.lo.y || r.y >= box.hi.y || r.x > box.hi.x + kCullSlack) continue;
+      if (inside_polygon(r, polygons_[c])) net_of_[i] = static_cast<int>(c);
+    }
   }
+  const std::vector<bool>& out = out_;
+  const std::vector<int>& net_of = net_of_;
 
-  // Flock groups: attackers of one sub-swarm in the same closed net (or free). Their centre is
-  // the virtual leader the goal direction and the cohesion refer to.
-  std::map<std::pair<int, int>, int> group_index;
-  std::vector<int> group_of(n, -1);
-  std::vector<Vec2> group_centre;
-  std::vector<int> group_size;
+  // Flock groups: attackers of one sub-swarm in the same closed net (or free), numbered in the
+  // order of their first member. Their centre is the virtual leader the goal direction and the
+  // cohesion refer to.
+  group_key_.clear();
+  group_of_.assign(n, -1);
+  group_centre_.clear();
+  group_size_.clear();
+  auto find_group = [&](std::pair<int, int> key) {
+    for (std::size_t q = 0; q < group_key_.size(); ++q)
+      if (group_key_[q] == key) return static_cast<int>(q);
+    return -1;
+  };
   for (std::size_t i = 0; i < n; ++i) {
     if (out[i]) continue;
     const auto key = std::make_pair(sub_swarm_of_[i], net_of[i]);
-    auto [it, inserted] = group_index.try_emplace(key, static_cast<int>(group_centre.size()));
-    if (inserted) {
-      group_centre.emplace_back();
-      group_size.push_back(0);
+    int q = find_group(key);
+    if (q < 0) {
+      q = static_cast<int>(group_key_.size());
+      group_key_.push_back(key);
+      group_centre_.emplace_back();
+      group_size_.push_back(0);
     }
-    group_of[i] = it->second;
-    group_centre[static_cast<std::size_t>(it->second)] += obs.attackers[i].r;
-    ++group_size[static_cast<std::size_t>(it->second)];
+    group_of_[i] = q;
+    group_centre_[static_cast<std::size_t>(q)] += obs.attackers[i].r;
+    ++group_size_[static_cast<std::size_t>(q)];
   }
-  for (std::size_t g = 0; g < group_centre.size(); ++g)
-    group_centre[g] = group_centre[g] / static_cast<double>(group_size[g]);
+  for (std::size_t g = 0; g < group_centre_.size(); ++g)
+    group_centre_[g] = group_centre_[g] / static_cast<double>(group_size_[g]);
+  const std::vector<int>& group_of = group_of_;
+  const std::vector<Vec2>& group_centre = group_centre_;
 
   // Targets: a detouring sub-swarm aims at its waypoint until its free part has passed the line
   // through the waypoint normal to the detour direction; then, like every other, at P.
-  std::vector<Vec2> target(swarms_.size(), goal_.center);
+  target_.assign(swarms_.size(), goal_.center);
   for (std::size_t k = 0; k < swarms_.size(); ++k) {
     SubSwarm& s = swarms_[k];
     if (!s.detour) continue;
-    const auto it = group_index.find({static_cast<int>(k), -1});
-    if (it != group_index.end() &&
-        dot(s.waypoint - group_centre[static_cast<std::size_t>(it->second)], s.detour_direction) <=
-            0.0)
+    const int q = find_group({static_cast<int>(k), -1});
+    if (q >= 0 &&
+        dot(s.waypoint - group_centre[static_cast<std::size_t>(q)], s.detour_direction) <= 0.0)
       s.detour = false;
-    if (s.detour) target[k] = s.waypoint;
+    if (s.detour) target_[k] = s.waypoint;
   }
+  const std::vector<Vec2>& target = target_;
 
   // The T21 potentials W [T21 eq (7)]: between attackers of a flock group, minimum at the
   // nominal spacing (only its repulsive side is used); across groups, minimum at the split gap.
@@ -381,6 +407,8 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
                      p_.string_repulsion_gain, p_.string_damping, u_bar);
   const double v_cruise = p_.cruise_speed_share * v_bar_;
   const double reach = std::max(p_.neighbour_range, p_.split_gap);
+  const double cull_def = std::min(p_.sensing_radius, band_def.R_hi) + kCullSlack;
+  const double cull_str = std::min(p_.sensing_radius, band_str.R_hi) + kCullSlack;
 
   for (std::size_t i = 0; i < n; ++i) {
     if (out[i]) {
@@ -398,7 +426,7 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
       // Risk-averse in-net attacker: no goal; move with the net (v_net = 0 for a herded attacker
       // found in no net) and let the string and defender repulsion keep it off the strings.
       const Vec2 v_net =
-          net_of[i] >= 0 ? net_velocity[static_cast<std::size_t>(net_of[i])] : Vec2{};
+          net_of[i] >= 0 ? net_velocity_[static_cast<std::size_t>(net_of[i])] : Vec2{};
       u += p_.net_damping * (v_net - v);
       modes_[i] = Mode::in_net;
     } else {
@@ -436,19 +464,23 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
       }
     }
 
-    // Sensed defenders [C19 eq (10)].
+    // Sensed defenders [C19 eq (10)]. Beyond min(sensing radius, band range) the term is zero:
+    // those are skipped on their coordinates.
     for (const AgentState& d : obs.defenders) {
       const Vec2 delta = r - d.r;
+      if (std::abs(delta.x) > cull_def || std::abs(delta.y) > cull_def) continue;
       if (norm2(delta) > p_.sensing_radius * p_.sensing_radius) continue;
       u += avoidance_term(delta, v - d.v, band_def);
     }
 
     // Sensed strings, through the attacker's projection on each (a β-agent) [C19 eq (11)]; the
-    // projection moves with the string's material point, v_a + λ(v_b − v_a).
+    // projection moves with the string's material point, v_a + λ(v_b − v_a). Strings whose
+    // bounding box is beyond min(sensing radius, band range) give zero and are skipped.
     for (const StringLink& s : obs.strings) {
       if (s.a < 0 || s.b < 0 || s.a >= nd || s.b >= nd) continue;
       const AgentState& da = obs.defenders[static_cast<std::size_t>(s.a)];
       const AgentState& db = obs.defenders[static_cast<std::size_t>(s.b)];
+      if (outside_segment_box(r, da.r, db.r, cull_str)) continue;
       const Vec2 q = closest_point_on_segment(r, da.r, db.r);
       const Vec2 delta = r - q;
       if (norm2(delta) > p_.sensing_radius * p_.sensing_radius) continue;

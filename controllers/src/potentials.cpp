@@ -76,14 +76,6 @@ Vec2 avoidance_term(Vec2 rel_r, Vec2 rel_v, const AvoidanceBand& band) {
   return s * u;
 }
 
-Vec2 closest_point_on_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double L2 = norm2(ab);
-  if (L2 < 1e-24) return a;
-  const double lambda = std::clamp(dot(p - a, ab) / L2, 0.0, 1.0);
-  return a + lambda * ab;
-}
-
 double wrap_angle(double a) {
   constexpr double two_pi = 2.0 * std::numbers::pi;
   a = std::fmod(a, two_pi);

@@ -32,6 +32,7 @@
 // Breached attackers (inactive and inside P) get u = 0; herded ones (inactive elsewhere) keep the
 // in-net behaviour.
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "stringnet/controllers/controller.hpp"
@@ -102,6 +103,23 @@ class AttackerSwarm final : public Controller {
   std::vector<bool> fired_;
   std::vector<double> fired_at_;
   EventLog pending_;
+
+  // Working memory of act(), rewritten each tick before it is read (kept so that a tick does not
+  // allocate; clone() copying it changes nothing). nets_ memoises the nets of the string graph.
+  struct NetBox {
+    Vec2 lo, hi;  // bounding box of a net's polygon [m]
+  };
+  StringCycleCache nets_;
+  std::vector<std::vector<Vec2>> polygons_;  // per net: its defenders' positions in cycle order
+  std::vector<NetBox> net_box_;
+  std::vector<Vec2> net_velocity_;           // per net: mean velocity of its defenders
+  std::vector<bool> out_;                    // per attacker: breached
+  std::vector<int> net_of_;                  // per attacker: the net it is inside, or -1
+  std::vector<std::pair<int, int>> group_key_;  // per flock group: (sub-swarm, net)
+  std::vector<int> group_of_;                // per attacker: its flock group, -1 when out
+  std::vector<Vec2> group_centre_;
+  std::vector<int> group_size_;
+  std::vector<Vec2> target_;                 // per sub-swarm: P or its detour waypoint
 };
 
 }  // namespace stringnet

@@ -15,6 +15,23 @@ namespace stringnet {
 std::vector<std::vector<int>> string_cycles(const std::vector<StringLink>& strings,
                                             int num_defenders);
 
+/// string_cycles memoised on the string graph: the strings change a few times per run, the
+/// positions every tick. The memo is a pure function of the last graph asked for, so copying a
+/// cache (a controller's clone()) gives the same answers.
+class StringCycleCache {
+ public:
+  /// string_cycles(strings, num_defenders), recomputed only when either differs from the last
+  /// call. The reference is valid until the next call.
+  const std::vector<std::vector<int>>& cycles(const std::vector<StringLink>& strings,
+                                              int num_defenders);
+
+ private:
+  bool valid_ = false;
+  std::vector<StringLink> strings_;
+  int num_defenders_ = 0;
+  std::vector<std::vector<int>> cycles_;
+};
+
 /// Even-odd point-in-polygon test.
 bool inside_polygon(Vec2 p, const std::vector<Vec2>& polygon);
 

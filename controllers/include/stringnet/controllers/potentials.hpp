@@ -2,6 +2,8 @@
 // Building blocks of the bounded control laws of StringNet herding: the saturation Ω [T21 eq 6],
 // the C¹ blending function σ [T21 eq 5, coefficients from C19 eq 1], the fractional power sig^α,
 // the log-barrier potential W and the pairwise avoidance term u_p [T21 Def. 1, eq 7-8].
+#include <algorithm>
+
 #include "stringnet/model/vec2.hpp"
 
 namespace stringnet {
@@ -64,8 +66,30 @@ struct AvoidanceBand {
 Vec2 avoidance_term(Vec2 rel_r, Vec2 rel_v, const AvoidanceBand& band);
 
 /// Closest point of the segment [a, b] to p (vector projection with λ clamped to [0, 1]; the
-/// MATLAB reference used slope–intercept forms that fail on vertical strings, §9.11).
-Vec2 closest_point_on_segment(Vec2 p, Vec2 a, Vec2 b);
+/// MATLAB reference used slope–intercept forms that fail on vertical strings, §9.11). Inline: it
+/// runs for every agent–string pair every tick.
+inline Vec2 closest_point_on_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double L2 = norm2(ab);
+  if (L2 < 1e-24) return a;
+  const double lambda = std::clamp(dot(p - a, ab) / L2, 0.0, 1.0);
+  return a + lambda * ab;
+}
+
+/// True when p is more than `range` away, along x or along y, from the axis-aligned box of the
+/// segment [a, b]: then it is more than `range` from every point of the segment. Lets the loops
+/// over strings skip the projection for terms that vanish beyond a range (pass the range plus a
+/// slack, kCullSlack, that covers the rounding of the projection, so a skipped term was exactly
+/// zero).
+inline bool outside_segment_box(Vec2 p, Vec2 a, Vec2 b, double range) {
+  const double x_lo = a.x < b.x ? a.x : b.x, x_hi = a.x < b.x ? b.x : a.x;
+  const double y_lo = a.y < b.y ? a.y : b.y, y_hi = a.y < b.y ? b.y : a.y;
+  return p.x < x_lo - range || p.x > x_hi + range || p.y < y_lo - range || p.y > y_hi + range;
+}
+
+/// Slack added to a range before culling with it [m]: far above the rounding of a projection at
+/// the coordinates used here (≈1e-12 m at 10 km), far below any physical distance.
+inline constexpr double kCullSlack = 1e-6;
 
 /// Wraps an angle to (−π, π].
 double wrap_angle(double a);
