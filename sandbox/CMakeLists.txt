@@ -8,4 +8,6 @@ target_compile_definitions(stringnet_sandbox PRIVATE STRINGNET_VERSION="${PROJEC
 add_executable(stringnet src/main.cpp)
 target_link_libraries(stringnet PRIVATE stringnet::sandbox)
 target_compile_definitions(stringnet PRIVATE STRINGNET_VERSION="${PROJECT_VERSION}")
+# build/stringnet, where the README and scripts/demo call it.
+set_target_properties(stringnet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 stringnet_warnings(stringnet)
