@@ -16,9 +16,17 @@ std::unique_ptr<AssignmentSolver> make_assignment_solver(AssignmentSolverKind ki
   switch (kind) {
     case AssignmentSolverKind::exact: return c2gap::make_exact_solver();
     case AssignmentSolverKind::milp: return c2gap::make_milp_solver();
-    case AssignmentSolverKind::hierarchical: return c2gap::make_hierarchical_solver(leaf_swarms);
+    case AssignmentSolverKind::hierarchical: {
+      HierarchicalOptions options;
+      options.leaf_swarms = leaf_swarms;
+      return c2gap::make_hierarchical_solver(options);
+    }
   }
   return nullptr;
+}
+
+std::unique_ptr<AssignmentSolver> make_hierarchical_assignment_solver(const HierarchicalOptions& options) {
+  return c2gap::make_hierarchical_solver(options);
 }
 
 double assignment_cost(const AssignmentProblem& problem, const std::vector<int>& swarm_of_defender) {

@@ -10,7 +10,7 @@ namespace stringnet::c2gap {
 
 std::unique_ptr<AssignmentSolver> make_exact_solver();
 std::unique_ptr<AssignmentSolver> make_milp_solver();
-std::unique_ptr<AssignmentSolver> make_hierarchical_solver(int leaf_swarms);
+std::unique_ptr<AssignmentSolver> make_hierarchical_solver(const HierarchicalOptions& options);
 
 using Clock = std::chrono::steady_clock;
 inline double ms_since(Clock::time_point t0) {

@@ -1,12 +1,16 @@
 // C2GAP solvers [C20 eq (2)]: one conformance suite for `exact`, `milp` and `hierarchical`
 // (DESIGN "Interfaces"), checked against brute force over swarm orders and an independent
-// subset DP written here.
+// subset DP written here; the paper's Algorithm 1 (`hierarchical_paper`) against an independent
+// implementation of C20 §IV-C / T23 Algorithm 2 written here, and the refined `hierarchical`
+// (Algorithm 1 + our local search) against both.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "assign_instances.hpp"
@@ -52,6 +56,57 @@ double subset_dp_optimum(const AssignmentProblem& p) {
 }
 
 bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * (1.0 + std::abs(b)); }
+
+/// C20 Algorithm 1 (T23 Algorithm 2, splitClustersEqual + assignHierarchical) written again from
+/// papers.md §4.5: the cost of the swarms `swarms` on the defenders [first, first + Σ n_k), leaves
+/// of ≤ leaf swarms solved by brute force over their orders.
+double algorithm1_cost(const AssignmentProblem& p, std::vector<int> swarms, int first, int leaf) {
+  int count = 0;
+  for (int k : swarms) count += p.swarms[static_cast<std::size_t>(k)].size;
+  if (static_cast<int>(swarms.size()) <= leaf) {
+    std::sort(swarms.begin(), swarms.end());
+    double best = std::numeric_limits<double>::infinity();
+    do {
+      double c = 0.0;
+      int j = first;
+      for (int k : swarms)
+        for (int i = 0; i < p.swarms[static_cast<std::size_t>(k)].size; ++i, ++j)
+          c += distance(p.swarms[static_cast<std::size_t>(k)].center, p.defenders[static_cast<std::size_t>(j)]);
+      best = std::min(best, c);
+    } while (std::next_permutation(swarms.begin(), swarms.end()));
+    return best;
+  }
+  // ψ_k = ∠(r_ac,k − r_dc, r_d,last − r_dc), r_dc the midpoint of the end defenders; descending.
+  const Vec2 a = p.defenders[static_cast<std::size_t>(first)];
+  const Vec2 b = p.defenders[static_cast<std::size_t>(first + count - 1)];
+  const Vec2 mid{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)};
+  auto psi = [&](int k) {
+    const Vec2 c = p.swarms[static_cast<std::size_t>(k)].center;
+    const double ux = b.x - mid.x, uy = b.y - mid.y, wx = c.x - mid.x, wy = c.y - mid.y;
+    return std::acos(std::clamp((ux * wx + uy * wy) / (std::hypot(ux, uy) * std::hypot(wx, wy)), -1.0, 1.0));
+  };
+  std::stable_sort(swarms.begin(), swarms.end(), [&](int x, int y) { return psi(x) > psi(y); });
+  // The left group: the prefix (≥ 1 swarm, ≤ all but one) whose attacker count is nearest half.
+  std::size_t split = 1;
+  int left = 0, best_left = 0, running = 0;
+  for (std::size_t m = 1; m < swarms.size(); ++m) {
+    running += p.swarms[static_cast<std::size_t>(swarms[m - 1])].size;
+    if (m == 1 || std::abs(2 * running - count) < std::abs(2 * best_left - count)) {
+      split = m;
+      best_left = running;
+    }
+  }
+  left = best_left;
+  return algorithm1_cost(p, {swarms.begin(), swarms.begin() + static_cast<std::ptrdiff_t>(split)}, first, leaf) +
+         algorithm1_cost(p, {swarms.begin() + static_cast<std::ptrdiff_t>(split), swarms.end()}, first + left, leaf);
+}
+
+std::unique_ptr<AssignmentSolver> paper_solver(int leaf) {
+  HierarchicalOptions o;
+  o.leaf_swarms = leaf;
+  o.refine = false;
+  return make_hierarchical_assignment_solver(o);
+}
 
 /// The invariants every solver's outcome must satisfy on a well-formed problem.
 void check_outcome(const AssignmentProblem& p, const AssignmentSolver::Outcome& out) {
@@ -110,7 +165,7 @@ TEST_CASE("the MIQCP constraints (2b)-(2e) with exact sizes force contiguous run
   }
 }
 
-TEST_CASE("exact and milp reach the brute-force optimum; hierarchical is feasible and never below it",
+TEST_CASE("exact and milp reach the brute-force optimum; hierarchical is feasible, optimal up to 7 swarms",
           "[controllers][c2gap]") {
   int instances = 0;
   for (int k_count = 1; k_count <= 7; ++k_count) {
@@ -129,9 +184,17 @@ TEST_CASE("exact and milp reach the brute-force optimum; hierarchical is feasibl
             check_outcome(p, out);
             if (kind == AssignmentSolverKind::hierarchical) {
               CHECK(out.result.cost >= opt * (1.0 - 1e-12));
+              // K ≤ 7 < W = 8: the refinement's window holds every swarm, so it is exact.
+              CHECK(out.status == SolveStatus::optimal);
+              CHECK(close(out.result.cost, opt));
+              // The paper's Algorithm 1 alone: optimal when no split was needed.
+              const auto paper = paper_solver(leaf)->solve(p, Budget{30.0});
+              check_outcome(p, paper);
+              CHECK(paper.result.cost >= opt * (1.0 - 1e-12));
+              CHECK(out.result.cost <= paper.result.cost * (1.0 + 1e-12));
               if (k_count <= leaf) {
-                CHECK(out.status == SolveStatus::optimal);
-                CHECK(close(out.result.cost, opt));
+                CHECK(paper.status == SolveStatus::optimal);
+                CHECK(close(paper.result.cost, opt));
               }
             } else {
               CHECK(out.status == SolveStatus::optimal);
@@ -159,6 +222,10 @@ TEST_CASE("swarms of any size >= 1, including K = N_d (every run of size 1)", "[
         check_outcome(p, out);
         if (kind == AssignmentSolverKind::hierarchical) {
           CHECK(out.result.cost >= opt * (1.0 - 1e-12));
+          CHECK(out.result.cost <= 1.05 * opt);
+          const auto paper = paper_solver(4)->solve(p, Budget{30.0});
+          check_outcome(p, paper);
+          CHECK(out.result.cost <= paper.result.cost * (1.0 + 1e-12));
         } else {
           CHECK(close(out.result.cost, opt));
         }
@@ -230,10 +297,103 @@ TEST_CASE("hierarchical handles hundreds of swarms", "[controllers][c2gap]") {
   const AssignmentProblem p = bench::random_instance(900, 250, 2024);
   for (int leaf : {1, 2, 4, 6}) {
     const auto out = make_assignment_solver(AssignmentSolverKind::hierarchical, leaf)->solve(p, Budget{30.0});
+    const auto paper = paper_solver(leaf)->solve(p, Budget{30.0});
     INFO("leaf " << leaf);
     check_outcome(p, out);
+    check_outcome(p, paper);
     CHECK(out.status == SolveStatus::feasible);
+    CHECK(paper.status == SolveStatus::feasible);
+    CHECK(out.result.cost <= paper.result.cost * (1.0 + 1e-12));
   }
+}
+
+TEST_CASE("hierarchical_paper is C20 Algorithm 1 as is", "[controllers][c2gap]") {
+  CHECK(std::string(paper_solver(4)->name()) == "hierarchical_paper");
+  CHECK(std::string(make_assignment_solver(AssignmentSolverKind::hierarchical)->name()) == "hierarchical");
+  int instances = 0, differ = 0;
+  for (int k_count = 2; k_count <= 13; ++k_count) {
+    for (int n : {3 * k_count, 40, 70}) {
+      if (n < 3 * k_count) continue;
+      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        for (double spread : {1.2, 0.3}) {
+          const AssignmentProblem p = bench::random_instance(n, k_count, 7000 * seed + 31 * k_count + n, 3, spread);
+          for (int leaf : {2, 3, 4}) {
+            INFO("K=" << k_count << " N=" << n << " seed=" << seed << " spread=" << spread << " leaf=" << leaf);
+            const auto out = paper_solver(leaf)->solve(p, Budget{30.0});
+            check_outcome(p, out);
+            const double expected = algorithm1_cost(p, [&] {
+              std::vector<int> all(p.swarms.size());
+              std::iota(all.begin(), all.end(), 0);
+              return all;
+            }(), 0, leaf);
+            CHECK(close(out.result.cost, expected));
+            CHECK(out.status == (k_count <= leaf ? SolveStatus::optimal : SolveStatus::feasible));
+            const auto refined = make_assignment_solver(AssignmentSolverKind::hierarchical, leaf)->solve(p, Budget{30.0});
+            differ += refined.result.cost < out.result.cost * (1.0 - 1e-9);
+            ++instances;
+          }
+        }
+      }
+    }
+  }
+  CHECK(instances > 500);
+  CHECK(differ > 0);  // the refinement does change Algorithm 1's answer on some of them
+}
+
+TEST_CASE("refined hierarchical: feasible, never below the optimum, never worse than Algorithm 1, within 5%",
+          "[controllers][c2gap]") {
+  auto exact = make_assignment_solver(AssignmentSolverKind::exact);
+  const auto check_instance = [&](const AssignmentProblem& p, const HierarchicalOptions& options) {
+    const double opt = [&] {
+      const auto e = exact->solve(p, Budget{60.0});
+      REQUIRE(e.status == SolveStatus::optimal);
+      return e.result.cost;
+    }();
+    HierarchicalOptions paper_options = options;
+    paper_options.refine = false;
+    const auto paper = make_hierarchical_assignment_solver(paper_options)->solve(p, Budget{30.0});
+    const auto out = make_hierarchical_assignment_solver(options)->solve(p, Budget{30.0});
+    check_outcome(p, paper);
+    check_outcome(p, out);
+    CHECK(out.result.cost >= opt * (1.0 - 1e-12));
+    CHECK(out.result.cost <= paper.result.cost * (1.0 + 1e-12));
+    CHECK(out.result.cost <= 1.05 * opt);
+    if (out.status == SolveStatus::optimal) CHECK(close(out.result.cost, opt));
+    return std::pair{100.0 * (paper.result.cost - opt) / opt, 100.0 * (out.result.cost - opt) / opt};
+  };
+  // The two instances of tests/bench/assign_bench.cpp (seed 1'000'003 N + 1009 K + instance) on
+  // which Algorithm 1 alone is > 5% above the optimum (a far swarm put in the wrong half).
+  for (const auto& [n, k_count, inst] : {std::tuple{40, 5, 7}, std::tuple{70, 5, 8}}) {
+    const AssignmentProblem p = bench::random_instance(n, k_count, 1'000'003ull * n + 1009ull * k_count + inst);
+    INFO("bench instance N=" << n << " K=" << k_count << " #" << inst);
+    const auto [paper_error, refined_error] = check_instance(p, HierarchicalOptions{});
+    CHECK(paper_error > 5.0);
+    CHECK(refined_error < 1e-9);
+  }
+  // Random instances up to 24 swarms, scattered and bunched, with several options.
+  HierarchicalOptions small_search;
+  small_search.window_swarms = 1;  // block moves only
+  small_search.max_block = 1;
+  HierarchicalOptions leaf2;
+  leaf2.leaf_swarms = 2;
+  leaf2.window_swarms = 4;
+  int instances = 0;
+  for (int n : {40, 70, 100}) {
+    for (int k_count = 5; k_count <= std::min(24, n / 3); k_count += 3) {
+      for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+        for (double spread : {1.2, 0.3}) {
+          const AssignmentProblem p = bench::random_instance(n, k_count, 90001 * seed + 101 * k_count + n, 3, spread);
+          for (const HierarchicalOptions& o : {HierarchicalOptions{}, small_search, leaf2}) {
+            INFO("N=" << n << " K=" << k_count << " seed=" << seed << " spread=" << spread << " leaf="
+                      << o.leaf_swarms << " W=" << o.window_swarms << " L=" << o.max_block);
+            check_instance(p, o);
+            ++instances;
+          }
+        }
+      }
+    }
+  }
+  CHECK(instances > 200);
 }
 
 TEST_CASE("hierarchical puts well-separated swarms in line order", "[controllers][c2gap]") {
@@ -307,6 +467,9 @@ TEST_CASE("solvers respect a tiny budget and still return a feasible assignment"
   const AssignmentProblem p = bench::random_instance(200, 60, 77);
   const auto e = make_assignment_solver(AssignmentSolverKind::exact)->solve(p, Budget{1e-6});
   check_outcome(p, e);
+  const auto h = make_assignment_solver(AssignmentSolverKind::hierarchical)->solve(p, Budget{1e-6});
+  check_outcome(p, h);
+  CHECK(h.result.cost <= paper_solver(4)->solve(p, Budget{30.0}).result.cost * (1.0 + 1e-12));
   const auto m = make_assignment_solver(AssignmentSolverKind::milp)->solve(p, Budget{1e-6});
   INFO(m.message);
   CHECK((m.status == SolveStatus::feasible || m.status == SolveStatus::time_limit ||

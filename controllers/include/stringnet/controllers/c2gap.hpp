@@ -4,7 +4,8 @@
 // size_k defenders forming one contiguous run of the line, minimising
 //   J = Σ_k Σ_{j assigned to k} ‖r_ac,k − r_dj‖.
 // Three solvers behind one interface: `milp` (GLPK), `exact` (search over swarm orders),
-// `hierarchical` (C20 Algorithm 1, leaves solved with `exact`).
+// `hierarchical` (C20 Algorithm 1, leaves solved with `exact`, then by default a local search of
+// ours over the resulting swarm order; HierarchicalOptions::refine = false is the paper's as is).
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,9 +43,27 @@ class AssignmentSolver {
   virtual Outcome solve(const AssignmentProblem& problem, Budget budget) = 0;
 };
 
-/// Makes a solver by kind; `leaf_swarms` is N̲_ac for the hierarchical one.
+/// Makes a solver by kind; `leaf_swarms` is N̲_ac for the hierarchical one (which is the refined
+/// variant: HierarchicalOptions{} with that leaf_swarms).
 std::unique_ptr<AssignmentSolver> make_assignment_solver(AssignmentSolverKind kind,
                                                          int leaf_swarms = 4);
+
+/// Options of the `hierarchical` solver.
+struct HierarchicalOptions {
+  /// N̲_ac: groups of at most this many swarms are leaves, solved optimally (C20 Algorithm 1).
+  int leaf_swarms = 4;
+  /// Not in the paper (ours): after Algorithm 1, improve its swarm order by a local search that
+  /// only accepts moves lowering J: exact re-orderings of windows of `window_swarms` consecutive
+  /// runs and moves of blocks of 1..`max_block` consecutive runs to any other place in the line
+  /// (or-opt), repeated to a local optimum. false: the paper's Algorithm 1 exactly as it is (the
+  /// solver is then named "hierarchical_paper").
+  bool refine = true;
+  int window_swarms = 8;  // W, 1..12 (a window costs 2^W·W steps; 1: no window moves)
+  int max_block = 3;      // longest block an or-opt move carries, ≥ 1
+};
+/// The hierarchical solver with explicit options ("hierarchical", or "hierarchical_paper" when
+/// refine is false).
+std::unique_ptr<AssignmentSolver> make_hierarchical_assignment_solver(const HierarchicalOptions& options);
 
 /// The cost J of an assignment (swarm per defender); checks nothing.
 double assignment_cost(const AssignmentProblem& problem, const std::vector<int>& swarm_of_defender);
