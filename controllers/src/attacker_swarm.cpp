@@ -410,6 +410,51 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
   const double cull_def = std::min(p_.sensing_radius, band_def.R_hi) + kCullSlack;
   const double cull_str = std::min(p_.sensing_radius, band_str.R_hi) + kCullSlack;
 
+  // Attacker pairs: R, σ(R) and the W′ coefficient are the same seen from either attacker (only
+  // ê changes sign), so they are evaluated once per pair i < j within reach; pairs with σ = 0 add
+  // nothing and are dropped. Per attacker, its pairs are listed in increasing order of the other.
+  pairs_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (out[i]) continue;
+    const Vec2 r = obs.attackers[i].r;
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (out[j]) continue;
+      const Vec2 delta = r - obs.attackers[j].r;
+      if (std::abs(delta.x) >= reach || std::abs(delta.y) >= reach) continue;
+      AttackerPair pr;
+      pr.i = i;
+      pr.j = j;
+      pr.dist = norm(delta);
+      pr.same_group = group_of[i] == group_of[j];
+      if (pr.same_group) {
+        // Separation (the repulsive side of W, below the nominal spacing) and alignment,
+        // σ-blended over the neighbour range [T21 eq (8)].
+        pr.sigma = blend(pr.dist, p_.neighbour_range - p_.neighbour_band, p_.neighbour_range);
+        if (pr.sigma > 0.0)
+          pr.c = p_.separation_gain * std::min(w_flock.clipped_derivative(pr.dist, nu_a), 0.0);
+      } else {
+        pr.sigma = blend(pr.dist, p_.split_gap - p_.neighbour_band, p_.split_gap);
+        if (pr.sigma > 0.0)
+          pr.c = pr.sigma * p_.separation_gain *
+                 std::min(w_gap.clipped_derivative(pr.dist, nu_a), 0.0);
+      }
+      if (pr.sigma > 0.0) pairs_.push_back(pr);
+    }
+  }
+  // The pairs are in (i, j) order, so filling the lists in that order sorts each by the other.
+  neighbour_start_.assign(n + 1, 0);
+  for (const AttackerPair& pr : pairs_) {
+    ++neighbour_start_[pr.i + 1];
+    ++neighbour_start_[pr.j + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) neighbour_start_[i + 1] += neighbour_start_[i];
+  neighbours_.resize(2 * pairs_.size());
+  neighbour_fill_.assign(neighbour_start_.begin(), neighbour_start_.end() - 1);
+  for (std::size_t q = 0; q < pairs_.size(); ++q) {
+    neighbours_[neighbour_fill_[pairs_[q].i]++] = q;
+    neighbours_[neighbour_fill_[pairs_[q].j]++] = q;
+  }
+
   for (std::size_t i = 0; i < n; ++i) {
     if (out[i]) {
       cmd.u_attackers[i] = {};
@@ -441,27 +486,16 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
     u += saturate(p_.cohesion_gain * (group_centre[static_cast<std::size_t>(g)] - r),
                   p_.cohesion_max);
 
-    // Other attackers: flocking within the group, repulsion only across groups.
-    for (std::size_t j = 0; j < n; ++j) {
-      if (j == i || out[j]) continue;
-      const Vec2 delta = r - obs.attackers[j].r;
-      if (std::abs(delta.x) >= reach || std::abs(delta.y) >= reach) continue;
-      const double dist = norm(delta);
-      const Vec2 e = away(delta, dist, j > i ? Vec2{-1.0, 0.0} : Vec2{1.0, 0.0});
-      if (group_of[j] == g) {
-        // Separation (the repulsive side of W, below the nominal spacing) and alignment, σ-blended
-        // over the neighbour range [T21 eq (8)].
-        const double sigma =
-            blend(dist, p_.neighbour_range - p_.neighbour_band, p_.neighbour_range);
-        if (sigma > 0.0)
-          u += sigma *
-               (-p_.alignment_gain * (v - obs.attackers[j].v) -
-                p_.separation_gain * std::min(w_flock.clipped_derivative(dist, nu_a), 0.0) * e);
-      } else {
-        const double sigma = blend(dist, p_.split_gap - p_.neighbour_band, p_.split_gap);
-        if (sigma > 0.0)
-          u -= sigma * p_.separation_gain * std::min(w_gap.clipped_derivative(dist, nu_a), 0.0) * e;
-      }
+    // Other attackers: flocking within the group, repulsion only across groups (the pair
+    // coefficients from above, in increasing order of j).
+    for (std::size_t m = neighbour_start_[i]; m < neighbour_start_[i + 1]; ++m) {
+      const AttackerPair& pr = pairs_[neighbours_[m]];
+      const std::size_t j = pr.i == i ? pr.j : pr.i;
+      const Vec2 e = away(r - obs.attackers[j].r, pr.dist, j > i ? Vec2{-1.0, 0.0} : Vec2{1.0, 0.0});
+      if (pr.same_group)
+        u += pr.sigma * (-p_.alignment_gain * (v - obs.attackers[j].v) - pr.c * e);
+      else
+        u -= pr.c * e;
     }
 
     // Sensed defenders [C19 eq (10)]. Beyond min(sensing radius, band range) the term is zero:

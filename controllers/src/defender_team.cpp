@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <set>
 
 #include "stringnet/controllers/c2gap.hpp"
 #include "stringnet/controllers/formations.hpp"
@@ -422,6 +421,13 @@ void DefenderTeam::control(const Observation& obs, Commands& cmd) {
     }
     start_gathering(obs);
   }
+  // Who is in which group this tick (collision_term's own-group test).
+  owner_.assign(static_cast<std::size_t>(p_.num_defenders), -1);
+  for (const DefenderGroup& g : groups_)
+    for (int j : g.members) {
+      assert(owner_[static_cast<std::size_t>(j)] < 0 && "a defender in two groups");
+      owner_[static_cast<std::size_t>(j)] = g.id;
+    }
   for (DefenderGroup& g : groups_) {
     switch (g.phase) {
       case Phase::gathering: control_gathering(g, obs, cmd); break;
@@ -433,16 +439,18 @@ void DefenderTeam::control(const Observation& obs, Commands& cmd) {
   }
   // Strings: a group keeps the strings between its line neighbours and, once closing, the one
   // between its two ends. Anything else (strings between runs after a split) is cut.
-  std::set<StringLink> allowed;
+  std::vector<StringLink>& allowed = allowed_;
+  allowed.clear();
   for (const DefenderGroup& g : groups_) {
     const int n = static_cast<int>(g.members.size());
-    for (int l = 0; l + 1 < n; ++l) allowed.insert(make_link(g.members[l], g.members[l + 1]));
+    for (int l = 0; l + 1 < n; ++l) allowed.push_back(make_link(g.members[l], g.members[l + 1]));
     const bool closing = (g.phase == Phase::enclosing && g.enclose_stage == 2) ||
                          g.phase == Phase::herding || g.phase == Phase::done;
-    if (closing && n >= 3) allowed.insert(make_link(g.members.front(), g.members.back()));
+    if (closing && n >= 3) allowed.push_back(make_link(g.members.front(), g.members.back()));
   }
+  std::sort(allowed.begin(), allowed.end());
   for (const StringLink& l : obs.strings)
-    if (!allowed.count(l)) cmd.cut.push_back(l);
+    if (!std::binary_search(allowed.begin(), allowed.end(), l)) cmd.cut.push_back(l);
 }
 
 TrackingGains DefenderTeam::gains(double eta_bar, double u_track) const {
@@ -486,18 +494,21 @@ Vec2 DefenderTeam::collision_term(const DefenderGroup& g, int j, const Observati
   other.R_hi = std::max(p_.h.group_avoid_distance, contact + 1.0);
   other.R_lo = 0.5 * (other.R_contact + other.R_hi);
   Vec2 u;
-  std::vector<bool> mine(obs.defenders.size(), false);
-  for (int k : g.members) mine[k] = true;
+  // Defender k is in g iff owner_[k] == g.id (owner_ is filled by control() for this tick).
+  auto mine = [&](int k) { return owner_[static_cast<std::size_t>(k)] == g.id; };
   for (std::size_t k = 0; k < obs.defenders.size(); ++k) {
     if (static_cast<int>(k) == j) continue;
     const Vec2 rel = me.r - obs.defenders[k].r;
-    const AvoidanceBand& band = mine[k] ? dd : other;
+    const AvoidanceBand& band = mine(static_cast<int>(k)) ? dd : other;
     if (norm2(rel) >= band.R_hi * band.R_hi) continue;
     u += avoidance_term(rel, me.v - obs.defenders[k].v, band);
   }
+  // Other groups' strings; one whose bounding box is beyond the band gives zero and is skipped.
+  const double cull = other.R_hi + kCullSlack;
   for (const StringLink& l : obs.strings) {
-    if (mine[l.a] || mine[l.b]) continue;  // own net (and strings being cut from it)
+    if (mine(l.a) || mine(l.b)) continue;  // own net (and strings being cut from it)
     const Vec2 a = obs.defenders[l.a].r, b = obs.defenders[l.b].r;
+    if (outside_segment_box(me.r, a, b, cull)) continue;
     const Vec2 q = closest_point_on_segment(me.r, a, b);
     const Vec2 rel = me.r - q;
     if (norm2(rel) >= other.R_hi * other.R_hi) continue;

@@ -120,6 +120,17 @@ class AttackerSwarm final : public Controller {
   std::vector<Vec2> group_centre_;
   std::vector<int> group_size_;
   std::vector<Vec2> target_;                 // per sub-swarm: P or its detour waypoint
+  struct AttackerPair {
+    std::size_t i = 0, j = 0;  // attacker ids, i < j
+    double dist = 0.0;         // R = ‖r_i − r_j‖ [m]
+    double sigma = 0.0;        // σ(R) of the pair's band (> 0: pairs with σ = 0 are dropped)
+    double c = 0.0;            // the coefficient of ê: μ_a min(W′, 0), times σ across groups
+    bool same_group = false;   // same flock group (flocking) or not (repulsion only)
+  };
+  std::vector<AttackerPair> pairs_;          // attacker pairs with a non-zero term
+  std::vector<std::size_t> neighbour_start_;  // per attacker: its first entry in neighbours_
+  std::vector<std::size_t> neighbours_;       // pair indices, per attacker by increasing other id
+  std::vector<std::size_t> neighbour_fill_;
 };
 
 }  // namespace stringnet

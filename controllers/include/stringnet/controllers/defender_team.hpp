@@ -173,6 +173,10 @@ class DefenderTeam final : public Controller {
   std::vector<int> unassigned_;  // swarms no group could take (fewer than 3 defenders each)
   int next_group_id_ = 1;
   EventLog events_;
+  // Working memory of control(), rewritten each tick before it is read (kept so that a tick does
+  // not allocate; clone() copying it changes nothing).
+  std::vector<int> owner_;             // per defender: the id of its group this tick, or -1
+  std::vector<StringLink> allowed_;    // the strings the groups keep this tick, sorted
 };
 
 }  // namespace stringnet
