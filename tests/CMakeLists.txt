@@ -13,7 +13,13 @@ function(stringnet_add_test name)
   target_compile_definitions(${name} PRIVATE
     STRINGNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STRINGNET_BINARY_DIR="${PROJECT_BINARY_DIR}")
   stringnet_warnings(${name})
-  catch_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}")
+  # Catch2's discovery flattens a list-valued property (only the first label would survive), so
+  # the labels are set by a CTest include that runs after the discovered tests are defined.
+  catch_discover_tests(${name})
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake
+       "set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+               ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
 endfunction()
 
 if(STRINGNET_TESTS)
