@@ -44,6 +44,8 @@ bool contains(const View& v, const Box& b) {
 Box framing_box(const Scenario& scenario, const Snapshot& snapshot) {
   Box box;
   for (const AgentSnapshot& a : snapshot.agents) box.add(a.r);
+  // Each identified swarm's dashed circle is part of the picture too.
+  for (const SwarmSnapshot& w : snapshot.swarms) box.add(DiscArea{w.center, w.radius});
   box.add(scenario.protected_area);
   for (const GroupSnapshot& g : snapshot.groups) {
     if (g.phase != Phase::herding && g.phase != Phase::done) continue;
