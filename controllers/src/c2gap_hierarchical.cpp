@@ -24,7 +24,9 @@
 //      ΔJ(b) = Σ_{i passed} [C_{π_i}(s_i ∓ m) − C_{π_i}(s_i)] + C_block(new start) − C_block(s_a),
 //    accumulated while b walks away from a: O(L) per target, O(K²·L²) per sweep.
 // The search stops at a local optimum of both, or at the budget; it costs O(K·2^W·W + K²·L²) per
-// sweep (≈ 0.1 ms for 60 swarms; tests/bench/assign_bench.cpp, docs/benchmarks.md "Assignment").
+// sweep. With K ≤ W one window is the whole order, so the result is the optimum. Measured: the
+// optimum on all 570 C20 Fig. 2 instances, 0.3 ms for 300 defenders / 60 swarms
+// (tests/bench/assign_bench.cpp, docs/benchmarks.md "Assignment").
 #include <algorithm>
 #include <bit>
 #include <cmath>
