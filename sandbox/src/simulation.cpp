@@ -4,7 +4,6 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
-#include <set>
 
 #include "stringnet/controllers/attacker_swarm.hpp"
 #include "stringnet/controllers/defender_team.hpp"
@@ -247,11 +246,10 @@ void Simulation::check_invariants(const Observation& before) {
   // before and after the step, inside its span at both times (as tools/check_run.py judges).
   // A rope bends, so its chord is no barrier line: rope runs are judged by breaches alone.
   const bool rope = scenario_.strings.model == BarrierModel::rope;
-  std::set<StringLink> was(before.strings.begin(), before.strings.end());
   for (const StringLink& l : obs_.strings) {
     const Vec2 a1 = obs_.defenders[l.a].r, b1 = obs_.defenders[l.b].r;
     figures_.max_string_length = std::max(figures_.max_string_length, distance(a1, b1));
-    if (rope || !was.count(l)) continue;
+    if (rope || !std::binary_search(before.strings.begin(), before.strings.end(), l)) continue;
     const Vec2 a0 = before.defenders[l.a].r, b0 = before.defenders[l.b].r;
     for (int i = 0; i < na; ++i) {
       if (crossed_[i]) continue;
@@ -277,7 +275,7 @@ void Simulation::decide_outcome() {
     }
   }
   // Herded: inside a closed net whose... centre is inside a safe area (the attacker's centre).
-  const auto nets = string_cycles(obs_.strings, scenario_.num_defenders());
+  const auto& nets = nets_.cycles(obs_.strings, scenario_.num_defenders());
   std::vector<std::vector<Vec2>> polys;
   for (const auto& net : nets) {
     std::vector<Vec2> poly;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "stringnet/controllers/controller.hpp"
+#include "stringnet/controllers/net_geometry.hpp"
 #include "stringnet/model/event.hpp"
 #include "stringnet/model/scenario.hpp"
 #include "stringnet/model/snapshot.hpp"
@@ -114,6 +115,7 @@ class Simulation {
   DefenderTeam* team_ = nullptr;  // defenders_ when it is a DefenderTeam
   int first_defender_ = 0;        // World id of defender 0 (attackers come first)
   std::map<StringLink, int> string_ids_;  // attached strings → World string id
+  StringCycleCache nets_;                 // the closed nets of the attached strings
   Observation obs_;
   Observation before_;  // the observation before the step (for the crossing check)
   Commands cmd_;
