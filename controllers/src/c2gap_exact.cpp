@@ -467,12 +467,7 @@ class ExactSolver final : public AssignmentSolver {
   Outcome solve(const AssignmentProblem& problem, Budget budget) override {
     const auto t0 = Clock::now();
     Outcome out;
-    if (std::string why = check_problem(problem); !why.empty()) {
-      out.status = SolveStatus::error;
-      out.message = why;
-      out.result.solve_ms = ms_since(t0);
-      return out;
-    }
+    if (auto bad = reject_malformed(problem, t0)) return *bad;
     const auto k_count = static_cast<int>(problem.swarms.size());
     Deadline deadline(t0, budget.seconds);
     std::vector<int> order;

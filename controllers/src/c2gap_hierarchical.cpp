@@ -217,12 +217,7 @@ class HierarchicalSolver final : public AssignmentSolver {
   Outcome solve(const AssignmentProblem& problem, Budget budget) override {
     const auto t0 = Clock::now();
     Outcome out;
-    if (std::string why = check_problem(problem); !why.empty()) {
-      out.status = SolveStatus::error;
-      out.message = why;
-      out.result.solve_ms = ms_since(t0);
-      return out;
-    }
+    if (auto bad = reject_malformed(problem, t0)) return *bad;
     t0_ = t0;
     budget_ = budget;
     status_ = SolveStatus::optimal;

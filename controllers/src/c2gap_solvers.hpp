@@ -2,6 +2,8 @@
 // Internal to the C2GAP solvers (controllers/src/c2gap*.cpp): factories and shared pieces.
 #include <chrono>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "stringnet/controllers/c2gap.hpp"
@@ -15,6 +17,19 @@ std::unique_ptr<AssignmentSolver> make_hierarchical_solver(const HierarchicalOpt
 using Clock = std::chrono::steady_clock;
 inline double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+/// The error outcome for a malformed problem (check_problem's reason), or nothing when the
+/// problem is well formed: the first step of every solver's solve().
+inline std::optional<AssignmentSolver::Outcome> reject_malformed(const AssignmentProblem& problem,
+                                                                  Clock::time_point t0) {
+  std::string why = check_problem(problem);
+  if (why.empty()) return std::nullopt;
+  AssignmentSolver::Outcome out;
+  out.status = SolveStatus::error;
+  out.message = std::move(why);
+  out.result.solve_ms = ms_since(t0);
+  return out;
 }
 
 /// Run costs C_k(s) = Σ_{j=s}^{s+n_k−1} ‖r_ac,k − r_dj‖: the cost J of swarm k taking the run of

@@ -77,27 +77,24 @@ Simulation::Simulation(const Scenario& scenario, std::unique_ptr<Controller> att
   const auto ra = jittered(scenario_.attackers.positions, scenario_.attackers.position_jitter, spawn);
   const auto rd = jittered(scenario_.defenders.positions, scenario_.defenders.position_jitter, spawn);
   const int na = scenario_.num_attackers(), nd = scenario_.num_defenders();
-  for (int i = 0; i < na; ++i) {
-    physics::DiscDef d;
-    d.team = Team::attacker;
-    d.position = ra[i];
-    d.velocity = scenario_.attackers.velocities.empty() ? Vec2{} : scenario_.attackers.velocities[i];
-    d.radius = scenario_.attackers.radius;
-    d.mass = scenario_.attackers.mass;
-    d.u_max = scenario_.attackers.u_max;
-    world_.add_disc(d);
-  }
-  first_defender_ = na;
-  for (int j = 0; j < nd; ++j) {
-    physics::DiscDef d;
-    d.team = Team::defender;
-    d.position = rd[j];
-    d.velocity = scenario_.defenders.velocities.empty() ? Vec2{} : scenario_.defenders.velocities[j];
-    d.radius = scenario_.defenders.radius;
-    d.mass = scenario_.defenders.mass;
-    d.u_max = scenario_.defenders.u_max;
-    world_.add_disc(d);
-  }
+  auto add_team = [this](Team team, const std::vector<Vec2>& r, const std::vector<Vec2>& v,
+                         double radius, double mass, double u_max) {
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      physics::DiscDef d;
+      d.team = team;
+      d.position = r[k];
+      d.velocity = v.empty() ? Vec2{} : v[k];
+      d.radius = radius;
+      d.mass = mass;
+      d.u_max = u_max;
+      world_.add_disc(d);
+    }
+  };
+  const AttackerParams& A = scenario_.attackers;
+  const DefenderParams& D = scenario_.defenders;
+  add_team(Team::attacker, ra, A.velocities, A.radius, A.mass, A.u_max);
+  first_defender_ = na;  // World ids: attackers 0..N_a−1, then defenders
+  add_team(Team::defender, rd, D.velocities, D.radius, D.mass, D.u_max);
   breached_.assign(na, false);
   herded_.assign(na, false);
   crossed_.assign(na, false);
