@@ -210,7 +210,14 @@ void World::set_control(int agent, Vec2 u) {
   detail::Agent& a = w.agents[static_cast<std::size_t>(agent)];
   // ‖u‖ ≤ ū [T21 eq (3)] (the square root only when clamping: this runs for every agent)
   const double n2 = norm2(u);
-  a.u = n2 > a.u_max * a.u_max ? u * (a.u_max / std::sqrt(n2)) : u;
+  if (n2 <= a.u_max * a.u_max) {
+    a.u = u;
+    return;
+  }
+  a.u = u * (a.u_max / std::sqrt(n2));
+  // The rescaled vector can come out an ulp above ū; shrink it until ‖u‖ ≤ ū holds exactly as
+  // computed (the summary's max control and the invariant checks compare with ū itself).
+  while (norm(a.u) > a.u_max) a.u *= 1.0 - 0x1.0p-52;
 }
 
 Vec2 World::control(int agent) const { return impl_->agent(agent).u; }

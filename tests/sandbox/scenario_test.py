@@ -67,6 +67,13 @@ def check_single(args, scenario, out_dir, failures):
         failures.append(f"{summary['string_crossings']} string crossings")
     if summary.get("nonfinite_states", 0) != 0:
         failures.append("non-finite states")
+    # Controls within ū and speeds within v̄ (2%) for both teams (SPEC "Invariants").
+    for team in ("attacker", "defender"):
+        u_max = scenario[team + "s"]["u_max"]
+        if summary["max_control"][team] > u_max:
+            failures.append(f"{team} control {summary['max_control'][team]} above u_max {u_max}")
+        if summary["max_speed_ratio"][team] > 1.02:
+            failures.append(f"{team} speed {summary['max_speed_ratio'][team]:.4f} v_bar")
     if args.ratios_below_one:
         for k, v in summary["critical_ratios"].items():
             if v >= 1.0:
