@@ -38,6 +38,7 @@
 #include <string>
 
 #include "c2gap_solvers.hpp"
+#include "stringnet/controllers/linear_assignment.hpp"
 
 namespace stringnet::c2gap {
 namespace {
@@ -77,57 +78,16 @@ class Deadline {
 
 // ---- every n_k = 1: the Hungarian method --------------------------------------------------------
 
-/// Min-cost perfect matching of swarms (rows) to defenders (columns) by shortest augmenting paths
-/// with row/column potentials (Kuhn–Munkres in the Jonker–Volgenant form): after each row the
-/// potentials are dual feasible and tight on the matching, so the final matching is optimal.
+/// Min-cost perfect matching of defenders to swarms of one (linear_assignment.hpp's Hungarian
+/// method, O(N³)): with every run of size 1 a feasible assignment is any perfect matching.
 /// Fills the swarm per defender; false when the deadline hit first.
 bool hungarian(const RunCosts& costs, Deadline& deadline, std::vector<int>& swarm_of_defender) {
+  if (deadline.expired_now()) return false;
   const int n = costs.num_defenders();
-  // 1-based arrays; column 0 is the virtual start of each augmenting path.
-  std::vector<double> u(n + 1, 0.0), v(n + 1, 0.0), slack(n + 1);
-  std::vector<int> row_of_col(n + 1, 0), prev_col(n + 1, 0);
-  std::vector<char> used(n + 1);
-  for (int row = 1; row <= n; ++row) {
-    if (deadline.expired_now()) return false;
-    row_of_col[0] = row;
-    int col0 = 0;
-    std::fill(slack.begin(), slack.end(), kInf);
-    std::fill(used.begin(), used.end(), 0);
-    do {
-      used[col0] = 1;
-      const int r = row_of_col[col0];
-      double delta = kInf;
-      int col1 = 0;
-      for (int c = 1; c <= n; ++c) {
-        if (used[c]) continue;
-        const double reduced = costs.distance(r - 1, c - 1) - u[r] - v[c];
-        if (reduced < slack[c]) {
-          slack[c] = reduced;
-          prev_col[c] = col0;
-        }
-        if (slack[c] < delta) {
-          delta = slack[c];
-          col1 = c;
-        }
-      }
-      for (int c = 0; c <= n; ++c) {
-        if (used[c]) {
-          u[row_of_col[c]] += delta;
-          v[c] -= delta;
-        } else {
-          slack[c] -= delta;
-        }
-      }
-      col0 = col1;
-    } while (row_of_col[col0] != 0);
-    do {  // augment along the path back to the virtual column
-      const int col1 = prev_col[col0];
-      row_of_col[col0] = row_of_col[col1];
-      col0 = col1;
-    } while (col0 != 0);
-  }
-  swarm_of_defender.assign(static_cast<std::size_t>(n), 0);
-  for (int c = 1; c <= n; ++c) swarm_of_defender[static_cast<std::size_t>(c - 1)] = row_of_col[c] - 1;
+  std::vector<std::vector<double>> cost(static_cast<std::size_t>(n), std::vector<double>(n));
+  for (int j = 0; j < n; ++j)
+    for (int k = 0; k < n; ++k) cost[j][k] = costs.distance(k, j);
+  swarm_of_defender = stringnet::hungarian(cost);
   return true;
 }
 

@@ -17,15 +17,11 @@
 //   (papers.md §3.1, §8.6).
 #include <vector>
 
+#include "stringnet/controllers/linear_assignment.hpp"
 #include "stringnet/model/observation.hpp"
 #include "stringnet/model/vec2.hpp"
 
 namespace stringnet {
-
-/// Minimum-cost perfect assignment of an n×n cost matrix (Hungarian method with potentials,
-/// O(n³)). Returns col_of_row. Entries may be +∞ for forbidden pairs as long as a finite perfect
-/// assignment exists.
-std::vector<int> hungarian(const std::vector<std::vector<double>>& cost);
 
 /// True when the closed segments [a1, a2] and [b1, b2] intersect (touching and collinear overlap
 /// count as crossing).
