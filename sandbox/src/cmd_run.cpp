@@ -49,6 +49,7 @@ struct RunArgs {
   int log_every = -1;
   bool profile = false, quiet = false;
   std::string controllers = "stringnet";
+  std::vector<std::string> sets;  // key=value overrides
 };
 
 int do_run(const RunArgs& a, const std::string& command_line) {
@@ -57,7 +58,9 @@ int do_run(const RunArgs& a, const std::string& command_line) {
     if (a.seed >= 0) doc["seed"] = a.seed;
     if (a.t_max > 0) doc["time"]["t_max"] = a.t_max;
     if (a.log_every > 0) doc["time"]["log_every"] = a.log_every;
-    if (a.seed >= 0 || a.t_max > 0 || a.log_every > 0) scenario = scenario_from_json(doc, a.scenario);
+    for (const std::string& kv : a.sets) apply_override(doc, kv, a.scenario);
+    if (a.seed >= 0 || a.t_max > 0 || a.log_every > 0 || !a.sets.empty())
+      scenario = scenario_from_json(doc, a.scenario);
     RunOptions opt;
     opt.out_dir = a.out.empty() ? "out/" + scenario.name : a.out;
     opt.render = a.render || (scenario.render.enabled && !a.no_render);
@@ -239,6 +242,7 @@ void register_run(CLI::App& app, int& status) {
   sub->add_option("--t-max", args->t_max, "Override time.t_max [s]")->check(CLI::PositiveNumber);
   sub->add_option("--log-every", args->log_every, "Override time.log_every [steps]")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--set", args->sets, "key=value override of a scenario key (repeatable)");
   sub->add_flag("--profile", args->profile, "Print the time spent in each tick stage");
   sub->add_flag("--quiet", args->quiet, "No progress on stderr");
   sub->add_option("--controllers", args->controllers, "stringnet (default) or plain")
