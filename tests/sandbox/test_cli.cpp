@@ -170,3 +170,20 @@ TEST_CASE("cluster and assign follow the command-line contract", "[cli]") {
   CHECK(ab.status == 2);
   CHECK(run_cli("assign --input " + pj + " --solver simplex").status == 2);
 }
+
+TEST_CASE("run --set overrides a scenario key; an unknown key is bad input", "[cli]") {
+  const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "set_run";
+  fs::remove_all(out);
+  const Result r = run_cli("run " + kFixture + " --controllers plain --quiet --set time.t_max=3 --out " +
+                           out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  std::ifstream in(out / "summary.json");
+  CHECK(nlohmann::json::parse(in)["sim_time_s"].get<double>() == Approx(3.0).margin(1e-6));
+  std::ifstream sc(out / "scenario.json");
+  CHECK(nlohmann::json::parse(sc)["time"]["t_max"] == 3);
+  const Result bad = run_cli("run " + kFixture + " --set time.t_maxx=3 --out " + out.string() + "_bad");
+  CHECK(bad.status == 2);
+  CHECK(bad.output.find("time.t_maxx") != std::string::npos);
+  CHECK_FALSE(fs::exists(out.string() + "_bad"));
+}
