@@ -161,6 +161,9 @@ void build_rope(Impl& w, String& s) {
     bd.position = to_b2(0.5 * (p0 + p1));
     bd.angle = static_cast<float>(std::atan2(p1.y - p0.y, p1.x - p0.x));
     bd.linearVelocity = to_b2(va + ((k + 0.5) / n) * (vb - va));
+    // Damping of the links (air drag on the rope): takes the whip out of a rope jerked taut.
+    bd.linearDamping = static_cast<float>(s.def.rope_damping);
+    bd.angularDamping = static_cast<float>(s.def.rope_damping);
     b2Body* link = w.world.CreateBody(&bd);
     link->CreateFixture(&fd);
     link->SetMassData(&md);

@@ -484,6 +484,7 @@ const std::vector<Field>& fields() {
       {"strings.rope_links", optional, integer(AT(strings.rope_links), positive())},
       {"strings.rope_link_mass", optional, number(AT(strings.rope_link_mass), positive())},
       {"strings.rope_slack", optional, number(AT(strings.rope_slack), positive())},
+      {"strings.rope_damping", optional, number(AT(strings.rope_damping), non_negative())},
 
       {"herding.assignment", required, choice(AT(herding.assignment), Options<AssignmentSolverKind>{
            {"exact", AssignmentSolverKind::exact}, {"milp", AssignmentSolverKind::milp},

@@ -201,6 +201,7 @@ void Simulation::act() {
     s.rope_links = scenario_.strings.rope_links;
     s.rope_link_mass = scenario_.strings.rope_link_mass;
     s.rope_slack = scenario_.strings.rope_slack;
+    s.rope_damping = scenario_.strings.rope_damping;
     string_ids_[l] = world_.attach_string(s);
     emit("string_attach", {{"a", l.a}, {"b", l.b}});
   }

@@ -49,3 +49,10 @@ stringnet_scenario_test(paper_18v18 ${SCENARIOS}/paper_18v18.json
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --ratios-below-one --splits 5+13,6+7 --nets 5,6,7 --closest-safe
               --safe-by-size 5:2,6:1,7:1)
+# The paper run with the rope barrier model (chains of links, 4 substeps, the default link
+# damping): herded, speeds within v̄, nobody in P (a rope bends, so check_run judges crossings of
+# rope runs by breaches).
+stringnet_scenario_test(paper_18v18_rope ${SCENARIOS}/paper_18v18.json
+  RUN_ARGS "--set strings.model=rope --set world.substeps=4"
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --nets 5,6,7)

@@ -55,6 +55,7 @@ struct StringDef {
   int rope_links = 20;       // rope only
   double rope_link_mass = 0.05;  // [kg], rope only
   double rope_slack = 1.0;   // rope length / max_length, rope only
+  double rope_damping = 0.0; // linear and angular damping of the links [1/s], rope only
 };
 
 /// An attacker touching a string barrier during the last step (in any of its substeps); one per

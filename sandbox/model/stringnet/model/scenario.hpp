@@ -103,6 +103,9 @@ struct StringParams {
   int rope_links = 20;            // links per string
   double rope_link_mass = 0.05;   // [kg] per link
   double rope_slack = 1.0;        // rope length / R̄_s (1: taut at R̄_s)
+  double rope_damping = 0.5;      // linear and angular damping of the links [1/s] [ours: the
+                                  // paper run keeps ‖v‖ ≤ v̄ with 0.5; undamped links whip
+                                  // agents to 1.22 v̄, 2 and more drag the nets (docs/method.md)]
 };
 
 enum class AssignmentSolverKind { exact, milp, hierarchical };
