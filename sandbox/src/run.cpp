@@ -47,9 +47,6 @@ nlohmann::json summary_of(const Simulation& sim, double wall_s) {
   for (const PhaseMark& m : sim.phase_marks())
     groups[std::to_string(m.group)].push_back({{"phase", phase_name(m.phase)}, {"t", round_to(m.t, 1e-3)}});
   s["phase_timeline"] = groups;
-  s["splits"] = nlohmann::json::array();
-  s["attacker_splits"] = nlohmann::json::array();
-  s["assignments"] = nlohmann::json::array();
   return s;
 }
 
@@ -114,7 +111,6 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc, cons
     }
   };
 
-  nlohmann::json split_events = nlohmann::json::object();
   nlohmann::json summary_events;
   summary_events["splits"] = nlohmann::json::array();
   summary_events["attacker_splits"] = nlohmann::json::array();

@@ -10,13 +10,11 @@
 #include <vector>
 
 #include "stringnet/controllers/c2gap.hpp"
+#include "stringnet/model/random.hpp"
 
 namespace stringnet::bench {
 
-/// Uniform double in [0, 1) from a 64-bit engine (the same numbers on every platform).
-inline double uniform01(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * 0x1p-53;
-}
+using stringnet::uniform01;  // model/random.hpp: the same numbers on every platform
 /// Uniform integer in [0, n), n > 0 (rejection sampling: unbiased, platform independent).
 inline std::uint64_t uniform_below(std::mt19937_64& rng, std::uint64_t n) {
   const std::uint64_t limit = ~std::uint64_t{0} - (~std::uint64_t{0} % n);

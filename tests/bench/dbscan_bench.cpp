@@ -23,16 +23,12 @@
 #include <vector>
 
 #include "stringnet/controllers/dbscan.hpp"
+#include "stringnet/model/random.hpp"
 
 using namespace stringnet;
 
 namespace {
 
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1p-53; }
-double normal(std::mt19937_64& rng) {  // Box–Muller
-  const double u1 = 1.0 - uniform01(rng), u2 = uniform01(rng);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
 
 constexpr double kPhi = 0.1;  // φ of the 4-D run
 
@@ -44,7 +40,7 @@ std::vector<ClusterPoint> make_points(std::size_t n, double eps, std::uint64_t s
   std::vector<ClusterPoint> centers(kBlobs);
   for (auto& c : centers) {
     c.r = {uniform01(rng), uniform01(rng)};
-    c.v = {normal(rng), normal(rng)};
+    c.v = {normal01(rng), normal01(rng)};
   }
   std::vector<ClusterPoint> pts(n);
   const std::size_t clustered = n * 9 / 10;
@@ -53,11 +49,11 @@ std::vector<ClusterPoint> make_points(std::size_t n, double eps, std::uint64_t s
     auto& p = pts[i];
     if (i < clustered) {
       const auto& c = centers[i % kBlobs];
-      p.r = {c.r.x + 0.01 * normal(rng), c.r.y + 0.01 * normal(rng)};
-      p.v = {c.v.x + jitter * normal(rng), c.v.y + jitter * normal(rng)};
+      p.r = {c.r.x + 0.01 * normal01(rng), c.r.y + 0.01 * normal01(rng)};
+      p.v = {c.v.x + jitter * normal01(rng), c.v.y + jitter * normal01(rng)};
     } else {
       p.r = {uniform01(rng), uniform01(rng)};
-      p.v = {normal(rng), normal(rng)};
+      p.v = {normal01(rng), normal01(rng)};
     }
   }
   // Interleave blob and noise points (a fixed shuffle), so no index order favours the grid.

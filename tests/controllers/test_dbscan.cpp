@@ -11,16 +11,11 @@
 #include <vector>
 
 #include "stringnet/controllers/dbscan.hpp"
+#include "stringnet/model/random.hpp"
 
 using namespace stringnet;
 
 namespace {
-
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1p-53; }
-double normal(std::mt19937_64& rng) {  // Box–Muller
-  const double u1 = 1.0 - uniform01(rng), u2 = uniform01(rng);
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
 
 /// q ∈ N(p) by the definition: d² = Δr·Δr + φ Δv·Δv ≤ ε².
 bool neighbours(const ClusterPoint& p, const ClusterPoint& q, const DbscanParams& prm) {
@@ -118,17 +113,17 @@ std::vector<ClusterPoint> blobs(std::size_t n, int num_blobs, double sigma, doub
   std::vector<ClusterPoint> centers(static_cast<std::size_t>(num_blobs));
   for (auto& c : centers) {
     c.r = {side * uniform01(rng), side * uniform01(rng)};
-    c.v = {velocity_spread * normal(rng), velocity_spread * normal(rng)};
+    c.v = {velocity_spread * normal01(rng), velocity_spread * normal01(rng)};
   }
   std::vector<ClusterPoint> pts(n);
   for (auto& p : pts) {
     if (uniform01(rng) < 0.15) {
       p.r = {side * uniform01(rng), side * uniform01(rng)};
-      p.v = {velocity_spread * normal(rng), velocity_spread * normal(rng)};
+      p.v = {velocity_spread * normal01(rng), velocity_spread * normal01(rng)};
     } else {
       const auto& c = centers[static_cast<std::size_t>(rng() % centers.size())];
-      p.r = {c.r.x + sigma * normal(rng), c.r.y + sigma * normal(rng)};
-      p.v = {c.v.x + 0.1 * velocity_spread * normal(rng), c.v.y + 0.1 * velocity_spread * normal(rng)};
+      p.r = {c.r.x + sigma * normal01(rng), c.r.y + sigma * normal01(rng)};
+      p.v = {c.v.x + 0.1 * velocity_spread * normal01(rng), c.v.y + 0.1 * velocity_spread * normal01(rng)};
     }
   }
   return pts;

@@ -60,16 +60,22 @@ RunResult run(Vec2 r, Vec2 v, const std::function<Slot(double)>& slot, const Tra
   return out;
 }
 
+/// The gains of the seeking law on the paper's defenders: α2 = 0.9, k0 from T21 Thm 3 for a
+/// slot speed bound of 6 m/s, budgets ū1 = 7.3, ū2 = 4.9 m/s².
+TrackingGains paper_gains() {
+  TrackingGains k;
+  k.alpha2 = 0.9;
+  k.k0 = tracking_gain(cd, terminal_speed(u_d, cd), 6.0, k.alpha2);
+  k.u1 = 7.3;
+  k.u2 = 4.9;
+  return k;
+}
+
 }  // namespace
 
 TEST_CASE("tracking law drives a defender onto a moving slot and holds it, with ||u|| <= u_d",
           "[controllers]") {
-  const double vbar = terminal_speed(u_d, cd);
-  TrackingGains k;
-  k.alpha2 = 0.9;
-  k.k0 = tracking_gain(cd, vbar, 6.0, k.alpha2);
-  k.u1 = 7.3;
-  k.u2 = 4.9;
+  const TrackingGains k = paper_gains();
   // The slot circles at 6 m/s (v̄_a) with η̇ = 6²/150 = 0.24 m/s².
   auto slot = [](double t) { return circle_motion(t, {0, 0}, 150.0, 6.0 / 150.0); };
   // The finite-time law alone (T21 eq 17-18) from moderate errors ...
@@ -131,12 +137,7 @@ TEST_CASE("tracking convergence time stays within the T-RO 2021 Theorem 3 bound"
           "[controllers]") {
   // Inside the unsaturated set the closed loop is the homogeneous system of Thm 3 and
   // T ≤ V(0)^{1−β}/(c(1−β)), β = 2/(3 − α2). c is computed from V (tracking.hpp).
-  const double vbar = terminal_speed(u_d, cd);
-  TrackingGains k;
-  k.alpha2 = 0.9;
-  k.k0 = tracking_gain(cd, vbar, 6.0, k.alpha2);
-  k.u1 = 7.3;
-  k.u2 = 4.9;
+  const TrackingGains k = paper_gains();
   const FiniteTimeLyapunov L = finite_time_lyapunov(k.k0, k.alpha2);
   REQUIRE(L.valid);
   CHECK(L.q1 > 0.0);

@@ -1,7 +1,9 @@
 #pragma once
 // Named random streams: one seed feeds independent streams ("spawn", "attacker", "sensing", ...),
 // so adding a stream never shifts the numbers another one draws (DESIGN "Data and state").
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <random>
 #include <string_view>
 
@@ -34,5 +36,11 @@ inline std::mt19937_64 random_stream(std::uint64_t seed, std::string_view name) 
 
 /// A double uniform in [0, 1) from 53 random bits.
 inline double uniform01(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+
+/// A standard normal draw (Box–Muller on two uniform01 draws).
+inline double normal01(std::mt19937_64& g) {
+  const double u1 = 1.0 - uniform01(g), u2 = uniform01(g);
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
 
 }  // namespace stringnet
