@@ -117,9 +117,10 @@ int main() {
   Scenario sc;  // the project's defaults: ū_a = 7.2, ū_d = 22.14, C_D = 0.2, dt = 0.01
   sc.strings.max_length = 10.0;
   bool ok = true;
-  std::printf("8 defenders holding 7 strings (R̄_s = %.0f m at 0.95 R̄_s), 20 attackers charging "
-              "at ū_a = %.1f m/s² for 30 s\n",
-              sc.strings.max_length, sc.attackers.u_max);
+  std::printf(
+      "8 defenders holding 7 strings (R̄_s = %.0f m at 0.95 R̄_s), 20 attackers charging "
+      "at ū_a = %.1f m/s² for 30 s\n",
+      sc.strings.max_length, sc.attackers.u_max);
   for (const BarrierModel model : {BarrierModel::ideal, BarrierModel::rope}) {
     // The rope wants substeps: under this load its largest stretch is 2.2% at 1 substep, 0.83%
     // at 2, 0.31% at 4 (docs/benchmarks.md "Physics").
@@ -127,11 +128,11 @@ int main() {
     const Result r = run(sc, model);
     const bool pass = r.crossings == 0 && r.stretch <= 0.01;
     ok = ok && pass;
-    std::printf("%-5s (%d substep%s): largest stretch %+.3f%%, crossings %d, ticks with a barrier "
-                "contact %d  %s\n",
-                model == BarrierModel::ideal ? "ideal" : "rope", sc.substeps,
-                sc.substeps > 1 ? "s" : "", 100.0 * r.stretch, r.crossings, r.contact_ticks,
-                pass ? "ok" : "FAILED");
+    std::printf(
+        "%-5s (%d substep%s): largest stretch %+.3f%%, crossings %d, ticks with a barrier "
+        "contact %d  %s\n",
+        model == BarrierModel::ideal ? "ideal" : "rope", sc.substeps, sc.substeps > 1 ? "s" : "",
+        100.0 * r.stretch, r.crossings, r.contact_ticks, pass ? "ok" : "FAILED");
   }
   return ok ? 0 : 1;
 }

@@ -16,7 +16,8 @@ using namespace stringnet;
 
 int main(int argc, char** argv) {
   const std::string path =
-      argc > 1 ? argv[1] : std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/reference_8v6.json";
+      argc > 1 ? argv[1]
+               : std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/reference_8v6.json";
   const Scenario scenario = load_scenario_file(path);
   std::printf("%s: %d attackers, %d defenders, strings of %.1f m\n", scenario.name.c_str(),
               scenario.num_attackers(), scenario.num_defenders(), scenario.strings.max_length);

@@ -122,8 +122,7 @@ int AttackerSwarm::find_swarm(const std::vector<int>& sorted_ids) const {
 bool AttackerSwarm::trigger_holds(const SplitPlanEntry& e, int swarm,
                                   const Observation& obs) const {
   switch (e.trigger.kind) {
-    case SplitTrigger::Kind::time:
-      return obs.t >= e.trigger.value - kTimeTolerance;
+    case SplitTrigger::Kind::time: return obs.t >= e.trigger.value - kTimeTolerance;
     case SplitTrigger::Kind::nearest_defender_within: {
       const double d2 = e.trigger.value * e.trigger.value;
       for (int i : swarms_[static_cast<std::size_t>(swarm)].members) {
@@ -491,7 +490,8 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
     for (std::size_t m = neighbour_start_[i]; m < neighbour_start_[i + 1]; ++m) {
       const AttackerPair& pr = pairs_[neighbours_[m]];
       const std::size_t j = pr.i == i ? pr.j : pr.i;
-      const Vec2 e = away(r - obs.attackers[j].r, pr.dist, j > i ? Vec2{-1.0, 0.0} : Vec2{1.0, 0.0});
+      const Vec2 e =
+          away(r - obs.attackers[j].r, pr.dist, j > i ? Vec2{-1.0, 0.0} : Vec2{1.0, 0.0});
       if (pr.same_group)
         u += pr.sigma * (-p_.alignment_gain * (v - obs.attackers[j].v) - pr.c * e);
       else

@@ -25,11 +25,13 @@ std::unique_ptr<AssignmentSolver> make_assignment_solver(AssignmentSolverKind ki
   return nullptr;
 }
 
-std::unique_ptr<AssignmentSolver> make_hierarchical_assignment_solver(const HierarchicalOptions& options) {
+std::unique_ptr<AssignmentSolver> make_hierarchical_assignment_solver(
+    const HierarchicalOptions& options) {
   return c2gap::make_hierarchical_solver(options);
 }
 
-double assignment_cost(const AssignmentProblem& problem, const std::vector<int>& swarm_of_defender) {
+double assignment_cost(const AssignmentProblem& problem,
+                       const std::vector<int>& swarm_of_defender) {
   // J = Σ_k Σ_j ‖r_ac,k − r_dj‖ δ_jk [C20 eq (2a)]
   assert(swarm_of_defender.size() == problem.defenders.size());
   double cost = 0.0;
@@ -79,19 +81,22 @@ std::string check_problem(const AssignmentProblem& problem) {
   return "";
 }
 
-std::vector<int> assignment_of_order(const AssignmentProblem& problem, const std::vector<int>& order) {
+std::vector<int> assignment_of_order(const AssignmentProblem& problem,
+                                     const std::vector<int>& order) {
   std::vector<int> swarm_of_defender;
   swarm_of_defender.reserve(problem.defenders.size());
   for (int k : order)
-    swarm_of_defender.insert(swarm_of_defender.end(),
-                             static_cast<std::size_t>(problem.swarms[static_cast<std::size_t>(k)].size), k);
+    swarm_of_defender.insert(
+        swarm_of_defender.end(),
+        static_cast<std::size_t>(problem.swarms[static_cast<std::size_t>(k)].size), k);
   return swarm_of_defender;
 }
 
 std::vector<int> order_of_assignment(const std::vector<int>& swarm_of_defender) {
   std::vector<int> order;
   for (std::size_t j = 0; j < swarm_of_defender.size(); ++j)
-    if (j == 0 || swarm_of_defender[j] != swarm_of_defender[j - 1]) order.push_back(swarm_of_defender[j]);
+    if (j == 0 || swarm_of_defender[j] != swarm_of_defender[j - 1])
+      order.push_back(swarm_of_defender[j]);
   return order;
 }
 

@@ -91,7 +91,8 @@ bool hungarian(const RunCosts& costs, Deadline& deadline, std::vector<int>& swar
   return true;
 }
 
-// ---- few swarms: the subset DP -------------------------------------------------------------------
+// ---- few swarms: the subset DP
+// -------------------------------------------------------------------
 
 /// Optimal order of `swarms` laid from line position `s0` (the window re-ordering of the local
 /// search uses it with s0 > 0; the solver with all swarms and s0 = 0). False when the deadline hit.
@@ -131,7 +132,8 @@ bool subset_dp(const RunCosts& costs, const std::vector<int>& swarms, int s0, De
   return true;
 }
 
-// ---- incumbent: angle order + local search -------------------------------------------------------
+// ---- incumbent: angle order + local search
+// -------------------------------------------------------
 
 /// Improves `inc` until no exact re-ordering of a window of w consecutive runs and no move of one
 /// run to another place lowers the cost.
@@ -185,7 +187,8 @@ void local_search(const RunCosts& costs, Incumbent& inc, Deadline& deadline) {
   }
 }
 
-// ---- more swarms: branch and bound ---------------------------------------------------------------
+// ---- more swarms: branch and bound
+// ---------------------------------------------------------------
 
 /// Lagrangian bound tables for one multiplier vector λ.
 class LagrangianBound {
@@ -345,9 +348,9 @@ class DominanceTable {
 
 class BranchAndBound {
  public:
-  BranchAndBound(const RunCosts& costs, const LagrangianBound& lb, Incumbent& inc, Deadline& deadline)
-      : costs_(costs), lb_(lb), inc_(inc), deadline_(deadline),
-        k_(costs.num_swarms()) {
+  BranchAndBound(const RunCosts& costs, const LagrangianBound& lb, Incumbent& inc,
+                 Deadline& deadline)
+      : costs_(costs), lb_(lb), inc_(inc), deadline_(deadline), k_(costs.num_swarms()) {
     rest_.resize(static_cast<std::size_t>(k_));
     std::iota(rest_.begin(), rest_.end(), 0);
     prefix_.reserve(static_cast<std::size_t>(k_));
@@ -381,17 +384,21 @@ class BranchAndBound {
       }
       return;
     }
-    Child* children = &children_[static_cast<std::size_t>(k_ - count) * static_cast<std::size_t>(k_)];
+    Child* children =
+        &children_[static_cast<std::size_t>(k_ - count) * static_cast<std::size_t>(k_)];
     int num = 0;
     for (int i = 0; i < count; ++i) {
       const int k = rest_[static_cast<std::size_t>(i)];
       std::swap(rest_[static_cast<std::size_t>(i)], rest_[static_cast<std::size_t>(count - 1)]);
-      const double f = g + costs_.run(k, s0) + lb_.bound(rest_.data(), count - 1, s0 + costs_.size(k));
+      const double f =
+          g + costs_.run(k, s0) + lb_.bound(rest_.data(), count - 1, s0 + costs_.size(k));
       std::swap(rest_[static_cast<std::size_t>(i)], rest_[static_cast<std::size_t>(count - 1)]);
       if (f - slack() < inc_.cost) children[num++] = {f, i};
     }
     std::sort(children, children + num, [&](const Child& a, const Child& b) {
-      return a.f != b.f ? a.f < b.f : rest_[static_cast<std::size_t>(a.i)] < rest_[static_cast<std::size_t>(b.i)];
+      return a.f != b.f
+                 ? a.f < b.f
+                 : rest_[static_cast<std::size_t>(a.i)] < rest_[static_cast<std::size_t>(b.i)];
     });
     for (int c = 0; c < num && !stopped_; ++c) {
       if (children[c].f - slack() >= inc_.cost) break;  // sorted: the rest cannot improve either
@@ -465,7 +472,8 @@ class ExactSolver final : public AssignmentSolver {
         order = inc.order;
       }
     }
-    if (out.result.swarm_of_defender.empty()) out.result.swarm_of_defender = assignment_of_order(problem, order);
+    if (out.result.swarm_of_defender.empty())
+      out.result.swarm_of_defender = assignment_of_order(problem, order);
     out.result.cost = assignment_cost(problem, out.result.swarm_of_defender);
     out.status = optimal ? SolveStatus::optimal : SolveStatus::feasible;
     if (!optimal) out.message = "time limit: best order found so far (not proven optimal)";

@@ -1,5 +1,6 @@
 // `hierarchical`: the paper's Algorithm 1 (C20 §IV-C; in full, T23 Algorithm 2 without the
-// unclustered attackers), then, unless HierarchicalOptions::refine is false, a local search of ours.
+// unclustered attackers), then, unless HierarchicalOptions::refine is false, a local search of
+// ours.
 //
 // Algorithm 1. While a group has more than N̲_ac swarms, splitClustersEqual halves it:
 //   ψ_k = ∠(r_ac,k − r_dc, r_d,last − r_dc), r_dc the midpoint of the group's two end defenders;
@@ -45,8 +46,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Local search over a swarm order (the refinement above, ours).
 class OrderSearch {
  public:
-  OrderSearch(const RunCosts& costs, int window, int max_block, Clock::time_point t0, double seconds)
-      : costs_(costs), window_(window), max_block_(std::max(1, max_block)), t0_(t0), seconds_(seconds) {}
+  OrderSearch(const RunCosts& costs, int window, int max_block, Clock::time_point t0,
+              double seconds)
+      : costs_(costs),
+        window_(window),
+        max_block_(std::max(1, max_block)),
+        t0_(t0),
+        seconds_(seconds) {}
 
   /// Improves `order` in place to a local optimum of both neighbourhoods, or until the budget is
   /// spent (then returns false).
@@ -75,7 +81,8 @@ class OrderSearch {
   void update_starts() {
     start_.resize(static_cast<std::size_t>(k_) + 1);
     start_[0] = 0;
-    for (int i = 0; i < k_; ++i) start_[i + 1] = start_[i] + costs_.size(order_[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < k_; ++i)
+      start_[i + 1] = start_[i] + costs_.size(order_[static_cast<std::size_t>(i)]);
   }
   int at(int i) const { return order_[static_cast<std::size_t>(i)]; }
   int s(int i) const { return start_[static_cast<std::size_t>(i)]; }
@@ -212,7 +219,9 @@ class HierarchicalSolver final : public AssignmentSolver {
     options_.window_swarms = std::clamp(options_.window_swarms, 1, 12);
     options_.max_block = std::max(1, options_.max_block);
   }
-  const char* name() const override { return options_.refine ? "hierarchical" : "hierarchical_paper"; }
+  const char* name() const override {
+    return options_.refine ? "hierarchical" : "hierarchical_paper";
+  }
 
   Outcome solve(const AssignmentProblem& problem, Budget budget) override {
     const auto t0 = Clock::now();
@@ -263,7 +272,8 @@ class HierarchicalSolver final : public AssignmentSolver {
       status_ = SolveStatus::feasible;
       message_ = "hierarchical heuristic (not proven optimal)";
     }
-    const std::vector<int> left(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(split));
+    const std::vector<int> left(sorted.begin(),
+                                sorted.begin() + static_cast<std::ptrdiff_t>(split));
     const std::vector<int> right(sorted.begin() + static_cast<std::ptrdiff_t>(split), sorted.end());
     assign(problem, left, first, swarm_of_defender);
     assign(problem, right, first + left_count, swarm_of_defender);
@@ -273,7 +283,8 @@ class HierarchicalSolver final : public AssignmentSolver {
   void solve_leaf(const AssignmentProblem& problem, const std::vector<int>& swarms, int first,
                   int count, std::vector<int>& swarm_of_defender) {
     AssignmentProblem sub;
-    sub.defenders.assign(problem.defenders.begin() + first, problem.defenders.begin() + first + count);
+    sub.defenders.assign(problem.defenders.begin() + first,
+                         problem.defenders.begin() + first + count);
     for (int k : swarms) sub.swarms.push_back(problem.swarms[static_cast<std::size_t>(k)]);
     const Outcome leaf = leaf_solver_->solve(sub, Budget{remaining_s()});
     if (leaf.status != SolveStatus::optimal) {
@@ -282,8 +293,8 @@ class HierarchicalSolver final : public AssignmentSolver {
     }
     if (static_cast<int>(leaf.result.swarm_of_defender.size()) != count) return;
     for (int j = 0; j < count; ++j)
-      swarm_of_defender[static_cast<std::size_t>(first + j)] =
-          swarms[static_cast<std::size_t>(leaf.result.swarm_of_defender[static_cast<std::size_t>(j)])];
+      swarm_of_defender[static_cast<std::size_t>(first + j)] = swarms[static_cast<std::size_t>(
+          leaf.result.swarm_of_defender[static_cast<std::size_t>(j)])];
   }
 
   /// The local search (ours) from Algorithm 1's order; keeps the better of the two by J.

@@ -4,9 +4,10 @@
 //   min  Σ_k Σ_j ‖r_ac,k − r_dj‖ δ_jk                                      (2a)
 //   s.t. Σ_k δ_jk = 1                      for every defender j            (2b)
 //        Σ_j δ_jk = n_k                    for every swarm k               (2c)
-//        Σ_{j<N} z_jk ≥ n_k − 1            for every swarm k               (2d), with z_jk = δ_jk δ_(j+1)k
-//        Σ_k Σ_j δ_jk = N_d                                                  (2e) (implied by (2b))
-//        z_jk ≤ δ_jk,  z_jk ≤ δ_(j+1)k,  0 ≤ z_jk ≤ 1,  δ_jk ∈ {0, 1}       (2f) and the linearisation
+//        Σ_{j<N} z_jk ≥ n_k − 1            for every swarm k               (2d), with z_jk = δ_jk
+//        δ_(j+1)k Σ_k Σ_j δ_jk = N_d                                                  (2e) (implied
+//        by (2b)) z_jk ≤ δ_jk,  z_jk ≤ δ_(j+1)k,  0 ≤ z_jk ≤ 1,  δ_jk ∈ {0, 1}       (2f) and the
+//        linearisation
 // For binary δ the largest feasible z_jk is min(δ_jk, δ_(j+1)k) = δ_jk δ_(j+1)k, so (2d) holds for
 // some z exactly when it holds for the products: the linearisation keeps the feasible set, and z
 // need not be integer. With |run| = n_k fixed, n_k − 1 adjacent pairs force one contiguous run.
@@ -107,7 +108,8 @@ class MilpSolver final : public AssignmentSolver {
     const int ret = glp_intopt(lp, &parm);
     const int mip = glp_mip_status(lp);
 
-    const bool have_solution = (ret == 0 || ret == GLP_ETMLIM) && (mip == GLP_OPT || mip == GLP_FEAS);
+    const bool have_solution =
+        (ret == 0 || ret == GLP_ETMLIM) && (mip == GLP_OPT || mip == GLP_FEAS);
     if (have_solution) {
       out.result.swarm_of_defender.assign(static_cast<std::size_t>(n), 0);
       for (int j = 0; j < n; ++j) {

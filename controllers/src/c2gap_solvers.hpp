@@ -22,7 +22,7 @@ inline double ms_since(Clock::time_point t0) {
 /// The error outcome for a malformed problem (check_problem's reason), or nothing when the
 /// problem is well formed: the first step of every solver's solve().
 inline std::optional<AssignmentSolver::Outcome> reject_malformed(const AssignmentProblem& problem,
-                                                                  Clock::time_point t0) {
+                                                                 Clock::time_point t0) {
   std::string why = check_problem(problem);
   if (why.empty()) return std::nullopt;
   AssignmentSolver::Outcome out;

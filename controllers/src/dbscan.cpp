@@ -222,8 +222,8 @@ ClusterResult dbscan_grid(const std::vector<ClusterPoint>& points, const DbscanP
   // 1. Core pass: |N(p)| ≥ m_pts, own cell first (most likely neighbours), early exit.
   std::vector<std::uint8_t> core(n, 0);
   for (const Cell& c : g.cells) {
-    const Range ranges[5] = {c.own, {c.row[1].begin, c.own.begin}, {c.own.end, c.row[1].end},
-                             c.row[0], c.row[2]};
+    const Range ranges[5] = {
+        c.own, {c.row[1].begin, c.own.begin}, {c.own.end, c.row[1].end}, c.row[0], c.row[2]};
     for (std::uint32_t i = c.own.begin; i < c.own.end; ++i) {
       int count = 0;
       for (const Range& r : ranges)
@@ -328,10 +328,12 @@ ClusterResult dbscan_grid(const std::vector<ClusterPoint>& points, const DbscanP
   }
   std::vector<std::pair<std::uint32_t, std::uint32_t>> clusters;  // (smallest member, root)
   for (std::size_t k = 0; k < n; ++k)
-    if (first_member[k] != kNone) clusters.emplace_back(first_member[k], static_cast<std::uint32_t>(k));
+    if (first_member[k] != kNone)
+      clusters.emplace_back(first_member[k], static_cast<std::uint32_t>(k));
   std::sort(clusters.begin(), clusters.end());
   std::vector<std::uint32_t>& number = first_member;  // reused: root → cluster number
-  for (std::size_t c = 0; c < clusters.size(); ++c) number[clusters[c].second] = static_cast<std::uint32_t>(c);
+  for (std::size_t c = 0; c < clusters.size(); ++c)
+    number[clusters[c].second] = static_cast<std::uint32_t>(c);
   ClusterResult out;
   out.label.assign(n, -1);
   out.core.assign(n, false);
@@ -360,7 +362,8 @@ ClusterResult dbscan(const std::vector<ClusterPoint>& points, const DbscanParams
     out.core.assign(points.size(), false);
     return out;
   }
-  return params.phi > 0.0 ? dbscan_grid<State4>(points, params) : dbscan_grid<State2>(points, params);
+  return params.phi > 0.0 ? dbscan_grid<State4>(points, params)
+                          : dbscan_grid<State2>(points, params);
 }
 
 Clusterer::Outcome DbscanClusterer::solve(const std::vector<ClusterPoint>& points, Budget) {

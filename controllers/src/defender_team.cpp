@@ -84,9 +84,8 @@ std::vector<int> defenders_per_swarm(int m, const std::vector<int>& sizes) {
 
 AssignmentChain solve_with_fallback(const AssignmentProblem& problem, AssignmentSolverKind first,
                                     int leaf_swarms, Budget budget, Vec2 line_axis) {
-  const std::vector<AssignmentSolverKind> order{AssignmentSolverKind::milp,
-                                                AssignmentSolverKind::exact,
-                                                AssignmentSolverKind::hierarchical};
+  const std::vector<AssignmentSolverKind> order{
+      AssignmentSolverKind::milp, AssignmentSolverKind::exact, AssignmentSolverKind::hierarchical};
   std::size_t c = 0;
   while (c < order.size() && order[c] != first) ++c;
   AssignmentChain out;
@@ -137,7 +136,7 @@ DefenderTeam::DefenderTeam(const Scenario& s)
   p_.attach_distance = s.attach_distance();
   p_.strict_attach = s.strings.strict_attach;
   p_.strict_distance = s.strings.strict_attach_distance > 0 ? s.strings.strict_attach_distance
-                                                             : 0.95 * s.strings.max_length;
+                                                            : 0.95 * s.strings.max_length;
   p_.strict_speed = s.strings.strict_attach_speed;
   p_.protected_area = s.protected_area;
   p_.safe_areas = s.safe_areas;
@@ -239,7 +238,8 @@ void DefenderTeam::allocate(const Observation& obs) {
     std::vector<int> desc = tracker_.descendants(g.swarm);
     desc.erase(std::remove_if(desc.begin(), desc.end(),
                               [&](int id) {
-                                if (std::count(unassigned_.begin(), unassigned_.end(), id)) return true;
+                                if (std::count(unassigned_.begin(), unassigned_.end(), id))
+                                  return true;
                                 for (const DefenderGroup& o : groups_)
                                   if (o.id != g.id && o.swarm == id) return true;
                                 return false;
@@ -273,8 +273,10 @@ void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarm_ids
   const int K_max = m / 3;
   if (static_cast<int>(swarm_ids.size()) > K_max) {
     for (std::size_t k = std::max(K_max, 1); k < swarm_ids.size(); ++k) {
-      event(obs.t, "swarm_unassigned", {{"swarm", swarm_ids[k]}, {"group", parent.id},
-                                        {"reason", "fewer than 3 defenders per swarm"}});
+      event(obs.t, "swarm_unassigned",
+            {{"swarm", swarm_ids[k]},
+             {"group", parent.id},
+             {"reason", "fewer than 3 defenders per swarm"}});
       unassigned_.push_back(swarm_ids[k]);
     }
     swarm_ids.resize(std::max(K_max, 1));
@@ -294,9 +296,9 @@ void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarm_ids
     problem.swarms.push_back({tracker_.find(swarm_ids[k])->center, R[k]});
 
   // The scenario's solver first, then the ones below it (solve_with_fallback).
-  const AssignmentChain chain = solve_with_fallback(problem, p_.h.assignment, p_.h.leaf_swarms,
-                                                    Budget{p_.h.assignment_budget_s},
-                                                    heading(parent.phi + pi / 2));
+  const AssignmentChain chain =
+      solve_with_fallback(problem, p_.h.assignment, p_.h.leaf_swarms,
+                          Budget{p_.h.assignment_budget_s}, heading(parent.phi + pi / 2));
   for (const AssignmentChain::Failure& f : chain.failures)
     event(obs.t, "solver_fallback", {{"solver", f.solver}, {"status", f.status}, {"why", f.why}});
   const AssignmentResult& result = chain.result;
@@ -348,14 +350,19 @@ void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarm_ids
       set_phase(g, Phase::seeking, obs.t);
       groups_[gi] = g;
     } else {
-      event(obs.t, "phase", {{"group", g.id}, {"from", phase_name(parent.phase)}, {"to", "seeking"}});
+      event(obs.t, "phase",
+            {{"group", g.id}, {"from", phase_name(parent.phase)}, {"to", "seeking"}});
       fresh.push_back(g);
     }
   }
   for (DefenderGroup& g : fresh) groups_.push_back(std::move(g));
   event(obs.t, "assignment",
-        {{"solver", solver}, {"status", status}, {"cost", result.cost},
-         {"solve_ms", result.solve_ms}, {"parent_group", parent.id}, {"groups", groups_json}});
+        {{"solver", solver},
+         {"status", status},
+         {"cost", result.cost},
+         {"solve_ms", result.solve_ms},
+         {"parent_group", parent.id},
+         {"groups", groups_json}});
   event(obs.t, "group_split", {{"parent", parent.id}, {"children", children_json}});
 }
 
@@ -398,11 +405,17 @@ void DefenderTeam::start_gathering(const Observation& obs) {
   nlohmann::json slots = nlohmann::json::array();
   for (Vec2 s : plan_.slots) slots.push_back(vec_json(s));
   event(obs.t, "gathering_plan",
-        {{"center", vec_json(plan_.center)}, {"phi", plan_.phi}, {"gamma", plan_.gamma},
-         {"path_length", plan_.path_length}, {"t_gather", plan_.t_gather}, {"lead", plan_.lead},
-         {"feasible", plan_.feasible}, {"iterations", plan_.iterations},
+        {{"center", vec_json(plan_.center)},
+         {"phi", plan_.phi},
+         {"gamma", plan_.gamma},
+         {"path_length", plan_.path_length},
+         {"t_gather", plan_.t_gather},
+         {"lead", plan_.lead},
+         {"feasible", plan_.feasible},
+         {"iterations", plan_.iterations},
          {"exact_assignment", plan_.assignment.exact},
-         {"members", g.members}, {"slots", slots}});
+         {"members", g.members},
+         {"slots", slots}});
 }
 
 void DefenderTeam::control(const Observation& obs, Commands& cmd) {
@@ -570,8 +583,8 @@ void DefenderTeam::control_gathering(DefenderGroup& g, const Observation& obs, C
   const bool timeout = obs.t >= g.gather_deadline;
   if ((all_in && all_strings) || timeout) {
     if (timeout && !(all_in && all_strings))
-      event(obs.t, "gathering_timeout", {{"group", g.id}, {"all_in_slots", all_in},
-                                         {"all_strings", all_strings}});
+      event(obs.t, "gathering_timeout",
+            {{"group", g.id}, {"all_in_slots", all_in}, {"all_strings", all_strings}});
     // Seeking starts from the gathering formation at rest [T21 Alg. 2 step 2].
     g.r_df = plan_.center;
     g.v_df = {};
@@ -658,9 +671,9 @@ void DefenderTeam::control_seeking(DefenderGroup& g, const Observation& obs, Com
     return;
   }
   // Centre [T21 eq 14]: u_df = Ω_ū1(−k1(r_df − r_ac)) + Ω_ū2(C_D‖v_df‖v_df − k2(v_df − v_ac)).
-  const Vec2 u_df = saturate(-p_.k1_df * (g.r_df - s->center), p_.u_df) +
-                    saturate(p_.drag * norm(g.v_df) * g.v_df - p_.k2_df * (g.v_df - s->velocity),
-                             p_.u_df);
+  const Vec2 u_df =
+      saturate(-p_.k1_df * (g.r_df - s->center), p_.u_df) +
+      saturate(p_.drag * norm(g.v_df) * g.v_df - p_.k2_df * (g.v_df - s->velocity), p_.u_df);
   const Vec2 a_df = u_df - p_.drag * norm(g.v_df) * g.v_df;  // v̇_df: the slots' feed-forward
   // Heading: φ turns towards θ with bounded φ̇ and φ̈, sized so that the line's end slots stay
   // within the rotation budget: R_max(φ̈_max + φ̇_max²) ≤ u_rot and v̄_df + R_max φ̇_max ≤ η̄.
@@ -675,8 +688,10 @@ void DefenderTeam::control_seeking(DefenderGroup& g, const Observation& obs, Com
   // A PD on the heading error with a braking-curve shaping of the rate reference, so that the
   // bounded angular acceleration does not overshoot: φ̇_ref = θ̇ − sign(e)·min(ω|e|, sqrt(φ̈_max|e|)).
   const double rate = std::min(w * std::abs(e), std::sqrt(phi_ddot_max * std::abs(e)));
-  const double phi_dot_ref = std::clamp(theta_dot - std::copysign(rate, e), -phi_dot_max, phi_dot_max);
-  const double phi_ddot = std::clamp(4.0 * w * (phi_dot_ref - g.phi_dot), -phi_ddot_max, phi_ddot_max);
+  const double phi_dot_ref =
+      std::clamp(theta_dot - std::copysign(rate, e), -phi_dot_max, phi_dot_max);
+  const double phi_ddot =
+      std::clamp(4.0 * w * (phi_dot_ref - g.phi_dot), -phi_ddot_max, phi_ddot_max);
 
   FormationFrame f{g.r_df, g.v_df, a_df, g.phi, g.phi_dot, phi_ddot};
   const TrackingGains k = gains(std::min(p_.v_df + R_max * phi_dot_max, eta_cap), p_.u_track_seek);
@@ -684,7 +699,7 @@ void DefenderTeam::control_seeking(DefenderGroup& g, const Observation& obs, Com
     const int j = g.members[l];
     const Slot slot = line_slot(f, n, l, p_.spacing);  // ξ_l = r_df + R_l ô(φ + π/2) [C20]
     cmd.u_defenders[j] = slot_tracking(obs.defenders[j].r, obs.defenders[j].v, slot,
-                                              collision_term(g, j, obs, s), k, p_.drag, p_.u_d);
+                                       collision_term(g, j, obs, s), k, p_.drag, p_.u_d);
   }
   for (int l = 0; l + 1 < n; ++l) request_attach(obs, cmd, g.members[l], g.members[l + 1]);
   integrate_centre(g, u_df);
@@ -707,7 +722,9 @@ void DefenderTeam::control_enclosing(DefenderGroup& g, const Observation& obs, C
   f.r = s->center;
   f.v = s->velocity;
   f.phi = g.phi_e;
-  auto shape = [&] { return g.enclose_stage == 1 ? FormationShape::semicircle : FormationShape::circle; };
+  auto shape = [&] {
+    return g.enclose_stage == 1 ? FormationShape::semicircle : FormationShape::circle;
+  };
   auto err = [&](int l) {
     return distance(obs.defenders[g.members[l]].r, formation_slot(shape(), f, n, l, g.rho_sn).r);
   };
@@ -749,7 +766,7 @@ void DefenderTeam::control_enclosing(DefenderGroup& g, const Observation& obs, C
     const int j = g.members[l];
     const Slot slot = formation_slot(shape(), f, n, l, g.rho_sn);
     cmd.u_defenders[j] = slot_tracking(obs.defenders[j].r, obs.defenders[j].v, slot,
-                                              collision_term(g, j, obs, s), k, p_.drag, p_.u_d);
+                                       collision_term(g, j, obs, s), k, p_.drag, p_.u_d);
   }
   for (int l = 0; l + 1 < n; ++l) request_attach(obs, cmd, g.members[l], g.members[l + 1]);
 }
@@ -822,7 +839,8 @@ void DefenderTeam::control_herding(DefenderGroup& g, const Observation& obs, Com
   const Vec2 e = g.r_df - goal;
   Vec2 attraction = -p_.h.herd_k1 * e;
   if (norm(e) * p_.h.herd_k1 < p_.u_h) attraction -= p_.h.herd_k2 * g.v_df;
-  const double ramp = p_.h.herd_ramp > 0 ? std::min(1.0, (obs.t - g.herd_start) / p_.h.herd_ramp) : 1.0;
+  const double ramp =
+      p_.h.herd_ramp > 0 ? std::min(1.0, (obs.t - g.herd_start) / p_.h.herd_ramp) : 1.0;
   const double bound = ramp * p_.u_h;
   const Vec2 col = saturate(centre_avoidance(g, goal), bound);
   const Vec2 u_df = col + saturate(attraction, bound - norm(col));
@@ -831,14 +849,12 @@ void DefenderTeam::control_herding(DefenderGroup& g, const Observation& obs, Com
   // The feed-forward η̇ + C_D‖η‖η is exactly u_df here (η = v_df), at most ū^h1_df: the rest of
   // ū_d is the tracking budget.
   const TrackingGains k =
-      gains(std::min(std::sqrt(p_.u_h / p_.drag), p_.h.slot_speed_share * p_.v_d),
-            p_.u_d - p_.u_h);
+      gains(std::min(std::sqrt(p_.u_h / p_.drag), p_.h.slot_speed_share * p_.v_d), p_.u_d - p_.u_h);
   for (int l = 0; l < n; ++l) {
     const int j = g.members[l];
     const Slot slot = circle_slot(f, n, l, g.rho_sn);
     cmd.u_defenders[j] = slot_tracking(obs.defenders[j].r, obs.defenders[j].v, slot,
-                                              collision_term(g, j, obs, nullptr), k, p_.drag,
-                                              p_.u_d);
+                                       collision_term(g, j, obs, nullptr), k, p_.drag, p_.u_d);
   }
   for (int l = 0; l + 1 < n; ++l) request_attach(obs, cmd, g.members[l], g.members[l + 1]);
   if (n >= 3) request_attach(obs, cmd, g.members.front(), g.members.back());
@@ -859,13 +875,15 @@ std::vector<GroupSnapshot> DefenderTeam::groups() const {
     s.formation_center = g.r_df;
     out.push_back(std::move(s));
   }
-  std::sort(out.begin(), out.end(), [](const GroupSnapshot& a, const GroupSnapshot& b) { return a.id < b.id; });
+  std::sort(out.begin(), out.end(),
+            [](const GroupSnapshot& a, const GroupSnapshot& b) { return a.id < b.id; });
   return out;
 }
 
 std::vector<SwarmSnapshot> DefenderTeam::swarms() const {
   std::vector<SwarmSnapshot> out;
-  for (const TrackedSwarm& s : tracker_.swarms()) out.push_back({s.id, s.center, s.radius, s.size()});
+  for (const TrackedSwarm& s : tracker_.swarms())
+    out.push_back({s.id, s.center, s.radius, s.size()});
   return out;
 }
 

@@ -34,8 +34,7 @@ double ring_angle(FormationShape shape, double phi, int n, int i) {
     case FormationShape::circle:
       // φ + π(2l−1)/n [C20 §III-3]
       return phi + pi * (2 * i + 1) / n;
-    case FormationShape::line:
-      break;
+    case FormationShape::line: break;
   }
   assert(false && "ring_angle: not a ring shape");
   return phi;

@@ -124,8 +124,8 @@ SlotAssignment threshold_heuristic(const Problem& P) {
     a.slot_of_defender = hungarian(cost);
     uncross(P, a.slot_of_defender);
     score(P, a);
-    if (a.crossing_free && (!have || better(a.latest, a.total_distance, best.latest,
-                                            best.total_distance))) {
+    if (a.crossing_free &&
+        (!have || better(a.latest, a.total_distance, best.latest, best.total_distance))) {
       best = a;
       have = true;
     }

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-
 namespace stringnet {
 
 PlainAttackers::PlainAttackers(const Scenario& s)

@@ -101,7 +101,8 @@ std::vector<std::vector<int>> SwarmTracker::cluster(const TrackedSwarm& s,
                                                     const Observation& obs) const {
   const int n = s.size();
   std::vector<ClusterPoint> pts(n);
-  for (int k = 0; k < n; ++k) pts[k] = {obs.attackers[s.members[k]].r, obs.attackers[s.members[k]].v};
+  for (int k = 0; k < n; ++k)
+    pts[k] = {obs.attackers[s.members[k]].r, obs.attackers[s.members[k]].v};
   DbscanParams dp;
   dp.min_pts = params_.min_pts;
   dp.phi = params_.phi;
@@ -146,7 +147,8 @@ std::vector<std::vector<int>> SwarmTracker::cluster(const TrackedSwarm& s,
   return groups;
 }
 
-std::vector<SwarmSplit> SwarmTracker::update(const Observation& obs, const std::vector<int>& frozen) {
+std::vector<SwarmSplit> SwarmTracker::update(const Observation& obs,
+                                             const std::vector<int>& frozen) {
   std::vector<SwarmSplit> splits;
   const int na = static_cast<int>(obs.attackers.size());
   auto active = [&](int i) {
@@ -164,9 +166,9 @@ std::vector<SwarmSplit> SwarmTracker::update(const Observation& obs, const std::
   }
   // Drop attackers out of play, then empty swarms.
   for (TrackedSwarm& s : swarms_)
-    s.members.erase(std::remove_if(s.members.begin(), s.members.end(),
-                                   [&](int i) { return !active(i); }),
-                    s.members.end());
+    s.members.erase(
+        std::remove_if(s.members.begin(), s.members.end(), [&](int i) { return !active(i); }),
+        s.members.end());
   swarms_.erase(std::remove_if(swarms_.begin(), swarms_.end(),
                                [](const TrackedSwarm& s) { return s.members.empty(); }),
                 swarms_.end());

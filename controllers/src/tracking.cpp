@@ -172,7 +172,7 @@ FiniteTimeLyapunov finite_time_lyapunov(double k0, double alpha2) {
   best.k0 = k0;
   best.alpha2 = alpha2;
   for (int i1 = 1; i1 < 20; ++i1) {
-    const double q1 = 0.05 * i1;  // 0 < q1 < 1
+    const double q1 = 0.05 * i1;                                      // 0 < q1 < 1
     for (double q2 : {1.001, 1.01, 1.05, 1.2, 1.5, 2.0, 3.0, 5.0}) {  // q2 > 1
       const double c = decay_constant(k0, alpha2, q1, q2, 40, 20);
       if (c > best.c) {

@@ -55,8 +55,8 @@ struct Impl {
   WorldDef def;
   double h = 0.01;  // substep length dt/substeps [s]
   b2World world;
-  std::vector<Agent> agents;         // by agent id
-  std::map<int, String> strings;     // by string id (ordered: deterministic iteration)
+  std::vector<Agent> agents;      // by agent id
+  std::map<int, String> strings;  // by string id (ordered: deterministic iteration)
   int next_string_id = 0;
   std::int64_t steps = 0;
   std::vector<BarrierContact> barrier_contacts;

@@ -39,7 +39,8 @@ char32_t next_codepoint(std::string_view s, std::size_t& i) {
 
 class FreeTypeFont final : public Font {
  public:
-  FreeTypeFont(FT_Library lib, FT_Face face) : lib_(lib), face_(face), atlas_(kInitial * kInitial, 0) {}
+  FreeTypeFont(FT_Library lib, FT_Face face)
+      : lib_(lib), face_(face), atlas_(kInitial * kInitial, 0) {}
   ~FreeTypeFont() override {
     FT_Done_Face(face_);
     FT_Done_FreeType(lib_);

@@ -19,7 +19,8 @@
 namespace stringnet::render {
 
 namespace {
-constexpr std::array<Phase, 4> kFolders = {Phase::gathering, Phase::seeking, Phase::enclosing, Phase::herding};
+constexpr std::array<Phase, 4> kFolders = {Phase::gathering, Phase::seeking, Phase::enclosing,
+                                           Phase::herding};
 }
 
 Phase frame_phase(const Snapshot& snapshot) {
@@ -36,7 +37,8 @@ Phase frame_phase(const Snapshot& snapshot) {
 
 void check_frame_size(int width, int height) {
   if (width < 2 || height < 2 || width > 8192 || height > 8192 || width % 2 != 0 || height % 2 != 0)
-    throw std::invalid_argument("frame size " + std::to_string(width) + "x" + std::to_string(height) +
+    throw std::invalid_argument("frame size " + std::to_string(width) + "x" +
+                                std::to_string(height) +
                                 " is invalid: width and height must be even numbers in 2..8192 "
                                 "(H.264 yuv420p video needs even sizes)");
 }
@@ -63,7 +65,11 @@ struct FrameSink::Impl {
   FrameStats stats;
 
   Impl(std::filesystem::path d, const Scenario& s, int w, int h, FrameSinkOptions o)
-      : dir(std::move(d)), scenario(s), width(w), height(h), options(std::move(o)),
+      : dir(std::move(d)),
+        scenario(s),
+        width(w),
+        height(h),
+        options(std::move(o)),
         writer(options.png, options.queue, options.png_threads) {}
 
   std::filesystem::path folder(Phase p) const { return dir / "frames" / phase_folder(p); }
@@ -72,7 +78,8 @@ struct FrameSink::Impl {
   void run(std::promise<std::string>& ready) {
     std::unique_ptr<Rasterizer> raster;
     try {
-      raster = std::make_unique<Rasterizer>(width, height, RasterizerOptions{options.samples, 3, ""});
+      raster =
+          std::make_unique<Rasterizer>(width, height, RasterizerOptions{options.samples, 3, ""});
       ready.set_value(raster->renderer());
     } catch (...) {
       ready.set_exception(std::current_exception());
@@ -182,7 +189,8 @@ FrameStats FrameSink::finish() {
   if (m.error) std::rethrow_exception(m.error);
   m.stats.frames = static_cast<int>(m.writer.written());
   if (m.started) {
-    m.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - m.t_first).count();
+    m.stats.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - m.t_first).count();
     m.stats.fps = m.stats.wall_s > 0 ? m.stats.frames / m.stats.wall_s : 0.0;
   }
   return m.stats;

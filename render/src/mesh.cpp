@@ -116,7 +116,8 @@ void emit_circle(Emitter& e, const View& view, const Circle& ci) {
   const int k = std::max(1, static_cast<int>(std::lround(kTau * r / period)));
   const double step = kTau / k;
   const double on = step * ci.dash.on_px / period;
-  const int sub = std::max(2, static_cast<int>(std::ceil(static_cast<double>(n) / k * ci.dash.on_px / period)));
+  const int sub =
+      std::max(2, static_cast<int>(std::ceil(static_cast<double>(n) / k * ci.dash.on_px / period)));
   for (int i = 0; i < k; ++i) {
     const double a0 = std::numbers::pi / 2 + i * step - 0.5 * on;  // first dash centred on top
     e.ring(c, r0, r1, a0, a0 + on, sub, col);
@@ -208,19 +209,24 @@ void tessellate(const DrawList& list, Font* font, Mesh& out) {
   Emitter e{out.vertices};
   for (std::size_t i : order) {
     const Shape& s = list.items[i].shape;
-    if (const auto* d = std::get_if<Disc>(&s)) emit_disc(e, list.view, *d);
-    else if (const auto* c = std::get_if<Circle>(&s)) emit_circle(e, list.view, *c);
-    else if (const auto* g = std::get_if<Segment>(&s)) emit_segment(e, list.view, *g);
-    else if (const auto* p = std::get_if<Polygon>(&s)) emit_polygon(e, list.view, *p);
-    else if (const auto* t = std::get_if<Text>(&s); t && font) emit_text(e, list.view, *t, *font);
+    if (const auto* d = std::get_if<Disc>(&s))
+      emit_disc(e, list.view, *d);
+    else if (const auto* c = std::get_if<Circle>(&s))
+      emit_circle(e, list.view, *c);
+    else if (const auto* g = std::get_if<Segment>(&s))
+      emit_segment(e, list.view, *g);
+    else if (const auto* p = std::get_if<Polygon>(&s))
+      emit_polygon(e, list.view, *p);
+    else if (const auto* t = std::get_if<Text>(&s); t && font)
+      emit_text(e, list.view, *t, *font);
   }
 }
 
 namespace {
 
 /// Row spans of marked tiles -> rectangles (equal spans of consecutive rows merged).
-std::vector<PixelRect> merge_rows(const std::vector<std::vector<std::pair<int, int>>>& spans, int tile, int width,
-                                  int height) {
+std::vector<PixelRect> merge_rows(const std::vector<std::vector<std::pair<int, int>>>& spans,
+                                  int tile, int width, int height) {
   std::vector<PixelRect> done, open;  // open: rectangles that reach the previous row
   const int rows = static_cast<int>(spans.size());
   for (int r = 0; r <= rows; ++r) {
@@ -228,7 +234,8 @@ std::vector<PixelRect> merge_rows(const std::vector<std::vector<std::pair<int, i
     if (r < rows)
       for (const auto& [a, b] : spans[static_cast<std::size_t>(r)]) {
         const int x0 = a * tile, x1 = std::min(width, b * tile);
-        auto it = std::find_if(open.begin(), open.end(), [&](const PixelRect& o) { return o.x0 == x0 && o.x1 == x1; });
+        auto it = std::find_if(open.begin(), open.end(),
+                               [&](const PixelRect& o) { return o.x0 == x0 && o.x1 == x1; });
         if (it != open.end()) {
           PixelRect g = *it;
           g.y1 = std::min(height, (r + 1) * tile);
@@ -246,7 +253,8 @@ std::vector<PixelRect> merge_rows(const std::vector<std::vector<std::pair<int, i
 
 }  // namespace
 
-std::vector<PixelRect> touched_rects(const Mesh& mesh, int width, int height, int tile, std::size_t max_rects) {
+std::vector<PixelRect> touched_rects(const Mesh& mesh, int width, int height, int tile,
+                                     std::size_t max_rects) {
   const int tx = (width + tile - 1) / tile, ty = (height + tile - 1) / tile;
   std::vector<std::uint8_t> mark(static_cast<std::size_t>(tx) * static_cast<std::size_t>(ty), 0);
   const auto& v = mesh.vertices;
@@ -255,13 +263,19 @@ std::vector<PixelRect> touched_rects(const Mesh& mesh, int width, int height, in
     const float x1 = std::max({v[i].x, v[i + 1].x, v[i + 2].x}) + 1.0f;
     const float y0 = std::min({v[i].y, v[i + 1].y, v[i + 2].y}) - 1.0f;
     const float y1 = std::max({v[i].y, v[i + 1].y, v[i + 2].y}) + 1.0f;
-    if (x1 < 0.0f || y1 < 0.0f || x0 >= static_cast<float>(width) || y0 >= static_cast<float>(height)) continue;
-    const int a = std::max(0, static_cast<int>(x0) / tile), b = std::min(tx - 1, static_cast<int>(x1) / tile);
-    const int c = std::max(0, static_cast<int>(y0) / tile), d = std::min(ty - 1, static_cast<int>(y1) / tile);
+    if (x1 < 0.0f || y1 < 0.0f || x0 >= static_cast<float>(width) ||
+        y0 >= static_cast<float>(height))
+      continue;
+    const int a = std::max(0, static_cast<int>(x0) / tile),
+              b = std::min(tx - 1, static_cast<int>(x1) / tile);
+    const int c = std::max(0, static_cast<int>(y0) / tile),
+              d = std::min(ty - 1, static_cast<int>(y1) / tile);
     for (int y = c; y <= d; ++y)
-      std::fill_n(mark.begin() + static_cast<std::ptrdiff_t>(y) * tx + a, b - a + 1, std::uint8_t{1});
+      std::fill_n(mark.begin() + static_cast<std::ptrdiff_t>(y) * tx + a, b - a + 1,
+                  std::uint8_t{1});
   }
-  std::vector<std::vector<std::pair<int, int>>> spans(static_cast<std::size_t>(ty)), hulls(static_cast<std::size_t>(ty));
+  std::vector<std::vector<std::pair<int, int>>> spans(static_cast<std::size_t>(ty)),
+      hulls(static_cast<std::size_t>(ty));
   for (int y = 0; y < ty; ++y) {
     const std::uint8_t* row = mark.data() + static_cast<std::ptrdiff_t>(y) * tx;
     for (int x = 0; x < tx;) {
@@ -275,8 +289,9 @@ std::vector<PixelRect> touched_rects(const Mesh& mesh, int width, int height, in
       x = e;
     }
     if (!spans[static_cast<std::size_t>(y)].empty())
-      hulls[static_cast<std::size_t>(y)].push_back({spans[static_cast<std::size_t>(y)].front().first,
-                                                     spans[static_cast<std::size_t>(y)].back().second});
+      hulls[static_cast<std::size_t>(y)].push_back(
+          {spans[static_cast<std::size_t>(y)].front().first,
+           spans[static_cast<std::size_t>(y)].back().second});
   }
   std::vector<PixelRect> rects = merge_rows(spans, tile, width, height);
   if (rects.size() > max_rects) rects = merge_rows(hulls, tile, width, height);

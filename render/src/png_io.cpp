@@ -82,7 +82,8 @@ void encode(const Image& image, const PngOptions& options, Output& out) {
   png_set_compression_strategy(png, options.rle ? Z_RLE : Z_DEFAULT_STRATEGY);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, filter_flags(options.filter));
   png_set_compression_buffer_size(png, 1 << 17);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
+               static_cast<png_uint_32>(image.height), 8,
                image.channels == 4 ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
   png_write_info(png, info);
@@ -106,7 +107,8 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
   std::filesystem::path tmp = path;
   tmp += ".tmp";
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw std::runtime_error("png: cannot create " + tmp.string() + ": " + std::strerror(errno));
+  if (!f)
+    throw std::runtime_error("png: cannot create " + tmp.string() + ": " + std::strerror(errno));
   std::setvbuf(f, nullptr, _IOFBF, 1 << 17);
   Output out;
   out.file = f;
@@ -140,7 +142,8 @@ Image read_png(const std::filesystem::path& path) {
   const bool alpha = (img.format & PNG_FORMAT_FLAG_ALPHA) != 0;
   img.format = alpha ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB;
   Image out(static_cast<int>(img.width), static_cast<int>(img.height), alpha ? 4 : 3);
-  if (!png_image_finish_read(&img, nullptr, out.pixels.data(), static_cast<png_int_32>(out.stride()), nullptr)) {
+  if (!png_image_finish_read(&img, nullptr, out.pixels.data(),
+                             static_cast<png_int_32>(out.stride()), nullptr)) {
     const std::string msg = img.message;
     png_image_free(&img);
     throw std::runtime_error("png: cannot decode " + path.string() + ": " + msg);

@@ -11,9 +11,9 @@
 #include "stringnet/render/mesh.hpp"
 
 #if STRINGNET_HAVE_OSMESA
-#include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 #endif
 
 namespace stringnet::render {
@@ -38,44 +38,44 @@ namespace {
 
 // GL entry points above OpenGL 1.1, fetched with OSMesaGetProcAddress (the portable way; Debian's
 // libOSMesa also exports them, other builds need not).
-#define STRINGNET_GL_FUNCTIONS(X)                                       \
-  X(PFNGLGENVERTEXARRAYSPROC, glGenVertexArrays)                        \
-  X(PFNGLBINDVERTEXARRAYPROC, glBindVertexArray)                        \
-  X(PFNGLDELETEVERTEXARRAYSPROC, glDeleteVertexArrays)                  \
-  X(PFNGLGENBUFFERSPROC, glGenBuffers)                                  \
-  X(PFNGLBINDBUFFERPROC, glBindBuffer)                                  \
-  X(PFNGLBUFFERDATAPROC, glBufferData)                                  \
-  X(PFNGLDELETEBUFFERSPROC, glDeleteBuffers)                            \
-  X(PFNGLVERTEXATTRIBPOINTERPROC, glVertexAttribPointer)                \
-  X(PFNGLENABLEVERTEXATTRIBARRAYPROC, glEnableVertexAttribArray)        \
-  X(PFNGLCREATESHADERPROC, glCreateShader)                              \
-  X(PFNGLSHADERSOURCEPROC, glShaderSource)                              \
-  X(PFNGLCOMPILESHADERPROC, glCompileShader)                            \
-  X(PFNGLGETSHADERIVPROC, glGetShaderiv)                                \
-  X(PFNGLGETSHADERINFOLOGPROC, glGetShaderInfoLog)                      \
-  X(PFNGLDELETESHADERPROC, glDeleteShader)                              \
-  X(PFNGLCREATEPROGRAMPROC, glCreateProgram)                            \
-  X(PFNGLATTACHSHADERPROC, glAttachShader)                              \
-  X(PFNGLBINDATTRIBLOCATIONPROC, glBindAttribLocation)                  \
-  X(PFNGLLINKPROGRAMPROC, glLinkProgram)                                \
-  X(PFNGLGETPROGRAMIVPROC, glGetProgramiv)                              \
-  X(PFNGLGETPROGRAMINFOLOGPROC, glGetProgramInfoLog)                    \
-  X(PFNGLUSEPROGRAMPROC, glUseProgram)                                  \
-  X(PFNGLDELETEPROGRAMPROC, glDeleteProgram)                            \
-  X(PFNGLGETUNIFORMLOCATIONPROC, glGetUniformLocation)                  \
-  X(PFNGLUNIFORM1IPROC, glUniform1i)                                    \
-  X(PFNGLUNIFORM2FPROC, glUniform2f)                                    \
-  X(PFNGLACTIVETEXTUREPROC, glActiveTexture)                            \
-  X(PFNGLBLENDFUNCSEPARATEPROC, glBlendFuncSeparate)                    \
-  X(PFNGLGENFRAMEBUFFERSPROC, glGenFramebuffers)                        \
-  X(PFNGLBINDFRAMEBUFFERPROC, glBindFramebuffer)                        \
-  X(PFNGLDELETEFRAMEBUFFERSPROC, glDeleteFramebuffers)                  \
-  X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, glFramebufferRenderbuffer)        \
-  X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, glCheckFramebufferStatus)          \
-  X(PFNGLGENRENDERBUFFERSPROC, glGenRenderbuffers)                      \
-  X(PFNGLBINDRENDERBUFFERPROC, glBindRenderbuffer)                      \
-  X(PFNGLDELETERENDERBUFFERSPROC, glDeleteRenderbuffers)                \
-  X(PFNGLRENDERBUFFERSTORAGEPROC, glRenderbufferStorage)                \
+#define STRINGNET_GL_FUNCTIONS(X)                                              \
+  X(PFNGLGENVERTEXARRAYSPROC, glGenVertexArrays)                               \
+  X(PFNGLBINDVERTEXARRAYPROC, glBindVertexArray)                               \
+  X(PFNGLDELETEVERTEXARRAYSPROC, glDeleteVertexArrays)                         \
+  X(PFNGLGENBUFFERSPROC, glGenBuffers)                                         \
+  X(PFNGLBINDBUFFERPROC, glBindBuffer)                                         \
+  X(PFNGLBUFFERDATAPROC, glBufferData)                                         \
+  X(PFNGLDELETEBUFFERSPROC, glDeleteBuffers)                                   \
+  X(PFNGLVERTEXATTRIBPOINTERPROC, glVertexAttribPointer)                       \
+  X(PFNGLENABLEVERTEXATTRIBARRAYPROC, glEnableVertexAttribArray)               \
+  X(PFNGLCREATESHADERPROC, glCreateShader)                                     \
+  X(PFNGLSHADERSOURCEPROC, glShaderSource)                                     \
+  X(PFNGLCOMPILESHADERPROC, glCompileShader)                                   \
+  X(PFNGLGETSHADERIVPROC, glGetShaderiv)                                       \
+  X(PFNGLGETSHADERINFOLOGPROC, glGetShaderInfoLog)                             \
+  X(PFNGLDELETESHADERPROC, glDeleteShader)                                     \
+  X(PFNGLCREATEPROGRAMPROC, glCreateProgram)                                   \
+  X(PFNGLATTACHSHADERPROC, glAttachShader)                                     \
+  X(PFNGLBINDATTRIBLOCATIONPROC, glBindAttribLocation)                         \
+  X(PFNGLLINKPROGRAMPROC, glLinkProgram)                                       \
+  X(PFNGLGETPROGRAMIVPROC, glGetProgramiv)                                     \
+  X(PFNGLGETPROGRAMINFOLOGPROC, glGetProgramInfoLog)                           \
+  X(PFNGLUSEPROGRAMPROC, glUseProgram)                                         \
+  X(PFNGLDELETEPROGRAMPROC, glDeleteProgram)                                   \
+  X(PFNGLGETUNIFORMLOCATIONPROC, glGetUniformLocation)                         \
+  X(PFNGLUNIFORM1IPROC, glUniform1i)                                           \
+  X(PFNGLUNIFORM2FPROC, glUniform2f)                                           \
+  X(PFNGLACTIVETEXTUREPROC, glActiveTexture)                                   \
+  X(PFNGLBLENDFUNCSEPARATEPROC, glBlendFuncSeparate)                           \
+  X(PFNGLGENFRAMEBUFFERSPROC, glGenFramebuffers)                               \
+  X(PFNGLBINDFRAMEBUFFERPROC, glBindFramebuffer)                               \
+  X(PFNGLDELETEFRAMEBUFFERSPROC, glDeleteFramebuffers)                         \
+  X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, glFramebufferRenderbuffer)               \
+  X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, glCheckFramebufferStatus)                 \
+  X(PFNGLGENRENDERBUFFERSPROC, glGenRenderbuffers)                             \
+  X(PFNGLBINDRENDERBUFFERPROC, glBindRenderbuffer)                             \
+  X(PFNGLDELETERENDERBUFFERSPROC, glDeleteRenderbuffers)                       \
+  X(PFNGLRENDERBUFFERSTORAGEPROC, glRenderbufferStorage)                       \
   X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, glRenderbufferStorageMultisample) \
   X(PFNGLBLITFRAMEBUFFERPROC, glBlitFramebuffer)
 
@@ -85,8 +85,8 @@ struct Gl {
 #undef STRINGNET_GL_MEMBER
 
   void load() {
-#define STRINGNET_GL_LOAD(type, name)                                          \
-  name = reinterpret_cast<type>(OSMesaGetProcAddress(#name));                 \
+#define STRINGNET_GL_LOAD(type, name)                         \
+  name = reinterpret_cast<type>(OSMesaGetProcAddress(#name)); \
   if (!name) throw std::runtime_error("rasterizer: OSMesa lacks " #name);
     STRINGNET_GL_FUNCTIONS(STRINGNET_GL_LOAD)
 #undef STRINGNET_GL_LOAD
@@ -161,9 +161,19 @@ struct Rasterizer::Impl {
 
   void init(const RasterizerOptions& options) {
     // A core-profile context; OSMesa's compatibility context (GL 4.5 on Mesa 22) as fallback.
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
-                           OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                           OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           0,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           3,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           3,
+                           0};
     ctx = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!ctx) ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
     if (!ctx) throw std::runtime_error("rasterizer: OSMesa could not create a context");
@@ -204,9 +214,12 @@ struct Rasterizer::Impl {
     gl.glGenBuffers(1, &vbo);
     gl.glBindBuffer(GL_ARRAY_BUFFER, vbo);
     const auto stride = static_cast<GLsizei>(sizeof(Vertex));
-    gl.glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, x)));
-    gl.glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, u)));
-    gl.glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<const void*>(offsetof(Vertex, rgba)));
+    gl.glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, stride,
+                             reinterpret_cast<const void*>(offsetof(Vertex, x)));
+    gl.glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, stride,
+                             reinterpret_cast<const void*>(offsetof(Vertex, u)));
+    gl.glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+                             reinterpret_cast<const void*>(offsetof(Vertex, rgba)));
     for (GLuint i = 0; i < 3; ++i) gl.glEnableVertexAttribArray(i);
 
     glGenTextures(1, &texture);
@@ -229,7 +242,8 @@ struct Rasterizer::Impl {
         gl.glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
       gl.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
       if (gl.glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error("rasterizer: incomplete framebuffer (" + std::to_string(n) + " samples)");
+        throw std::runtime_error("rasterizer: incomplete framebuffer (" + std::to_string(n) +
+                                 " samples)");
     };
     framebuffer(resolve_fbo, resolve_rb, 0);
     if (samples > 0) framebuffer(ms_fbo, ms_rb, samples);
@@ -270,7 +284,8 @@ struct Rasterizer::Impl {
       // Clearing and resolving 4 samples per pixel is most of llvmpipe's cost for these mostly
       // empty frames (docs/benchmarks.md "Rendering"); do both only where triangles can land.
       // The rest of the resolved frame keeps the background it was just cleared to.
-      rects = touched_only ? touched_rects(mesh, width, height) : std::vector<PixelRect>{{0, 0, width, height}};
+      rects = touched_only ? touched_rects(mesh, width, height)
+                           : std::vector<PixelRect>{{0, 0, width, height}};
       gl.glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo);
       glEnable(GL_SCISSOR_TEST);
       for (const PixelRect& r : rects) {
@@ -292,25 +307,29 @@ struct Rasterizer::Impl {
     gl.glBindBuffer(GL_ARRAY_BUFFER, vbo);
     const std::size_t bytes = mesh.vertices.size() * sizeof(Vertex);
     if (bytes > 0) {
-      gl.glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), mesh.vertices.data(), GL_STREAM_DRAW);
+      gl.glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), mesh.vertices.data(),
+                      GL_STREAM_DRAW);
       glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(mesh.vertices.size()));
     }
     if (samples > 0) {
       gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
       gl.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
       for (const PixelRect& r : rects)
-        gl.glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        gl.glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1, GL_COLOR_BUFFER_BIT,
+                             GL_NEAREST);
     }
     glFinish();
     timings.raster_ms = ms_since(t0);
 
     t0 = std::chrono::steady_clock::now();
     if (out.width != width || out.height != height || out.channels != channels ||
-        out.pixels.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * static_cast<std::size_t>(channels))
+        out.pixels.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
+                                 static_cast<std::size_t>(channels))
       out = Image(width, height, channels);
     gl.glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, channels == 4 ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE, out.pixels.data());
+    glReadPixels(0, 0, width, height, channels == 4 ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE,
+                 out.pixels.data());
     timings.readback_ms = ms_since(t0);
     if (const GLenum err = glGetError(); err != GL_NO_ERROR)
       throw std::runtime_error("rasterizer: OpenGL error " + std::to_string(err));
@@ -318,7 +337,8 @@ struct Rasterizer::Impl {
 
   ~Impl() {
     if (!ctx) return;
-    if (OSMesaMakeCurrent(ctx, default_buffer.data(), GL_UNSIGNED_BYTE, 1, 1) && gl.glDeleteProgram) {
+    if (OSMesaMakeCurrent(ctx, default_buffer.data(), GL_UNSIGNED_BYTE, 1, 1) &&
+        gl.glDeleteProgram) {
       gl.glDeleteProgram(program);
       gl.glDeleteBuffers(1, &vbo);
       gl.glDeleteVertexArrays(1, &vao);
@@ -334,7 +354,8 @@ struct Rasterizer::Impl {
   }
 };
 
-Rasterizer::Rasterizer(int width, int height, RasterizerOptions options) : impl_(std::make_unique<Impl>()) {
+Rasterizer::Rasterizer(int width, int height, RasterizerOptions options)
+    : impl_(std::make_unique<Impl>()) {
   check_size(width, height);
   if (options.channels != 3 && options.channels != 4)
     throw std::invalid_argument("rasterizer: channels must be 3 or 4");
@@ -357,7 +378,8 @@ struct Rasterizer::Impl {
   RasterTimings timings;
 };
 
-Rasterizer::Rasterizer(int width, int height, RasterizerOptions options) : impl_(std::make_unique<Impl>()) {
+Rasterizer::Rasterizer(int width, int height, RasterizerOptions options)
+    : impl_(std::make_unique<Impl>()) {
   check_size(width, height);
   impl_->width = width;
   impl_->height = height;
@@ -367,8 +389,10 @@ Rasterizer::Rasterizer(int width, int height, RasterizerOptions options) : impl_
 void Rasterizer::draw(const DrawList& list, Image& out) {
   const auto t0 = std::chrono::steady_clock::now();
   out = Image(impl_->width, impl_->height, impl_->channels);
-  const std::uint8_t bg[4] = {list.background.r, list.background.g, list.background.b, list.background.a};
-  for (std::size_t i = 0; i < out.pixels.size(); ++i) out.pixels[i] = bg[i % static_cast<std::size_t>(impl_->channels)];
+  const std::uint8_t bg[4] = {list.background.r, list.background.g, list.background.b,
+                              list.background.a};
+  for (std::size_t i = 0; i < out.pixels.size(); ++i)
+    out.pixels[i] = bg[i % static_cast<std::size_t>(impl_->channels)];
   impl_->timings.raster_ms = ms_since(t0);
 }
 int Rasterizer::samples() const { return 0; }

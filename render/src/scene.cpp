@@ -221,7 +221,9 @@ void add_hud(Ctx& c) {
   for (const auto& [txt, g] : lines)
     width = std::max(width, estimated_width(txt, f) + (g ? chip + 0.5 * f : 0.0));
   const Vec2 lo{pad * 0.5, pad * 0.5};
-  add_panel(c, lo, {lo.x + width + pad, lo.y + line * static_cast<double>(lines.size()) + 0.6 * pad}, false);
+  add_panel(c, lo,
+            {lo.x + width + pad, lo.y + line * static_cast<double>(lines.size()) + 0.6 * pad},
+            false);
   double y = lo.y + 0.5 * pad;
   for (const auto& [txt, g] : lines) {
     double x = lo.x + 0.5 * pad;
@@ -263,7 +265,8 @@ void add_scale_bar(Ctx& c) {
   stroke({x0, y}, {x0 + len_px, y});
   stroke({x0 + 0.5 * w, y + 0.5 * w}, {x0 + 0.5 * w, y - tick});
   stroke({x0 + len_px - 0.5 * w, y + 0.5 * w}, {x0 + len_px - 0.5 * w, y - tick});
-  Text t = label({x0 + 0.5 * len_px, y - 0.5 * tick - 2.0 * c.s}, format_length(len_m), c.style.text, f);
+  Text t =
+      label({x0 + 0.5 * len_px, y - 0.5 * tick - 2.0 * c.s}, format_length(len_m), c.style.text, f);
   t.halign = HAlign::center;
   t.valign = VAlign::bottom;
   c.out.add(layer::overlay_text, t);
@@ -296,8 +299,8 @@ void add_legend(Ctx& c) {
       d.outline_px = c.style.agent_outline_px * c.s;
       c.out.add(layer::overlay_items, d);
     } else if (i == 2) {
-      add_string(c, sc - Vec2{0.5 * sym, 0}, sc + Vec2{0.5 * sym, 0}, Space::pixel, layer::overlay_items,
-                 layer::overlay_items);
+      add_string(c, sc - Vec2{0.5 * sym, 0}, sc + Vec2{0.5 * sym, 0}, Space::pixel,
+                 layer::overlay_items, layer::overlay_items);
     } else {
       Circle circle;
       circle.space = Space::pixel;
@@ -305,7 +308,8 @@ void add_legend(Ctx& c) {
       circle.radius = 0.42 * row;
       circle.color = c.style.swarm_circle;
       circle.width_px = c.style.swarm_width_px * c.s;
-      circle.dash = {0.5 * c.style.swarm_dash_pattern.on_px * c.s, 0.5 * c.style.swarm_dash_pattern.off_px * c.s};
+      circle.dash = {0.5 * c.style.swarm_dash_pattern.on_px * c.s,
+                     0.5 * c.style.swarm_dash_pattern.off_px * c.s};
       c.out.add(layer::overlay_items, circle);
     }
     Text t = label({lo.x + pad + sym + 0.4 * f, cy}, names[i], c.style.text, f);
@@ -324,7 +328,8 @@ DrawList build_draw_list(const Scenario& scenario, const Snapshot& snapshot, con
   Ctx c{scenario, snapshot, style, out.view, ui_scale(out.view.height_px), out};
 
   for (std::size_t m = 0; m < scenario.safe_areas.size(); ++m)
-    add_area(c, scenario.safe_areas[m], style.safe_fill, style.safe_outline, numbered("S", static_cast<long>(m) + 1));
+    add_area(c, scenario.safe_areas[m], style.safe_fill, style.safe_outline,
+             numbered("S", static_cast<long>(m) + 1));
   add_area(c, scenario.protected_area, style.protected_fill, style.protected_outline, "P");
   if (style.trails) add_trails(c, trails);
   add_swarms(c);

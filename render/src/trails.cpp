@@ -7,7 +7,8 @@ namespace {
 const std::deque<Vec2> kEmpty;
 }
 
-Trails::Trails(int length, double min_interval_s) : length_(length), min_interval_s_(min_interval_s) {}
+Trails::Trails(int length, double min_interval_s)
+    : length_(length), min_interval_s_(min_interval_s) {}
 
 void Trails::clear() {
   attackers_.clear();

@@ -40,7 +40,8 @@ bool ffmpeg_available() {
   std::stringstream ss(path);
   std::string dir;
   while (std::getline(ss, dir, ':')) {
-    const std::filesystem::path exe = std::filesystem::path(dir.empty() ? std::string(1, '.') : dir) / "ffmpeg";
+    const std::filesystem::path exe =
+        std::filesystem::path(dir.empty() ? std::string(1, '.') : dir) / "ffmpeg";
     if (::access(exe.c_str(), X_OK) == 0 && !std::filesystem::is_directory(exe)) return true;
   }
   return false;
@@ -59,12 +60,14 @@ VideoResult encode_video(const std::filesystem::path& run_dir, double fps) {
   }
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.6g", fps);
-  std::vector<std::string> args = {"ffmpeg", "-nostdin", "-hide_banner", "-loglevel", "error", "-y"};
+  std::vector<std::string> args = {"ffmpeg",    "-nostdin", "-hide_banner",
+                                   "-loglevel", "error",    "-y"};
   int inputs = 0;
   for (Phase p : {Phase::gathering, Phase::seeking, Phase::enclosing, Phase::herding}) {
     const std::filesystem::path folder = run_dir / "frames" / phase_folder(p);
     if (count_frames(folder) == 0) continue;
-    args.insert(args.end(), {"-framerate", rate, "-start_number", "0", "-i", (folder / "frame_%05d.png").string()});
+    args.insert(args.end(), {"-framerate", rate, "-start_number", "0", "-i",
+                             (folder / "frame_%05d.png").string()});
     ++inputs;
   }
   if (inputs == 0) {
@@ -77,9 +80,9 @@ VideoResult encode_video(const std::filesystem::path& run_dir, double fps) {
   graph += "concat=n=" + std::to_string(inputs) + ":v=1:a=0,format=yuv420p[v]";
   const std::filesystem::path tmp = run_dir / "video.mp4.tmp";
   const std::filesystem::path log = run_dir / "ffmpeg.log";
-  args.insert(args.end(), {"-filter_complex", graph, "-map", "[v]", "-c:v", "libx264", "-preset", "veryfast",
-                           "-crf", "20", "-pix_fmt", "yuv420p", "-r", rate, "-movflags", "+faststart",
-                           "-f", "mp4", tmp.string()});
+  args.insert(args.end(), {"-filter_complex", graph, "-map", "[v]", "-c:v", "libx264", "-preset",
+                           "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-r", rate, "-movflags",
+                           "+faststart", "-f", "mp4", tmp.string()});
 
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -87,7 +90,8 @@ VideoResult encode_video(const std::filesystem::path& run_dir, double fps) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   pid_t pid = 0;
   const int rc = posix_spawnp(&pid, "ffmpeg", &actions, nullptr, argv.data(), environ);

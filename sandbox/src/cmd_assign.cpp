@@ -1,5 +1,6 @@
 // `stringnet assign --input PROBLEM.json --solver exact|milp|hierarchical [--leaf-swarms N]
-//                   [--budget S] [--stats]` (SPEC "The command line"): one C2GAP solve [C20 eq (2)].
+//                   [--budget S] [--stats]` (SPEC "The command line"): one C2GAP solve [C20 eq
+//                   (2)].
 //
 // PROBLEM.json: {"defenders": [[x, y], ...] in Open-StringNet order,
 //                "swarms": [{"center": [x, y], "size": n}, ...]}   (sizes sum to the defenders)
@@ -35,8 +36,8 @@ Vec2 read_point(const json& v, const std::string& file, const std::string& field
   return p;
 }
 
-void reject_unknown_keys(const json& obj, std::initializer_list<const char*> known, const std::string& file,
-                         const std::string& where) {
+void reject_unknown_keys(const json& obj, std::initializer_list<const char*> known,
+                         const std::string& file, const std::string& where) {
   for (const auto& [key, value] : obj.items()) {
     bool ok = false;
     for (const char* k : known) ok = ok || key == k;
@@ -54,7 +55,8 @@ AssignmentProblem read_problem(const std::string& path) {
   } catch (const json::parse_error& e) {
     throw InputError(path, "", std::string("is not valid JSON: ") + e.what());
   }
-  if (!doc.is_object()) throw InputError(path, "", "must be a JSON object with \"defenders\" and \"swarms\"");
+  if (!doc.is_object())
+    throw InputError(path, "", "must be a JSON object with \"defenders\" and \"swarms\"");
   reject_unknown_keys(doc, {"defenders", "swarms"}, path, "");
   for (const char* key : {"defenders", "swarms"}) {
     if (!doc.contains(key)) throw InputError(path, key, "is missing");
@@ -62,18 +64,21 @@ AssignmentProblem read_problem(const std::string& path) {
   }
   AssignmentProblem p;
   for (std::size_t j = 0; j < doc["defenders"].size(); ++j)
-    p.defenders.push_back(read_point(doc["defenders"][j], path, "defenders[" + std::to_string(j) + "]"));
+    p.defenders.push_back(
+        read_point(doc["defenders"][j], path, "defenders[" + std::to_string(j) + "]"));
   for (std::size_t k = 0; k < doc["swarms"].size(); ++k) {
     const json& s = doc["swarms"][k];
     const std::string where = "swarms[" + std::to_string(k) + "]";
-    if (!s.is_object()) throw InputError(path, where, "must be an object {\"center\": [x, y], \"size\": n}");
+    if (!s.is_object())
+      throw InputError(path, where, "must be an object {\"center\": [x, y], \"size\": n}");
     reject_unknown_keys(s, {"center", "size"}, path, where);
     if (!s.contains("center")) throw InputError(path, where + ".center", "is missing");
     if (!s.contains("size")) throw InputError(path, where + ".size", "is missing");
     AssignmentProblem::Swarm swarm;
     swarm.center = read_point(s["center"], path, where + ".center");
     const json& size = s["size"];
-    if (!size.is_number_integer() || size.get<long long>() < 1 || size.get<long long>() > 1'000'000'000)
+    if (!size.is_number_integer() || size.get<long long>() < 1 ||
+        size.get<long long>() > 1'000'000'000)
       throw InputError(path, where + ".size", "must be a positive integer, got " + size.dump());
     swarm.size = size.get<int>();
     p.swarms.push_back(swarm);
@@ -98,18 +103,20 @@ int do_assign(const AssignArgs& a) {
         {"hierarchical", AssignmentSolverKind::hierarchical}};
     const auto kind = kinds.find(a.solver);
     if (kind == kinds.end())
-      throw InputError("command line", "--solver", "must be exact, milp or hierarchical, got \"" + a.solver + "\"");
+      throw InputError("command line", "--solver",
+                       "must be exact, milp or hierarchical, got \"" + a.solver + "\"");
     if (a.leaf_swarms < 1)
-      throw InputError("command line", "--leaf-swarms", "must be at least 1, got " + std::to_string(a.leaf_swarms));
+      throw InputError("command line", "--leaf-swarms",
+                       "must be at least 1, got " + std::to_string(a.leaf_swarms));
     if (!(a.budget > 0.0) || !std::isfinite(a.budget))
       throw InputError("command line", "--budget", "must be a positive number of seconds");
     const AssignmentProblem problem = read_problem(a.input);
     auto solver = make_assignment_solver(kind->second, a.leaf_swarms);
     const AssignmentSolver::Outcome out = solver->solve(problem, Budget{a.budget});
     nlohmann::ordered_json result = {{"status", status_name(out.status)},
-                   {"cost", out.result.cost},
-                   {"swarm_of_defender", out.result.swarm_of_defender},
-                   {"solve_ms", out.result.solve_ms}};
+                                     {"cost", out.result.cost},
+                                     {"swarm_of_defender", out.result.swarm_of_defender},
+                                     {"solve_ms", out.result.solve_ms}};
     if (!out.message.empty()) result["message"] = out.message;
     std::cout << result.dump() << std::endl;
     if (a.stats) {
@@ -136,15 +143,19 @@ int do_assign(const AssignArgs& a) {
 
 void register_assign(CLI::App& app, int& status) {
   CLI::App* sub = app.add_subcommand(
-      "assign", "Defender-swarm assignment (C2GAP): contiguous runs of the defender line per swarm");
+      "assign",
+      "Defender-swarm assignment (C2GAP): contiguous runs of the defender line per swarm");
   auto args = std::make_shared<AssignArgs>();
   sub->add_option("--input", args->input,
-                  "PROBLEM.json: {\"defenders\": [[x,y],...], \"swarms\": [{\"center\": [x,y], \"size\": n},...]}")
+                  "PROBLEM.json: {\"defenders\": [[x,y],...], \"swarms\": [{\"center\": [x,y], "
+                  "\"size\": n},...]}")
       ->required();
   sub->add_option("--solver", args->solver, "exact | milp | hierarchical")->required();
-  sub->add_option("--leaf-swarms", args->leaf_swarms, "N̲_ac: largest group the hierarchical solver solves exactly (default 4)");
+  sub->add_option("--leaf-swarms", args->leaf_swarms,
+                  "N̲_ac: largest group the hierarchical solver solves exactly (default 4)");
   sub->add_option("--budget", args->budget, "time budget of the solve [s] (default 60)");
-  sub->add_flag("--stats", args->stats, "print the result (without the assignment) and the solver on stderr");
+  sub->add_flag("--stats", args->stats,
+                "print the result (without the assignment) and the solver on stderr");
   sub->callback([args, &status] { status = do_assign(*args); });
 }
 

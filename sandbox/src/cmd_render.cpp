@@ -52,10 +52,12 @@ class CsvReader {
   CsvReader(const fs::path& path, std::string_view header) : file_(path.string()), in_(path) {
     if (!in_) throw InputError(file_, "", "cannot be read (is it a recorded run?)");
     std::string line;
-    if (!std::getline(in_, line)) throw InputError(file_, "line 1", "is empty (expected the header)");
+    if (!std::getline(in_, line))
+      throw InputError(file_, "line 1", "is empty (expected the header)");
     strip(line);
     if (line != header)
-      throw InputError(file_, "line 1", "header is \"" + line + "\", expected \"" + std::string(header) + "\"");
+      throw InputError(file_, "line 1",
+                       "header is \"" + line + "\", expected \"" + std::string(header) + "\"");
     line_ = 1;
   }
 
@@ -123,9 +125,12 @@ std::vector<LoggedState> read_trajectory(const fs::path& path) {
     AgentSnapshot a;
     a.id = csv.integer(f[1], "id");
     if (a.id < 0) csv.fail("column id: negative id " + std::string(f[1]));
-    if (f[2] == "attacker") a.team = Team::attacker;
-    else if (f[2] == "defender") a.team = Team::defender;
-    else csv.fail("column team: \"" + std::string(f[2]) + "\" is neither attacker nor defender");
+    if (f[2] == "attacker")
+      a.team = Team::attacker;
+    else if (f[2] == "defender")
+      a.team = Team::defender;
+    else
+      csv.fail("column team: \"" + std::string(f[2]) + "\" is neither attacker nor defender");
     a.r = {csv.number(f[3], "x"), csv.number(f[4], "y")};
     a.v = {csv.number(f[5], "vx"), csv.number(f[6], "vy")};
     a.u = {csv.number(f[7], "ux"), csv.number(f[8], "uy")};
@@ -136,8 +141,8 @@ std::vector<LoggedState> read_trajectory(const fs::path& path) {
     std::vector<AgentSnapshot>& agents = states.back().agents;
     for (const AgentSnapshot& b : agents)
       if (b.team == a.team && b.id == a.id)
-        csv.fail(std::string(team_name(a.team)) + " " + std::to_string(a.id) + " appears twice at t = " +
-                 std::string(f[0]));
+        csv.fail(std::string(team_name(a.team)) + " " + std::to_string(a.id) +
+                 " appears twice at t = " + std::string(f[0]));
     agents.push_back(a);
   }
   if (states.empty()) throw InputError(path.string(), "", "has no rows");
@@ -154,9 +159,12 @@ void read_strings(const fs::path& path, std::vector<LoggedState>& states) {
     const double t = csv.number(f[0], "t");
     while (k < states.size() && states[k].t < t - 1e-9) ++k;
     if (k == states.size() || std::abs(states[k].t - t) > 1e-9)
-      csv.fail("time " + std::string(f[0]) + " is not a logged time of trajectory.csv (or rows are out of order)");
+      csv.fail("time " + std::string(f[0]) +
+               " is not a logged time of trajectory.csv (or rows are out of order)");
     const int a = csv.integer(f[1], "a"), b = csv.integer(f[2], "b");
-    if (a < 0 || b < 0 || a == b) csv.fail("a string needs two different defender ids, got " + std::to_string(a) + "," + std::to_string(b));
+    if (a < 0 || b < 0 || a == b)
+      csv.fail("a string needs two different defender ids, got " + std::to_string(a) + "," +
+               std::to_string(b));
     states[k].strings.push_back(make_link(a, b));
   }
   for (LoggedState& s : states) std::sort(s.strings.begin(), s.strings.end());
@@ -165,7 +173,8 @@ void read_strings(const fs::path& path, std::vector<LoggedState>& states) {
 /// The snapshot at time t: positions and velocities interpolated linearly between the logged
 /// times around t; everything discrete (strings, groups, phases) from the earlier one.
 Snapshot snapshot_at(const std::vector<LoggedState>& states, double t) {
-  auto it = std::upper_bound(states.begin(), states.end(), t, [](double x, const LoggedState& s) { return x < s.t; });
+  auto it = std::upper_bound(states.begin(), states.end(), t,
+                             [](double x, const LoggedState& s) { return x < s.t; });
   const std::size_t k1 = static_cast<std::size_t>(it - states.begin());
   const LoggedState& s0 = states[k1 == 0 ? 0 : k1 - 1];
   Snapshot snap;
@@ -179,7 +188,8 @@ Snapshot snapshot_at(const std::vector<LoggedState>& states, double t) {
       std::size_t j = 0;
       for (AgentSnapshot& a : snap.agents) {
         while (j < s1.agents.size() && agent_order(s1.agents[j], a)) ++j;
-        if (j == s1.agents.size() || s1.agents[j].team != a.team || s1.agents[j].id != a.id) continue;
+        if (j == s1.agents.size() || s1.agents[j].team != a.team || s1.agents[j].id != a.id)
+          continue;
         a.r = a.r + (s1.agents[j].r - a.r) * alpha;
         a.v = a.v + (s1.agents[j].v - a.v) * alpha;
       }
@@ -216,14 +226,16 @@ Snapshot snapshot_at(const std::vector<LoggedState>& states, double t) {
   std::map<int, int> links_within;
   for (const StringLink& l : snap.strings) {
     const auto ga = group_of.find(l.a), gb = group_of.find(l.b);
-    if (ga != group_of.end() && gb != group_of.end() && ga->second == gb->second) ++links_within[ga->second];
+    if (ga != group_of.end() && gb != group_of.end() && ga->second == gb->second)
+      ++links_within[ga->second];
   }
   for (auto& [id, g] : groups) {
     const int n = static_cast<int>(g.defenders.size());
     g.formation_center = g.formation_center / static_cast<double>(n);
     // A Closed-StringNet: a cycle of n strings among the group's n ≥ 3 defenders; herding
     // groups are closed by construction [T21 §III-D].
-    g.closed = (n >= 3 && links_within[id] >= n) || g.phase == Phase::herding || g.phase == Phase::done;
+    g.closed =
+        (n >= 3 && links_within[id] >= n) || g.phase == Phase::herding || g.phase == Phase::done;
     snap.groups.push_back(g);
   }
   return snap;
@@ -240,10 +252,12 @@ struct RenderArgs {
 int do_render(const RenderArgs& a) {
   try {
     const fs::path run = a.run_dir;
-    if (!fs::is_directory(run)) throw InputError(a.run_dir, "", "is not a directory (expected a run folder)");
+    if (!fs::is_directory(run))
+      throw InputError(a.run_dir, "", "is not a directory (expected a run folder)");
     const fs::path scenario_path = run / "scenario.json";
     if (!fs::exists(scenario_path))
-      throw InputError(scenario_path.string(), "", "is missing (a run folder written by `stringnet run` has it)");
+      throw InputError(scenario_path.string(), "",
+                       "is missing (a run folder written by `stringnet run` has it)");
     Scenario scenario = load_scenario_file(scenario_path.string());
     const int width = a.width > 0 ? a.width : scenario.render.width;
     const int height = a.height > 0 ? a.height : scenario.render.height;
@@ -259,7 +273,9 @@ int do_render(const RenderArgs& a) {
     read_strings(run / "strings.csv", states);
 
     if (!render::Rasterizer::available()) {
-      std::fprintf(stderr, "stringnet: this build has no OSMesa renderer (STRINGNET_RENDER=OFF): no frames\n");
+      std::fprintf(
+          stderr,
+          "stringnet: this build has no OSMesa renderer (STRINGNET_RENDER=OFF): no frames\n");
       return 1;
     }
     const fs::path out = a.out.empty() ? run : fs::path(a.out);
@@ -273,11 +289,13 @@ int do_render(const RenderArgs& a) {
         std::fprintf(stderr, "render: %ld/%ld frames\n", i + 1, frames);
     }
     const render::FrameStats st = sink.finish();
-    std::fprintf(stderr, "render: %d frames %dx%d from %zu logged times (%.1f frames/s) -> %s\n", st.frames,
-                 st.width, st.height, states.size(), st.fps, (out / "frames").c_str());
+    std::fprintf(stderr, "render: %d frames %dx%d from %zu logged times (%.1f frames/s) -> %s\n",
+                 st.frames, st.width, st.height, states.size(), st.fps, (out / "frames").c_str());
     const render::VideoResult v = render::encode_video(out, fps);
-    if (v.encoded) std::fprintf(stderr, "render: video -> %s\n", v.path.c_str());
-    else if (render::ffmpeg_available()) std::fprintf(stderr, "stringnet: %s\n", v.message.c_str());
+    if (v.encoded)
+      std::fprintf(stderr, "render: video -> %s\n", v.path.c_str());
+    else if (render::ffmpeg_available())
+      std::fprintf(stderr, "stringnet: %s\n", v.message.c_str());
     return 0;
   } catch (const InputError& e) {
     std::fprintf(stderr, "stringnet: %s\n", e.what());
@@ -289,13 +307,17 @@ int do_render(const RenderArgs& a) {
 
 void register_render(CLI::App& app, int& status) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* sub = app.add_subcommand("render", "Re-render a recorded run's frames and video from its logs");
-  sub->add_option("run_dir", args->run_dir, "Run folder (scenario.json, trajectory.csv, strings.csv)")->required();
+  CLI::App* sub =
+      app.add_subcommand("render", "Re-render a recorded run's frames and video from its logs");
+  sub->add_option("run_dir", args->run_dir,
+                  "Run folder (scenario.json, trajectory.csv, strings.csv)")
+      ->required();
   sub->add_option("--out", args->out, "Output folder for frames/ and video.mp4 (default RUN_DIR)");
   sub->add_option("--width", args->width, "Frame width [px] (even)")->check(CLI::PositiveNumber);
   sub->add_option("--height", args->height, "Frame height [px] (even)")->check(CLI::PositiveNumber);
   sub->add_option("--fps", args->fps, "Frames per simulated second")->check(CLI::PositiveNumber);
-  sub->add_flag("--fixed-view", args->fixed_view, "Fixed view (scenario render.view_center/view_width)");
+  sub->add_flag("--fixed-view", args->fixed_view,
+                "Fixed view (scenario render.view_center/view_width)");
   sub->callback([args, &status] { status = do_render(*args); });
 }
 

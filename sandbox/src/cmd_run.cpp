@@ -77,10 +77,10 @@ int do_run(const RunArgs& a, const std::string& command_line) {
     opt.command_line = command_line;
     const RunResult r = run_scenario(scenario, doc, opt);
     if (!a.quiet)
-      std::fprintf(stderr, "%s: %s at t = %.2f s (%lld steps, %.2f s wall, %.0fx real time) -> %s\n",
-                   scenario.name.c_str(), outcome_name(r.outcome), r.t_end,
-                   static_cast<long long>(r.steps), r.wall_s, r.t_end / std::max(r.wall_s, 1e-9),
-                   opt.out_dir.c_str());
+      std::fprintf(
+          stderr, "%s: %s at t = %.2f s (%lld steps, %.2f s wall, %.0fx real time) -> %s\n",
+          scenario.name.c_str(), outcome_name(r.outcome), r.t_end, static_cast<long long>(r.steps),
+          r.wall_s, r.t_end / std::max(r.wall_s, 1e-9), opt.out_dir.c_str());
     return 0;
   } catch (const InputError& e) {
     return report_input_error(e);
@@ -99,7 +99,8 @@ std::pair<long long, long long> parse_seed_range(const std::string& text) {
     if (a < 0 || b < a) throw std::invalid_argument("order");
     return {a, b};
   } catch (const std::exception&) {
-    throw InputError("command line", "--seeds", "must be A..B with 0 <= A <= B, got \"" + text + "\"");
+    throw InputError("command line", "--seeds",
+                     "must be A..B with 0 <= A <= B, got \"" + text + "\"");
   }
 }
 
@@ -114,7 +115,7 @@ struct SweepArgs {
 
 struct SweepRun {
   long long seed = 0;
-  std::string settings;     // "key=value;key=value"
+  std::string settings;  // "key=value;key=value"
   nlohmann::json doc;
   Scenario scenario;
   RunResult result;
@@ -184,8 +185,8 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
         std::lock_guard<std::mutex> lock(print);
         std::fprintf(stderr, "[%zu/%zu] seed %lld%s%s: %s (t = %.1f s, %.2f s wall)\n", ++done,
                      runs.size(), r.seed, r.settings.empty() ? "" : " ", r.settings.c_str(),
-                     r.error.empty() ? outcome_name(r.result.outcome) : "error",
-                     r.result.t_end, r.result.wall_s);
+                     r.error.empty() ? outcome_name(r.result.outcome) : "error", r.result.t_end,
+                     r.result.wall_s);
       }
     };
     const int jobs = std::max(1, std::min<int>(a.jobs, static_cast<int>(runs.size())));
@@ -194,8 +195,8 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
     for (auto& t : pool) t.join();
 
     std::ostringstream csv;
-    csv << "seed,outcome,breached,herded,crossings,t_end,wall_s" << (keys.empty() ? "" : ",settings")
-        << "\n";
+    csv << "seed,outcome,breached,herded,crossings,t_end,wall_s"
+        << (keys.empty() ? "" : ",settings") << "\n";
     std::map<std::string, int> outcomes;
     int errors = 0;
     double t_sum = 0;
@@ -231,14 +232,17 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
 void register_run(CLI::App& app, int& status) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* sub = app.add_subcommand("run", "Run a scenario and write its outputs");
-  sub->add_option("scenario", args->scenario, "Scenario file (JSON)")->required()->check(CLI::ExistingFile);
+  sub->add_option("scenario", args->scenario, "Scenario file (JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
   sub->add_option("--out", args->out, "Output folder (default out/<scenario name>)");
   auto* r = sub->add_flag("--render", args->render, "Write PNG frames (and video.mp4 with ffmpeg)");
   sub->add_flag("--no-render", args->no_render, "Do not render")->excludes(r);
   sub->add_option("--width", args->width, "Frame width [px] (even)")->check(CLI::PositiveNumber);
   sub->add_option("--height", args->height, "Frame height [px] (even)")->check(CLI::PositiveNumber);
   sub->add_option("--fps", args->fps, "Frames per simulated second")->check(CLI::PositiveNumber);
-  sub->add_option("--seed", args->seed, "Override the scenario seed")->check(CLI::NonNegativeNumber);
+  sub->add_option("--seed", args->seed, "Override the scenario seed")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--t-max", args->t_max, "Override time.t_max [s]")->check(CLI::PositiveNumber);
   sub->add_option("--log-every", args->log_every, "Override time.log_every [steps]")
       ->check(CLI::PositiveNumber);
@@ -268,14 +272,18 @@ void register_validate(CLI::App& app, int& status) {
 
 void register_sweep(CLI::App& app, int& status) {
   auto args = std::make_shared<SweepArgs>();
-  CLI::App* sub = app.add_subcommand("sweep", "Run a scenario over a range of seeds (and settings)");
-  sub->add_option("scenario", args->scenario, "Scenario file (JSON)")->required()->check(CLI::ExistingFile);
+  CLI::App* sub =
+      app.add_subcommand("sweep", "Run a scenario over a range of seeds (and settings)");
+  sub->add_option("scenario", args->scenario, "Scenario file (JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
   sub->add_option("--seeds", args->seeds, "Seed range A..B")->required();
   sub->add_option("--jobs", args->jobs, "Parallel runs")->check(CLI::PositiveNumber);
   sub->add_option("--set", args->sets,
                   "key=value override; several values of one key are swept as alternatives");
   sub->add_option("--out", args->out, "Output folder (results.csv, summary.json)")->required();
-  sub->add_flag("--keep-runs", args->keep_runs, "Also keep each run's full outputs under DIR/runs/");
+  sub->add_flag("--keep-runs", args->keep_runs,
+                "Also keep each run's full outputs under DIR/runs/");
   sub->callback([args, &status] { status = do_sweep(*args, invocation()); });
 }
 

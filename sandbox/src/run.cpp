@@ -35,7 +35,8 @@ nlohmann::json summary_of(const Simulation& sim, double wall_s) {
   s["string_crossings"] = f.string_crossings;
   s["max_string_length"] = f.max_string_length;
   s["string_limit"] = sc.strings.max_length;
-  s["critical_ratios"] = {{"defender_defender", f.ratio_dd}, {"defender_attacker", f.ratio_da},
+  s["critical_ratios"] = {{"defender_defender", f.ratio_dd},
+                          {"defender_attacker", f.ratio_da},
                           {"attacker_attacker", f.ratio_aa}};
   s["max_speed_ratio"] = {{"attacker", f.max_speed_ratio_attacker},
                           {"defender", f.max_speed_ratio_defender}};
@@ -45,7 +46,8 @@ nlohmann::json summary_of(const Simulation& sim, double wall_s) {
   // Per group: the phases it went through, in order, with the time each started.
   nlohmann::json groups = nlohmann::json::object();
   for (const PhaseMark& m : sim.phase_marks())
-    groups[std::to_string(m.group)].push_back({{"phase", phase_name(m.phase)}, {"t", round_to(m.t, 1e-3)}});
+    groups[std::to_string(m.group)].push_back(
+        {{"phase", phase_name(m.phase)}, {"t", round_to(m.t, 1e-3)}});
   s["phase_timeline"] = groups;
   return s;
 }
@@ -80,8 +82,9 @@ std::string hash_hex(const std::string& text) {
   return buf;
 }
 
-RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc, const RunOptions& options,
-                       std::unique_ptr<Controller> attackers, std::unique_ptr<Controller> defenders) {
+RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
+                       const RunOptions& options, std::unique_ptr<Controller> attackers,
+                       std::unique_ptr<Controller> defenders) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!attackers || !defenders) {
     auto made = make_controllers(scenario, options.controllers);
@@ -130,7 +133,8 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc, cons
     maybe_frame();
     if (!options.quiet && sim.time() >= next_progress) {
       std::fprintf(stderr, "\r%s: t = %7.1f s  breached %d  herded %d/%d", scenario.name.c_str(),
-                   sim.time(), sim.figures().breached, sim.figures().herded, scenario.num_attackers());
+                   sim.time(), sim.figures().breached, sim.figures().herded,
+                   scenario.num_attackers());
       next_progress += 10.0;
     }
   }
@@ -149,11 +153,12 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc, cons
     result.summary[k] = summary_events[k];
   const StageProfile& p = sim.profile();
   if (options.profile) {
-    result.summary["profile_s"] = {{"observe", p.observe}, {"perceive", p.perceive},
+    result.summary["profile_s"] = {{"observe", p.observe},   {"perceive", p.perceive},
                                    {"allocate", p.allocate}, {"control", p.control},
-                                   {"act", p.act},         {"step", p.step},
+                                   {"act", p.act},           {"step", p.step},
                                    {"record", p.record}};
-    std::fprintf(stderr, "profile [s]: observe %.3f perceive %.3f allocate %.3f control %.3f act %.3f "
+    std::fprintf(stderr,
+                 "profile [s]: observe %.3f perceive %.3f allocate %.3f control %.3f act %.3f "
                  "step %.3f record %.3f (total %.3f, wall %.3f)\n",
                  p.observe, p.perceive, p.allocate, p.control, p.act, p.step, p.record, p.total(),
                  wall_s);
@@ -162,12 +167,13 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc, cons
   if (frames) {
     const render::FrameStats fs = frames->finish();
     renderer = frames->renderer();
-    result.summary["render"] = {{"frames", fs.frames}, {"width", fs.width}, {"height", fs.height},
-                                {"fps", fs.fps}};
+    result.summary["render"] = {
+        {"frames", fs.frames}, {"width", fs.width}, {"height", fs.height}, {"fps", fs.fps}};
     if (frames->enabled()) {
       const render::VideoResult v = render::encode_video(options.out_dir, kVideoFps);
       result.summary["render"]["video"] = v.encoded ? "video.mp4" : "";
-      if (!v.encoded && !options.quiet) std::fprintf(stderr, "stringnet: no video: %s\n", v.message.c_str());
+      if (!v.encoded && !options.quiet)
+        std::fprintf(stderr, "stringnet: no video: %s\n", v.message.c_str());
     }
   }
   if (rec) {
@@ -176,7 +182,8 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc, cons
     manifest["box2d"] = physics::box2d_version();
     manifest["glpk"] = glpk_version();
     manifest["renderer"] = renderer;
-    manifest["scenario"] = {{"name", scenario.name}, {"file", scenario.source_path},
+    manifest["scenario"] = {{"name", scenario.name},
+                            {"file", scenario.source_path},
                             {"hash_fnv1a64", hash_hex(doc.dump())}};
     manifest["seed"] = scenario.seed;
     manifest["command_line"] = options.command_line;

@@ -46,17 +46,12 @@ std::string describe(const json& v) {
       if (s.size() > 40) s = s.substr(0, 37) + "...";
       return "string \"" + s + "\"";
     }
-    case json::value_t::boolean:
-      return v.get<bool>() ? "boolean true" : "boolean false";
+    case json::value_t::boolean: return v.get<bool>() ? "boolean true" : "boolean false";
     case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-      return "number " + v.dump();
-    case json::value_t::number_float:
-      return "number " + format_number(v.get<double>());
-    case json::value_t::array:
-      return "array of " + std::to_string(v.size());
-    default:
-      return v.type_name();  // null, object
+    case json::value_t::number_unsigned: return "number " + v.dump();
+    case json::value_t::number_float: return "number " + format_number(v.get<double>());
+    case json::value_t::array: return "array of " + std::to_string(v.size());
+    default: return v.type_name();  // null, object
   }
 }
 

@@ -74,8 +74,10 @@ Simulation::Simulation(const Scenario& scenario, std::unique_ptr<Controller> att
 
   // Initial positions, jittered from the seed's "spawn" stream (the only use of that stream).
   std::mt19937_64 spawn = random_stream(scenario_.seed, "spawn");
-  const auto ra = jittered(scenario_.attackers.positions, scenario_.attackers.position_jitter, spawn);
-  const auto rd = jittered(scenario_.defenders.positions, scenario_.defenders.position_jitter, spawn);
+  const auto ra =
+      jittered(scenario_.attackers.positions, scenario_.attackers.position_jitter, spawn);
+  const auto rd =
+      jittered(scenario_.defenders.positions, scenario_.defenders.position_jitter, spawn);
   const int na = scenario_.num_attackers(), nd = scenario_.num_defenders();
   auto add_team = [this](Team team, const std::vector<Vec2>& r, const std::vector<Vec2>& v,
                          double radius, double mass, double u_max) {
@@ -217,13 +219,15 @@ void Simulation::check_invariants(const Observation& before) {
   for (int i = 0; i < na; ++i) {
     const AgentState& s = obs_.attackers[i];
     if (!is_finite(s.r) || !is_finite(s.v)) ++figures_.nonfinite_states;
-    figures_.max_speed_ratio_attacker = std::max(figures_.max_speed_ratio_attacker, norm(s.v) / vbar_a);
+    figures_.max_speed_ratio_attacker =
+        std::max(figures_.max_speed_ratio_attacker, norm(s.v) / vbar_a);
     figures_.max_u_attacker = std::max(figures_.max_u_attacker, norm(world_.control(i)));
   }
   for (int j = 0; j < nd; ++j) {
     const AgentState& s = obs_.defenders[j];
     if (!is_finite(s.r) || !is_finite(s.v)) ++figures_.nonfinite_states;
-    figures_.max_speed_ratio_defender = std::max(figures_.max_speed_ratio_defender, norm(s.v) / vbar_d);
+    figures_.max_speed_ratio_defender =
+        std::max(figures_.max_speed_ratio_defender, norm(s.v) / vbar_d);
     figures_.max_u_defender =
         std::max(figures_.max_u_defender, norm(world_.control(first_defender_ + j)));
   }

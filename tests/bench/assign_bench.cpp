@@ -12,10 +12,10 @@
 // --seed-offset: added to every instance seed (fresh instances for the same set-up).
 // --large-budget: seconds `exact` gets on each 300 / 60 instance (the %E reference there).
 #include <algorithm>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -63,23 +63,36 @@ Options parse(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--agents") o.agents = parse_list(next());
-    else if (a == "--max-swarms") o.max_swarms = std::stoi(next());
-    else if (a == "--instances") o.instances = std::stoi(next());
-    else if (a == "--milp-max-swarms") o.milp_max_swarms = std::stoi(next());
-    else if (a == "--milp-budget") o.milp_budget = std::stod(next());
-    else if (a == "--large-budget") o.large_budget = std::stod(next());
-    else if (a == "--leaf-swarms") o.leaf_swarms = std::stoi(next());
-    else if (a == "--window") o.window = std::stoi(next());
-    else if (a == "--max-block") o.max_block = std::stoi(next());
-    else if (a == "--spread") o.spread = std::stod(next());
-    else if (a == "--seed-offset") o.seed_offset = std::stoull(next());
-    else if (a == "--out") o.out = next();
+    if (a == "--agents")
+      o.agents = parse_list(next());
+    else if (a == "--max-swarms")
+      o.max_swarms = std::stoi(next());
+    else if (a == "--instances")
+      o.instances = std::stoi(next());
+    else if (a == "--milp-max-swarms")
+      o.milp_max_swarms = std::stoi(next());
+    else if (a == "--milp-budget")
+      o.milp_budget = std::stod(next());
+    else if (a == "--large-budget")
+      o.large_budget = std::stod(next());
+    else if (a == "--leaf-swarms")
+      o.leaf_swarms = std::stoi(next());
+    else if (a == "--window")
+      o.window = std::stoi(next());
+    else if (a == "--max-block")
+      o.max_block = std::stoi(next());
+    else if (a == "--spread")
+      o.spread = std::stod(next());
+    else if (a == "--seed-offset")
+      o.seed_offset = std::stoull(next());
+    else if (a == "--out")
+      o.out = next();
     else {
-      std::cerr << "usage: assign_bench [--agents 40,70,100] [--max-swarms 24] [--instances 10]\n"
-                   "                    [--milp-max-swarms 24] [--milp-budget 120] [--leaf-swarms 4]\n"
-                   "                    [--window 8] [--max-block 3] [--spread 1.2] [--seed-offset 0]\n"
-                   "                    [--large-budget 60] [--out assign_results.csv]\n";
+      std::cerr
+          << "usage: assign_bench [--agents 40,70,100] [--max-swarms 24] [--instances 10]\n"
+             "                    [--milp-max-swarms 24] [--milp-budget 120] [--leaf-swarms 4]\n"
+             "                    [--window 8] [--max-block 3] [--spread 1.2] [--seed-offset 0]\n"
+             "                    [--large-budget 60] [--out assign_results.csv]\n";
       std::exit(a == "--help" ? 0 : 2);
     }
   }
@@ -95,8 +108,8 @@ double cpu_ms() {
 
 /// One solve, timed in thread CPU time; fast solvers are repeated for at least 20 ms and the mean
 /// is reported (the first, cold, solve is not counted).
-AssignmentSolver::Outcome timed_solve(AssignmentSolver& solver, const AssignmentProblem& p, double budget,
-                                      bool repeat) {
+AssignmentSolver::Outcome timed_solve(AssignmentSolver& solver, const AssignmentProblem& p,
+                                      double budget, bool repeat) {
   double t0 = cpu_ms();
   AssignmentSolver::Outcome out = solver.solve(p, Budget{budget});
   out.result.solve_ms = cpu_ms() - t0;
@@ -124,7 +137,9 @@ double mean(const std::vector<double>& v) {
   for (double x : v) s += x;
   return v.empty() ? NAN : s / static_cast<double>(v.size());
 }
-double max_of(const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); }
+double max_of(const std::vector<double>& v) {
+  return v.empty() ? NAN : *std::max_element(v.begin(), v.end());
+}
 /// The q-quantile (nearest rank).
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return NAN;
@@ -139,9 +154,11 @@ void print_error_summary(const char* name, const std::vector<double>& err) {
   const auto over5 = std::count_if(err.begin(), err.end(), [](double e) { return e > 5.0; });
   const auto over2 = std::count_if(err.begin(), err.end(), [](double e) { return e > 2.0; });
   const auto zero = std::count_if(err.begin(), err.end(), [](double e) { return e <= 1e-9; });
-  std::printf("%-19s %%E over %zu instances: median %.3f, mean %.3f, 90th pct %.3f, max %.2f; "
-              "> 5%%: %td, > 2%%: %td, optimal (≤ 1e-9%%): %td\n",
-              name, err.size(), median(err), mean(err), quantile(err, 0.9), max_of(err), over5, over2, zero);
+  std::printf(
+      "%-19s %%E over %zu instances: median %.3f, mean %.3f, 90th pct %.3f, max %.2f; "
+      "> 5%%: %td, > 2%%: %td, optimal (≤ 1e-9%%): %td\n",
+      name, err.size(), median(err), mean(err), quantile(err, 0.9), max_of(err), over5, over2,
+      zero);
 }
 
 }  // namespace
@@ -161,9 +178,9 @@ int main(int argc, char** argv) {
   hopt.refine = false;
   auto paper = make_hierarchical_assignment_solver(hopt);
 
-  std::printf("%6s %3s | %10s %10s %10s %10s | %9s %9s | %8s %8s %8s | %8s %8s %8s | %s\n", "N_a", "K",
-              "exact_ms", "milp_ms", "paper_ms", "hier_ms", "milp/ex", "min_ratio", "pE_mean", "pE_med",
-              "pE_max", "hE_mean", "hE_med", "hE_max", "exact==milp");
+  std::printf("%6s %3s | %10s %10s %10s %10s | %9s %9s | %8s %8s %8s | %8s %8s %8s | %s\n", "N_a",
+              "K", "exact_ms", "milp_ms", "paper_ms", "hier_ms", "milp/ex", "min_ratio", "pE_mean",
+              "pE_med", "pE_max", "hE_mean", "hE_med", "hE_max", "exact==milp");
   int mismatches = 0, worse_than_paper = 0, below_optimum = 0;
   std::vector<double> all_paper, all_hier;
   for (int n : opt.agents) {
@@ -177,8 +194,8 @@ int main(int argc, char** argv) {
         const auto a = timed_solve(*paper, p, 600.0, true);
         const auto h = timed_solve(*hier, p, 600.0, true);
         auto row = [&](const char* solver, const AssignmentSolver::Outcome& o) {
-          csv << n << ',' << k << ',' << inst << ',' << solver << ',' << status_name(o.status) << ','
-              << o.result.cost << ',' << o.result.solve_ms << '\n';
+          csv << n << ',' << k << ',' << inst << ',' << solver << ',' << status_name(o.status)
+              << ',' << o.result.cost << ',' << o.result.solve_ms << '\n';
         };
         row("exact", e);
         row("hierarchical_paper", a);
@@ -197,18 +214,23 @@ int main(int argc, char** argv) {
           ratio.push_back(m.result.solve_ms / e.result.solve_ms);
           if (m.status == SolveStatus::optimal && e.status == SolveStatus::optimal) {
             ++compared;
-            if (std::abs(m.result.cost - e.result.cost) <= 1e-6 * e.result.cost) ++agree;
-            else ++mismatches;
+            if (std::abs(m.result.cost - e.result.cost) <= 1e-6 * e.result.cost)
+              ++agree;
+            else
+              ++mismatches;
           }
         }
       }
       all_paper.insert(all_paper.end(), err_paper.begin(), err_paper.end());
       all_hier.insert(all_hier.end(), err_hier.begin(), err_hier.end());
-      std::printf("%6d %3d | %10.4f %10.2f %10.4f %10.4f | %9.0f %9.0f | %8.3f %8.3f %8.3f | %8.3f %8.3f %8.3f | %d/%d\n",
-                  n, k, mean(t_exact), mean(t_milp), mean(t_paper), mean(t_hier), mean(t_milp) / mean(t_exact),
-                  ratio.empty() ? NAN : *std::min_element(ratio.begin(), ratio.end()), mean(err_paper),
-                  median(err_paper), max_of(err_paper), mean(err_hier), median(err_hier), max_of(err_hier),
-                  agree, compared);
+      std::printf(
+          "%6d %3d | %10.4f %10.2f %10.4f %10.4f | %9.0f %9.0f | %8.3f %8.3f %8.3f | %8.3f %8.3f "
+          "%8.3f | %d/%d\n",
+          n, k, mean(t_exact), mean(t_milp), mean(t_paper), mean(t_hier),
+          mean(t_milp) / mean(t_exact),
+          ratio.empty() ? NAN : *std::min_element(ratio.begin(), ratio.end()), mean(err_paper),
+          median(err_paper), max_of(err_paper), mean(err_hier), median(err_hier), max_of(err_hier),
+          agree, compared);
       std::fflush(stdout);
     }
   }
@@ -221,7 +243,8 @@ int main(int argc, char** argv) {
     std::vector<double> t_paper, t_hier, err_paper, err_hier;
     int proven = 0;
     for (int inst = 0; inst < 20; ++inst) {
-      const AssignmentProblem p = bench::random_instance(300, 60, 777 + inst + opt.seed_offset, 3, opt.spread);
+      const AssignmentProblem p =
+          bench::random_instance(300, 60, 777 + inst + opt.seed_offset, 3, opt.spread);
       const auto a = timed_solve(*paper, p, 600.0, true);
       const auto h = timed_solve(*hier, p, 600.0, true);
       const auto e = exact->solve(p, Budget{opt.large_budget});
@@ -231,21 +254,24 @@ int main(int argc, char** argv) {
       err_paper.push_back(percent_error(a.result.cost, e.result.cost));
       err_hier.push_back(percent_error(h.result.cost, e.result.cost));
       if (h.result.cost > a.result.cost * (1.0 + 1e-12)) ++worse_than_paper;
-      if (e.status == SolveStatus::optimal && h.result.cost < e.result.cost * (1.0 - 1e-12)) ++below_optimum;
+      if (e.status == SolveStatus::optimal && h.result.cost < e.result.cost * (1.0 - 1e-12))
+        ++below_optimum;
       for (const auto* o : {&a, &h, &e}) {
         const char* solver = o == &a ? paper->name() : o == &h ? hier->name() : exact->name();
-        csv << 300 << ',' << 60 << ',' << inst << ',' << solver << ',' << status_name(o->status) << ','
-            << o->result.cost << ',' << o->result.solve_ms << '\n';
+        csv << 300 << ',' << 60 << ',' << inst << ',' << solver << ',' << status_name(o->status)
+            << ',' << o->result.cost << ',' << o->result.solve_ms << '\n';
       }
     }
-    std::printf("300 defenders / 60 swarms (20 instances; exact proved the optimum on %d):\n", proven);
-    std::printf("  hierarchical_paper: mean %.3f ms, max %.3f ms; %%E median %.3f, max %.3f\n", mean(t_paper),
-                max_of(t_paper), median(err_paper), max_of(err_paper));
-    std::printf("  hierarchical:       mean %.3f ms, max %.3f ms; %%E median %.3f, max %.3f\n", mean(t_hier),
-                max_of(t_hier), median(err_hier), max_of(err_hier));
+    std::printf("300 defenders / 60 swarms (20 instances; exact proved the optimum on %d):\n",
+                proven);
+    std::printf("  hierarchical_paper: mean %.3f ms, max %.3f ms; %%E median %.3f, max %.3f\n",
+                mean(t_paper), max_of(t_paper), median(err_paper), max_of(err_paper));
+    std::printf("  hierarchical:       mean %.3f ms, max %.3f ms; %%E median %.3f, max %.3f\n",
+                mean(t_hier), max_of(t_hier), median(err_hier), max_of(err_hier));
   }
-  std::printf("hierarchical worse than hierarchical_paper: %d, below the optimum: %d (all instances)\n",
-              worse_than_paper, below_optimum);
+  std::printf(
+      "hierarchical worse than hierarchical_paper: %d, below the optimum: %d (all instances)\n",
+      worse_than_paper, below_optimum);
   std::printf("exact vs milp cost mismatches: %d\n", mismatches);
   return mismatches == 0 && worse_than_paper == 0 && below_optimum == 0 ? 0 : 1;
 }

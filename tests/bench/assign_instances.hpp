@@ -26,16 +26,19 @@ inline std::uint64_t uniform_below(std::mt19937_64& rng, std::uint64_t n) {
 }
 
 /// Random sizes n_1..n_K ≥ min_size summing to total (uniform over such compositions).
-inline std::vector<int> random_sizes(int total, int num_swarms, int min_size, std::mt19937_64& rng) {
+inline std::vector<int> random_sizes(int total, int num_swarms, int min_size,
+                                     std::mt19937_64& rng) {
   const int extra = total - min_size * num_swarms;
-  if (num_swarms < 1 || extra < 0) throw std::invalid_argument("random_sizes: total < K · min_size");
+  if (num_swarms < 1 || extra < 0)
+    throw std::invalid_argument("random_sizes: total < K · min_size");
   // Stars and bars: K − 1 bars among extra + K − 1 slots.
   const int slots = extra + num_swarms - 1;
   std::vector<int> idx(static_cast<std::size_t>(slots));
   std::iota(idx.begin(), idx.end(), 0);
   for (int i = 0; i < num_swarms - 1; ++i)  // partial Fisher–Yates: the first K − 1 are the bars
     std::swap(idx[static_cast<std::size_t>(i)],
-              idx[static_cast<std::size_t>(i) + uniform_below(rng, static_cast<std::uint64_t>(slots - i))]);
+              idx[static_cast<std::size_t>(i) +
+                  uniform_below(rng, static_cast<std::uint64_t>(slots - i))]);
   std::vector<int> bars(idx.begin(), idx.begin() + (num_swarms - 1));
   std::sort(bars.begin(), bars.end());
   std::vector<int> sizes;
@@ -52,7 +55,8 @@ inline std::vector<int> random_sizes(int total, int num_swarms, int min_size, st
 /// x = 0, and K swarm centres uniform in x ∈ [−spread·L, spread·L], y ∈ [0.2 L, 1.2 L] (L the
 /// half length of the line), with random sizes ≥ min_size summing to N_d.
 inline AssignmentProblem random_instance(int num_defenders, int num_swarms, std::uint64_t seed,
-                                         int min_size = 3, double spread = 1.2, double spacing = 9.5) {
+                                         int min_size = 3, double spread = 1.2,
+                                         double spacing = 9.5) {
   std::mt19937_64 rng(seed);
   AssignmentProblem p;
   const double half = 0.5 * (num_defenders - 1) * spacing;

@@ -10,11 +10,11 @@
 #include <sys/resource.h>
 
 #include <algorithm>
-#include <ctime>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <numbers>
@@ -29,11 +29,11 @@ using namespace stringnet;
 
 namespace {
 
-
 constexpr double kPhi = 0.1;  // φ of the 4-D run
 
 /// The §2.3 data set; velocities (for the 4-D run): per blob a random velocity (σ = 1) plus a
-/// jitter whose metric share √φ·|Δv| is about 0.3 ε, uniform-noise points a random velocity (σ = 1).
+/// jitter whose metric share √φ·|Δv| is about 0.3 ε, uniform-noise points a random velocity (σ =
+/// 1).
 std::vector<ClusterPoint> make_points(std::size_t n, double eps, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   constexpr int kBlobs = 50;
@@ -69,7 +69,8 @@ double cpu_ms() {
 }
 
 /// The fastest of `repeats` runs, in thread CPU time.
-double min_ms(const std::vector<ClusterPoint>& pts, const DbscanParams& prm, int repeats, ClusterResult& result) {
+double min_ms(const std::vector<ClusterPoint>& pts, const DbscanParams& prm, int repeats,
+              ClusterResult& result) {
   double best = 1e300;
   for (int r = 0; r < repeats; ++r) {
     const double t0 = cpu_ms();
@@ -88,10 +89,14 @@ int main(int argc, char** argv) {
   std::string out_dir;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (i + 1 < argc && a == "--n") n = static_cast<std::size_t>(std::stod(argv[++i]));
-    else if (i + 1 < argc && a == "--repeats") repeats = std::stoi(argv[++i]);
-    else if (i + 1 < argc && a == "--seed") seed = std::stoull(argv[++i]);
-    else if (i + 1 < argc && a == "--out") out_dir = argv[++i];
+    if (i + 1 < argc && a == "--n")
+      n = static_cast<std::size_t>(std::stod(argv[++i]));
+    else if (i + 1 < argc && a == "--repeats")
+      repeats = std::stoi(argv[++i]);
+    else if (i + 1 < argc && a == "--seed")
+      seed = std::stoull(argv[++i]);
+    else if (i + 1 < argc && a == "--out")
+      out_dir = argv[++i];
     else {
       std::cerr << "usage: dbscan_bench --n N [--repeats R] [--seed S] [--out DIR]\n";
       return a == "--help" ? 0 : 2;
@@ -109,7 +114,8 @@ int main(int argc, char** argv) {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::printf(
-      "{\"n\": %zu, \"eps\": %.17g, \"min_pts\": 5, \"clusters\": %d, \"noise\": %td, \"core\": %td, "
+      "{\"n\": %zu, \"eps\": %.17g, \"min_pts\": 5, \"clusters\": %d, \"noise\": %td, \"core\": "
+      "%td, "
       "\"ms\": %.4f, \"ms_4d\": %.4f, \"clusters_4d\": %d, \"max_rss_kb\": %ld}\n",
       n, eps, r2.num_clusters, noise, core, ms, ms4, r4.num_clusters, usage.ru_maxrss);
   if (!out_dir.empty()) {

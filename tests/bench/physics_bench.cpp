@@ -22,11 +22,11 @@ using namespace stringnet::physics;
 
 namespace {
 
-constexpr double c_d = 0.2;                     // C_D [1/m]
-constexpr double dt = 0.01;                     // [s]
-constexpr double u_a = 7.2, u_d = 22.14;        // ū_a, ū_d [m/s²]
+constexpr double c_d = 0.2;               // C_D [1/m]
+constexpr double dt = 0.01;               // [s]
+constexpr double u_a = 7.2, u_d = 22.14;  // ū_a, ū_d [m/s²]
 constexpr double radius = 0.5, mass = 1.0;
-constexpr int frames = 16;                      // control sets, each held for 100 steps
+constexpr int frames = 16;  // control sets, each held for 100 steps
 
 struct Scene {
   int n = 0;
@@ -119,7 +119,8 @@ std::vector<std::pair<int, int>> string_pairs(const Scene& s) {
   cols += cols % 2;
   std::vector<std::pair<int, int>> pairs;
   for (int i = 0; i + cols < s.n; ++i)
-    if ((i / cols) % 2 == 0 && !s.attacker[static_cast<std::size_t>(i)]) pairs.push_back({i, i + cols});
+    if ((i / cols) % 2 == 0 && !s.attacker[static_cast<std::size_t>(i)])
+      pairs.push_back({i, i + cols});
   return pairs;
 }
 
@@ -199,8 +200,9 @@ double rope_stretch(int substeps, double anchor_mass, double link_mass, double s
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const int repeats = quick ? 1 : 5;
-  std::printf("Box2D %s, dt = %.3f s, 8/3 iterations, C_D = %.1f; thread CPU time, min of %d runs\n\n",
-              box2d_version(), dt, c_d, repeats);
+  std::printf(
+      "Box2D %s, dt = %.3f s, 8/3 iterations, C_D = %.1f; thread CPU time, min of %d runs\n\n",
+      box2d_version(), dt, c_d, repeats);
   std::printf("| agents | bare Box2D [ms/step] | World [ms/step] | ratio | World RTF |\n");
   std::printf("|---:|---:|---:|---:|---:|\n");
   for (const int n : {36, 1000, 10000}) {
@@ -211,7 +213,8 @@ int main(int argc, char** argv) {
       bare = std::min(bare, bare_ms(s, steps));
       ours = std::min(ours, world_ms(s, steps));
     }
-    std::printf("| %d | %.4f | %.4f | %.3f | %.0f× |\n", n, bare, ours, ours / bare, dt / (ours / 1e3));
+    std::printf("| %d | %.4f | %.4f | %.3f | %.0f× |\n", n, bare, ours, ours / bare,
+                dt / (ours / 1e3));
   }
 
   std::printf("\nBarriers and substeps (1,000 agents):\n\n");
@@ -244,12 +247,14 @@ int main(int argc, char** argv) {
   }
 
   std::printf("\nRope stretch (largest chord/R̄_s − 1 over 5 s, 20 links, 8/3 iterations):\n\n");
-  std::printf("| substeps | anchor 100:1, links 0.05 kg, taut | same, jerk | links 0.01 kg "
-              "(defender:link 100:1), jerk | anchor 100:1, links 0.01 kg, jerk |\n");
+  std::printf(
+      "| substeps | anchor 100:1, links 0.05 kg, taut | same, jerk | links 0.01 kg "
+      "(defender:link 100:1), jerk | anchor 100:1, links 0.01 kg, jerk |\n");
   std::printf("|---:|---:|---:|---:|---:|\n");
   for (const int sub : {1, 2, 3, 4, 8})
     std::printf("| %d | %.3f%% | %.3f%% | %.3f%% | %.3f%% |\n", sub,
-                100 * rope_stretch(sub, 100.0, 0.05, 1.0), 100 * rope_stretch(sub, 100.0, 0.05, 0.5),
-                100 * rope_stretch(sub, 1.0, 0.01, 0.5), 100 * rope_stretch(sub, 100.0, 0.01, 0.5));
+                100 * rope_stretch(sub, 100.0, 0.05, 1.0),
+                100 * rope_stretch(sub, 100.0, 0.05, 0.5), 100 * rope_stretch(sub, 1.0, 0.01, 0.5),
+                100 * rope_stretch(sub, 100.0, 0.01, 0.5));
   return 0;
 }

@@ -11,9 +11,9 @@
 // (set LP_NUM_THREADS to choose llvmpipe's raster threads). Prints a table and one JSON line.
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -37,7 +37,9 @@ double cpu_ms() {
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
-double ms(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+double ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
 
 /// The paper-run scene moved on by i frames of 0.1 s (every agent along its velocity).
 Snapshot frame(const scenes::Scene& sc, int i) {
@@ -145,26 +147,37 @@ int main(int argc, char** argv) {
   const double fast_ms = encode_pass(opt.png, fast_bytes);
   const double default_ms = encode_pass(PngOptions::libpng_defaults(), default_bytes);
 
-  std::printf("render_bench: %dx%d, %d× MSAA, %s, LP_NUM_THREADS=%s\n", width, height, raster.samples(),
-              renderer.c_str(), lp ? lp : "(default)");
-  std::printf("  end to end (FrameSink, %d frames): %.1f frames/s (%.2f ms/frame), CPU %.2f ms/frame "
-              "(all threads)\n", stats.frames, stats.fps, 1000.0 / stats.fps, cpu_per_frame);
-  std::printf("  stages, median ms/frame: draw list %.2f, tessellate %.2f, raster+resolve %.2f, readback %.2f, "
-              "PNG encode %.2f (sum %.2f)\n",
-              median(t_list), median(t_tess), median(t_raster), median(t_read), median(t_png),
-              median(t_list) + median(t_tess) + median(t_raster) + median(t_read) + median(t_png));
-  std::printf("  raster+resolve with the whole MSAA buffer cleared and resolved: %.2f ms (touched tiles only: %.2f)\n",
-              median(t_full), median(t_raster));
-  std::printf("  PNG on %zu frames: level %d/no filter %.2f ms, %zu B; libpng defaults %.2f ms, %zu B; "
-              "time ratio %.3f, size ratio %.2f\n",
-              kept.size(), opt.png.compression_level, fast_ms, fast_bytes, default_ms, default_bytes,
-              fast_ms / default_ms, static_cast<double>(fast_bytes) / static_cast<double>(default_bytes));
-  std::printf("{\"width\":%d,\"height\":%d,\"samples\":%d,\"frames\":%d,\"fps\":%.2f,\"cpu_ms_per_frame\":%.3f,\"list_ms\":%.3f,"
-              "\"tess_ms\":%.3f,\"raster_ms\":%.3f,\"raster_full_resolve_ms\":%.3f,\"readback_ms\":%.3f,\"png_ms\":%.3f,\"png_fast_ms\":%.3f,"
-              "\"png_default_ms\":%.3f,\"png_time_ratio\":%.3f,\"png_size_ratio\":%.3f}\n",
-              width, height, raster.samples(), stats.frames, stats.fps, cpu_per_frame, median(t_list), median(t_tess),
-              median(t_raster), median(t_full), median(t_read), median(t_png), fast_ms, default_ms, fast_ms / default_ms,
-              static_cast<double>(fast_bytes) / static_cast<double>(default_bytes));
+  std::printf("render_bench: %dx%d, %d× MSAA, %s, LP_NUM_THREADS=%s\n", width, height,
+              raster.samples(), renderer.c_str(), lp ? lp : "(default)");
+  std::printf(
+      "  end to end (FrameSink, %d frames): %.1f frames/s (%.2f ms/frame), CPU %.2f ms/frame "
+      "(all threads)\n",
+      stats.frames, stats.fps, 1000.0 / stats.fps, cpu_per_frame);
+  std::printf(
+      "  stages, median ms/frame: draw list %.2f, tessellate %.2f, raster+resolve %.2f, readback "
+      "%.2f, "
+      "PNG encode %.2f (sum %.2f)\n",
+      median(t_list), median(t_tess), median(t_raster), median(t_read), median(t_png),
+      median(t_list) + median(t_tess) + median(t_raster) + median(t_read) + median(t_png));
+  std::printf(
+      "  raster+resolve with the whole MSAA buffer cleared and resolved: %.2f ms (touched tiles "
+      "only: %.2f)\n",
+      median(t_full), median(t_raster));
+  std::printf(
+      "  PNG on %zu frames: level %d/no filter %.2f ms, %zu B; libpng defaults %.2f ms, %zu B; "
+      "time ratio %.3f, size ratio %.2f\n",
+      kept.size(), opt.png.compression_level, fast_ms, fast_bytes, default_ms, default_bytes,
+      fast_ms / default_ms, static_cast<double>(fast_bytes) / static_cast<double>(default_bytes));
+  std::printf(
+      "{\"width\":%d,\"height\":%d,\"samples\":%d,\"frames\":%d,\"fps\":%.2f,\"cpu_ms_per_frame\":%"
+      ".3f,\"list_ms\":%.3f,"
+      "\"tess_ms\":%.3f,\"raster_ms\":%.3f,\"raster_full_resolve_ms\":%.3f,\"readback_ms\":%.3f,"
+      "\"png_ms\":%.3f,\"png_fast_ms\":%.3f,"
+      "\"png_default_ms\":%.3f,\"png_time_ratio\":%.3f,\"png_size_ratio\":%.3f}\n",
+      width, height, raster.samples(), stats.frames, stats.fps, cpu_per_frame, median(t_list),
+      median(t_tess), median(t_raster), median(t_full), median(t_read), median(t_png), fast_ms,
+      default_ms, fast_ms / default_ms,
+      static_cast<double>(fast_bytes) / static_cast<double>(default_bytes));
 
   // 4. The choice of level and filter: the grid on the same frames.
   std::printf("  PNG grid (ms per frame, size vs libpng defaults):\n");
@@ -173,8 +186,9 @@ int main(int argc, char** argv) {
     for (PngFilter f : {PngFilter::none, PngFilter::sub, PngFilter::up, PngFilter::adaptive}) {
       std::size_t bytes = 0;
       const double t = encode_pass(PngOptions{level, f, false}, bytes);
-      std::printf("    level %d %-8s %6.2f ms (%.3fx)  %7zu B (%.2fx)\n", level, filter_names[static_cast<int>(f)], t,
-                  t / default_ms, bytes, static_cast<double>(bytes) / static_cast<double>(default_bytes));
+      std::printf("    level %d %-8s %6.2f ms (%.3fx)  %7zu B (%.2fx)\n", level,
+                  filter_names[static_cast<int>(f)], t, t / default_ms, bytes,
+                  static_cast<double>(bytes) / static_cast<double>(default_bytes));
     }
   std::filesystem::remove_all(dir);
   return 0;

@@ -16,8 +16,8 @@ int main(int argc, char** argv) {
   if (files.empty())
     for (const char* s : {"reference_8v6", "paper_18v18"})
       files.push_back(std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/" + s + ".json");
-  std::printf("%-16s %8s %10s %10s %9s  %s\n", "scenario", "outcome", "sim [s]", "wall [s]",
-              "RTF", "profile: perceive/allocate/control/act/step/observe+record [s]");
+  std::printf("%-16s %8s %10s %10s %9s  %s\n", "scenario", "outcome", "sim [s]", "wall [s]", "RTF",
+              "profile: perceive/allocate/control/act/step/observe+record [s]");
   for (const std::string& f : files) {
     const stringnet::Scenario sc = stringnet::load_scenario_file(f);
     double best = 1e30;
@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
       stringnet::Simulation sim(sc);
       sim.set_profiling(rep == 0);  // the first run gives the profile, the others the time
       sim.run_to_end();
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (rep == 0) {
         prof = sim.profile();
         t_end = sim.time();

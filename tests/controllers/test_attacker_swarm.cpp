@@ -479,7 +479,8 @@ TEST_CASE("inside a closed net the attackers stay inside and off the strings and
     min_d = std::min(min_d, w.min_string_distance());
     std::vector<Vec2> poly;
     for (const AgentState& d : w.obs.defenders) poly.push_back(d.r);
-    for (const AgentState& at : w.obs.attackers) inside = inside && stringnet::inside_polygon(at.r, poly);
+    for (const AgentState& at : w.obs.attackers)
+      inside = inside && stringnet::inside_polygon(at.r, poly);
   }
   INFO("net velocity (" << v_net.x << ", " << v_net.y << "), min string distance " << min_d);
   CHECK(inside);

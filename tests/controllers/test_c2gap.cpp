@@ -20,8 +20,8 @@ using namespace stringnet;
 
 namespace {
 
-constexpr AssignmentSolverKind kAllKinds[] = {AssignmentSolverKind::exact, AssignmentSolverKind::milp,
-                                              AssignmentSolverKind::hierarchical};
+constexpr AssignmentSolverKind kAllKinds[] = {
+    AssignmentSolverKind::exact, AssignmentSolverKind::milp, AssignmentSolverKind::hierarchical};
 
 /// The optimum over all K! orders of the runs (brute force, K ≤ 8).
 double brute_force_optimum(const AssignmentProblem& p) {
@@ -71,7 +71,8 @@ double algorithm1_cost(const AssignmentProblem& p, std::vector<int> swarms, int 
       int j = first;
       for (int k : swarms)
         for (int i = 0; i < p.swarms[static_cast<std::size_t>(k)].size; ++i, ++j)
-          c += distance(p.swarms[static_cast<std::size_t>(k)].center, p.defenders[static_cast<std::size_t>(j)]);
+          c += distance(p.swarms[static_cast<std::size_t>(k)].center,
+                        p.defenders[static_cast<std::size_t>(j)]);
       best = std::min(best, c);
     } while (std::next_permutation(swarms.begin(), swarms.end()));
     return best;
@@ -83,7 +84,8 @@ double algorithm1_cost(const AssignmentProblem& p, std::vector<int> swarms, int 
   auto psi = [&](int k) {
     const Vec2 c = p.swarms[static_cast<std::size_t>(k)].center;
     const double ux = b.x - mid.x, uy = b.y - mid.y, wx = c.x - mid.x, wy = c.y - mid.y;
-    return std::acos(std::clamp((ux * wx + uy * wy) / (std::hypot(ux, uy) * std::hypot(wx, wy)), -1.0, 1.0));
+    return std::acos(
+        std::clamp((ux * wx + uy * wy) / (std::hypot(ux, uy) * std::hypot(wx, wy)), -1.0, 1.0));
   };
   std::stable_sort(swarms.begin(), swarms.end(), [&](int x, int y) { return psi(x) > psi(y); });
   // The left group: the prefix (≥ 1 swarm, ≤ all but one) whose attacker count is nearest half.
@@ -97,8 +99,10 @@ double algorithm1_cost(const AssignmentProblem& p, std::vector<int> swarms, int 
     }
   }
   left = best_left;
-  return algorithm1_cost(p, {swarms.begin(), swarms.begin() + static_cast<std::ptrdiff_t>(split)}, first, leaf) +
-         algorithm1_cost(p, {swarms.begin() + static_cast<std::ptrdiff_t>(split), swarms.end()}, first + left, leaf);
+  return algorithm1_cost(p, {swarms.begin(), swarms.begin() + static_cast<std::ptrdiff_t>(split)},
+                         first, leaf) +
+         algorithm1_cost(p, {swarms.begin() + static_cast<std::ptrdiff_t>(split), swarms.end()},
+                         first + left, leaf);
 }
 
 std::unique_ptr<AssignmentSolver> paper_solver(int leaf) {
@@ -119,29 +123,34 @@ void check_outcome(const AssignmentProblem& p, const AssignmentSolver::Outcome& 
 
 }  // namespace
 
-TEST_CASE("is_feasible accepts exactly one contiguous run of the right size per swarm", "[controllers][c2gap]") {
+TEST_CASE("is_feasible accepts exactly one contiguous run of the right size per swarm",
+          "[controllers][c2gap]") {
   AssignmentProblem p;
   for (int j = 0; j < 6; ++j) p.defenders.push_back({double(j), 0.0});
   p.swarms = {{{0, 5}, 2}, {{3, 5}, 3}, {{6, 5}, 1}};
   CHECK(is_feasible(p, {0, 0, 1, 1, 1, 2}));
   CHECK(is_feasible(p, {2, 1, 1, 1, 0, 0}));
-  CHECK_FALSE(is_feasible(p, {0, 1, 0, 1, 1, 2}));     // swarm 0 split in two runs
-  CHECK_FALSE(is_feasible(p, {0, 0, 0, 1, 1, 2}));     // wrong sizes
-  CHECK_FALSE(is_feasible(p, {0, 0, 1, 1, 1}));        // a defender missing
-  CHECK_FALSE(is_feasible(p, {0, 0, 1, 1, 1, 3}));     // no such swarm
+  CHECK_FALSE(is_feasible(p, {0, 1, 0, 1, 1, 2}));  // swarm 0 split in two runs
+  CHECK_FALSE(is_feasible(p, {0, 0, 0, 1, 1, 2}));  // wrong sizes
+  CHECK_FALSE(is_feasible(p, {0, 0, 1, 1, 1}));     // a defender missing
+  CHECK_FALSE(is_feasible(p, {0, 0, 1, 1, 1, 3}));  // no such swarm
   CHECK(order_of_assignment({2, 1, 1, 1, 0, 0}) == std::vector<int>{2, 1, 0});
   CHECK(assignment_of_order(p, {2, 1, 0}) == std::vector<int>{2, 1, 1, 1, 0, 0});
-  // J = Σ distances [C20 eq (2a)]: defenders (0,0),(1,0) to (0,5); (2..4,0) to (3,5); (5,0) to (6,5).
-  const double expected = 5.0 + std::sqrt(26.0) + std::sqrt(26.0) + 5.0 + std::sqrt(26.0) + std::sqrt(26.0);
+  // J = Σ distances [C20 eq (2a)]: defenders (0,0),(1,0) to (0,5); (2..4,0) to (3,5); (5,0) to
+  // (6,5).
+  const double expected =
+      5.0 + std::sqrt(26.0) + std::sqrt(26.0) + 5.0 + std::sqrt(26.0) + std::sqrt(26.0);
   CHECK(assignment_cost(p, {0, 0, 1, 1, 1, 2}) == Approx(expected).epsilon(1e-14));
 }
 
-TEST_CASE("the MIQCP constraints (2b)-(2e) with exact sizes force contiguous runs", "[controllers][c2gap]") {
+TEST_CASE("the MIQCP constraints (2b)-(2e) with exact sizes force contiguous runs",
+          "[controllers][c2gap]") {
   // Enumerate every assignment δ of N = 7 defenders to K = 3 swarms and compare the MIQCP's
   // feasibility (with the products δ_jk δ_(j+1)k, which the linearisation reproduces for binary δ:
   // max z_jk = min(δ_jk, δ_(j+1)k)) with "one contiguous run of n_k per swarm".
   const int n = 7, k_count = 3;
-  for (const std::vector<int>& sizes : {std::vector<int>{2, 2, 3}, {1, 5, 1}, {3, 1, 3}, {4, 2, 1}}) {
+  for (const std::vector<int>& sizes :
+       {std::vector<int>{2, 2, 3}, {1, 5, 1}, {3, 1, 3}, {4, 2, 1}}) {
     AssignmentProblem p;
     for (int j = 0; j < n; ++j) p.defenders.push_back({double(j), 0.0});
     for (int s : sizes) p.swarms.push_back({{0.0, 1.0}, s});
@@ -154,9 +163,11 @@ TEST_CASE("the MIQCP constraints (2b)-(2e) with exact sizes force contiguous run
         int count = 0, pairs = 0;
         for (int j = 0; j < n; ++j) count += a[static_cast<std::size_t>(j)] == k;
         for (int j = 0; j + 1 < n; ++j)
-          pairs += (a[static_cast<std::size_t>(j)] == k) * (a[static_cast<std::size_t>(j) + 1] == k);
+          pairs +=
+              (a[static_cast<std::size_t>(j)] == k) * (a[static_cast<std::size_t>(j) + 1] == k);
         const int nk = sizes[static_cast<std::size_t>(k)];
-        miqcp = miqcp && count == nk && pairs >= nk - 1;  // (2c), (2d); (2b), (2e) hold by construction
+        miqcp =
+            miqcp && count == nk && pairs >= nk - 1;  // (2c), (2d); (2b), (2e) hold by construction
       }
       CHECK(miqcp == is_feasible(p, a));
       feasible_count += miqcp;
@@ -165,14 +176,17 @@ TEST_CASE("the MIQCP constraints (2b)-(2e) with exact sizes force contiguous run
   }
 }
 
-TEST_CASE("exact and milp reach the brute-force optimum; hierarchical is feasible, optimal up to 7 swarms",
-          "[controllers][c2gap]") {
+TEST_CASE(
+    "exact and milp reach the brute-force optimum; hierarchical is feasible, optimal up to 7 "
+    "swarms",
+    "[controllers][c2gap]") {
   int instances = 0;
   for (int k_count = 1; k_count <= 7; ++k_count) {
     for (int n : {3 * k_count, 3 * k_count + 4, 30}) {
       if (n < 3 * k_count) continue;
       for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-        const AssignmentProblem p = bench::random_instance(n, k_count, 1000 * seed + 37 * k_count + n);
+        const AssignmentProblem p =
+            bench::random_instance(n, k_count, 1000 * seed + 37 * k_count + n);
         const double opt = brute_force_optimum(p);
         INFO("K=" << k_count << " N=" << n << " seed=" << seed);
         for (AssignmentSolverKind kind : kAllKinds) {
@@ -209,7 +223,8 @@ TEST_CASE("exact and milp reach the brute-force optimum; hierarchical is feasibl
   CHECK(instances > 100);
 }
 
-TEST_CASE("swarms of any size >= 1, including K = N_d (every run of size 1)", "[controllers][c2gap]") {
+TEST_CASE("swarms of any size >= 1, including K = N_d (every run of size 1)",
+          "[controllers][c2gap]") {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     for (int k_count : {4, 6, 7}) {
       const int n = k_count + static_cast<int>(seed % 3) * 2;  // seed % 3 == 0: K = N_d
@@ -234,7 +249,8 @@ TEST_CASE("swarms of any size >= 1, including K = N_d (every run of size 1)", "[
   }
 }
 
-TEST_CASE("exact is optimal beyond the DP range (branch and bound, Hungarian)", "[controllers][c2gap]") {
+TEST_CASE("exact is optimal beyond the DP range (branch and bound, Hungarian)",
+          "[controllers][c2gap]") {
   auto exact = make_assignment_solver(AssignmentSolverKind::exact);
   // Branch and bound: 15–18 swarms, against the subset DP written above; swarms scattered ahead
   // (geometry 0), hugging the line (1: the weakest Lagrangian bounds) and bunched near its middle
@@ -282,7 +298,8 @@ TEST_CASE("exact is optimal beyond the DP range (branch and bound, Hungarian)", 
 
 TEST_CASE("exact and milp agree on medium instances", "[controllers][c2gap]") {
   for (int k_count : {8, 12, 16}) {
-    const AssignmentProblem p = bench::random_instance(std::max(40, 3 * k_count + 4), k_count, 555 + k_count);
+    const AssignmentProblem p =
+        bench::random_instance(std::max(40, 3 * k_count + 4), k_count, 555 + k_count);
     const auto a = make_assignment_solver(AssignmentSolverKind::exact)->solve(p, Budget{60.0});
     const auto b = make_assignment_solver(AssignmentSolverKind::milp)->solve(p, Budget{60.0});
     check_outcome(p, a);
@@ -296,7 +313,8 @@ TEST_CASE("exact and milp agree on medium instances", "[controllers][c2gap]") {
 TEST_CASE("hierarchical handles hundreds of swarms", "[controllers][c2gap]") {
   const AssignmentProblem p = bench::random_instance(900, 250, 2024);
   for (int leaf : {1, 2, 4, 6}) {
-    const auto out = make_assignment_solver(AssignmentSolverKind::hierarchical, leaf)->solve(p, Budget{30.0});
+    const auto out =
+        make_assignment_solver(AssignmentSolverKind::hierarchical, leaf)->solve(p, Budget{30.0});
     const auto paper = paper_solver(leaf)->solve(p, Budget{30.0});
     INFO("leaf " << leaf);
     check_outcome(p, out);
@@ -309,26 +327,33 @@ TEST_CASE("hierarchical handles hundreds of swarms", "[controllers][c2gap]") {
 
 TEST_CASE("hierarchical_paper is C20 Algorithm 1 as is", "[controllers][c2gap]") {
   CHECK(std::string(paper_solver(4)->name()) == "hierarchical_paper");
-  CHECK(std::string(make_assignment_solver(AssignmentSolverKind::hierarchical)->name()) == "hierarchical");
+  CHECK(std::string(make_assignment_solver(AssignmentSolverKind::hierarchical)->name()) ==
+        "hierarchical");
   int instances = 0, differ = 0;
   for (int k_count = 2; k_count <= 13; ++k_count) {
     for (int n : {3 * k_count, 40, 70}) {
       if (n < 3 * k_count) continue;
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
         for (double spread : {1.2, 0.3}) {
-          const AssignmentProblem p = bench::random_instance(n, k_count, 7000 * seed + 31 * k_count + n, 3, spread);
+          const AssignmentProblem p =
+              bench::random_instance(n, k_count, 7000 * seed + 31 * k_count + n, 3, spread);
           for (int leaf : {2, 3, 4}) {
-            INFO("K=" << k_count << " N=" << n << " seed=" << seed << " spread=" << spread << " leaf=" << leaf);
+            INFO("K=" << k_count << " N=" << n << " seed=" << seed << " spread=" << spread
+                      << " leaf=" << leaf);
             const auto out = paper_solver(leaf)->solve(p, Budget{30.0});
             check_outcome(p, out);
-            const double expected = algorithm1_cost(p, [&] {
-              std::vector<int> all(p.swarms.size());
-              std::iota(all.begin(), all.end(), 0);
-              return all;
-            }(), 0, leaf);
+            const double expected = algorithm1_cost(
+                p,
+                [&] {
+                  std::vector<int> all(p.swarms.size());
+                  std::iota(all.begin(), all.end(), 0);
+                  return all;
+                }(),
+                0, leaf);
             CHECK(close(out.result.cost, expected));
             CHECK(out.status == (k_count <= leaf ? SolveStatus::optimal : SolveStatus::feasible));
-            const auto refined = make_assignment_solver(AssignmentSolverKind::hierarchical, leaf)->solve(p, Budget{30.0});
+            const auto refined = make_assignment_solver(AssignmentSolverKind::hierarchical, leaf)
+                                     ->solve(p, Budget{30.0});
             differ += refined.result.cost < out.result.cost * (1.0 - 1e-9);
             ++instances;
           }
@@ -340,8 +365,10 @@ TEST_CASE("hierarchical_paper is C20 Algorithm 1 as is", "[controllers][c2gap]")
   CHECK(differ > 0);  // the refinement does change Algorithm 1's answer on some of them
 }
 
-TEST_CASE("refined hierarchical: feasible, never below the optimum, never worse than Algorithm 1, within 5%",
-          "[controllers][c2gap]") {
+TEST_CASE(
+    "refined hierarchical: feasible, never below the optimum, never worse than Algorithm 1, within "
+    "5%",
+    "[controllers][c2gap]") {
   auto exact = make_assignment_solver(AssignmentSolverKind::exact);
   const auto check_instance = [&](const AssignmentProblem& p, const HierarchicalOptions& options) {
     const double opt = [&] {
@@ -359,12 +386,14 @@ TEST_CASE("refined hierarchical: feasible, never below the optimum, never worse 
     CHECK(out.result.cost <= paper.result.cost * (1.0 + 1e-12));
     CHECK(out.result.cost <= 1.05 * opt);
     if (out.status == SolveStatus::optimal) CHECK(close(out.result.cost, opt));
-    return std::pair{100.0 * (paper.result.cost - opt) / opt, 100.0 * (out.result.cost - opt) / opt};
+    return std::pair{100.0 * (paper.result.cost - opt) / opt,
+                     100.0 * (out.result.cost - opt) / opt};
   };
   // The two instances of tests/bench/assign_bench.cpp (seed 1'000'003 N + 1009 K + instance) on
   // which Algorithm 1 alone is > 5% above the optimum (a far swarm put in the wrong half).
   for (const auto& [n, k_count, inst] : {std::tuple{40, 5, 7}, std::tuple{70, 5, 8}}) {
-    const AssignmentProblem p = bench::random_instance(n, k_count, 1'000'003ull * n + 1009ull * k_count + inst);
+    const AssignmentProblem p =
+        bench::random_instance(n, k_count, 1'000'003ull * n + 1009ull * k_count + inst);
     INFO("bench instance N=" << n << " K=" << k_count << " #" << inst);
     const auto [paper_error, refined_error] = check_instance(p, HierarchicalOptions{});
     CHECK(paper_error > 5.0);
@@ -382,10 +411,12 @@ TEST_CASE("refined hierarchical: feasible, never below the optimum, never worse 
     for (int k_count = 5; k_count <= std::min(24, n / 3); k_count += 3) {
       for (std::uint64_t seed = 1; seed <= 2; ++seed) {
         for (double spread : {1.2, 0.3}) {
-          const AssignmentProblem p = bench::random_instance(n, k_count, 90001 * seed + 101 * k_count + n, 3, spread);
+          const AssignmentProblem p =
+              bench::random_instance(n, k_count, 90001 * seed + 101 * k_count + n, 3, spread);
           for (const HierarchicalOptions& o : {HierarchicalOptions{}, small_search, leaf2}) {
-            INFO("N=" << n << " K=" << k_count << " seed=" << seed << " spread=" << spread << " leaf="
-                      << o.leaf_swarms << " W=" << o.window_swarms << " L=" << o.max_block);
+            INFO("N=" << n << " K=" << k_count << " seed=" << seed << " spread=" << spread
+                      << " leaf=" << o.leaf_swarms << " W=" << o.window_swarms
+                      << " L=" << o.max_block);
             check_instance(p, o);
             ++instances;
           }
@@ -412,12 +443,14 @@ TEST_CASE("hierarchical puts well-separated swarms in line order", "[controllers
   const auto h = make_assignment_solver(AssignmentSolverKind::hierarchical)->solve(p, Budget{10.0});
   const auto e = make_assignment_solver(AssignmentSolverKind::exact)->solve(p, Budget{10.0});
   check_outcome(p, h);
-  CHECK(order_of_assignment(h.result.swarm_of_defender) == std::vector<int>{7, 6, 5, 4, 3, 2, 1, 0});
+  CHECK(order_of_assignment(h.result.swarm_of_defender) ==
+        std::vector<int>{7, 6, 5, 4, 3, 2, 1, 0});
   CHECK(close(h.result.cost, e.result.cost));
   // Mirrored: the swarms behind the line (y < 0); the unsigned angle gives the same split.
   for (auto& s : p.swarms) s.center.y = -s.center.y;
   const auto m = make_assignment_solver(AssignmentSolverKind::hierarchical)->solve(p, Budget{10.0});
-  CHECK(order_of_assignment(m.result.swarm_of_defender) == std::vector<int>{7, 6, 5, 4, 3, 2, 1, 0});
+  CHECK(order_of_assignment(m.result.swarm_of_defender) ==
+        std::vector<int>{7, 6, 5, 4, 3, 2, 1, 0});
 }
 
 TEST_CASE("single swarm, empty problem and bad problems", "[controllers][c2gap]") {
@@ -463,7 +496,8 @@ TEST_CASE("single swarm, empty problem and bad problems", "[controllers][c2gap]"
   }
 }
 
-TEST_CASE("solvers respect a tiny budget and still return a feasible assignment", "[controllers][c2gap]") {
+TEST_CASE("solvers respect a tiny budget and still return a feasible assignment",
+          "[controllers][c2gap]") {
   const AssignmentProblem p = bench::random_instance(200, 60, 77);
   const auto e = make_assignment_solver(AssignmentSolverKind::exact)->solve(p, Budget{1e-6});
   check_outcome(p, e);

@@ -85,15 +85,17 @@ void check_against_brute_force(const std::vector<ClusterPoint>& pts, const Dbsca
       REQUIRE(r.label[i] >= 0);
       auto [it1, new1] = label_of_component.emplace(b.component[i], r.label[i]);
       auto [it2, new2] = component_of_label.emplace(r.label[i], b.component[i]);
-      REQUIRE(it1->second == r.label[i]);  // one label per component
+      REQUIRE(it1->second == r.label[i]);      // one label per component
       REQUIRE(it2->second == b.component[i]);  // one component per label
     } else if (b.core_neighbours[i].empty()) {
       REQUIRE(r.label[i] == -1);  // noise
     } else {
       bool in_neighbour_cluster = false;
-      for (int j : b.core_neighbours[i]) in_neighbour_cluster |= r.label[static_cast<std::size_t>(j)] == r.label[i];
+      for (int j : b.core_neighbours[i])
+        in_neighbour_cluster |= r.label[static_cast<std::size_t>(j)] == r.label[i];
       REQUIRE(in_neighbour_cluster);
-      const int lowest = *std::min_element(b.core_neighbours[i].begin(), b.core_neighbours[i].end());
+      const int lowest =
+          *std::min_element(b.core_neighbours[i].begin(), b.core_neighbours[i].end());
       REQUIRE(r.label[i] == r.label[static_cast<std::size_t>(lowest)]);
     }
   }
@@ -123,7 +125,8 @@ std::vector<ClusterPoint> blobs(std::size_t n, int num_blobs, double sigma, doub
     } else {
       const auto& c = centers[static_cast<std::size_t>(rng() % centers.size())];
       p.r = {c.r.x + sigma * normal01(rng), c.r.y + sigma * normal01(rng)};
-      p.v = {c.v.x + 0.1 * velocity_spread * normal01(rng), c.v.y + 0.1 * velocity_spread * normal01(rng)};
+      p.v = {c.v.x + 0.1 * velocity_spread * normal01(rng),
+             c.v.y + 0.1 * velocity_spread * normal01(rng)};
     }
   }
   return pts;
@@ -143,7 +146,8 @@ TEST_CASE("DBSCAN equals brute force on random 2-D sets", "[controllers][dbscan]
   }
 }
 
-TEST_CASE("DBSCAN equals brute force with the 4-D metric diag(1,1,phi,phi)", "[controllers][dbscan]") {
+TEST_CASE("DBSCAN equals brute force with the 4-D metric diag(1,1,phi,phi)",
+          "[controllers][dbscan]") {
   for (std::uint64_t seed = 11; seed <= 15; ++seed) {
     const auto pts = blobs(600, 6, 0.8, 15.0, 2.0, seed);
     for (double phi : {0.01, 0.1, 0.5, 1.0}) {
@@ -166,10 +170,10 @@ TEST_CASE("DBSCAN on lattices: the neighbourhood is closed (d <= eps)", "[contro
   check_against_brute_force(pts, {1.0, 5, 0.0});
   const ClusterResult r = dbscan(pts, {1.0, 5, 0.0});
   CHECK(r.num_clusters == 1);
-  CHECK(r.core[13]);                  // (1,1): itself + 4 at distance exactly 1
-  CHECK_FALSE(r.core[0]);             // a lattice corner: 3 neighbours
-  CHECK(r.label[0] == -1);            // the corner's neighbours (0,1), (1,0) are edge points, not core
-  CHECK(r.label[1] == 0);             // (1,0) is a border point of the cluster
+  CHECK(r.core[13]);        // (1,1): itself + 4 at distance exactly 1
+  CHECK_FALSE(r.core[0]);   // a lattice corner: 3 neighbours
+  CHECK(r.label[0] == -1);  // the corner's neighbours (0,1), (1,0) are edge points, not core
+  CHECK(r.label[1] == 0);   // (1,0) is a border point of the cluster
   // Duplicated points are neighbours of each other.
   std::vector<ClusterPoint> dup(4, ClusterPoint{{3.0, -2.0}, {}});
   const ClusterResult d = dbscan(dup, {1e-9, 4, 0.0});
@@ -196,7 +200,8 @@ TEST_CASE("DBSCAN with huge and widely spread coordinates", "[controllers][dbsca
   check_against_brute_force(spread, {0.2, 3, 0.0});
   // Sparse points over a wide box (more cells than points).
   std::vector<ClusterPoint> sparse;
-  for (int i = 0; i < 400; ++i) sparse.push_back({{1e6 * uniform01(rng), 1e3 * uniform01(rng)}, {}});
+  for (int i = 0; i < 400; ++i)
+    sparse.push_back({{1e6 * uniform01(rng), 1e3 * uniform01(rng)}, {}});
   for (int i = 0; i < 50; ++i) sparse.push_back({{5e5 + uniform01(rng), 5e2 + uniform01(rng)}, {}});
   check_against_brute_force(sparse, {0.3, 2, 0.0});
 }
@@ -233,13 +238,15 @@ TEST_CASE("DbscanClusterer reports optimal, or error on bad input", "[controller
 TEST_CASE("C20 radius bounds", "[controllers][dbscan]") {
   // ρ̄_ac = (R̄_s/2)·cot(π/N_d): R̄_s = 10, N_d = 18 → 5·cot(10°) = 28.356409098088548.
   CHECK(max_enclosable_radius(10.0, 18) == Approx(28.356409098088548).epsilon(1e-14));
-  CHECK(max_enclosable_radius(2.0, 4) == Approx(1.0).epsilon(1e-14));               // cot 45° = 1
-  CHECK(max_enclosable_radius(10.0, 6) == Approx(5.0 * std::sqrt(3.0)).epsilon(1e-14));  // cot 30° = √3
+  CHECK(max_enclosable_radius(2.0, 4) == Approx(1.0).epsilon(1e-14));  // cot 45° = 1
+  CHECK(max_enclosable_radius(10.0, 6) ==
+        Approx(5.0 * std::sqrt(3.0)).epsilon(1e-14));  // cot 30° = √3
   // ε_nb = ρ̄_ac (m_pts − 1)/(N_a − 1): 28.356409098088548 · 2/17.
   CHECK(dbscan_eps(10.0, 18, 18, 3) == Approx(3.336048129186888).epsilon(1e-14));
   // ρ̄_ac,k = ρ̄_ac (|A_k| − 1)/(N_a − 1): |A_k| = 5 → ·4/17; |A_k| = 13 → ·12/17.
   CHECK(swarm_radius_bound(10.0, 18, 5, 18) == Approx(6.672096258373776).epsilon(1e-14));
   CHECK(swarm_radius_bound(10.0, 18, 13, 18) == Approx(20.01628877512133).epsilon(1e-14));
   // A whole swarm (|A_k| = N_a) may spread to ρ̄_ac.
-  CHECK(swarm_radius_bound(10.0, 18, 18, 18) == Approx(max_enclosable_radius(10.0, 18)).epsilon(1e-14));
+  CHECK(swarm_radius_bound(10.0, 18, 18, 18) ==
+        Approx(max_enclosable_radius(10.0, 18)).epsilon(1e-14));
 }

@@ -139,9 +139,9 @@ Scenario base_scenario(int nd, int na, Vec2 attackers_at) {
   s.protected_area = {{0, 200}, 45.0};
   s.safe_areas = {{{500, 750}, 108.0}, {{-1500, 1500}, 150.0}};
   s.strings.max_length = 40.0;
-  const Vec2 around[] = {{-300, -100}, {250, 0}, {-100, 400}, {400, 300}, {0, -200},
-                         {-400, 250},  {150, -300}, {300, -150}, {-250, -250}, {100, 150},
-                         {-150, 100},  {450, 50}};
+  const Vec2 around[] = {{-300, -100}, {250, 0},    {-100, 400}, {400, 300},
+                         {0, -200},    {-400, 250}, {150, -300}, {300, -150},
+                         {-250, -250}, {100, 150},  {-150, 100}, {450, 50}};
   for (int j = 0; j < nd; ++j) s.defenders.positions.push_back(around[j]);
   // Attackers on a small hexagonal patch (8 m spacing).
   s.attackers.positions.push_back(attackers_at);
@@ -367,7 +367,8 @@ TEST_CASE("a cloned DefenderTeam steps identically", "[controllers]") {
     }
     REQUIRE(w.strings == w2.strings);
   }
-  CHECK(team.group_states().front().phase == static_cast<const DefenderTeam&>(*copy).group_states().front().phase);
+  CHECK(team.group_states().front().phase ==
+        static_cast<const DefenderTeam&>(*copy).group_states().front().phase);
 }
 
 TEST_CASE("R_d: |A_k| defenders per swarm when the counts match, else proportional with >= 3",

@@ -31,14 +31,16 @@ Instance make_instance(int n, std::mt19937_64& g, double u = 21.03, double cd = 
   for (int l = 0; l < n; ++l) I.goals.push_back({0.5 * (n - 2 * l - 1) * 38.0, 450.0});
   I.T.assign(n, std::vector<double>(n));
   for (int j = 0; j < n; ++j)
-    for (int l = 0; l < n; ++l) I.T[j][l] = min_time_straight(distance(I.starts[j], I.goals[l]), u, cd);
+    for (int l = 0; l < n; ++l)
+      I.T[j][l] = min_time_straight(distance(I.starts[j], I.goals[l]), u, cd);
   return I;
 }
 
 bool crossing_free(const Instance& I, const std::vector<int>& slot) {
   for (std::size_t j = 0; j < slot.size(); ++j)
     for (std::size_t k = j + 1; k < slot.size(); ++k)
-      if (segments_cross(I.starts[j], I.goals[slot[j]], I.starts[k], I.goals[slot[k]])) return false;
+      if (segments_cross(I.starts[j], I.goals[slot[j]], I.starts[k], I.goals[slot[k]]))
+        return false;
   return true;
 }
 

@@ -12,7 +12,8 @@
 using namespace stringnet;
 constexpr double pi = std::numbers::pi;
 
-TEST_CASE("blend: sigma is 1 below R_lo, 0 above R_hi, C1 with flat ends [T21 eq 5]", "[controllers]") {
+TEST_CASE("blend: sigma is 1 below R_lo, 0 above R_hi, C1 with flat ends [T21 eq 5]",
+          "[controllers]") {
   const double lo = 3.0, hi = 7.0;
   CHECK(blend(0.0, lo, hi) == 1.0);
   CHECK(blend(lo, lo, hi) == 1.0);
@@ -42,8 +43,9 @@ TEST_CASE("saturation and sig^alpha", "[controllers]") {
   CHECK(sig({0, 0}, 0.9) == Vec2{0, 0});
 }
 
-TEST_CASE("W potential: minimum ln 2 at R_rest, barrier at both ends, paper's derivative [T21 eq 7]",
-          "[controllers]") {
+TEST_CASE(
+    "W potential: minimum ln 2 at R_rest, barrier at both ends, paper's derivative [T21 eq 7]",
+    "[controllers]") {
   const double lo = 2.0, rest = 6.0, hi = 15.0;
   const LogBarrierPotential W(lo, rest, hi);
   CHECK(W.value(rest) == Approx(std::log(2.0)));

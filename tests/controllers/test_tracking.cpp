@@ -113,11 +113,13 @@ TEST_CASE("far from its slot the finite-time law closes at (u1/k0)^(1/alpha2)", 
   auto slot = [](double t) { return Slot{{6.0 * t, 0}, {6.0, 0}, {}}; };
   Vec2 r{-300, 0}, v{6, 0};
   double t = 0;
-  for (int i = 0; i < 4000; ++i, t += 0.01) rk4(r, v, finite_time_tracking(r, v, slot(t), {}, k, cd, u_d), 0.01);
+  for (int i = 0; i < 4000; ++i, t += 0.01)
+    rk4(r, v, finite_time_tracking(r, v, slot(t), {}, k, cd, u_d), 0.01);
   CHECK(norm(v - slot(t).v) == Approx(std::pow(k.u1 / k.k0, 1.0 / k.alpha2)).epsilon(0.02));
   Vec2 r2{-300, 0}, v2{6, 0};
   t = 0;
-  for (int i = 0; i < 4000; ++i, t += 0.01) rk4(r2, v2, slot_tracking(r2, v2, slot(t), {}, k, cd, u_d), 0.01);
+  for (int i = 0; i < 4000; ++i, t += 0.01)
+    rk4(r2, v2, slot_tracking(r2, v2, slot(t), {}, k, cd, u_d), 0.01);
   CHECK(norm(v2 - slot(t).v) > 3.0);  // the bounded PD law closes much faster
 }
 
@@ -133,8 +135,7 @@ TEST_CASE("tracking law keeps ||u|| <= u_d even when the feed-forward is large",
   }
 }
 
-TEST_CASE("tracking convergence time stays within the T-RO 2021 Theorem 3 bound",
-          "[controllers]") {
+TEST_CASE("tracking convergence time stays within the T-RO 2021 Theorem 3 bound", "[controllers]") {
   // Inside the unsaturated set the closed loop is the homogeneous system of Thm 3 and
   // T ≤ V(0)^{1−β}/(c(1−β)), β = 2/(3 − α2). c is computed from V (tracking.hpp).
   const TrackingGains k = paper_gains();
@@ -146,7 +147,9 @@ TEST_CASE("tracking convergence time stays within the T-RO 2021 Theorem 3 bound"
   // A slow slot (2 m/s, so that drag compensation leaves the velocity channel unsaturated).
   auto slot = [](double t) { return circle_motion(t, {0, 0}, 50.0, 0.04); };
   const Slot s0 = slot(0.0);
-  struct Case { Vec2 dr, dv; };
+  struct Case {
+    Vec2 dr, dv;
+  };
   for (Case c : {Case{{0.5, 0}, {0, 0}}, Case{{0, -0.8}, {0, 0}}, Case{{0.3, 0.3}, {0.1, -0.1}},
                  Case{{-0.2, 0.1}, {0.3, 0.2}}, Case{{0.05, 0}, {0, 0.05}}}) {
     const Vec2 r0 = s0.r + c.dr, v0 = s0.v + c.dv;

@@ -28,9 +28,9 @@ StringDef string_def(int a, int b, BarrierModel model) {
 const char* model_name(BarrierModel m) { return m == BarrierModel::ideal ? "ideal" : "rope"; }
 
 struct Charge {
-  int crossings = 0;          // side flips within the span, or ending on the far side
-  double min_clearance = 1e9; // closest approach of the attacker's centre to the barrier [m]
-  int contacts = 0;           // ticks with a barrier contact
+  int crossings = 0;           // side flips within the span, or ending on the far side
+  double min_clearance = 1e9;  // closest approach of the attacker's centre to the barrier [m]
+  int contacts = 0;            // ticks with a barrier contact
 };
 
 // One attacker charges the string held at R̄_s (each defender thrusts outwards at ū_d) at
@@ -108,8 +108,8 @@ TEST_CASE("no attacker crosses a string at maximum length", "[physics][barrier]"
     std::bernoulli_distribution left(0.5);
     int crossed = 0;
     for (int n = 0; n < 50; ++n)
-      crossed += charge(BarrierModel::ideal, 1, offset(rng), angle(rng), left(rng) ? 1 : -1,
-                        true).crossings > 0;
+      crossed += charge(BarrierModel::ideal, 1, offset(rng), angle(rng), left(rng) ? 1 : -1, true)
+                     .crossings > 0;
     CHECK(crossed >= 45);  // all but those aimed so obliquely near an end that they pass beyond
   }
 }
@@ -136,9 +136,9 @@ TEST_CASE("a string never stretches beyond R̄_s", "[physics][barrier]") {
       {BarrierModel::rope, 4, 100.0, 0.01, 0.5},
   };
   for (const Case& c : cases) {
-    DYNAMIC_SECTION(model_name(c.model) << ", " << c.substeps << " substep(s), anchor "
-                                        << c.anchor_mass << " kg, links " << c.link_mass
-                                        << " kg, start " << c.start << " R̄_s") {
+    DYNAMIC_SECTION(model_name(c.model)
+                    << ", " << c.substeps << " substep(s), anchor " << c.anchor_mass
+                    << " kg, links " << c.link_mass << " kg, start " << c.start << " R̄_s") {
       World w(world_def(c.substeps));
       const bool counter = c.anchor_mass == 1.0;
       const int a = w.add_disc(defender({0, 0}, {}, c.anchor_mass));

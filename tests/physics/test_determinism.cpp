@@ -31,8 +31,7 @@ std::uint64_t run(std::uint64_t seed, int steps) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit_box(-1.0, 1.0);
   for (int k = 0; k < steps; ++k) {
-    for (int d : defenders)
-      w.set_control(d, u_defender * Vec2{unit_box(rng), unit_box(rng)});
+    for (int d : defenders) w.set_control(d, u_defender * Vec2{unit_box(rng), unit_box(rng)});
     for (int a : attackers)  // biased towards the line, so they push on the strings
       w.set_control(a, u_attacker * Vec2{unit_box(rng), 0.5 + 0.5 * unit_box(rng)});
     if (k == steps / 2) w.cut_string(5);  // a cut in the middle of the run
@@ -43,7 +42,8 @@ std::uint64_t run(std::uint64_t seed, int steps) {
 
 }  // namespace
 
-TEST_CASE("same seed gives the same state hash, another seed another hash", "[physics][determinism]") {
+TEST_CASE("same seed gives the same state hash, another seed another hash",
+          "[physics][determinism]") {
   const std::uint64_t h1 = run(7, 10000);
   const std::uint64_t h2 = run(7, 10000);
   const std::uint64_t h3 = run(8, 10000);

@@ -82,8 +82,8 @@ inline void add_swarm(Snapshot& s, int id) {
 
 /// Defenders `ids` in order on a polyline of slots, strings between neighbours
 /// (and the closing string when `closed`).
-inline GroupSnapshot add_group(Snapshot& s, int id, Phase phase, const std::vector<Vec2>& slots, Vec2 v,
-                               bool closed, int swarm, int strings_missing = 0) {
+inline GroupSnapshot add_group(Snapshot& s, int id, Phase phase, const std::vector<Vec2>& slots,
+                               Vec2 v, bool closed, int swarm, int strings_missing = 0) {
   GroupSnapshot g;
   g.id = id;
   g.phase = phase;
@@ -111,9 +111,11 @@ inline std::vector<Vec2> line_slots(Vec2 c, double theta, int n, double spacing)
 }
 
 /// Closed-StringNet slots: angles θ + π(2l−1)/n on a circle of radius ρ (T21 eq. 19-22).
-inline std::vector<Vec2> ring_slots(Vec2 c, double rho, int n, double theta, double arc = 2.0 * std::numbers::pi) {
+inline std::vector<Vec2> ring_slots(Vec2 c, double rho, int n, double theta,
+                                    double arc = 2.0 * std::numbers::pi) {
   std::vector<Vec2> out;
-  for (int l = 1; l <= n; ++l) out.push_back(c + heading(theta + arc * (2 * l - 1) / (2.0 * n)) * rho);
+  for (int l = 1; l <= n; ++l)
+    out.push_back(c + heading(theta + arc * (2 * l - 1) / (2.0 * n)) * rho);
   return out;
 }
 
@@ -139,7 +141,8 @@ inline Scene open_line() {
   Scene sc{"open_line", base_scenario(), {}, {}};
   Snapshot& s = sc.snapshot;
   s.t = 74.5;
-  for (Vec2 p : blob({15.0, 330.0}, 10, 9.0)) add_agent(s, Team::attacker, p, {-0.4, -5.8}, 0, Phase::seeking);
+  for (Vec2 p : blob({15.0, 330.0}, 10, 9.0))
+    add_agent(s, Team::attacker, p, {-0.4, -5.8}, 0, Phase::seeking);
   add_swarm(s, 0);
   add_group(s, 0, Phase::seeking, line_slots({0.0, 200.0}, 0.05, 10, 38.0), {0.6, 4.5}, false, 0);
   finish(sc);
@@ -157,8 +160,8 @@ inline Scene closing_net() {
   // The net came up from below (between the swarm and P) and wraps around it; its two end
   // defenders are still ~40° apart, behind the swarm (the gap is centred on the top).
   const double arc = 2.0 * std::numbers::pi * 0.89;
-  add_group(s, 0, Phase::enclosing, ring_slots(c, 30.0, 8, -std::numbers::pi / 2 - arc / 2, arc), {-0.5, 2.0},
-            false, 0);
+  add_group(s, 0, Phase::enclosing, ring_slots(c, 30.0, 8, -std::numbers::pi / 2 - arc / 2, arc),
+            {-0.5, 2.0}, false, 0);
   finish(sc, 24, 0.8);
   return sc;
 }
@@ -213,18 +216,22 @@ inline Scene paper_run() {
   const int sizes[3] = {5, 6, 7};
   for (int k = 0; k < 3; ++k) {
     const Vec2 v = unit(goals[k] - centres[k]) * 4.2;
-    for (Vec2 p : blob(centres[k], sizes[k], 8.0)) add_agent(s, Team::attacker, p, v, k, Phase::herding);
+    for (Vec2 p : blob(centres[k], sizes[k], 8.0))
+      add_agent(s, Team::attacker, p, v, k, Phase::herding);
   }
   for (int k = 0; k < 3; ++k) add_swarm(s, k);
   for (int k = 0; k < 3; ++k) {
     const Vec2 v = unit(goals[k] - centres[k]) * 4.2;
-    add_group(s, k, Phase::herding, ring_slots(centres[k], 26.0 + 2.0 * k, sizes[k], 0.2 * k), v, true, k);
+    add_group(s, k, Phase::herding, ring_slots(centres[k], 26.0 + 2.0 * k, sizes[k], 0.2 * k), v,
+              true, k);
   }
   finish(sc, 40, 2.0);
   return sc;
 }
 
-inline std::vector<Scene> golden_scenes() { return {open_line(), closing_net(), closed_herding(), two_groups()}; }
+inline std::vector<Scene> golden_scenes() {
+  return {open_line(), closing_net(), closed_herding(), two_groups()};
+}
 
 /// The trails of a scene's history (and of the snapshot itself).
 inline Trails trails_of(const Scene& sc, int length = 40, double interval = 0.5) {

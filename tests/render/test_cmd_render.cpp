@@ -58,15 +58,17 @@ fs::path make_run(const std::string& name) {
   for (int k = 0; k < 3; ++k) {
     const double t = 0.5 * k;
     char line[160];
-    std::snprintf(line, sizeof line, "%.3f,0,attacker,%.4f,0.0000,400.0,0,0,0,%d,gathering\n", t, ax[k], k ? 0 : -1);
+    std::snprintf(line, sizeof line, "%.3f,0,attacker,%.4f,0.0000,400.0,0,0,0,%d,gathering\n", t,
+                  ax[k], k ? 0 : -1);
     tr << line;
     for (int i = 1; i < 3; ++i) {
-      std::snprintf(line, sizeof line, "%.3f,%d,attacker,%.4f,60.0000,0,0,0,0,%d,gathering\n", t, i, 10.0 * (i - 1), k ? 0 : -1);
+      std::snprintf(line, sizeof line, "%.3f,%d,attacker,%.4f,60.0000,0,0,0,0,%d,gathering\n", t, i,
+                    10.0 * (i - 1), k ? 0 : -1);
       tr << line;
     }
     for (int j = 0; j < 4; ++j) {
-      std::snprintf(line, sizeof line, "%.3f,%d,defender,%.4f,30.0000,0,0,0,0,%d,%s\n", t, j, -40.0 + 30.0 * j,
-                    k ? 0 : -1, phase[k]);
+      std::snprintf(line, sizeof line, "%.3f,%d,defender,%.4f,30.0000,0,0,0,0,%d,%s\n", t, j,
+                    -40.0 + 30.0 * j, k ? 0 : -1, phase[k]);
       tr << line;
     }
   }
@@ -120,7 +122,8 @@ TEST_CASE("stringnet render re-renders a recorded run into the phase folders", "
   const fs::path run = make_run("cmd_render_run");
   const fs::path out = run.parent_path() / "cmd_render_out";
   fs::remove_all(out);
-  const auto [status, err] = run_cli({"render", run.string(), "--out", out.string(), "--fixed-view"});
+  const auto [status, err] =
+      run_cli({"render", run.string(), "--out", out.string(), "--fixed-view"});
   INFO(err);
   REQUIRE(status == 0);
   // fps 4 over t = 0 ... 1: frames at 0, 0.25 (gathering), 0.5, 0.75 (seeking), 1.0 (enclosing).
@@ -137,12 +140,13 @@ TEST_CASE("stringnet render re-renders a recorded run into the phase folders", "
   const std::uint8_t* c = f.at(160, 90);
   CHECK(int(c[0]) > 150);
   CHECK(int(c[1]) < 100);
-  const std::uint8_t* first = read_png(out / "frames" / "1-gathering" / "frame_00000.png").at(160, 90);
+  const std::uint8_t* first =
+      read_png(out / "frames" / "1-gathering" / "frame_00000.png").at(160, 90);
   CHECK(int(first[1]) > 200);  // at t = 0 it was 100 m to the left: background there
 
   // --width/--height/--fps override the scenario's render block.
-  const auto [s2, e2] = run_cli({"render", run.string(), "--out", out.string(), "--width", "160", "--height", "90",
-                                 "--fps", "2"});
+  const auto [s2, e2] = run_cli({"render", run.string(), "--out", out.string(), "--width", "160",
+                                 "--height", "90", "--fps", "2"});
   INFO(e2);
   REQUIRE(s2 == 0);
   CHECK(count_pngs(out / "frames" / "1-gathering") == 1);
@@ -171,7 +175,8 @@ TEST_CASE("stringnet render: bad input is status 2 with the file and line", "[re
   }
   {
     make_run("cmd_render_bad");
-    std::ofstream(run / "trajectory.csv", std::ios::app) << "1.500,0,attacker,1.0,abc,0,0,0,0,-1,gathering\n";
+    std::ofstream(run / "trajectory.csv", std::ios::app)
+        << "1.500,0,attacker,1.0,abc,0,0,0,0,-1,gathering\n";
     const auto [status, err] = run_cli({"render", run.string()});
     CHECK(status == 2);
     CHECK(err.find("line 23: column y: \"abc\" is not a finite number") != std::string::npos);

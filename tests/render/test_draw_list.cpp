@@ -30,7 +30,8 @@ std::vector<const T*> with_color(const DrawList& dl, Rgba c) {
 
 int z_of(const DrawList& dl, const void* shape) {
   for (const Primitive& p : dl.items)
-    if (std::visit([&](const auto& s) { return static_cast<const void*>(&s) == shape; }, p.shape)) return p.z;
+    if (std::visit([&](const auto& s) { return static_cast<const void*>(&s) == shape; }, p.shape))
+      return p.z;
   return -1;
 }
 
@@ -42,7 +43,8 @@ bool has_text(const DrawList& dl, const std::string& s) {
 
 }  // namespace
 
-TEST_CASE("draw list of an open line facing a swarm has the paper's primitives", "[render][draw_list]") {
+TEST_CASE("draw list of an open line facing a swarm has the paper's primitives",
+          "[render][draw_list]") {
   const scenes::Scene sc = scenes::open_line();
   const Style style = paper_style();
   const Camera cam = Camera::fixed(1280, 720, {0.0, 200.0}, 800.0);
@@ -67,9 +69,9 @@ TEST_CASE("draw list of an open line facing a swarm has the paper's primitives",
     CHECK(d->radius == sc.scenario.defenders.radius);
     CHECK(d->min_radius_px == style.agent_min_radius_px);
     CHECK(d->outline == style.defender_outline);
-    const bool found = std::any_of(sc.snapshot.agents.begin(), sc.snapshot.agents.end(), [&](const AgentSnapshot& a) {
-      return a.team == Team::defender && a.r == d->center;
-    });
+    const bool found = std::any_of(
+        sc.snapshot.agents.begin(), sc.snapshot.agents.end(),
+        [&](const AgentSnapshot& a) { return a.team == Team::defender && a.r == d->center; });
     CHECK(found);
   }
   CHECK(world_defenders == 10);
@@ -117,8 +119,8 @@ TEST_CASE("draw list of an open line facing a swarm has the paper's primitives",
   // Trails: fading segments under the agents, older ones fainter.
   std::vector<const Segment*> trail;
   for (const Segment* g : dl.all<Segment>())
-    if (g->space == Space::world && g->color.r == style.trail_attacker.r && g->color.g == style.trail_attacker.g &&
-        g->color.a < 255)
+    if (g->space == Space::world && g->color.r == style.trail_attacker.r &&
+        g->color.g == style.trail_attacker.g && g->color.a < 255)
       trail.push_back(g);
   // 10 attackers × 24 samples one second apart (the last sample is the current position).
   REQUIRE(trail.size() == 10 * 24);
@@ -166,7 +168,8 @@ TEST_CASE("style switches remove the overlay", "[render][draw_list]") {
   const scenes::Scene sc = scenes::closed_herding();
   Style style = paper_style();
   style.hud = style.legend = style.scale_bar = style.trails = style.swarm_labels = false;
-  const DrawList dl = build_draw_list(sc.scenario, sc.snapshot, style, Camera::fixed(320, 180, {}, 1000.0), Trails());
+  const DrawList dl = build_draw_list(sc.scenario, sc.snapshot, style,
+                                      Camera::fixed(320, 180, {}, 1000.0), Trails());
   for (const Primitive& p : dl.items) CHECK(p.z < layer::overlay);
   // Texts left: the area labels only.
   CHECK(dl.all<Text>().size() == 3);
@@ -197,11 +200,13 @@ TEST_CASE("the following camera frames agents and P at the frame's aspect", "[re
     CHECK(p.y > 0.0);
     CHECK(p.y < 720.0);
   }
-  const Vec2 pc = v.to_pixel(sc.scenario.protected_area.center + Vec2{0.0, -sc.scenario.protected_area.radius});
+  const Vec2 pc =
+      v.to_pixel(sc.scenario.protected_area.center + Vec2{0.0, -sc.scenario.protected_area.radius});
   CHECK(pc.y < 720.0);
   // The framed box (agents + P) with the margin fills the frame in its tighter direction.
   const Box box = framing_box(sc.scenario, sc.snapshot);
-  const double need_w = std::max(box.size().x, box.size().y * 1280.0 / 720.0) * (1.0 + 2.0 * cam.params().margin);
+  const double need_w =
+      std::max(box.size().x, box.size().y * 1280.0 / 720.0) * (1.0 + 2.0 * cam.params().margin);
   CHECK(v.width_m == Approx(need_w));
 }
 
@@ -392,7 +397,8 @@ TEST_CASE("frame sizes must be even", "[render][frames]") {
   CHECK_THROWS_AS(check_frame_size(0, 180), std::invalid_argument);
 }
 
-TEST_CASE("the touched rectangles cover every triangle and nothing far from one", "[render][mesh]") {
+TEST_CASE("the touched rectangles cover every triangle and nothing far from one",
+          "[render][mesh]") {
   const scenes::Scene sc = scenes::paper_run();
   Camera cam(1280, 720);
   cam.update(sc.scenario, sc.snapshot);

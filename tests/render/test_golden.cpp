@@ -25,7 +25,7 @@ TEST_CASE("golden frames of the paper scenes", "[render][golden]") {
       Camera cam = Camera::from_render_params(sc.scenario.render, kWidth, kHeight);
       cam.update(sc.scenario, sc.snapshot);
       golden::check(sc.name, raster.draw(build_draw_list(sc.scenario, sc.snapshot, paper_style(),
-                                                          cam, scenes::trails_of(sc))));
+                                                         cam, scenes::trails_of(sc))));
     }
   }
 }

@@ -21,9 +21,12 @@ Image test_image(int w, int h, int channels, std::uint64_t seed) {
     for (int x = 0; x < w; ++x)
       for (int c = 0; c < channels; ++c) {
         std::uint8_t v;
-        if (x < w / 3) v = 255;                                            // flat
-        else if (x < 2 * w / 3) v = static_cast<std::uint8_t>((x * 7 + y * 3 + c * 50) & 0xFF);  // gradient
-        else v = static_cast<std::uint8_t>(rng() & 0xFF);                  // noise
+        if (x < w / 3)
+          v = 255;  // flat
+        else if (x < 2 * w / 3)
+          v = static_cast<std::uint8_t>((x * 7 + y * 3 + c * 50) & 0xFF);  // gradient
+        else
+          v = static_cast<std::uint8_t>(rng() & 0xFF);  // noise
         img.row(y)[x * channels + c] = v;
       }
   return img;
@@ -56,8 +59,8 @@ TEST_CASE("PNG round trip keeps every pixel, for every filter and level", "[rend
   const fs::path dir = fresh_dir("png_round_trip");
   for (int channels : {3, 4}) {
     const Image img = test_image(97, 31, channels, 42 + static_cast<std::uint64_t>(channels));
-    for (PngFilter f : {PngFilter::none, PngFilter::sub, PngFilter::up, PngFilter::avg, PngFilter::paeth,
-                        PngFilter::adaptive})
+    for (PngFilter f : {PngFilter::none, PngFilter::sub, PngFilter::up, PngFilter::avg,
+                        PngFilter::paeth, PngFilter::adaptive})
       for (int level : {0, 1, 6, 9})
         for (bool rle : {false, true}) {
           const fs::path p = dir / (channels == 3 ? "img_rgb.png" : "img_rgba.png");
@@ -102,7 +105,8 @@ TEST_CASE("write_png replaces a file atomically and cleans up on failure", "[ren
 TEST_CASE("the background writer writes every frame through a bounded queue", "[render][png]") {
   const fs::path dir = fresh_dir("png_writer");
   std::vector<Image> images;
-  for (int i = 0; i < 12; ++i) images.push_back(test_image(40, 30, 3, static_cast<std::uint64_t>(i)));
+  for (int i = 0; i < 12; ++i)
+    images.push_back(test_image(40, 30, 3, static_cast<std::uint64_t>(i)));
   for (int threads : {1, 2}) {
     PngWriter writer(PngOptions{}, 1, threads);  // capacity 1: write() must block, not drop
     for (int i = 0; i < 12; ++i) {

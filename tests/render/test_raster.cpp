@@ -29,12 +29,14 @@ bool same_rgb(const std::uint8_t* p, Rgba c) { return p[0] == c.r && p[1] == c.g
 Image render_scene(Rasterizer& r, const scenes::Scene& sc) {
   Camera cam(r.width(), r.height());
   cam.update(sc.scenario, sc.snapshot);
-  return r.draw(build_draw_list(sc.scenario, sc.snapshot, paper_style(), cam, scenes::trails_of(sc)));
+  return r.draw(
+      build_draw_list(sc.scenario, sc.snapshot, paper_style(), cam, scenes::trails_of(sc)));
 }
 
 }  // namespace
 
-TEST_CASE("the rasteriser draws discs where the view puts them, top row first", "[render][raster]") {
+TEST_CASE("the rasteriser draws discs where the view puts them, top row first",
+          "[render][raster]") {
   if (!Rasterizer::available()) {
     WARN("built without OSMesa: the null renderer has nothing to draw");
     return;
@@ -87,8 +89,10 @@ TEST_CASE("text is rasterised from the font atlas", "[render][raster]") {
   for (int y = 0; y < 40; ++y)
     for (int x = 0; x < 160; ++x) {
       const bool ink = img.at(x, y)[0] < 128;
-      if (ink && x >= 9 && x < 120 && y >= 10 && y < 33) ++dark;
-      else if (ink) ++outside;
+      if (ink && x >= 9 && x < 120 && y >= 10 && y < 33)
+        ++dark;
+      else if (ink)
+        ++outside;
     }
   CHECK(dark > 60);
   CHECK(outside == 0);
@@ -169,7 +173,8 @@ TEST_CASE("the frame sink writes numbered frames into the phase folders", "[rend
   }
 }
 
-TEST_CASE("without ffmpeg on PATH the video is skipped with a notice, not an error", "[render][frames]") {
+TEST_CASE("without ffmpeg on PATH the video is skipped with a notice, not an error",
+          "[render][frames]") {
   const fs::path dir = fresh_dir("no_ffmpeg");
   const char* old = std::getenv("PATH");
   const std::string saved = old ? old : "";

@@ -31,7 +31,8 @@ Result run_cli(const std::string& args) {
   return r;
 }
 
-const std::string kFixture = std::string(STRINGNET_SOURCE_DIR) + "/tests/sandbox/fixtures/minimal.json";
+const std::string kFixture =
+    std::string(STRINGNET_SOURCE_DIR) + "/tests/sandbox/fixtures/minimal.json";
 
 nlohmann::json fixture() {
   std::ifstream in(kFixture);
@@ -66,13 +67,15 @@ TEST_CASE("usage errors are bad input (exit 2)", "[cli]") {
   CHECK(missing.status == 2);
   CHECK(missing.output.find("/no/such/file.json") != std::string::npos);
   CHECK(run_cli("run " + kFixture + " --render --no-render").status == 2);
-  CHECK(run_cli("sweep " + kFixture + " --seeds 5..2 --out " + STRINGNET_TEST_RUNS + "/cli/sw").status == 2);
+  CHECK(run_cli("sweep " + kFixture + " --seeds 5..2 --out " + STRINGNET_TEST_RUNS + "/cli/sw")
+            .status == 2);
 }
 
 TEST_CASE("validate accepts the fixture and the shipped scenarios", "[cli]") {
   CHECK(run_cli("validate " + kFixture).status == 0);
   for (const char* s : {"paper_18v18", "reference_8v6"})
-    CHECK(run_cli("validate " + std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/" + s + ".json")
+    CHECK(run_cli("validate " + std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/" + s +
+                  ".json")
               .status == 0);
 }
 
@@ -112,7 +115,8 @@ TEST_CASE("bad input writes no output folder", "[cli]") {
 TEST_CASE("run writes every output and a summary that says what happened", "[cli]") {
   const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "plain_run";
   fs::remove_all(out);
-  const Result r = run_cli("run " + kFixture + " --controllers plain --t-max 5 --quiet --out " + out.string());
+  const Result r =
+      run_cli("run " + kFixture + " --controllers plain --t-max 5 --quiet --out " + out.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
   for (const char* f : {"summary.json", "trajectory.csv", "strings.csv", "events.jsonl",
@@ -137,8 +141,8 @@ TEST_CASE("cluster and assign follow the command-line contract", "[cli]") {
     std::ofstream csv(dir / "points.csv");
     csv << "x,y\n0,0\n1,0\n0,1\n100,0\n101,0\n100,1\n500,500\n";
   }
-  const Result c = run_cli("cluster --input " + (dir / "points.csv").string() +
-                           " --eps 2 --min-pts 3 --stats");
+  const Result c =
+      run_cli("cluster --input " + (dir / "points.csv").string() + " --eps 2 --min-pts 3 --stats");
   INFO(c.output);
   REQUIRE(c.status == 0);
   CHECK(c.output.find("index,label,core") != std::string::npos);
@@ -148,14 +152,15 @@ TEST_CASE("cluster and assign follow the command-line contract", "[cli]") {
     std::ofstream bad(dir / "bad_points.csv");
     bad << "x,y\n0,0\n1,zero\n";
   }
-  const Result cb = run_cli("cluster --input " + (dir / "bad_points.csv").string() + " --eps 2 --min-pts 3");
+  const Result cb =
+      run_cli("cluster --input " + (dir / "bad_points.csv").string() + " --eps 2 --min-pts 3");
   CHECK(cb.status == 2);
   CHECK(cb.output.find("bad_points.csv") != std::string::npos);
 
   // Four defenders on a line, a swarm of 1 on the left and one of 3 on the right.
-  nlohmann::json problem = {{"defenders", {{0, 0}, {10, 0}, {20, 0}, {30, 0}}},
-                            {"swarms", {{{"center", {30, 10}}, {"size", 3}},
-                                        {{"center", {-5, 10}}, {"size", 1}}}}};
+  nlohmann::json problem = {
+      {"defenders", {{0, 0}, {10, 0}, {20, 0}, {30, 0}}},
+      {"swarms", {{{"center", {30, 10}}, {"size", 3}}, {{"center", {-5, 10}}, {"size", 1}}}}};
   const std::string pj = write_temp("problem.json", problem);
   for (const char* solver : {"exact", "milp", "hierarchical"}) {
     const Result a = run_cli(std::string("assign --input ") + pj + " --solver " + solver);
@@ -166,7 +171,8 @@ TEST_CASE("cluster and assign follow the command-line contract", "[cli]") {
     CHECK(out["status"] == "optimal");
   }
   problem["swarms"][0]["size"] = 2;  // sizes no longer sum to the defenders
-  const Result ab = run_cli("assign --input " + write_temp("bad_problem.json", problem) + " --solver exact");
+  const Result ab =
+      run_cli("assign --input " + write_temp("bad_problem.json", problem) + " --solver exact");
   CHECK(ab.status == 2);
   CHECK(run_cli("assign --input " + pj + " --solver simplex").status == 2);
 }
@@ -174,15 +180,16 @@ TEST_CASE("cluster and assign follow the command-line contract", "[cli]") {
 TEST_CASE("run --set overrides a scenario key; an unknown key is bad input", "[cli]") {
   const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "set_run";
   fs::remove_all(out);
-  const Result r = run_cli("run " + kFixture + " --controllers plain --quiet --set time.t_max=3 --out " +
-                           out.string());
+  const Result r = run_cli("run " + kFixture +
+                           " --controllers plain --quiet --set time.t_max=3 --out " + out.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
   std::ifstream in(out / "summary.json");
   CHECK(nlohmann::json::parse(in)["sim_time_s"].get<double>() == Approx(3.0).margin(1e-6));
   std::ifstream sc(out / "scenario.json");
   CHECK(nlohmann::json::parse(sc)["time"]["t_max"] == 3);
-  const Result bad = run_cli("run " + kFixture + " --set time.t_maxx=3 --out " + out.string() + "_bad");
+  const Result bad =
+      run_cli("run " + kFixture + " --set time.t_maxx=3 --out " + out.string() + "_bad");
   CHECK(bad.status == 2);
   CHECK(bad.output.find("time.t_maxx") != std::string::npos);
   CHECK_FALSE(fs::exists(out.string() + "_bad"));

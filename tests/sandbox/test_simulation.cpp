@@ -5,17 +5,18 @@
 #include <fstream>
 #include <sstream>
 
+#include "stringnet/controllers/net_geometry.hpp"
 #include "stringnet/sandbox/run.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 #include "stringnet/sandbox/simulation.hpp"
-#include "stringnet/controllers/net_geometry.hpp"
 
 using namespace stringnet;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kFixture = std::string(STRINGNET_SOURCE_DIR) + "/tests/sandbox/fixtures/minimal.json";
+const std::string kFixture =
+    std::string(STRINGNET_SOURCE_DIR) + "/tests/sandbox/fixtures/minimal.json";
 const std::string kPaper = std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/paper_18v18.json";
 
 std::string slurp(const fs::path& p) {
@@ -29,9 +30,9 @@ std::string slurp(const fs::path& p) {
 
 TEST_CASE("closed nets are the cycles of the string graph", "[sandbox]") {
   // 0-1-2-0 is a triangle; 3-4-5 is an open line; 6-7-8-9-6 a square.
-  std::vector<StringLink> s = {make_link(0, 1), make_link(1, 2), make_link(2, 0), make_link(3, 4),
-                               make_link(4, 5), make_link(6, 7), make_link(7, 8), make_link(8, 9),
-                               make_link(9, 6)};
+  std::vector<StringLink> s = {make_link(0, 1), make_link(1, 2), make_link(2, 0),
+                               make_link(3, 4), make_link(4, 5), make_link(6, 7),
+                               make_link(7, 8), make_link(8, 9), make_link(9, 6)};
   const auto nets = string_cycles(s, 10);
   REQUIRE(nets.size() == 2);
   CHECK(nets[0].size() == 3);
@@ -39,7 +40,8 @@ TEST_CASE("closed nets are the cycles of the string graph", "[sandbox]") {
   CHECK(string_cycles({make_link(0, 1), make_link(1, 2)}, 3).empty());
 }
 
-TEST_CASE("the same scenario and seed give the same state, step for step", "[sandbox][determinism]") {
+TEST_CASE("the same scenario and seed give the same state, step for step",
+          "[sandbox][determinism]") {
   const Scenario sc = load_scenario_file(kPaper);
   Simulation a(sc), b(sc);
   for (int k = 0; k < 1500; ++k) {

@@ -41,7 +41,6 @@
 
 namespace stringnet {
 
-
 /// The attacker swarm controller. Deterministic (no random numbers); its whole memory is the
 /// split-plan progress and the sub-swarms, copied by clone().
 class AttackerSwarm final : public Controller {
@@ -112,14 +111,14 @@ class AttackerSwarm final : public Controller {
   StringCycleCache nets_;
   std::vector<std::vector<Vec2>> polygons_;  // per net: its defenders' positions in cycle order
   std::vector<NetBox> net_box_;
-  std::vector<Vec2> net_velocity_;           // per net: mean velocity of its defenders
-  std::vector<bool> out_;                    // per attacker: breached
-  std::vector<int> net_of_;                  // per attacker: the net it is inside, or -1
+  std::vector<Vec2> net_velocity_;              // per net: mean velocity of its defenders
+  std::vector<bool> out_;                       // per attacker: breached
+  std::vector<int> net_of_;                     // per attacker: the net it is inside, or -1
   std::vector<std::pair<int, int>> group_key_;  // per flock group: (sub-swarm, net)
-  std::vector<int> group_of_;                // per attacker: its flock group, -1 when out
+  std::vector<int> group_of_;                   // per attacker: its flock group, -1 when out
   std::vector<Vec2> group_centre_;
   std::vector<int> group_size_;
-  std::vector<Vec2> target_;                 // per sub-swarm: P or its detour waypoint
+  std::vector<Vec2> target_;  // per sub-swarm: P or its detour waypoint
   struct AttackerPair {
     std::size_t i = 0, j = 0;  // attacker ids, i < j
     double dist = 0.0;         // R = ‖r_i − r_j‖ [m]
@@ -127,7 +126,7 @@ class AttackerSwarm final : public Controller {
     double c = 0.0;            // the coefficient of ê: μ_a min(W′, 0), times σ across groups
     bool same_group = false;   // same flock group (flocking) or not (repulsion only)
   };
-  std::vector<AttackerPair> pairs_;          // attacker pairs with a non-zero term
+  std::vector<AttackerPair> pairs_;           // attacker pairs with a non-zero term
   std::vector<std::size_t> neighbour_start_;  // per attacker: its first entry in neighbours_
   std::vector<std::size_t> neighbours_;       // pair indices, per attacker by increasing other id
   std::vector<std::size_t> neighbour_fill_;

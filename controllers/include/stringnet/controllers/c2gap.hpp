@@ -22,7 +22,7 @@ struct AssignmentProblem {
     Vec2 center;   // r_ac,k
     int size = 0;  // R_d(|A_k|): defenders it must get
   };
-  std::vector<Swarm> swarms;    // sizes sum to defenders.size()
+  std::vector<Swarm> swarms;  // sizes sum to defenders.size()
 };
 
 struct AssignmentResult {
@@ -63,7 +63,8 @@ struct HierarchicalOptions {
 };
 /// The hierarchical solver with explicit options ("hierarchical", or "hierarchical_paper" when
 /// refine is false).
-std::unique_ptr<AssignmentSolver> make_hierarchical_assignment_solver(const HierarchicalOptions& options);
+std::unique_ptr<AssignmentSolver> make_hierarchical_assignment_solver(
+    const HierarchicalOptions& options);
 
 /// The cost J of an assignment (swarm per defender); checks nothing.
 double assignment_cost(const AssignmentProblem& problem, const std::vector<int>& swarm_of_defender);
@@ -76,7 +77,8 @@ bool is_feasible(const AssignmentProblem& problem, const std::vector<int>& swarm
 std::string check_problem(const AssignmentProblem& problem);
 /// The assignment that lays the swarms' runs along the line in `order` (a permutation of the
 /// swarm indices, leftmost first): a feasible assignment is exactly such an ordering.
-std::vector<int> assignment_of_order(const AssignmentProblem& problem, const std::vector<int>& order);
+std::vector<int> assignment_of_order(const AssignmentProblem& problem,
+                                     const std::vector<int>& order);
 /// The swarm order along the line of a feasible assignment (the inverse of assignment_of_order).
 std::vector<int> order_of_assignment(const std::vector<int>& swarm_of_defender);
 

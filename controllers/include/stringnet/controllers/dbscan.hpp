@@ -26,14 +26,14 @@ struct ClusterPoint {
 };
 
 struct DbscanParams {
-  double eps = 1.0;   // ε_nb: neighbourhood radius (a point is its own neighbour)
-  int min_pts = 3;    // m_pts: a core point has at least this many neighbours (itself included)
-  double phi = 0.0;   // φ: velocity weight in the metric
+  double eps = 1.0;  // ε_nb: neighbourhood radius (a point is its own neighbour)
+  int min_pts = 3;   // m_pts: a core point has at least this many neighbours (itself included)
+  double phi = 0.0;  // φ: velocity weight in the metric
 };
 
 struct ClusterResult {
-  std::vector<int> label;   // cluster per point, -1 = noise
-  std::vector<bool> core;   // core point flag
+  std::vector<int> label;  // cluster per point, -1 = noise
+  std::vector<bool> core;  // core point flag
   int num_clusters = 0;
 };
 

@@ -67,17 +67,17 @@ struct DefenderGroup {
   Vec2 r_df, v_df;
   double phi = 0.0, phi_dot = 0.0;
   // Gathering.
-  std::vector<Vec2> gather_slots;       // ξ^g per member
-  std::vector<bool> gather_handoff;     // member switched from bang-bang to the tracking law
+  std::vector<Vec2> gather_slots;    // ξ^g per member
+  std::vector<bool> gather_handoff;  // member switched from bang-bang to the tracking law
   double gather_start = 0.0, gather_deadline = 0.0;  // [s]
   // Enclosing / herding.
-  int enclose_stage = 1;     // 1: semicircle (Open-StringNet), 2: circle (Closed-StringNet)
-  double rho_sn = 0.0;       // ρ_sn,k [m]
-  double phi_e = 0.0;        // θ^{e*}_df,k: φ at the start of enclosing [rad]
-  bool closed = false;       // closing string attached
-  int safe_area = -1;        // ς(k)
-  double herd_start = 0.0;   // [s]
-  Vec2 hold_point;           // where a done group's net holds [m]
+  int enclose_stage = 1;    // 1: semicircle (Open-StringNet), 2: circle (Closed-StringNet)
+  double rho_sn = 0.0;      // ρ_sn,k [m]
+  double phi_e = 0.0;       // θ^{e*}_df,k: φ at the start of enclosing [rad]
+  bool closed = false;      // closing string attached
+  int safe_area = -1;       // ς(k)
+  double herd_start = 0.0;  // [s]
+  Vec2 hold_point;          // where a done group's net holds [m]
   std::vector<PhaseStart> timeline;
 };
 
@@ -116,10 +116,10 @@ class DefenderTeam final : public Controller {
     HerdingParams h;
     double drag = 0.2;
     double dt = 0.01;
-    double u_d = 22.14, v_d = 10.52;   // ū_d, v̄_d
-    double u_a = 7.2, v_a = 6.0;       // ū_a, v̄_a
+    double u_d = 22.14, v_d = 10.52;  // ū_d, v̄_d
+    double u_a = 7.2, v_a = 6.0;      // ū_a, v̄_a
     double rho_d = 0.5;
-    double R_s = 40.0;                 // R̄_s
+    double R_s = 40.0;  // R̄_s
     double attach_distance = 40.0;
     bool strict_attach = false;
     double strict_distance = 38.0, strict_speed = 1.0;
@@ -127,14 +127,14 @@ class DefenderTeam final : public Controller {
     std::vector<DiscArea> safe_areas;
     int num_attackers = 0, num_defenders = 0;
     // Derived.
-    double spacing = 38.0;             // line slot spacing [m]
-    double u_gather = 21.0;            // along-track bound of the gathering bang-bang [m/s²]
-    double u_df = 4.32;                // ū^s1_df = ū^s2_df [m/s²]
-    double v_df = 6.57;                // v̄^s_df [m/s]
-    double k1_df = 0.1, k2_df = 0.7;   // centre gains (seeking)
-    double u_rot = 1.35;               // rotational share of the seeking budget [m/s²]
-    double u_track_seek = 12.15;       // ū1 + ū2 in seeking [m/s²]
-    double u_h = 5.04;                 // ū^h1_df [m/s²]
+    double spacing = 38.0;            // line slot spacing [m]
+    double u_gather = 21.0;           // along-track bound of the gathering bang-bang [m/s²]
+    double u_df = 4.32;               // ū^s1_df = ū^s2_df [m/s²]
+    double v_df = 6.57;               // v̄^s_df [m/s]
+    double k1_df = 0.1, k2_df = 0.7;  // centre gains (seeking)
+    double u_rot = 1.35;              // rotational share of the seeking budget [m/s²]
+    double u_track_seek = 12.15;      // ū1 + ū2 in seeking [m/s²]
+    double u_h = 5.04;                // ū^h1_df [m/s²]
   };
 
   void start_gathering(const Observation& obs);
@@ -175,8 +175,8 @@ class DefenderTeam final : public Controller {
   EventLog events_;
   // Working memory of control(), rewritten each tick before it is read (kept so that a tick does
   // not allocate; clone() copying it changes nothing).
-  std::vector<int> owner_;             // per defender: the id of its group this tick, or -1
-  std::vector<StringLink> allowed_;    // the strings the groups keep this tick, sorted
+  std::vector<int> owner_;           // per defender: the id of its group this tick, or -1
+  std::vector<StringLink> allowed_;  // the strings the groups keep this tick, sorted
 };
 
 }  // namespace stringnet

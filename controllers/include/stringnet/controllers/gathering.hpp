@@ -12,7 +12,8 @@
 //   assignments whose straight paths do not cross (slot_assignment below). This replaces T21's
 //   MIQP with a collision-length penalty and its start-time MILP (papers.md §3.1): crossing-free
 //   straight paths cannot meet at a crossing point, and the bottleneck is the gathering time.
-// - Bisection on γ over [0, Γ − ρ_p] for T_lead(γ) = γ/v̄_a − T_gather(γ) = ΔT [T21 Alg. 1], with the
+// - Bisection on γ over [0, Γ − ρ_p] for T_lead(γ) = γ/v̄_a − T_gather(γ) = ΔT [T21 Alg. 1], with
+// the
 //   update direction of the intent (lead too small → move towards P), not T23 Alg. 1 as printed
 //   (papers.md §3.1, §8.6).
 #include <vector>
@@ -33,7 +34,7 @@ struct SlotAssignment {
   double latest = 0.0;                // max_j T_j(slot) [s]
   double total_distance = 0.0;        // Σ_j ‖ξ_slot − r_j‖ [m]
   bool crossing_free = true;
-  bool exact = false;                 // found by the exhaustive search
+  bool exact = false;  // found by the exhaustive search
 };
 
 /// Assigns n defenders (straight paths from `starts`) to n slots (`goals`), with travel times
@@ -51,30 +52,31 @@ SlotAssignment assign_slots(const std::vector<Vec2>& starts, const std::vector<V
                             const std::vector<std::vector<double>>& time, int exact_limit = 8);
 
 struct GatheringParams {
-  double spacing = 38.0;          // slot spacing = line_spacing·R̄_s [m]
-  double u_max = 20.0;            // ū used for the travel times (the gathering control's along-track bound) [m/s²]
-  double drag = 0.2;              // C_D [1/m]
-  double attacker_speed = 6.0;    // v̄_a [m/s]
-  double margin = 16.0;           // ΔT^g_d [s]
-  double protected_radius = 45.0; // ρ_p [m]
-  double lead_tolerance = 0.05;   // bisection stops when |T_lead − ΔT| is below this [s]
-  int exact_limit = 8;            // exhaustive slot assignment up to this many defenders
+  double spacing = 38.0;  // slot spacing = line_spacing·R̄_s [m]
+  double u_max =
+      20.0;  // ū used for the travel times (the gathering control's along-track bound) [m/s²]
+  double drag = 0.2;               // C_D [1/m]
+  double attacker_speed = 6.0;     // v̄_a [m/s]
+  double margin = 16.0;            // ΔT^g_d [s]
+  double protected_radius = 45.0;  // ρ_p [m]
+  double lead_tolerance = 0.05;    // bisection stops when |T_lead − ΔT| is below this [s]
+  int exact_limit = 8;             // exhaustive slot assignment up to this many defenders
 };
 
 struct GatheringPlan {
-  Vec2 acom;                      // r_ac(0), mean of the attackers' positions [m]
-  Vec2 path_dir;                  // ê: unit vector of the expected path towards P
-  double path_length = 0.0;       // Γ [m]
-  double gamma = 0.0;             // γ*: distance of the gathering centre along the path [m]
-  Vec2 center;                    // r_df = r_ac + γ ê [m]
-  double phi = 0.0;               // formation heading φ = θ + π [rad]
-  std::vector<Vec2> slots;        // ξ_l, l = 0..n−1
+  Vec2 acom;                 // r_ac(0), mean of the attackers' positions [m]
+  Vec2 path_dir;             // ê: unit vector of the expected path towards P
+  double path_length = 0.0;  // Γ [m]
+  double gamma = 0.0;        // γ*: distance of the gathering centre along the path [m]
+  Vec2 center;               // r_df = r_ac + γ ê [m]
+  double phi = 0.0;          // formation heading φ = θ + π [rad]
+  std::vector<Vec2> slots;   // ξ_l, l = 0..n−1
   SlotAssignment assignment;
-  std::vector<double> arrival;    // T_j to its slot [s]
-  double t_gather = 0.0;          // T_gather = max_j T_j [s]
-  double lead = 0.0;              // T_lead = γ/v̄_a − T_gather [s]
-  bool feasible = true;           // T_lead ≥ ΔT could be reached on [0, Γ − ρ_p]
-  int iterations = 0;             // bisection steps
+  std::vector<double> arrival;  // T_j to its slot [s]
+  double t_gather = 0.0;        // T_gather = max_j T_j [s]
+  double lead = 0.0;            // T_lead = γ/v̄_a − T_gather [s]
+  bool feasible = true;         // T_lead ≥ ΔT could be reached on [0, Γ − ρ_p]
+  int iterations = 0;           // bisection steps
 };
 
 /// The plan with the gathering centre at distance gamma along the path (no bisection).

@@ -1,8 +1,9 @@
 #pragma once
 // Straight-line minimum-time motion of the damped double integrator v̇ = u − C_D|v|v, |u| ≤ ū
 // (papers.md §1.1, §3.1 [A21 eq 12]): full acceleration, then full braking (bang-bang).
-//   accelerating v0 → v covers  ln((ū − C_D v0²)/(ū − C_D v²))/(2C_D) in (atanh(v/v̄) − atanh(v0/v̄))/λ0,
-//   braking      v → 0  covers  ln(1 + C_D v²/ū)/(2C_D)               in atan(v/v̄)/λ0,
+//   accelerating v0 → v covers  ln((ū − C_D v0²)/(ū − C_D v²))/(2C_D) in (atanh(v/v̄) −
+//   atanh(v0/v̄))/λ0, braking      v → 0  covers  ln(1 + C_D v²/ū)/(2C_D)               in
+//   atan(v/v̄)/λ0,
 // with v̄ = sqrt(ū/C_D) and λ0 = sqrt(ū C_D). From rest to rest over ρ̄: λ = e^{2C_D ρ̄},
 // v_sw = sqrt((λ−1)ū/((λ+1)C_D)), T = (atanh(v_sw/v̄) + atan(v_sw/v̄))/λ0.
 namespace stringnet {

@@ -132,7 +132,8 @@ inline double LogBarrierPotential::clipped_derivative(double R, double nu) const
   return std::clamp(derivative(R), -nu, nu);
 }
 
-[[gnu::always_inline]] inline Vec2 avoidance_term(Vec2 rel_r, Vec2 rel_v, const AvoidanceBand& band) {
+[[gnu::always_inline]] inline Vec2 avoidance_term(Vec2 rel_r, Vec2 rel_v,
+                                                  const AvoidanceBand& band) {
   const double R = norm(rel_r);
   if (R >= band.R_hi) return {};
   const double s = blend(R, band.R_lo, band.R_hi);

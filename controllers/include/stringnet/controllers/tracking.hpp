@@ -17,15 +17,15 @@
 namespace stringnet {
 
 struct TrackingGains {
-  double k0 = 1.0;       // k0 [T21 eq 17-18]
-  double alpha2 = 0.9;   // α2 ∈ (0, 1) [T21 §V-A]
-  double u1 = 7.5;       // ū1: bound of the position + avoidance channel [m/s²] [code umd1]
-  double u2 = 5.0;       // ū2: bound of the velocity channel [m/s²] [code umd2]
+  double k0 = 1.0;      // k0 [T21 eq 17-18]
+  double alpha2 = 0.9;  // α2 ∈ (0, 1) [T21 §V-A]
+  double u1 = 7.5;      // ū1: bound of the position + avoidance channel [m/s²] [code umd1]
+  double u2 = 5.0;      // ū2: bound of the velocity channel [m/s²] [code umd2]
   // The bounded PD law used far from the slot (T21 eq 19-21) and the blend between the two.
-  double k1 = 1.5;       // position gain of the PD law [1/s²] [code k_DDesr]
-  double k2 = 1.0;       // velocity gain of the PD law [1/s] [code k_DDesv]
-  double near = 2.0;     // ‖r̃‖ below which the finite-time law acts alone [m]
-  double far = 4.0;      // ‖r̃‖ above which the PD law acts alone [m]
+  double k1 = 1.5;    // position gain of the PD law [1/s²] [code k_DDesr]
+  double k2 = 1.0;    // velocity gain of the PD law [1/s] [code k_DDesv]
+  double near = 2.0;  // ‖r̃‖ below which the finite-time law acts alone [m]
+  double far = 4.0;   // ‖r̃‖ above which the PD law acts alone [m]
   double alpha1() const { return alpha2 / (2.0 - alpha2); }  // α1 = α2/(2 − α2) [T21 Thm 3]
 };
 
@@ -43,9 +43,9 @@ Vec2 tracking_surface(Vec2 r_err, Vec2 v_err, double k0, double alpha2);
 Vec2 tracking_feedforward(const Slot& slot, double drag);
 
 /// The law of T21 eq 17-18 (with the feed-forward above) for a defender at (r, v) tracking
-/// `slot`, with the avoidance term u_col added in the position channel. ‖u‖ ≤ u_max always holds: when ‖η̇‖ + ū1 + ū2 would exceed
-/// u_max, ū1 and ū2 are scaled down (and the feed-forward is clipped to u_max in the degenerate
-/// case).
+/// `slot`, with the avoidance term u_col added in the position channel. ‖u‖ ≤ u_max always holds:
+/// when ‖η̇‖ + ū1 + ū2 would exceed u_max, ū1 and ū2 are scaled down (and the feed-forward is
+/// clipped to u_max in the degenerate case).
 Vec2 finite_time_tracking(Vec2 r, Vec2 v, const Slot& slot, Vec2 u_col, const TrackingGains& g,
                           double drag, double u_max);
 
@@ -79,9 +79,9 @@ bool tracking_unsaturated(Vec2 r, Vec2 v, const Slot& slot, const TrackingGains&
 struct FiniteTimeLyapunov {
   double alpha2 = 0.9;
   double k0 = 1.0;
-  double q1 = 0.5;   // 0 < q1 < 1
-  double q2 = 2.0;   // q2 > 1
-  double c = 0.0;    // decay constant (0 when no valid (q1, q2) was found)
+  double q1 = 0.5;  // 0 < q1 < 1
+  double q2 = 2.0;  // q2 > 1
+  double c = 0.0;   // decay constant (0 when no valid (q1, q2) was found)
   bool valid = false;
   double V(Vec2 r_err, Vec2 v_err) const;
   /// T ≤ V(0)^{1−β}/(c(1−β)), β = 2/(3−α2) [T21 Thm 3], for an initial error whose trajectory

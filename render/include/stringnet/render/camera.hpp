@@ -27,8 +27,9 @@ struct CameraParams {
   double min_width_m = 60.0;      // never zoom in further than this [m across]
 };
 
-/// The box the camera wants to show: all agents, the identified swarms' circles, P, and for each group in herding (or done)
-/// the safe area closest to its formation centre [T21 §III-D: herding goes to the closest S].
+/// The box the camera wants to show: all agents, the identified swarms' circles, P, and for each
+/// group in herding (or done) the safe area closest to its formation centre [T21 §III-D: herding
+/// goes to the closest S].
 Box framing_box(const Scenario& scenario, const Snapshot& snapshot);
 
 class Camera {

@@ -12,8 +12,9 @@ struct Rgba {
 
 /// A colour from 0xRRGGBB and an alpha in [0, 255].
 constexpr Rgba rgb(std::uint32_t hex, std::uint8_t alpha = 255) {
-  return {static_cast<std::uint8_t>((hex >> 16) & 0xFF), static_cast<std::uint8_t>((hex >> 8) & 0xFF),
-          static_cast<std::uint8_t>(hex & 0xFF), alpha};
+  return {static_cast<std::uint8_t>((hex >> 16) & 0xFF),
+          static_cast<std::uint8_t>((hex >> 8) & 0xFF), static_cast<std::uint8_t>(hex & 0xFF),
+          alpha};
 }
 
 /// The same colour with its alpha multiplied by `factor` in [0, 1].

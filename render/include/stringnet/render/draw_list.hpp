@@ -90,8 +90,8 @@ struct Primitive {
 /// The mapping from world coordinates to the image: `width_m` metres across `width_px` pixels,
 /// centred on `center`, square pixels.
 struct View {
-  Vec2 center;            // [m]
-  double width_m = 1.0;   // [m] across the image
+  Vec2 center;           // [m]
+  double width_m = 1.0;  // [m] across the image
   int width_px = 1;
   int height_px = 1;
 

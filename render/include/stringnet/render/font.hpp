@@ -16,15 +16,15 @@ std::string default_font_path();
 /// One glyph placed by layout: its box in pixels relative to the pen origin on the baseline
 /// (y down), and its box in the atlas.
 struct PlacedGlyph {
-  int x = 0, y = 0, w = 0, h = 0;     // quad [px], relative to the text origin
-  int atlas_x = 0, atlas_y = 0;       // top-left texel of the glyph in the atlas
+  int x = 0, y = 0, w = 0, h = 0;  // quad [px], relative to the text origin
+  int atlas_x = 0, atlas_y = 0;    // top-left texel of the glyph in the atlas
 };
 
 struct TextLayout {
   std::vector<PlacedGlyph> glyphs;
-  int advance = 0;   // pen advance of the whole line [px]
-  int ascent = 0;    // of the font at this size [px, > 0]
-  int descent = 0;   // [px, > 0]
+  int advance = 0;  // pen advance of the whole line [px]
+  int ascent = 0;   // of the font at this size [px, > 0]
+  int descent = 0;  // [px, > 0]
 };
 
 class Font {

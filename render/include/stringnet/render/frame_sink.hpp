@@ -20,19 +20,19 @@ namespace stringnet::render {
 struct FrameSinkOptions {
   Style style = paper_style();
   CameraParams camera;
-  int samples = 4;              // MSAA
-  PngOptions png;               // level 1, no filter
-  int trail_length = 40;        // positions per agent
+  int samples = 4;        // MSAA
+  PngOptions png;         // level 1, no filter
+  int trail_length = 40;  // positions per agent
   double trail_interval_s = 0.5;
-  std::size_t queue = 4;        // snapshots waiting for the render thread (back-pressure)
+  std::size_t queue = 4;  // snapshots waiting for the render thread (back-pressure)
   int png_threads = 1;
 };
 
 struct FrameStats {
-  int frames = 0;     // frames written
+  int frames = 0;  // frames written
   int width = 0, height = 0;
-  double fps = 0.0;   // frames written per wall second, from the first add() to finish()
-                      // (rendering, encoding and writing included)
+  double fps = 0.0;  // frames written per wall second, from the first add() to finish()
+                     // (rendering, encoding and writing included)
   double wall_s = 0.0;
 };
 

@@ -11,8 +11,8 @@
 namespace stringnet::render {
 
 struct Vertex {
-  float x = 0, y = 0;          // [px], origin top-left, y down
-  float u = -1, v = -1;        // atlas texel coordinates; u < 0: solid colour
+  float x = 0, y = 0;    // [px], origin top-left, y down
+  float u = -1, v = -1;  // atlas texel coordinates; u < 0: solid colour
   std::uint8_t rgba[4] = {0, 0, 0, 0};
 };
 

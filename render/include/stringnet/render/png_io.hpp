@@ -13,9 +13,9 @@ namespace stringnet::render {
 enum class PngFilter { none, sub, up, avg, paeth, adaptive };
 
 struct PngOptions {
-  int compression_level = 1;          // zlib level 0..9
+  int compression_level = 1;  // zlib level 0..9
   PngFilter filter = PngFilter::none;
-  bool rle = false;                   // zlib strategy Z_RLE instead of the default
+  bool rle = false;  // zlib strategy Z_RLE instead of the default
 
   /// libpng's defaults (level 6, adaptive filters), the baseline of the benchmark.
   static PngOptions libpng_defaults() { return {6, PngFilter::adaptive, false}; }
@@ -25,7 +25,8 @@ struct PngOptions {
 std::vector<std::uint8_t> encode_png(const Image& image, const PngOptions& options = {});
 
 /// Writes `image` to `path` via `path` + ".tmp" and a rename. Throws std::runtime_error.
-void write_png(const std::filesystem::path& path, const Image& image, const PngOptions& options = {});
+void write_png(const std::filesystem::path& path, const Image& image,
+               const PngOptions& options = {});
 
 /// Reads an 8-bit RGB or RGBA PNG (grey and palette images are expanded to RGB(A)).
 Image read_png(const std::filesystem::path& path);

@@ -13,18 +13,18 @@ namespace stringnet::render {
 
 struct Style {
   Rgba background = rgb(0xFFFFFF);
-  Rgba defender = rgb(0x1F4FC4);          // blue
+  Rgba defender = rgb(0x1F4FC4);  // blue
   Rgba defender_outline = rgb(0x0B2466);
-  Rgba attacker = rgb(0xD7263D);          // red
+  Rgba attacker = rgb(0xD7263D);  // red
   Rgba attacker_outline = rgb(0x6E0B17);
-  Rgba string_body = rgb(0x2E63D9);       // wide blue stroke ...
-  Rgba string_dash = rgb(0xFFFFFF);       // ... with white dashes on top
-  Rgba protected_fill = rgb(0x9AA5F0);    // periwinkle P
+  Rgba string_body = rgb(0x2E63D9);     // wide blue stroke ...
+  Rgba string_dash = rgb(0xFFFFFF);     // ... with white dashes on top
+  Rgba protected_fill = rgb(0x9AA5F0);  // periwinkle P
   Rgba protected_outline = rgb(0x1C1F3A);
-  Rgba safe_fill = rgb(0xBFE8B4);         // light-green S_m
+  Rgba safe_fill = rgb(0xBFE8B4);  // light-green S_m
   Rgba safe_outline = rgb(0x1E3320);
   Rgba area_label = rgb(0x111111);
-  Rgba swarm_circle = rgb(0xD7263D);      // red dashed connectivity region
+  Rgba swarm_circle = rgb(0xD7263D);  // red dashed connectivity region
   Rgba swarm_label = rgb(0xA31426);
   Rgba trail_defender = rgb(0x1F4FC4, 150);
   Rgba trail_attacker = rgb(0xD7263D, 150);
@@ -35,10 +35,11 @@ struct Style {
   Rgba scale_bar_color = rgb(0x1A1A1A);
   /// Phase colours of T21 Fig. 7's phase bar: gathering cyan, seeking black, enclosing
   /// magenta, herding green (done: grey).
-  Rgba phase_colors[5] = {rgb(0x17BECF), rgb(0x222222), rgb(0xC2188B), rgb(0x2CA02C), rgb(0x888888)};
+  Rgba phase_colors[5] = {rgb(0x17BECF), rgb(0x222222), rgb(0xC2188B), rgb(0x2CA02C),
+                          rgb(0x888888)};
 
   // Sizes in pixels at a 720-pixel-high frame.
-  double agent_min_radius_px = 3.0;   // agents never get smaller than this on screen
+  double agent_min_radius_px = 3.0;  // agents never get smaller than this on screen
   double agent_outline_px = 0.9;
   double string_width_px = 4.5;
   double string_dash_width_px = 1.6;
@@ -46,7 +47,7 @@ struct Style {
   double area_outline_px = 1.6;
   double swarm_width_px = 1.5;
   Dash swarm_dash_pattern{7.0, 5.0};
-  double swarm_margin_m = 1.0;        // the circle is drawn this much outside ρ_ac,k [m]
+  double swarm_margin_m = 1.0;  // the circle is drawn this much outside ρ_ac,k [m]
   double trail_width_px = 1.4;
   double font_px = 14.0;
   double area_label_px = 16.0;
@@ -55,8 +56,8 @@ struct Style {
   bool trails = true;
   bool legend = true;
   bool scale_bar = true;
-  bool hud = true;            // time and per-group phase, top left
-  bool swarm_labels = true;   // "A1", "A2", ... beside each swarm circle
+  bool hud = true;           // time and per-group phase, top left
+  bool swarm_labels = true;  // "A1", "A2", ... beside each swarm circle
 
   Rgba phase_color(Phase p) const { return phase_colors[static_cast<int>(p)]; }
 };

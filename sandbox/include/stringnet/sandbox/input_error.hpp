@@ -10,7 +10,9 @@ class InputError : public std::runtime_error {
  public:
   InputError(const std::string& file, const std::string& field, const std::string& problem)
       : std::runtime_error(file + ": " + (field.empty() ? "" : field + ": ") + problem),
-        file_(file), field_(field), problem_(problem) {}
+        file_(file),
+        field_(field),
+        problem_(problem) {}
   const std::string& file() const { return file_; }
   const std::string& field() const { return field_; }
   const std::string& problem() const { return problem_; }

@@ -14,29 +14,29 @@
 namespace stringnet {
 
 struct RunOptions {
-  std::string out_dir;               // empty: no files written
-  bool render = false;               // write frames (and a video when ffmpeg exists)
-  int width = 1280, height = 720;    // frame size [px], even
-  double fps = 10.0;                 // frames per simulated second
-  bool profile = false;              // print the stage profile to stderr
-  bool quiet = false;                // no progress on stderr
+  std::string out_dir;                    // empty: no files written
+  bool render = false;                    // write frames (and a video when ffmpeg exists)
+  int width = 1280, height = 720;         // frame size [px], even
+  double fps = 10.0;                      // frames per simulated second
+  bool profile = false;                   // print the stage profile to stderr
+  bool quiet = false;                     // no progress on stderr
   std::string controllers = "stringnet";  // "stringnet" or "plain"
-  std::string command_line;          // for the manifest
+  std::string command_line;               // for the manifest
 };
 
 struct RunResult {
   Outcome outcome = Outcome::running;
   RunFigures figures;
-  double t_end = 0.0;        // [s]
+  double t_end = 0.0;  // [s]
   std::int64_t steps = 0;
-  double wall_s = 0.0;       // [s]
-  nlohmann::json summary;    // the summary.json document
+  double wall_s = 0.0;     // [s]
+  nlohmann::json summary;  // the summary.json document
 };
 
 /// Runs a validated scenario to its end. `doc` is the scenario document as loaded (copied to
 /// DIR/scenario.json). Custom controllers may be passed (nullptr: by options.controllers).
-RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc, const RunOptions& options,
-                       std::unique_ptr<Controller> attackers = nullptr,
+RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
+                       const RunOptions& options, std::unique_ptr<Controller> attackers = nullptr,
                        std::unique_ptr<Controller> defenders = nullptr);
 
 /// 64-bit FNV-1a of a text, as 16 hex digits (the scenario hash of the manifest).

@@ -32,21 +32,21 @@ struct StageProfile {
 
 /// Invariants and safety figures measured while running (SPEC "Invariants").
 struct RunFigures {
-  int breached = 0;                 // attackers that entered P
-  int herded = 0;                   // attackers inside a closed net inside a safe area (now)
-  int string_crossings = 0;         // attackers that crossed a string
-  double max_string_length = 0.0;   // longest string chord seen [m]
+  int breached = 0;                       // attackers that entered P
+  int herded = 0;                         // attackers inside a closed net inside a safe area (now)
+  int string_crossings = 0;               // attackers that crossed a string
+  double max_string_length = 0.0;         // longest string chord seen [m]
   double max_speed_ratio_attacker = 0.0;  // max ‖v‖/v̄_a
   double max_speed_ratio_defender = 0.0;  // max ‖v‖/v̄_d
-  double max_u_attacker = 0.0;      // max applied ‖u‖ [m/s²]
+  double max_u_attacker = 0.0;            // max applied ‖u‖ [m/s²]
   double max_u_defender = 0.0;
   // Critical distance ratios [T21 §V, papers.md §1.7]: minimum allowed distance (the contact
   // distance of the two discs) over the smallest distance seen; all below 1 means no contact.
-  double ratio_dd = 0.0;  // Δ_d^d
-  double ratio_da = 0.0;  // Δ_d^a
-  double ratio_aa = 0.0;  // Δ_a^a
-  int nonfinite_states = 0;         // NaN/Inf positions or velocities seen (must stay 0)
-  int attach_rejected = 0;          // attach requests that failed the attach rule
+  double ratio_dd = 0.0;     // Δ_d^d
+  double ratio_da = 0.0;     // Δ_d^a
+  double ratio_aa = 0.0;     // Δ_a^a
+  int nonfinite_states = 0;  // NaN/Inf positions or velocities seen (must stay 0)
+  int attach_rejected = 0;   // attach requests that failed the attach rule
 };
 
 /// A phase change of a defender group, for the summary's phase timeline.
@@ -112,8 +112,8 @@ class Simulation {
   physics::World world_;
   std::unique_ptr<Controller> attackers_;
   std::unique_ptr<Controller> defenders_;
-  DefenderTeam* team_ = nullptr;  // defenders_ when it is a DefenderTeam
-  int first_defender_ = 0;        // World id of defender 0 (attackers come first)
+  DefenderTeam* team_ = nullptr;          // defenders_ when it is a DefenderTeam
+  int first_defender_ = 0;                // World id of defender 0 (attackers come first)
   std::map<StringLink, int> string_ids_;  // attached strings → World string id
   StringCycleCache nets_;                 // the closed nets of the attached strings
   Observation obs_;
@@ -135,6 +135,5 @@ class Simulation {
 /// "plain" (PlainAttackers + HoldDefenders).
 std::pair<std::unique_ptr<Controller>, std::unique_ptr<Controller>> make_controllers(
     const Scenario& scenario, const std::string& name);
-
 
 }  // namespace stringnet

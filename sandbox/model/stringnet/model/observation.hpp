@@ -29,8 +29,8 @@ inline StringLink make_link(int i, int j) { return i < j ? StringLink{i, j} : St
 /// The observation handed to every controller each tick (sensed by the central system around P:
 /// every attacker's position and velocity, the defenders' own states, the attached strings).
 struct Observation {
-  double t = 0.0;   // simulated time [s]
-  double dt = 0.0;  // tick length [s]
+  double t = 0.0;                     // simulated time [s]
+  double dt = 0.0;                    // tick length [s]
   std::vector<AgentState> attackers;  // by attacker id
   std::vector<AgentState> defenders;  // by defender id
   std::vector<StringLink> strings;    // attached strings, sorted
@@ -39,12 +39,15 @@ struct Observation {
 
 /// What the controllers write: accelerations (clamped to ū by the loop) and string requests.
 struct Commands {
-  std::vector<Vec2> u_attackers;       // [m/s²] by attacker id
-  std::vector<Vec2> u_defenders;       // [m/s²] by defender id
-  std::vector<StringLink> attach;      // strings the defenders want attached (the loop applies
-                                       // the attach rule; a request that fails it waits)
-  std::vector<StringLink> cut;         // strings to cut
-  void clear_requests() { attach.clear(); cut.clear(); }
+  std::vector<Vec2> u_attackers;   // [m/s²] by attacker id
+  std::vector<Vec2> u_defenders;   // [m/s²] by defender id
+  std::vector<StringLink> attach;  // strings the defenders want attached (the loop applies
+                                   // the attach rule; a request that fails it waits)
+  std::vector<StringLink> cut;     // strings to cut
+  void clear_requests() {
+    attach.clear();
+    cut.clear();
+  }
 };
 
 }  // namespace stringnet

@@ -33,8 +33,8 @@ struct SplitTrigger {
 /// divide into the parts of `into` (a partition of `swarm`).
 struct SplitPlanEntry {
   SplitTrigger trigger;
-  std::vector<int> swarm;               // attacker ids
-  std::vector<std::vector<int>> into;   // a partition of swarm
+  std::vector<int> swarm;              // attacker ids
+  std::vector<std::vector<int>> into;  // a partition of swarm
 };
 
 /// Attacker team parameters: the demonstration attacker model of papers.md §2.
@@ -46,66 +46,74 @@ struct AttackerParams {
   std::vector<Vec2> positions;    // initial positions [m]; ids are indices
   std::vector<Vec2> velocities;   // initial velocities [m/s] (empty: at rest)
   double position_jitter = 0.0;   // initial positions moved uniformly within this radius [m],
-                                  // drawn from the seed's "spawn" stream (Monte-Carlo sweeps) [ours]
+                                 // drawn from the seed's "spawn" stream (Monte-Carlo sweeps) [ours]
   std::vector<SplitPlanEntry> split_plan;
   // Model gains (controllers/attacker_swarm.hpp and docs/method.md "Attacker model" explain
   // each term). Goal: a velocity loop on the cruise velocity towards P (or a detour waypoint).
-  double goal_gain = 0.4;             // k_g, velocity-loop gain of the goal term [1/s] [ours]
-  double cruise_speed_share = 0.9;    // χ_v: cruise speed v_c = χ_v·v̄_a [ours]
-  double goal_u_share = 0.8;          // χ_g: the goal term is saturated at χ_g·ū_a [code 0.8 ū_a]
+  double goal_gain = 0.4;           // k_g, velocity-loop gain of the goal term [1/s] [ours]
+  double cruise_speed_share = 0.9;  // χ_v: cruise speed v_c = χ_v·v̄_a [ours]
+  double goal_u_share = 0.8;  // χ_g: the goal term is saturated at χ_g·ū_a [code 0.8 ū_a]
   // Flocking within a sub-swarm: the T21 pairwise term on W [T21 eq (7)-(8)].
-  double separation_distance = 10.0;  // R̆_a, nominal spacing (minimum of W) [m] [ours; code RA0 ≈ 10]
-  double attacker_min_distance = 3.0; // R_lo∞ of W between attackers [m] [ours; code R_m_AA ≈ 6]
-  double neighbour_range = 20.0;      // attackers interact below this distance [m] [code R_u_AA ≈ 22.5]
-  double neighbour_band = 5.0;        // σ blends the pairwise term over the last metres of a range [m] [code 3.5]
-  double separation_gain = 3.0;       // μ_a [m²/s²] [ours]
-  double alignment_gain = 0.3;        // ζ_a, velocity alignment with the own flock group [1/s] [ours]
-  double cohesion_gain = 0.05;        // k_c, pull towards own sub-swarm centre [1/s²] [ours]
-  double cohesion_max = 2.0;          // ū_coh, bound of the cohesion term [m/s²] [ours]
-  double split_gap = 20.0;            // attackers of different sub-swarms repel below this [m] [ours; > ε_nb ≈ 13.3]
-  // Defenders and strings: σ-blended T21 barrier with damping of the closing speed [C19 eq (10)-(11)].
-  double defender_repulsion_range = 60.0;  // R̄_a^d: repulsion from sensed defenders below this [m] [code R_bar_AD ≈ 61]
-  double defender_min_distance = 8.4;      // R_lo∞ of W against defenders [m] [code R_m_AD ≈ 8.37]
-  double defender_repulsion_gain = 6.0;    // μ_d [m²/s²] [ours]
-  double defender_damping = 0.5;           // ζ_d, gain on the closing speed [1/s] [code k_ADv = 0.5]
-  double string_repulsion_range = 30.0;    // repulsion from the projection on sensed strings [m] [ours]
-  double string_min_distance = 3.0;        // R_lo∞ of W against strings [m] [ours]
-  double string_repulsion_gain = 6.0;      // μ_s [m²/s²] [ours]
-  double string_damping = 0.5;             // ζ_s [1/s] [code k_ADv = 0.5]
-  double repulsion_band = 10.0;            // width of the σ band of defender/string repulsion [m] [ours; code 5]
-  double net_damping = 0.5;                // k_n: inside a closed net, v → v_net at this rate [1/s] [ours]
+  double separation_distance =
+      10.0;  // R̆_a, nominal spacing (minimum of W) [m] [ours; code RA0 ≈ 10]
+  double attacker_min_distance = 3.0;  // R_lo∞ of W between attackers [m] [ours; code R_m_AA ≈ 6]
+  double neighbour_range = 20.0;  // attackers interact below this distance [m] [code R_u_AA ≈ 22.5]
+  double neighbour_band =
+      5.0;  // σ blends the pairwise term over the last metres of a range [m] [code 3.5]
+  double separation_gain = 3.0;  // μ_a [m²/s²] [ours]
+  double alignment_gain = 0.3;   // ζ_a, velocity alignment with the own flock group [1/s] [ours]
+  double cohesion_gain = 0.05;   // k_c, pull towards own sub-swarm centre [1/s²] [ours]
+  double cohesion_max = 2.0;     // ū_coh, bound of the cohesion term [m/s²] [ours]
+  double split_gap =
+      20.0;  // attackers of different sub-swarms repel below this [m] [ours; > ε_nb ≈ 13.3]
+  // Defenders and strings: σ-blended T21 barrier with damping of the closing speed [C19 eq
+  // (10)-(11)].
+  double defender_repulsion_range =
+      60.0;  // R̄_a^d: repulsion from sensed defenders below this [m] [code R_bar_AD ≈ 61]
+  double defender_min_distance = 8.4;  // R_lo∞ of W against defenders [m] [code R_m_AD ≈ 8.37]
+  double defender_repulsion_gain = 6.0;  // μ_d [m²/s²] [ours]
+  double defender_damping = 0.5;         // ζ_d, gain on the closing speed [1/s] [code k_ADv = 0.5]
+  double string_repulsion_range =
+      30.0;                            // repulsion from the projection on sensed strings [m] [ours]
+  double string_min_distance = 3.0;    // R_lo∞ of W against strings [m] [ours]
+  double string_repulsion_gain = 6.0;  // μ_s [m²/s²] [ours]
+  double string_damping = 0.5;         // ζ_s [1/s] [code k_ADv = 0.5]
+  double repulsion_band =
+      10.0;                  // width of the σ band of defender/string repulsion [m] [ours; code 5]
+  double net_damping = 0.5;  // k_n: inside a closed net, v → v_net at this rate [1/s] [ours]
   // Splitting (ours; papers.md §2.5).
-  double split_lateral_offset = 150.0;     // how far beyond the defenders on its side a split part aims [m] [ours]
+  double split_lateral_offset =
+      150.0;  // how far beyond the defenders on its side a split part aims [m] [ours]
 };
 
 /// Defender team parameters.
 struct DefenderParams {
-  double radius = 0.5;          // ρ_d [m] [T21 §V-A]
-  double mass = 1.0;            // [kg] [ours]
-  double u_max = 22.14;         // ū_d [m/s²] (v̄_d ≈ 10.52 m/s) [code umd]
-  std::vector<Vec2> positions;  // initial positions [m]; ids are indices
-  std::vector<Vec2> velocities; // initial velocities [m/s] (empty: at rest)
-  double position_jitter = 0.0; // as AttackerParams::position_jitter [m] [ours]
+  double radius = 0.5;           // ρ_d [m] [T21 §V-A]
+  double mass = 1.0;             // [kg] [ours]
+  double u_max = 22.14;          // ū_d [m/s²] (v̄_d ≈ 10.52 m/s) [code umd]
+  std::vector<Vec2> positions;   // initial positions [m]; ids are indices
+  std::vector<Vec2> velocities;  // initial velocities [m/s] (empty: at rest)
+  double position_jitter = 0.0;  // as AttackerParams::position_jitter [m] [ours]
 };
 
 enum class BarrierModel { ideal, rope };
 
 /// String-barrier parameters (SPEC "The physical model").
 struct StringParams {
-  double max_length = 40.0;       // R̄_s [m]
+  double max_length = 40.0;  // R̄_s [m]
   BarrierModel model = BarrierModel::ideal;
   double attach_distance = -1.0;  // attach when ‖r_j − r_j'‖ ≤ this; < 0 means R̄_s [code]
-  bool strict_attach = false;     // paper rule: ‖Δr‖ ≤ R̲_s and ‖Δv‖ ≤ ε [T21 §III]
+  bool strict_attach = false;  // paper rule: ‖Δr‖ ≤ R̲_s and ‖Δv‖ ≤ ε [T21 §III]
   double strict_attach_distance = 0.0;  // R̲_s [m]; 0 means 0.95 R̄_s
   double strict_attach_speed = 1.0;     // ε [m/s]
-  double thickness = 0.1;         // radius of the collision segment [m] [ours]
+  double thickness = 0.1;               // radius of the collision segment [m] [ours]
   // rope model only
-  int rope_links = 20;            // links per string
-  double rope_link_mass = 0.05;   // [kg] per link
-  double rope_slack = 1.0;        // rope length / R̄_s (1: taut at R̄_s)
-  double rope_damping = 0.5;      // linear and angular damping of the links [1/s] [ours: the
-                                  // paper run keeps ‖v‖ ≤ v̄ with 0.5; undamped links whip
-                                  // agents to 1.22 v̄, 2 and more drag the nets (docs/method.md)]
+  int rope_links = 20;           // links per string
+  double rope_link_mass = 0.05;  // [kg] per link
+  double rope_slack = 1.0;       // rope length / R̄_s (1: taut at R̄_s)
+  double rope_damping = 0.5;     // linear and angular damping of the links [1/s] [ours: the
+                                 // paper run keeps ‖v‖ ≤ v̄ with 0.5; undamped links whip
+                                 // agents to 1.22 v̄, 2 and more drag the nets (docs/method.md)]
 };
 
 enum class AssignmentSolverKind { exact, milp, hierarchical };
@@ -113,18 +121,19 @@ enum class AssignmentSolverKind { exact, milp, hierarchical };
 /// Defender (herding) parameters: the four phases and the multi-swarm layer.
 struct HerdingParams {
   AssignmentSolverKind assignment = AssignmentSolverKind::exact;
-  int leaf_swarms = 4;                 // N̲_ac, leaf size of the hierarchical solver [ours]
-  double assignment_budget_s = 1.0;    // time budget per assignment solve [s]
-  double dbscan_phi = 0.1;             // φ in M = diag(1,1,φ,φ) [ours; C20 gives φ < 1 only]
-  int dbscan_min_pts = 3;              // m_pts [C20 §IV-A]
-  double sensing_radius = 1e9;         // ϱ_d: the central sensing zone around P [m] [ours: all sensed]
-  double gather_trigger_radius = 1e9;  // ϱ_d^a: gathering starts when an attacker is this close to P [m]
-  double gather_margin = 16.0;         // ΔT^g_d, lead of the defenders over the attackers [s] [code ΔT_s]
-  double line_spacing = 0.95;          // line slot spacing / R̄_s [ours; T23 R̂ ≤ R̄_sb]
-  double alpha2 = 0.9;                 // α2; α1 = α2/(2−α2) [T21 §V-A]
-  double k0 = -1.0;                    // tracking gain; < 0: C_D v̄_d²/(v̄_d − η̄)^α2 [T21 Thm 3]
-  double u_pos_share = 0.6;            // ū^s1_d / (ū^s1_d + ū^s2_d) [code 7.5 : 5]
-  double b_d = 4.0;                    // b_d, closing tolerance of the net [m] [ours; code uses 15]
+  int leaf_swarms = 4;               // N̲_ac, leaf size of the hierarchical solver [ours]
+  double assignment_budget_s = 1.0;  // time budget per assignment solve [s]
+  double dbscan_phi = 0.1;           // φ in M = diag(1,1,φ,φ) [ours; C20 gives φ < 1 only]
+  int dbscan_min_pts = 3;            // m_pts [C20 §IV-A]
+  double sensing_radius = 1e9;  // ϱ_d: the central sensing zone around P [m] [ours: all sensed]
+  double gather_trigger_radius =
+      1e9;                      // ϱ_d^a: gathering starts when an attacker is this close to P [m]
+  double gather_margin = 16.0;  // ΔT^g_d, lead of the defenders over the attackers [s] [code ΔT_s]
+  double line_spacing = 0.95;   // line slot spacing / R̄_s [ours; T23 R̂ ≤ R̄_sb]
+  double alpha2 = 0.9;          // α2; α1 = α2/(2−α2) [T21 §V-A]
+  double k0 = -1.0;             // tracking gain; < 0: C_D v̄_d²/(v̄_d − η̄)^α2 [T21 Thm 3]
+  double u_pos_share = 0.6;     // ū^s1_d / (ū^s1_d + ū^s2_d) [code 7.5 : 5]
+  double b_d = 4.0;             // b_d, closing tolerance of the net [m] [ours; code uses 15]
   double seek_distance = -1.0;         // E^s_trans; < 0: 2 ρ_sn [code]
   double seek_heading = 0.35;          // E^s_rot [rad] [ours]
   double centre_u_share = 0.6;         // ū^s_df = share·ū_a per channel [code 0.6 ū_a]
@@ -133,18 +142,24 @@ struct HerdingParams {
   double avoid_distance = 6.0;         // defender–defender avoidance starts below this [m]
   double group_avoid_distance = 25.0;  // other groups' nets are avoided below this [m]
   // Herding controller details (controllers/defender_team.hpp; docs/method.md "Parameters").
-  double gather_tolerance = 1.0;       // gathering ends when every defender is this close to its slot [m] [ours; code 1e-3 m]
-  double gather_u_share = 0.95;        // ū_g = share·ū_d, along-track bound of the gathering bang-bang; the rest corrects sideways [ours; code plans with 0.8 ū_d]
-  double centre_k1 = -1.0;             // k1 of the seeking centre [T21 eq 14]; < 0: k2²/4 (critical damping) [ours]
-  double centre_k2 = -1.0;             // k2 of the seeking centre; < 0: ū^s1_df/v̄_a (closing speed v̄_a while saturated) [ours]
-  double heading_omega = 0.5;          // bandwidth of the heading loop towards the swarm [rad/s] [ours]
-  double slot_speed_share = 0.9;       // η̄ ≤ share·v̄_d: bound on the seeking line's slot speeds [ours]
-  double herd_k1 = 0.02;               // k1 of the herding centre towards S [T21 eq 23] [code k_DFphir]
-  double herd_k2 = 0.2;                // damping of the herding centre near S [ours; code 0.1 within 3ρ_sn]
-  double herd_ramp = 20.0;             // the herding centre's bound ramps up over this time [s] [code]
-  double pd_k1 = 1.5;                  // position gain of the bounded PD law used far from the slot [T21 eq 19-21] [code k_DDesr]
-  double pd_k2 = 1.0;                  // its velocity gain [code k_DDesv]
-  double ft_radius = 2.0;              // the finite-time law acts alone within this slot error, the PD law beyond twice it [m] [ours]
+  double gather_tolerance =
+      1.0;  // gathering ends when every defender is this close to its slot [m] [ours; code 1e-3 m]
+  double gather_u_share = 0.95;  // ū_g = share·ū_d, along-track bound of the gathering bang-bang;
+                                 // the rest corrects sideways [ours; code plans with 0.8 ū_d]
+  double centre_k1 =
+      -1.0;  // k1 of the seeking centre [T21 eq 14]; < 0: k2²/4 (critical damping) [ours]
+  double centre_k2 = -1.0;  // k2 of the seeking centre; < 0: ū^s1_df/v̄_a (closing speed v̄_a while
+                            // saturated) [ours]
+  double heading_omega = 0.5;  // bandwidth of the heading loop towards the swarm [rad/s] [ours]
+  double slot_speed_share = 0.9;  // η̄ ≤ share·v̄_d: bound on the seeking line's slot speeds [ours]
+  double herd_k1 = 0.02;          // k1 of the herding centre towards S [T21 eq 23] [code k_DFphir]
+  double herd_k2 = 0.2;     // damping of the herding centre near S [ours; code 0.1 within 3ρ_sn]
+  double herd_ramp = 20.0;  // the herding centre's bound ramps up over this time [s] [code]
+  double pd_k1 = 1.5;  // position gain of the bounded PD law used far from the slot [T21 eq 19-21]
+                       // [code k_DDesr]
+  double pd_k2 = 1.0;  // its velocity gain [code k_DDesv]
+  double ft_radius = 2.0;  // the finite-time law acts alone within this slot error, the PD law
+                           // beyond twice it [m] [ours]
 };
 
 /// Rendering defaults (overridable on the command line).
@@ -154,8 +169,8 @@ struct RenderParams {
   int height = 720;
   double fps = 10.0;  // frames per simulated second
   bool fixed_view = false;
-  Vec2 view_center;           // fixed view centre [m]
-  double view_width = 3400.0; // fixed view width [m]
+  Vec2 view_center;            // fixed view centre [m]
+  double view_width = 3400.0;  // fixed view width [m]
 };
 
 /// The whole immutable scenario.
@@ -168,10 +183,10 @@ struct Scenario {
   double t_max = 600.0;  // time.t_max [s]
   int log_every = 50;    // time.log_every [steps]
 
-  double drag = 0.2;           // world.drag, C_D [1/m] [T21 §V-A]
-  int velocity_iterations = 8; // Box2D solver iterations [Box2D default]
+  double drag = 0.2;            // world.drag, C_D [1/m] [T21 §V-A]
+  int velocity_iterations = 8;  // Box2D solver iterations [Box2D default]
   int position_iterations = 3;
-  int substeps = 1;            // physics substeps per tick (rope barriers want more)
+  int substeps = 1;  // physics substeps per tick (rope barriers want more)
 
   DiscArea protected_area;           // P
   std::vector<DiscArea> safe_areas;  // S_m

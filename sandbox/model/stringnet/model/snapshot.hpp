@@ -12,8 +12,8 @@ namespace stringnet {
 struct AgentSnapshot {
   int id = 0;
   Team team = Team::attacker;
-  Vec2 r, v, u;      // position [m], velocity [m/s], applied control [m/s²]
-  int group = -1;    // defenders: group id; attackers: identified swarm id (-1: none)
+  Vec2 r, v, u;                    // position [m], velocity [m/s], applied control [m/s²]
+  int group = -1;                  // defenders: group id; attackers: identified swarm id (-1: none)
   Phase phase = Phase::gathering;  // defenders: own group's phase; attackers: phase of the
                                    // group assigned to their swarm (gathering when none)
 };
