@@ -23,7 +23,7 @@ function(stringnet_add_test name)
 endfunction()
 
 if(STRINGNET_TESTS)
-  foreach(area physics controllers render sandbox)
+  foreach(area physics controllers render sandbox install)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
       add_subdirectory(${area})
     endif()

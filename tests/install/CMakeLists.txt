@@ -1,0 +1,9 @@
+# The installed package: `cmake --install` into a temporary prefix, then a consumer project
+# outside the tree built against it (find_package and pkg-config) and run.
+add_test(NAME install.consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work
+          -DSCENARIO=${PROJECT_SOURCE_DIR}/assets/scenarios/reference_8v6.json
+          -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(install.consumer PROPERTIES LABELS "install;slow" TIMEOUT 600)
