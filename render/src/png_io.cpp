@@ -133,12 +133,10 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngO
   }
 }
 
-Image read_png(const std::filesystem::path& path) {
-  png_image img;
-  std::memset(&img, 0, sizeof img);
-  img.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&img, path.c_str()))
-    throw std::runtime_error("png: cannot read " + path.string() + ": " + img.message);
+namespace {
+
+/// Decodes a PNG whose header `img` has read; `what` names the source in messages.
+Image finish_read(png_image& img, const std::string& what) {
   const bool alpha = (img.format & PNG_FORMAT_FLAG_ALPHA) != 0;
   img.format = alpha ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB;
   Image out(static_cast<int>(img.width), static_cast<int>(img.height), alpha ? 4 : 3);
@@ -146,9 +144,29 @@ Image read_png(const std::filesystem::path& path) {
                              static_cast<png_int_32>(out.stride()), nullptr)) {
     const std::string msg = img.message;
     png_image_free(&img);
-    throw std::runtime_error("png: cannot decode " + path.string() + ": " + msg);
+    throw std::runtime_error("png: cannot decode " + what + ": " + msg);
   }
   return out;
+}
+
+}  // namespace
+
+Image read_png(const std::filesystem::path& path) {
+  png_image img;
+  std::memset(&img, 0, sizeof img);
+  img.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&img, path.c_str()))
+    throw std::runtime_error("png: cannot read " + path.string() + ": " + img.message);
+  return finish_read(img, path.string());
+}
+
+Image decode_png(const std::uint8_t* data, std::size_t size) {
+  png_image img;
+  std::memset(&img, 0, sizeof img);
+  img.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_memory(&img, data, size))
+    throw std::runtime_error(std::string("png: cannot read: ") + img.message);
+  return finish_read(img, "the image");
 }
 
 }  // namespace stringnet::render

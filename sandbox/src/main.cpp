@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   stringnet::cli::register_assign(app, status);
   stringnet::cli::register_sweep(app, status);
   stringnet::cli::register_render(app, status);
+  stringnet::cli::register_compare(app, status);
+  stringnet::cli::register_doctor(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

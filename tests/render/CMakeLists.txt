@@ -4,6 +4,7 @@
 stringnet_add_test(test_render_draw_list SOURCES test_draw_list.cpp LIBS stringnet::render LABELS render)
 stringnet_add_test(test_render_png SOURCES test_png.cpp LIBS stringnet::render LABELS render)
 stringnet_add_test(test_render_raster SOURCES test_raster.cpp LIBS stringnet::render LABELS render)
+stringnet_add_test(test_render_compare SOURCES test_compare.cpp LIBS stringnet::render LABELS render)
 stringnet_add_test(test_render_golden SOURCES test_golden.cpp LIBS stringnet::render LABELS render golden)
 stringnet_add_test(test_render_cmd SOURCES test_cmd_render.cpp LIBS stringnet::sandbox LABELS render)
 stringnet_add_test(test_render_golden_paper SOURCES test_golden_paper.cpp LIBS stringnet::sandbox

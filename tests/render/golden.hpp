@@ -1,9 +1,10 @@
 #pragma once
-// Golden-frame comparison shared by the visual regression tests. A pixel differs when a channel
-// is off by more than kPixelTolerance; a frame fails when more than kShareTolerance of its pixels
-// differ. On failure the actual frame and a diff image are written to the build directory and
-// named in the message. STRINGNET_UPDATE_GOLDEN=1 rewrites the goldens instead (the test then
-// passes with a note).
+// Golden-frame comparison shared by the visual regression tests, with the comparison of
+// `stringnet compare` (render/image_compare.hpp) and its default tolerance: a pixel differs when a
+// channel is off by more than 24, a frame fails when more than 0.5 % of its pixels differ. On
+// failure the actual frame and a diff image are written to the build directory and named in the
+// message. STRINGNET_UPDATE_GOLDEN=1 rewrites the goldens instead (the test then passes with a
+// note).
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -11,42 +12,13 @@
 #include <iostream>
 #include <string>
 
+#include "stringnet/render/image_compare.hpp"
 #include "stringnet/render/png_io.hpp"
 
 namespace golden {
 
 using stringnet::render::Image;
 namespace fs = std::filesystem;
-
-constexpr int kPixelTolerance = 24;        // per channel, 0..255
-constexpr double kShareTolerance = 0.005;  // share of differing pixels
-
-struct Comparison {
-  long differing = 0;
-  int max_delta = 0;
-  Image diff;  // differing pixels red on a faded copy of the golden
-};
-
-inline Comparison compare(const Image& golden, const Image& actual) {
-  Comparison c;
-  c.diff = Image(golden.width, golden.height, 3);
-  for (int y = 0; y < golden.height; ++y)
-    for (int x = 0; x < golden.width; ++x) {
-      const std::uint8_t* g = golden.at(x, y);
-      const std::uint8_t* a = actual.at(x, y);
-      int d = 0;
-      for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(g[k]) - int(a[k])));
-      c.max_delta = std::max(c.max_delta, d);
-      std::uint8_t* o = c.diff.row(y) + 3 * x;
-      if (d > kPixelTolerance) {
-        ++c.differing;
-        o[0] = 255, o[1] = 0, o[2] = 0;
-      } else {
-        for (int k = 0; k < 3; ++k) o[k] = static_cast<std::uint8_t>(191 + g[k] / 4);
-      }
-    }
-  return c;
-}
 
 inline bool updating() {
   const char* e = std::getenv("STRINGNET_UPDATE_GOLDEN");
@@ -70,19 +42,20 @@ inline void check(const std::string& name, const Image& actual) {
   const Image golden = read_png(golden_path);
   REQUIRE(golden.width == actual.width);
   REQUIRE(golden.height == actual.height);
-  const Comparison c = compare(golden, actual);
-  const double share = static_cast<double>(c.differing) / (actual.width * actual.height);
-  if (share > kShareTolerance) {
+  const ImageTolerance tolerance;
+  const ImageComparison c = compare_images(golden, actual, tolerance, true);
+  const double share = c.differing_share();
+  if (!c.within(tolerance)) {
     fs::create_directories(out_dir);
     const fs::path a = out_dir / (name + ".actual.png"), d = out_dir / (name + ".diff.png");
     write_png(a, actual);
     write_png(d, c.diff);
     FAIL(name << ": " << c.differing << " pixels (" << 100.0 * share << "%) differ by more than "
-              << kPixelTolerance << " (max " << c.max_delta << "); actual frame " << a.string()
+              << tolerance.channel << " (max " << c.max_delta << "); actual frame " << a.string()
               << ", diff " << d.string() << ", golden " << golden_path.string()
               << " (STRINGNET_UPDATE_GOLDEN=1 rewrites the goldens)");
   }
-  CHECK(share <= kShareTolerance);
+  CHECK(c.within(tolerance));
 }
 
 }  // namespace golden

@@ -7,7 +7,7 @@ set(SCENARIOS ${PROJECT_SOURCE_DIR}/assets/scenarios)
 set(RUNS ${PROJECT_BINARY_DIR}/test-runs)
 
 stringnet_add_test(test_sandbox
-  SOURCES test_cli.cpp test_simulation.cpp test_min_time_box2d.cpp
+  SOURCES test_cli.cpp test_cli_tools.cpp test_simulation.cpp test_min_time_box2d.cpp
   LIBS stringnet::sandbox
   LABELS sandbox)
 target_compile_definitions(test_sandbox PRIVATE STRINGNET_EXE="$<TARGET_FILE:stringnet>"

@@ -2,6 +2,7 @@
 // PNG files with libpng, tuned for flat 2-D frames: zlib level 1 and no row filter by default
 // (measured on real frames, docs/benchmarks.md "Rendering"; performance-notes §4.2).
 // Files are written under a temporary name and renamed, so a killed run never leaves half a PNG.
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <vector>
@@ -30,5 +31,8 @@ void write_png(const std::filesystem::path& path, const Image& image,
 
 /// Reads an 8-bit RGB or RGBA PNG (grey and palette images are expanded to RGB(A)).
 Image read_png(const std::filesystem::path& path);
+
+/// Decodes a PNG held in memory (as read_png). Throws std::runtime_error.
+Image decode_png(const std::uint8_t* data, std::size_t size);
 
 }  // namespace stringnet::render

@@ -16,5 +16,7 @@ void register_cluster(CLI::App& app, int& status);
 void register_assign(CLI::App& app, int& status);
 void register_sweep(CLI::App& app, int& status);
 void register_render(CLI::App& app, int& status);
+void register_compare(CLI::App& app, int& status);
+void register_doctor(CLI::App& app, int& status);
 
 }  // namespace stringnet::cli
