@@ -1,6 +1,7 @@
 # `cmake --install BUILD [--prefix P]`: the static libraries, the public headers, the CLI, the
-# CMake package (lib/cmake/stringnet: find_package(stringnet CONFIG)), stringnet.pc and the
-# scenarios (share/stringnet). Included last by the top-level CMakeLists.txt.
+# CMake package (lib/cmake/stringnet: find_package(stringnet CONFIG)), stringnet.pc, and in
+# share/stringnet the scenarios, the sample inputs and the plot script. Included by the
+# top-level CMakeLists.txt after the libraries.
 include(CMakePackageConfigHelpers)
 
 set(STRINGNET_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/stringnet)
@@ -40,5 +41,7 @@ endif()
 configure_file(${CMAKE_CURRENT_LIST_DIR}/stringnet.pc.in ${PROJECT_BINARY_DIR}/stringnet.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/stringnet.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/scenarios
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/scenarios ${PROJECT_SOURCE_DIR}/assets/inputs
         DESTINATION ${CMAKE_INSTALL_DATADIR}/stringnet)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/stringnet)  # found by `stringnet plot` (program.hpp)

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   stringnet::cli::register_render(app, status);
   stringnet::cli::register_compare(app, status);
   stringnet::cli::register_doctor(app, status);
+  stringnet::cli::register_plot(app, status);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

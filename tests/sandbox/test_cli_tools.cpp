@@ -136,3 +136,51 @@ TEST_CASE("doctor: one line per check, exit 1 and the Debian package when one is
   CHECK(broken.output.find("apt-get install ffmpeg") != std::string::npos);
   CHECK(broken.output.find("MISSING  output folder") != std::string::npos);
 }
+
+TEST_CASE("plot writes five PNG plots that are not blank; bad input is exit 2", "[cli][plot]") {
+  const fs::path root = fresh("plot");
+  const fs::path run = root / "run";
+  const CliResult r =
+      run_cli("run " + std::string(STRINGNET_SOURCE_DIR) +
+              "/assets/scenarios/reference_8v6.json --t-max 60 --quiet --out " + run.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  // The CLI runs Debian's /usr/bin/python3 whatever python3 comes first on PATH.
+  const CliResult p = run_cli("plot " + run.string() + " --out " + (root / "plots").string());
+  INFO(p.output);
+  REQUIRE(p.status == 0);
+  for (const char* name :
+       {"distance_to_p", "string_lengths", "min_distances", "phases", "trajectories"}) {
+    INFO(name);
+    const Image img = stringnet::render::read_png(root / "plots" / (std::string(name) + ".png"));
+    REQUIRE(img.width >= 600);
+    REQUIRE(img.height >= 150);
+    // Not blank: the grey levels vary (a white page has variance 0) and some pixels are dark
+    // (axes, text) and some coloured (the data).
+    double sum = 0, sum2 = 0;
+    long dark = 0, coloured = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        const std::uint8_t* px = img.at(x, y);
+        const double g = (px[0] + px[1] + px[2]) / 3.0;
+        sum += g;
+        sum2 += g * g;
+        dark += g < 64;
+        coloured += std::max({px[0], px[1], px[2]}) - std::min({px[0], px[1], px[2]}) > 60;
+      }
+    const double n = double(img.width) * img.height;
+    CHECK(sum2 / n - (sum / n) * (sum / n) > 100.0);
+    CHECK(dark > 500);
+    CHECK(coloured > 500);
+  }
+  const CliResult missing = run_cli("plot " + (root / "none").string());
+  CHECK(missing.status == 2);
+  CHECK(missing.output.find("none: is not a folder") != std::string::npos);
+  {
+    std::ofstream bad(run / "trajectory.csv", std::ios::app);
+    bad << "1.0,0,attacker,0,0\n";
+  }
+  const CliResult malformed = run_cli("plot " + run.string() + " --out " + (root / "p2").string());
+  CHECK(malformed.status == 2);
+  CHECK(malformed.output.find("trajectory.csv: line") != std::string::npos);
+}

@@ -18,5 +18,6 @@ void register_sweep(CLI::App& app, int& status);
 void register_render(CLI::App& app, int& status);
 void register_compare(CLI::App& app, int& status);
 void register_doctor(CLI::App& app, int& status);
+void register_plot(CLI::App& app, int& status);
 
 }  // namespace stringnet::cli
