@@ -55,15 +55,23 @@ Box framing_box(const Scenario& scenario, const Snapshot& snapshot) {
   return box;
 }
 
-Camera::Camera(int width_px, int height_px, CameraParams params) : params_(params) {
+Box groups_box(const Scenario& scenario, const Snapshot& snapshot) {
+  Box box;
+  for (const AgentSnapshot& a : snapshot.agents)
+    if (a.team == Team::defender && a.group >= 0) box.add(a.r);
+  for (const SwarmSnapshot& w : snapshot.swarms) box.add(DiscArea{w.center, w.radius});
+  return box.empty() ? framing_box(scenario, snapshot) : box;
+}
+
+Camera::Camera(int width_px, int height_px, CameraParams params, ViewMode mode)
+    : params_(params), mode_(mode) {
   view_.width_px = width_px;
   view_.height_px = height_px;
   view_.width_m = params_.min_width_m;
 }
 
 Camera Camera::fixed(int width_px, int height_px, Vec2 center, double width_m) {
-  Camera c(width_px, height_px);
-  c.fixed_ = true;
+  Camera c(width_px, height_px, {}, ViewMode::fixed);
   c.has_view_ = true;
   c.view_.center = center;
   c.view_.width_m = width_m;
@@ -72,23 +80,27 @@ Camera Camera::fixed(int width_px, int height_px, Vec2 center, double width_m) {
 
 Camera Camera::from_render_params(const RenderParams& render, int width_px, int height_px,
                                   CameraParams params) {
-  if (render.fixed_view) return fixed(width_px, height_px, render.view_center, render.view_width);
-  return Camera(width_px, height_px, params);
+  if (render.view == ViewMode::fixed)
+    return fixed(width_px, height_px, render.view_center, render.view_width);
+  return Camera(width_px, height_px, params, render.view);
 }
 
 View Camera::target_view(const Box& box) const {
   View v = view_;
-  const double aspect = static_cast<double>(view_.width_px) / view_.height_px;
+  // The groups view fits the box below the insets' band and centres it there.
+  const double band = mode_ == ViewMode::groups ? params_.inset_band : 0.0;
+  const double aspect = static_cast<double>(view_.width_px) / (view_.height_px * (1.0 - band));
   const Vec2 size = box.size();
   const double w = std::max(size.x, size.y * aspect) * (1.0 + 2.0 * params_.margin);
-  v.center = box.center();
   v.width_m = std::max(w, params_.min_width_m);
+  v.center = box.center() + Vec2{0.0, 0.5 * band * v.height_m()};
   return v;
 }
 
 void Camera::update(const Scenario& scenario, const Snapshot& snapshot) {
-  if (fixed_) return;
-  const Box box = framing_box(scenario, snapshot);
+  if (mode_ == ViewMode::fixed) return;
+  const bool groups = mode_ == ViewMode::groups;
+  const Box box = groups ? groups_box(scenario, snapshot) : framing_box(scenario, snapshot);
   if (box.empty()) return;
   const View target = target_view(box);
   if (!has_view_ || snapshot.t < last_t_) {
@@ -99,11 +111,12 @@ void Camera::update(const Scenario& scenario, const Snapshot& snapshot) {
     const double k = 1.0 - std::exp(-(snapshot.t - last_t_) / params_.smoothing_time_s);
     view_.center += (target.center - view_.center) * k;
     view_.width_m *= std::exp(k * std::log(target.width_m / view_.width_m));
-    // The lag must never hide an agent: when the smoothed view misses one (with a quarter of
-    // the margin), it grows at once to the union of view and agents. Areas (a safe area that
-    // becomes relevant when herding starts) come in smoothly.
-    Box agents;
-    for (const AgentSnapshot& a : snapshot.agents) agents.add(a.r);
+    // The lag must never hide an agent (in the groups view: the groups' box): when the smoothed
+    // view misses one (with a quarter of the margin), it grows at once to the union of view and
+    // agents. Areas (a safe area that becomes relevant when herding starts) come in smoothly.
+    Box agents = groups ? box : Box{};
+    if (!groups)
+      for (const AgentSnapshot& a : snapshot.agents) agents.add(a.r);
     Box need = agents;
     const Vec2 pad = box.size() * (0.25 * params_.margin);
     need.add(agents.lo - pad);

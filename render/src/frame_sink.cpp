@@ -1,6 +1,7 @@
 // The frame sink (frame_sink.hpp): snapshots -> render thread -> PNG writer thread.
 #include "stringnet/render/frame_sink.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <condition_variable>
@@ -10,6 +11,7 @@
 #include <future>
 #include <mutex>
 #include <stdexcept>
+#include <string_view>
 #include <thread>
 
 #include "stringnet/render/png_writer.hpp"
@@ -17,11 +19,6 @@
 #include "stringnet/render/scene.hpp"
 
 namespace stringnet::render {
-
-namespace {
-constexpr std::array<Phase, 4> kFolders = {Phase::gathering, Phase::seeking, Phase::enclosing,
-                                           Phase::herding};
-}
 
 Phase frame_phase(const Snapshot& snapshot) {
   if (snapshot.groups.empty()) return Phase::gathering;
@@ -33,6 +30,10 @@ Phase frame_phase(const Snapshot& snapshot) {
     running = true;
   }
   return running ? earliest : Phase::done;
+}
+
+const char* frame_folder(const Snapshot& snapshot) {
+  return snapshot.groups.empty() ? kFrameFolders[0] : phase_folder(frame_phase(snapshot));
 }
 
 void check_frame_size(int width, int height) {
@@ -49,7 +50,7 @@ struct FrameSink::Impl {
   int width, height;
   FrameSinkOptions options;
   PngWriter writer;
-  std::array<int, 4> counters{};  // next frame number per phase folder
+  std::array<int, kFrameFolders.size()> counters{};  // next frame number per folder
   std::string renderer_name = "null";
   bool enabled = false;
 
@@ -72,7 +73,7 @@ struct FrameSink::Impl {
         options(std::move(o)),
         writer(options.png, options.queue, options.png_threads) {}
 
-  std::filesystem::path folder(Phase p) const { return dir / "frames" / phase_folder(p); }
+  std::filesystem::path folder(const char* name) const { return dir / "frames" / name; }
 
   /// The render thread: owns the GL context, the camera and the trails.
   void run(std::promise<std::string>& ready) {
@@ -103,11 +104,13 @@ struct FrameSink::Impl {
         const DrawList list = build_draw_list(scenario, snap, options.style, camera, trails);
         Image img = writer.recycled();
         raster->draw(list, img);
-        const Phase p = frame_phase(snap);
-        const auto k = static_cast<std::size_t>(p == Phase::done ? 3 : static_cast<int>(p));
+        const std::string_view f = frame_folder(snap);
+        const auto k = static_cast<std::size_t>(
+            std::find(kFrameFolders.begin(), kFrameFolders.end(), f) - kFrameFolders.begin());
+        if (counters.at(k) == 0) std::filesystem::create_directories(folder(kFrameFolders[k]));
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05d.png", counters[k]++);
-        writer.write(folder(p) / name, std::move(img));
+        writer.write(folder(kFrameFolders[k]) / name, std::move(img));
       } catch (...) {
         std::lock_guard lock(mutex);
         if (!error) error = std::current_exception();
@@ -124,11 +127,13 @@ FrameSink::FrameSink(std::filesystem::path run_dir, const Scenario& scenario, in
   impl_->stats.width = width;
   impl_->stats.height = height;
   if (!Rasterizer::available()) return;  // the null renderer: no frames
-  for (Phase p : kFolders) {
-    const std::filesystem::path f = impl_->folder(p);
+  // The phase folders always exist; 0-run only once a frame goes there (a custom controller).
+  for (const char* name : kFrameFolders) {
+    const std::filesystem::path f = impl_->folder(name);
     std::error_code ec;
-    std::filesystem::create_directories(f, ec);
+    if (name != kFrameFolders[0]) std::filesystem::create_directories(f, ec);
     if (ec) throw std::runtime_error("cannot create " + f.string() + ": " + ec.message());
+    if (!std::filesystem::is_directory(f)) continue;
     // Remove the frames of an earlier render (only our own file names).
     for (const auto& e : std::filesystem::directory_iterator(f)) {
       const std::string n = e.path().filename().string();
@@ -191,7 +196,7 @@ FrameStats FrameSink::finish() {
   if (m.started) {
     m.stats.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - m.t_first).count();
-    m.stats.fps = m.stats.wall_s > 0 ? m.stats.frames / m.stats.wall_s : 0.0;
+    m.stats.frames_per_wall_second = m.stats.wall_s > 0 ? m.stats.frames / m.stats.wall_s : 0.0;
   }
   return m.stats;
 }

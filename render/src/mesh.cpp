@@ -198,6 +198,58 @@ void emit_text(Emitter& e, const View& view, const Text& t, Font& font) {
   }
 }
 
+/// The part of polygon `in` on the inner side of the line x_axis = bound (Sutherland–Hodgman
+/// step); colour and atlas coordinates are interpolated with the position.
+void clip_edge(const std::vector<Vertex>& in, std::vector<Vertex>& out, bool x_axis, float bound,
+               bool keep_below) {
+  out.clear();
+  auto value = [&](const Vertex& v) { return x_axis ? v.x : v.y; };
+  auto inside = [&](const Vertex& v) { return keep_below ? value(v) <= bound : value(v) >= bound; };
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const Vertex& a = in[i];
+    const Vertex& b = in[(i + 1) % in.size()];
+    if (inside(a)) out.push_back(a);
+    if (inside(a) != inside(b)) {
+      const float t = (bound - value(a)) / (value(b) - value(a));
+      Vertex m = a;
+      m.x = a.x + (b.x - a.x) * t;
+      m.y = a.y + (b.y - a.y) * t;
+      if (a.u >= 0.0f) {
+        m.u = a.u + (b.u - a.u) * t;
+        m.v = a.v + (b.v - a.v) * t;
+      }
+      out.push_back(m);
+    }
+  }
+}
+
+/// Clips the triangles from vertex `first` on to the rectangle [lo, hi] (an inset): triangles
+/// inside stay as they are, those outside go, the others become fans of their clipped polygon.
+void clip_to_rect(std::vector<Vertex>& v, std::size_t first, Vec2 lo, Vec2 hi) {
+  const auto x0 = static_cast<float>(lo.x), y0 = static_cast<float>(lo.y);
+  const auto x1 = static_cast<float>(hi.x), y1 = static_cast<float>(hi.y);
+  std::vector<Vertex> kept, poly, tmp;
+  for (std::size_t i = first; i + 2 < v.size(); i += 3) {
+    const Vertex* t = &v[i];
+    const float ax = std::min({t[0].x, t[1].x, t[2].x}), bx = std::max({t[0].x, t[1].x, t[2].x});
+    const float ay = std::min({t[0].y, t[1].y, t[2].y}), by = std::max({t[0].y, t[1].y, t[2].y});
+    if (bx <= x0 || ax >= x1 || by <= y0 || ay >= y1) continue;
+    if (ax >= x0 && bx <= x1 && ay >= y0 && by <= y1) {
+      kept.insert(kept.end(), t, t + 3);
+      continue;
+    }
+    poly.assign(t, t + 3);
+    clip_edge(poly, tmp, true, x0, false);
+    clip_edge(tmp, poly, true, x1, true);
+    clip_edge(poly, tmp, false, y0, false);
+    clip_edge(tmp, poly, false, y1, true);
+    for (std::size_t k = 1; k + 1 < poly.size(); ++k)
+      kept.insert(kept.end(), {poly[0], poly[k], poly[k + 1]});
+  }
+  v.resize(first);
+  v.insert(v.end(), kept.begin(), kept.end());
+}
+
 }  // namespace
 
 void tessellate(const DrawList& list, Font* font, Mesh& out) {
@@ -208,17 +260,25 @@ void tessellate(const DrawList& list, Font* font, Mesh& out) {
                    [&](std::size_t a, std::size_t b) { return list.items[a].z < list.items[b].z; });
   Emitter e{out.vertices};
   for (std::size_t i : order) {
-    const Shape& s = list.items[i].shape;
+    const Primitive& item = list.items[i];
+    const bool inset = item.inset >= 0;
+    const View& view = inset ? list.insets.at(static_cast<std::size_t>(item.inset)) : list.view;
+    const std::size_t first = out.vertices.size();
+    const Shape& s = item.shape;
     if (const auto* d = std::get_if<Disc>(&s))
-      emit_disc(e, list.view, *d);
+      emit_disc(e, view, *d);
     else if (const auto* c = std::get_if<Circle>(&s))
-      emit_circle(e, list.view, *c);
+      emit_circle(e, view, *c);
     else if (const auto* g = std::get_if<Segment>(&s))
-      emit_segment(e, list.view, *g);
+      emit_segment(e, view, *g);
     else if (const auto* p = std::get_if<Polygon>(&s))
-      emit_polygon(e, list.view, *p);
+      emit_polygon(e, view, *p);
     else if (const auto* t = std::get_if<Text>(&s); t && font)
-      emit_text(e, list.view, *t, *font);
+      emit_text(e, view, *t, *font);
+    if (inset)
+      clip_to_rect(out.vertices, first, view.origin,
+                   view.origin + Vec2{static_cast<double>(view.width_px),
+                                      static_cast<double>(view.height_px)});
   }
 }
 

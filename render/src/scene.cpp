@@ -5,7 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <string>
+
+#include "stringnet/render/insets.hpp"
 
 namespace stringnet::render {
 
@@ -35,7 +38,8 @@ std::string numbered(const char* prefix, long n) {
   return out;
 }
 
-/// Everything the builders below share.
+/// Everything the builders below share. In an inset, `view` is the inset's and every primitive
+/// goes into it (clipped), `z_offset` above the map's layers.
 struct Ctx {
   const Scenario& scenario;
   const Snapshot& snapshot;
@@ -43,6 +47,10 @@ struct Ctx {
   const View& view;
   double s;  // ui scale
   DrawList& out;
+  int inset = -1;
+  int z_offset = 0;
+
+  void add(int z, Shape shape) { out.add(z + z_offset, std::move(shape), inset); }
 };
 
 /// Width of a text line in pixels, estimated at 0.62 em per character (DejaVu Sans averages
@@ -60,7 +68,7 @@ void add_area(Ctx& c, const DiscArea& area, Rgba fill, Rgba outline, const std::
   d.fill = fill;
   d.outline = outline;
   d.outline_px = c.style.area_outline_px * c.s;
-  c.out.add(layer::areas, d);
+  c.add(layer::areas, d);
 
   const double size = c.style.area_label_px * c.s;
   const Vec2 p = c.view.to_pixel(area.center);
@@ -78,7 +86,7 @@ void add_area(Ctx& c, const DiscArea& area, Rgba fill, Rgba outline, const std::
     t.halign = HAlign::left;
     t.valign = VAlign::bottom;
   }
-  c.out.add(layer::area_labels, t);
+  c.add(layer::area_labels, t);
 }
 
 void add_trails(Ctx& c, const Trails& trails) {
@@ -96,7 +104,7 @@ void add_trails(Ctx& c, const Trails& trails) {
       seg.b = p1;
       seg.color = faded(base, static_cast<double>(i + 1) / n);  // oldest faintest
       seg.width_px = c.style.trail_width_px * c.s;
-      c.out.add(layer::trails, seg);
+      c.add(layer::trails, seg);
     }
   }
 }
@@ -106,13 +114,12 @@ void add_swarms(Ctx& c) {
   for (const SwarmSnapshot& sw : c.snapshot.swarms) {
     Circle circle;
     circle.center = sw.center;
-    // ρ_ac,k is measured between centres; the circle encloses the discs too.
-    const double r = sw.radius + c.scenario.attackers.radius + c.style.swarm_margin_m;
+    const double r = swarm_circle_radius(c.scenario, sw, c.style);
     circle.radius = std::max(r, (c.style.agent_min_radius_px + 4.0) * c.s * mpp);
     circle.color = c.style.swarm_circle;
     circle.width_px = c.style.swarm_width_px * c.s;
     circle.dash = {c.style.swarm_dash_pattern.on_px * c.s, c.style.swarm_dash_pattern.off_px * c.s};
-    c.out.add(layer::swarms, circle);
+    c.add(layer::swarms, circle);
     if (c.style.swarm_labels) {
       const double r_px = circle.radius / mpp;
       Text t;
@@ -121,7 +128,7 @@ void add_swarms(Ctx& c) {
       t.color = c.style.swarm_label;
       t.pos = c.view.to_pixel(sw.center) + Vec2{0.72 * r_px + 2.0 * c.s, -0.72 * r_px - 1.0 * c.s};
       t.valign = VAlign::bottom;
-      c.out.add(layer::swarms, t);
+      c.add(layer::swarms, t);
     }
   }
 }
@@ -135,12 +142,12 @@ void add_string(Ctx& c, Vec2 a, Vec2 b, Space space, int z_body, int z_dash) {
   body.space = space;
   body.color = c.style.string_body;
   body.width_px = c.style.string_width_px * c.s;
-  c.out.add(z_body, body);
+  c.add(z_body, body);
   Segment dash = body;
   dash.color = c.style.string_dash;
   dash.width_px = c.style.string_dash_width_px * c.s;
   dash.dash = {c.style.string_dash_pattern.on_px * c.s, c.style.string_dash_pattern.off_px * c.s};
-  c.out.add(z_dash, dash);
+  c.add(z_dash, dash);
 }
 
 void add_strings(Ctx& c) {
@@ -167,7 +174,7 @@ void add_agents(Ctx& c) {
       d.fill = att ? c.style.attacker : c.style.defender;
       d.outline = att ? c.style.attacker_outline : c.style.defender_outline;
       d.outline_px = c.style.agent_outline_px * c.s;
-      c.out.add(layer::agents, d);
+      c.add(layer::agents, d);
     }
   }
 }
@@ -181,7 +188,7 @@ void add_panel(Ctx& c, Vec2 lo, Vec2 hi, bool outline) {
     p.outline = c.style.panel_outline;
     p.outline_px = std::max(1.0, c.s);
   }
-  c.out.add(layer::overlay, p);
+  c.add(layer::overlay, p);
 }
 
 Text label(Vec2 pos, std::string text, Rgba color, double size_px) {
@@ -193,8 +200,17 @@ Text label(Vec2 pos, std::string text, Rgba color, double size_px) {
   return t;
 }
 
+/// A square chip of side `side` [px] in a phase's colour (T21 Fig. 7), top-left corner at `at`.
+void add_phase_chip(Ctx& c, Vec2 at, double side, Phase phase, int z) {
+  Polygon sq;
+  sq.points = {at, at + Vec2{side, 0.0}, at + Vec2{side, side}, at + Vec2{0.0, side}};
+  sq.fill = c.style.phase_color(phase);
+  c.add(z, sq);
+}
+
 /// Top left: the time, then one line per group: a phase-coloured square, "D<k> (<n>)", phase.
-void add_hud(Ctx& c) {
+/// Returns the panel's right edge [px].
+double add_hud(Ctx& c) {
   const double f = c.style.font_px * c.s;
   const double line = 1.45 * f;
   const double pad = 8.0 * c.s;
@@ -221,35 +237,54 @@ void add_hud(Ctx& c) {
   for (const auto& [txt, g] : lines)
     width = std::max(width, estimated_width(txt, f) + (g ? chip + 0.5 * f : 0.0));
   const Vec2 lo{pad * 0.5, pad * 0.5};
-  add_panel(c, lo,
-            {lo.x + width + pad, lo.y + line * static_cast<double>(lines.size()) + 0.6 * pad},
-            false);
+  const double right = lo.x + width + pad;
+  add_panel(c, lo, {right, lo.y + line * static_cast<double>(lines.size()) + 0.6 * pad}, true);
   double y = lo.y + 0.5 * pad;
   for (const auto& [txt, g] : lines) {
     double x = lo.x + 0.5 * pad;
     const double baseline = y + 0.5 * line + 0.36 * f;
     if (g) {
-      Polygon sq;
       const double top = baseline - 0.5 * (0.73 * f) - 0.5 * chip;  // centred on the caps
-      sq.points = {{x, top}, {x + chip, top}, {x + chip, top + chip}, {x, top + chip}};
-      sq.fill = c.style.phase_color(g->phase);
-      c.out.add(layer::overlay_items, sq);
+      add_phase_chip(c, {x, top}, chip, g->phase, layer::overlay_items);
       x += chip + 0.5 * f;
     }
-    c.out.add(layer::overlay_text, label({x, baseline}, txt, c.style.text, f));
+    c.add(layer::overlay_text, label({x, baseline}, txt, c.style.text, f));
     y += line;
+  }
+  return right;
+}
+
+/// "D<k>" below the right of each net's right-most defender on screen (groups past gathering:
+/// a net, not a crowd).
+void add_group_labels(Ctx& c) {
+  for (const GroupSnapshot& g : c.snapshot.groups) {
+    if (g.phase == Phase::gathering) continue;
+    std::optional<Vec2> right;
+    for (const AgentSnapshot& a : c.snapshot.agents) {
+      if (a.team != Team::defender || a.group != g.id) continue;
+      const Vec2 p = c.view.to_pixel(a.r);
+      if (!right || p.x > right->x) right = p;
+    }
+    if (!right) continue;
+    const double r = c.style.agent_min_radius_px * c.s;
+    Text t = label(*right + Vec2{r + 1.0 * c.s, r}, numbered("D", g.id + 1), c.style.group_label,
+                   c.style.group_label_px * c.s);
+    t.valign = VAlign::top;
+    c.add(layer::group_labels, t);
   }
 }
 
-/// Bottom left: a bar of a nice round length with end ticks and its length above.
-void add_scale_bar(Ctx& c) {
+/// Bottom left of the view's rectangle: a bar of a nice round length with end ticks and its
+/// length above, in `font_px` (at 720 p) text.
+void add_scale_bar(Ctx& c, double font_px) {
   const double mpp = c.view.meters_per_pixel();
   const double target_px = 0.2 * c.view.width_px;
   const double len_m = nice_length(target_px * mpp);
   if (!(len_m > 0.0)) return;
   const double len_px = len_m / mpp;
-  const double f = c.style.font_px * c.s;
-  const double x0 = 12.0 * c.s, y = c.view.height_px - 12.0 * c.s;
+  const double f = font_px * c.s;
+  const double x0 = c.view.origin.x + 12.0 * c.s;
+  const double y = c.view.origin.y + c.view.height_px - 12.0 * c.s;
   const double tick = 6.0 * c.s, w = std::max(1.0, 1.6 * c.s);
   add_panel(c, {x0 - 5.0 * c.s, y - tick - 1.3 * f - 4.0 * c.s},
             {x0 + len_px + 5.0 * c.s, y + 5.0 * c.s}, false);
@@ -260,7 +295,7 @@ void add_scale_bar(Ctx& c) {
     sgm.space = Space::pixel;
     sgm.color = c.style.scale_bar_color;
     sgm.width_px = w;
-    c.out.add(layer::overlay_items, sgm);
+    c.add(layer::overlay_items, sgm);
   };
   stroke({x0, y}, {x0 + len_px, y});
   stroke({x0 + 0.5 * w, y + 0.5 * w}, {x0 + 0.5 * w, y - tick});
@@ -269,7 +304,7 @@ void add_scale_bar(Ctx& c) {
       label({x0 + 0.5 * len_px, y - 0.5 * tick - 2.0 * c.s}, format_length(len_m), c.style.text, f);
   t.halign = HAlign::center;
   t.valign = VAlign::bottom;
-  c.out.add(layer::overlay_text, t);
+  c.add(layer::overlay_text, t);
 }
 
 /// Bottom right: defender, attacker, string, swarm (C20 Fig. 3 has its legend there too).
@@ -297,7 +332,7 @@ void add_legend(Ctx& c) {
       d.fill = i == 0 ? c.style.defender : c.style.attacker;
       d.outline = i == 0 ? c.style.defender_outline : c.style.attacker_outline;
       d.outline_px = c.style.agent_outline_px * c.s;
-      c.out.add(layer::overlay_items, d);
+      c.add(layer::overlay_items, d);
     } else if (i == 2) {
       add_string(c, sc - Vec2{0.5 * sym, 0}, sc + Vec2{0.5 * sym, 0}, Space::pixel,
                  layer::overlay_items, layer::overlay_items);
@@ -310,11 +345,67 @@ void add_legend(Ctx& c) {
       circle.width_px = c.style.swarm_width_px * c.s;
       circle.dash = {0.5 * c.style.swarm_dash_pattern.on_px * c.s,
                      0.5 * c.style.swarm_dash_pattern.off_px * c.s};
-      c.out.add(layer::overlay_items, circle);
+      c.add(layer::overlay_items, circle);
     }
     Text t = label({lo.x + pad + sym + 0.4 * f, cy}, names[i], c.style.text, f);
     t.valign = VAlign::middle;
-    c.out.add(layer::overlay_text, t);
+    c.add(layer::overlay_text, t);
+  }
+}
+
+/// The map's layers: areas, trails, swarm circles, strings, agents.
+void add_scene(Ctx& c, const Trails& trails) {
+  for (std::size_t m = 0; m < c.scenario.safe_areas.size(); ++m)
+    add_area(c, c.scenario.safe_areas[m], c.style.safe_fill, c.style.safe_outline,
+             numbered("S", static_cast<long>(m) + 1));
+  add_area(c, c.scenario.protected_area, c.style.protected_fill, c.style.protected_outline, "P");
+  if (c.style.trails) add_trails(c, trails);
+  add_swarms(c);
+  add_strings(c);
+  add_agents(c);
+}
+
+/// Each inset: an opaque framed panel, a title strip (phase chip, group, phase, swarm size),
+/// and the scene through the inset's view, clipped to its picture, with its own scale bar.
+void add_insets(Ctx& c, const Trails& trails, const std::vector<Inset>& insets) {
+  for (const Inset& in : insets) {
+    Polygon panel;
+    panel.points = {in.lo, {in.hi.x, in.lo.y}, in.hi, {in.lo.x, in.hi.y}};
+    panel.fill = c.style.inset_fill;
+    panel.outline = c.style.panel_outline;
+    panel.outline_px = std::max(1.0, c.s);
+    c.add(layer::inset_panel, panel);
+
+    const GroupSnapshot* g = nullptr;
+    for (const GroupSnapshot& x : c.snapshot.groups)
+      if (x.id == in.group) g = &x;
+    const double title_h = in.view.origin.y - in.lo.y, pad = 4.0 * c.s;
+    const double chip = 0.45 * title_h;
+    const double width = in.hi.x - in.lo.x - 3.0 * pad - chip;
+    // The title shrinks to fit a narrow inset (0.62 em per character, as the panels assume).
+    const double f = std::min(c.style.inset_title_px * c.s,
+                              width / std::max(1.0, estimated_width(in.title, 1.0)));
+    add_phase_chip(c, {in.lo.x + pad, in.lo.y + 0.5 * (title_h - chip)}, chip, g->phase,
+                   layer::inset_title);
+    Text t =
+        label({in.lo.x + 2.0 * pad + chip, in.lo.y + 0.5 * title_h}, in.title, c.style.text, f);
+    t.valign = VAlign::middle;
+    c.add(layer::inset_title, t);
+
+    c.out.insets.push_back(in.view);
+    Ctx scene{c.scenario,
+              c.snapshot,
+              c.style,
+              c.out.insets.back(),
+              c.s,
+              c.out,
+              static_cast<int>(c.out.insets.size()) - 1,
+              layer::inset_scene};
+    add_scene(scene, trails);
+    Ctx overlay = scene;
+    overlay.z_offset = 0;
+    if (c.style.scale_bar && in.view.width_px >= c.style.inset_scale_bar_px)
+      add_scale_bar(overlay, c.style.swarm_label_px);
   }
 }
 
@@ -327,17 +418,15 @@ DrawList build_draw_list(const Scenario& scenario, const Snapshot& snapshot, con
   out.background = style.background;
   Ctx c{scenario, snapshot, style, out.view, ui_scale(out.view.height_px), out};
 
-  for (std::size_t m = 0; m < scenario.safe_areas.size(); ++m)
-    add_area(c, scenario.safe_areas[m], style.safe_fill, style.safe_outline,
-             numbered("S", static_cast<long>(m) + 1));
-  add_area(c, scenario.protected_area, style.protected_fill, style.protected_outline, "P");
-  if (style.trails) add_trails(c, trails);
-  add_swarms(c);
-  add_strings(c);
-  add_agents(c);
-  if (style.hud) add_hud(c);
-  if (style.scale_bar) add_scale_bar(c);
+  add_scene(c, trails);
+  if (style.group_labels) add_group_labels(c);
+  const double hud_right = style.hud ? add_hud(c) : 0.0;
+  if (style.scale_bar) add_scale_bar(c, style.font_px);
   if (style.legend) add_legend(c);
+  const std::vector<Inset> insets =
+      plan_insets(scenario, snapshot, out.view, style, c.s, camera.params().inset_band, hud_right);
+  out.insets.reserve(insets.size());  // the insets' contexts refer to their views
+  add_insets(c, trails, insets);
   return out;
 }
 

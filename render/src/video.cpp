@@ -1,4 +1,4 @@
-// The video of a run: ffmpeg joins the four phase folders into video.mp4 (frame_sink.hpp).
+// The video of a run: ffmpeg joins the frame folders into video.mp4 (frame_sink.hpp).
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -47,7 +47,13 @@ bool ffmpeg_available() {
   return false;
 }
 
-VideoResult encode_video(const std::filesystem::path& run_dir, double fps) {
+double video_frame_rate(double frames_per_sim_second, double video_speed) {
+  return frames_per_sim_second * video_speed;
+}
+
+VideoResult encode_video(const std::filesystem::path& run_dir, double frames_per_sim_second,
+                         double video_speed) {
+  const double fps = video_frame_rate(frames_per_sim_second, video_speed);
   VideoResult r;
   if (!ffmpeg_available()) {
     r.message = "ffmpeg is not on PATH: frames written, no video.mp4";
@@ -55,7 +61,7 @@ VideoResult encode_video(const std::filesystem::path& run_dir, double fps) {
     return r;
   }
   if (!(fps > 0.0)) {
-    r.message = "video fps must be positive";
+    r.message = "the video frame rate (frames per simulated second x video speed) must be positive";
     return r;
   }
   char rate[32];
@@ -63,8 +69,8 @@ VideoResult encode_video(const std::filesystem::path& run_dir, double fps) {
   std::vector<std::string> args = {"ffmpeg",    "-nostdin", "-hide_banner",
                                    "-loglevel", "error",    "-y"};
   int inputs = 0;
-  for (Phase p : {Phase::gathering, Phase::seeking, Phase::enclosing, Phase::herding}) {
-    const std::filesystem::path folder = run_dir / "frames" / phase_folder(p);
+  for (const char* name : kFrameFolders) {
+    const std::filesystem::path folder = run_dir / "frames" / name;
     if (count_frames(folder) == 0) continue;
     args.insert(args.end(), {"-framerate", rate, "-start_number", "0", "-i",
                              (folder / "frame_%05d.png").string()});

@@ -232,6 +232,16 @@ Snapshot snapshot_at(const std::vector<LoggedState>& states, double t) {
   for (auto& [id, g] : groups) {
     const int n = static_cast<int>(g.defenders.size());
     g.formation_center = g.formation_center / static_cast<double>(n);
+    // The log does not carry the assignment: past gathering, a group's swarm is taken to be the
+    // identified swarm closest to its formation centre (for the insets' titles and framing).
+    double best = 0.0;
+    for (const SwarmSnapshot& sw : snap.swarms) {
+      const double d = distance(sw.center, g.formation_center);
+      if (g.phase != Phase::gathering && (g.swarm < 0 || d < best)) {
+        g.swarm = sw.id;
+        best = d;
+      }
+    }
     // A Closed-StringNet: a cycle of n strings among the group's n ≥ 3 defenders; herding
     // groups are closed by construction [T21 §III-D].
     g.closed =
@@ -246,7 +256,8 @@ struct RenderArgs {
   std::string out;
   int width = 0, height = 0;
   double fps = 0.0;
-  bool fixed_view = false;
+  double video_speed = 0.0;
+  std::string view;
 };
 
 int do_render(const RenderArgs& a) {
@@ -259,6 +270,12 @@ int do_render(const RenderArgs& a) {
       throw InputError(scenario_path.string(), "",
                        "is missing (a run folder written by `stringnet run` has it)");
     Scenario scenario = load_scenario_file(scenario_path.string());
+    if (a.video_speed > 0 || !a.view.empty()) {
+      std::ifstream in(scenario_path);
+      nlohmann::json doc = nlohmann::json::parse(in);  // valid: load_scenario_file parsed it
+      apply_video_options(doc, a.video_speed, a.view);
+      scenario = scenario_from_json(doc, scenario_path.string());
+    }
     const int width = a.width > 0 ? a.width : scenario.render.width;
     const int height = a.height > 0 ? a.height : scenario.render.height;
     const double fps = a.fps > 0 ? a.fps : scenario.render.fps;
@@ -267,7 +284,6 @@ int do_render(const RenderArgs& a) {
     } catch (const std::invalid_argument& e) {
       throw InputError("command line", "--width/--height", e.what());
     }
-    if (a.fixed_view) scenario.render.fixed_view = true;
 
     std::vector<LoggedState> states = read_trajectory(run / "trajectory.csv");
     read_strings(run / "strings.csv", states);
@@ -289,11 +305,17 @@ int do_render(const RenderArgs& a) {
         std::fprintf(stderr, "render: %ld/%ld frames\n", i + 1, frames);
     }
     const render::FrameStats st = sink.finish();
-    std::fprintf(stderr, "render: %d frames %dx%d from %zu logged times (%.1f frames/s) -> %s\n",
-                 st.frames, st.width, st.height, states.size(), st.fps, (out / "frames").c_str());
-    const render::VideoResult v = render::encode_video(out, fps);
+    std::fprintf(stderr,
+                 "render: %d frames %dx%d from %zu logged times (%.1f frames per wall second) "
+                 "-> %s\n",
+                 st.frames, st.width, st.height, states.size(), st.frames_per_wall_second,
+                 (out / "frames").c_str());
+    const double speed = scenario.render.video_speed;
+    const render::VideoResult v = render::encode_video(out, fps, speed);
     if (v.encoded)
-      std::fprintf(stderr, "render: video -> %s\n", v.path.c_str());
+      std::fprintf(stderr, "render: video -> %s (%.1f s at %gx, %g frames/s)\n", v.path.c_str(),
+                   st.frames / render::video_frame_rate(fps, speed), speed,
+                   render::video_frame_rate(fps, speed));
     else if (render::ffmpeg_available())
       std::fprintf(stderr, "stringnet: %s\n", v.message.c_str());
     return 0;
@@ -316,9 +338,25 @@ void register_render(CLI::App& app, int& status) {
   sub->add_option("--width", args->width, "Frame width [px] (even)")->check(CLI::PositiveNumber);
   sub->add_option("--height", args->height, "Frame height [px] (even)")->check(CLI::PositiveNumber);
   sub->add_option("--fps", args->fps, "Frames per simulated second")->check(CLI::PositiveNumber);
-  sub->add_flag("--fixed-view", args->fixed_view,
-                "Fixed view (scenario render.view_center/view_width)");
+  add_video_options(*sub, args->video_speed, args->view);
   sub->callback([args, &status] { status = do_render(*args); });
+}
+
+void add_video_options(CLI::App& sub, double& speed, std::string& view) {
+  sub.add_option("--video-speed", speed,
+                 "Simulated seconds per second of video.mp4 (default: the scenario's "
+                 "render.video_speed, 10)")
+      ->check(CLI::PositiveNumber);
+  sub.add_option(
+         "--view", view,
+         "follow (all agents, P, the safe areas in use), fixed (render.view_center/"
+         "view_width) or groups (the nets and swarms) (default: the scenario's render.view)")
+      ->check(CLI::IsMember({"follow", "fixed", "groups"}));
+}
+
+void apply_video_options(nlohmann::json& doc, double speed, const std::string& view) {
+  if (speed > 0) doc["render"]["video_speed"] = speed;
+  if (!view.empty()) doc["render"]["view"] = view;
 }
 
 }  // namespace stringnet::cli

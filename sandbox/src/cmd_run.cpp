@@ -44,6 +44,8 @@ struct RunArgs {
   bool render = false, no_render = false;
   int width = 0, height = 0;
   double fps = 0;
+  double video_speed = 0;
+  std::string view;
   long long seed = -1;
   double t_max = -1;
   int log_every = -1;
@@ -58,8 +60,10 @@ int do_run(const RunArgs& a, const std::string& command_line) {
     if (a.seed >= 0) doc["seed"] = a.seed;
     if (a.t_max > 0) doc["time"]["t_max"] = a.t_max;
     if (a.log_every > 0) doc["time"]["log_every"] = a.log_every;
+    apply_video_options(doc, a.video_speed, a.view);
     for (const std::string& kv : a.sets) apply_override(doc, kv, a.scenario);
-    if (a.seed >= 0 || a.t_max > 0 || a.log_every > 0 || !a.sets.empty())
+    if (a.seed >= 0 || a.t_max > 0 || a.log_every > 0 || a.video_speed > 0 || !a.view.empty() ||
+        !a.sets.empty())
       scenario = scenario_from_json(doc, a.scenario);
     RunOptions opt;
     opt.out_dir = a.out.empty() ? "out/" + scenario.name : a.out;
@@ -241,6 +245,7 @@ void register_run(CLI::App& app, int& status) {
   sub->add_option("--width", args->width, "Frame width [px] (even)")->check(CLI::PositiveNumber);
   sub->add_option("--height", args->height, "Frame height [px] (even)")->check(CLI::PositiveNumber);
   sub->add_option("--fps", args->fps, "Frames per simulated second")->check(CLI::PositiveNumber);
+  add_video_options(*sub, args->video_speed, args->view);
   sub->add_option("--seed", args->seed, "Override the scenario seed")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--t-max", args->t_max, "Override time.t_max [s]")->check(CLI::PositiveNumber);

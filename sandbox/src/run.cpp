@@ -14,10 +14,6 @@ namespace stringnet {
 
 namespace {
 
-/// Playback rate of video.mp4: frames are taken every 1/fps simulated seconds, so the video runs
-/// at kVideoFps/fps times real time.
-constexpr double kVideoFps = 30.0;
-
 double round_to(double x, double q) { return std::round(x / q) * q; }
 
 nlohmann::json summary_of(const Simulation& sim, double wall_s) {
@@ -167,10 +163,18 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
   if (frames) {
     const render::FrameStats fs = frames->finish();
     renderer = frames->renderer();
-    result.summary["render"] = {
-        {"frames", fs.frames}, {"width", fs.width}, {"height", fs.height}, {"fps", fs.fps}};
+    const double speed = scenario.render.video_speed;
+    const double rate = render::video_frame_rate(options.fps, speed);
+    result.summary["render"] = {{"frames", fs.frames},
+                                {"width", fs.width},
+                                {"height", fs.height},
+                                {"frames_per_sim_second", options.fps},
+                                {"frames_written_per_wall_second", fs.frames_per_wall_second},
+                                {"video_speed", speed},
+                                {"video_frame_rate", rate},
+                                {"video_duration_s", fs.frames / rate}};
     if (frames->enabled()) {
-      const render::VideoResult v = render::encode_video(options.out_dir, kVideoFps);
+      const render::VideoResult v = render::encode_video(options.out_dir, options.fps, speed);
       result.summary["render"]["video"] = v.encoded ? "video.mp4" : "";
       if (!v.encoded && !options.quiet)
         std::fprintf(stderr, "stringnet: no video: %s\n", v.message.c_str());

@@ -520,7 +520,9 @@ const std::vector<Field>& fields() {
       {"render.width", optional, even_size(AT(render.width))},
       {"render.height", optional, even_size(AT(render.height))},
       {"render.fps", optional, number(AT(render.fps), positive())},
-      {"render.fixed_view", optional, flag(AT(render.fixed_view))},
+      {"render.video_speed", optional, number(AT(render.video_speed), positive())},
+      {"render.view", optional, choice(AT(render.view), Options<ViewMode>{
+           {"follow", ViewMode::follow}, {"fixed", ViewMode::fixed}, {"groups", ViewMode::groups}})},
       {"render.view_center", optional, point(AT(render.view_center))},
       {"render.view_width", optional, number(AT(render.view_width), positive())},
   };

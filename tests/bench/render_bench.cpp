@@ -152,7 +152,8 @@ int main(int argc, char** argv) {
   std::printf(
       "  end to end (FrameSink, %d frames): %.1f frames/s (%.2f ms/frame), CPU %.2f ms/frame "
       "(all threads)\n",
-      stats.frames, stats.fps, 1000.0 / stats.fps, cpu_per_frame);
+      stats.frames, stats.frames_per_wall_second, 1000.0 / stats.frames_per_wall_second,
+      cpu_per_frame);
   std::printf(
       "  stages, median ms/frame: draw list %.2f, tessellate %.2f, raster+resolve %.2f, readback "
       "%.2f, "
@@ -174,9 +175,9 @@ int main(int argc, char** argv) {
       "\"tess_ms\":%.3f,\"raster_ms\":%.3f,\"raster_full_resolve_ms\":%.3f,\"readback_ms\":%.3f,"
       "\"png_ms\":%.3f,\"png_fast_ms\":%.3f,"
       "\"png_default_ms\":%.3f,\"png_time_ratio\":%.3f,\"png_size_ratio\":%.3f}\n",
-      width, height, raster.samples(), stats.frames, stats.fps, cpu_per_frame, median(t_list),
-      median(t_tess), median(t_raster), median(t_full), median(t_read), median(t_png), fast_ms,
-      default_ms, fast_ms / default_ms,
+      width, height, raster.samples(), stats.frames, stats.frames_per_wall_second, cpu_per_frame,
+      median(t_list), median(t_tess), median(t_raster), median(t_full), median(t_read),
+      median(t_png), fast_ms, default_ms, fast_ms / default_ms,
       static_cast<double>(fast_bytes) / static_cast<double>(default_bytes));
 
   // 4. The choice of level and filter: the grid on the same frames.

@@ -170,7 +170,7 @@ inline Scene closing_net() {
 inline Scene closed_herding() {
   Scene sc{"closed_herding", base_scenario(), {}, {}};
   // A fixed view on the net and S1 (Scenario::render's fixed view).
-  sc.scenario.render.fixed_view = true;
+  sc.scenario.render.view = ViewMode::fixed;
   sc.scenario.render.view_center = {352.0, 288.0};
   sc.scenario.render.view_width = 330.0;
   Snapshot& s = sc.snapshot;

@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "stringnet/render/frame_sink.hpp"
 #include "stringnet/render/png_io.hpp"
 #include "stringnet/render/rasterizer.hpp"
 #include "stringnet/sandbox/cli.hpp"
@@ -34,7 +35,7 @@ const char* kScenario = R"({
                 "positions": [[-40.0, 30.0], [-10.0, 30.0], [20.0, 30.0], [50.0, 30.0]]},
   "strings": {"max_length": 40.0, "model": "ideal"},
   "herding": {"assignment": "exact", "dbscan_phi": 0.1},
-  "render": {"width": 320, "height": 180, "fps": 4, "fixed_view": false,
+  "render": {"width": 320, "height": 180, "fps": 4, "view": "follow",
              "view_center": [0.0, 0.0], "view_width": 400.0}
 })";
 
@@ -44,9 +45,9 @@ void write(const fs::path& p, const std::string& text) {
 }
 
 /// Three logged times (2 Hz). Attacker 0 crosses the view centre: x = −100 at t = 0, +100 at
-/// t = 0.5 (so x = 0 at t = 0.25). Defenders: no group at t = 0, group 0 seeking at 0.5,
-/// enclosing at 1.0.
-fs::path make_run(const std::string& name) {
+/// t = 0.5 (so x = 0 at t = 0.25). Defenders: group 0 gathering at t = 0, seeking at 0.5,
+/// enclosing at 1.0; with `groups` false, never in a group (a custom controller's log).
+fs::path make_run(const std::string& name, bool groups = true) {
   const fs::path dir = fs::path(STRINGNET_BINARY_DIR) / "test-output" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -68,7 +69,7 @@ fs::path make_run(const std::string& name) {
     }
     for (int j = 0; j < 4; ++j) {
       std::snprintf(line, sizeof line, "%.3f,%d,defender,%.4f,30.0000,0,0,0,0,%d,%s\n", t, j,
-                    -40.0 + 30.0 * j, k ? 0 : -1, phase[k]);
+                    -40.0 + 30.0 * j, groups ? 0 : -1, groups ? phase[k] : "gathering");
       tr << line;
     }
   }
@@ -123,7 +124,7 @@ TEST_CASE("stringnet render re-renders a recorded run into the phase folders", "
   const fs::path out = run.parent_path() / "cmd_render_out";
   fs::remove_all(out);
   const auto [status, err] =
-      run_cli({"render", run.string(), "--out", out.string(), "--fixed-view"});
+      run_cli({"render", run.string(), "--out", out.string(), "--view", "fixed"});
   INFO(err);
   REQUIRE(status == 0);
   // fps 4 over t = 0 ... 1: frames at 0, 0.25 (gathering), 0.5, 0.75 (seeking), 1.0 (enclosing).
@@ -153,6 +154,31 @@ TEST_CASE("stringnet render re-renders a recorded run into the phase folders", "
   CHECK(count_pngs(out / "frames" / "2-seeking") == 1);
   CHECK(count_pngs(out / "frames" / "3-enclosing") == 1);
   CHECK(read_png(out / "frames" / "2-seeking" / "frame_00000.png").width == 160);
+}
+
+TEST_CASE("stringnet render: a log without StringNet groups goes to frames/0-run",
+          "[render][cli]") {
+  if (!stringnet::render::Rasterizer::available()) {
+    WARN("built without OSMesa");
+    return;
+  }
+  const fs::path run = make_run("cmd_render_custom", false);
+  const auto [status, err] = run_cli({"render", run.string(), "--view", "groups"});
+  INFO(err);
+  REQUIRE(status == 0);
+  CHECK(count_pngs(run / "frames" / "0-run") == 5);
+  for (const char* f : {"1-gathering", "2-seeking", "3-enclosing", "4-herding"})
+    CHECK(count_pngs(run / "frames" / f) == 0);
+  // 5 frames at 4 per simulated second, played 10x faster: 40 frames per video second.
+  if (stringnet::render::ffmpeg_available())
+    CHECK(err.find("(0.1 s at 10x, 40 frames/s)") != std::string::npos);
+  const auto [s2, e2] = run_cli({"render", run.string(), "--video-speed", "0.5"});
+  INFO(e2);
+  REQUIRE(s2 == 0);
+  if (stringnet::render::ffmpeg_available())
+    CHECK(e2.find("(2.5 s at 0.5x, 2 frames/s)") != std::string::npos);
+  CHECK(run_cli({"render", run.string(), "--view", "wide"}).first == 2);
+  CHECK(run_cli({"render", run.string(), "--video-speed", "0"}).first == 2);
 }
 
 TEST_CASE("stringnet render: bad input is status 2 with the file and line", "[render][cli]") {

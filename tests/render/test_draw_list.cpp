@@ -7,6 +7,7 @@
 
 #include "scenes.hpp"
 #include "stringnet/render/frame_sink.hpp"
+#include "stringnet/render/insets.hpp"
 #include "stringnet/render/mesh.hpp"
 #include "stringnet/render/scene.hpp"
 
@@ -168,6 +169,7 @@ TEST_CASE("style switches remove the overlay", "[render][draw_list]") {
   const scenes::Scene sc = scenes::closed_herding();
   Style style = paper_style();
   style.hud = style.legend = style.scale_bar = style.trails = style.swarm_labels = false;
+  style.group_labels = style.insets = false;
   const DrawList dl = build_draw_list(sc.scenario, sc.snapshot, style,
                                       Camera::fixed(320, 180, {}, 1000.0), Trails());
   for (const Primitive& p : dl.items) CHECK(p.z < layer::overlay);
@@ -278,7 +280,7 @@ TEST_CASE("a safe area that becomes relevant enters the frame smoothly", "[rende
 
 TEST_CASE("the fixed camera comes from the scenario's render parameters", "[render][camera]") {
   RenderParams rp;
-  rp.fixed_view = true;
+  rp.view = ViewMode::fixed;
   rp.view_center = {10.0, 20.0};
   rp.view_width = 3400.0;
   Camera cam = Camera::from_render_params(rp, 1280, 720);
@@ -289,7 +291,7 @@ TEST_CASE("the fixed camera comes from the scenario's render parameters", "[rend
   CHECK(cam.view().width_m == 3400.0);
   CHECK(cam.view().to_pixel({10.0, 20.0}) == Vec2{640.0, 360.0});
   CHECK(cam.view().to_world({640.0, 0.0}).y == Approx(20.0 + 0.5 * 3400.0 * 720.0 / 1280.0));
-  rp.fixed_view = false;
+  rp.view = ViewMode::follow;
   CHECK_FALSE(Camera::from_render_params(rp, 1280, 720).is_fixed());
 }
 
@@ -323,7 +325,7 @@ TEST_CASE("tessellation: circle accuracy, dashes, z-order", "[render][mesh]") {
     CHECK(r * (1.0 - std::cos(std::numbers::pi / n)) <= 0.1 + 1e-12);
   }
   DrawList dl;
-  dl.view = View{{0.0, 0.0}, 100.0, 100, 100};
+  dl.view = View{{0.0, 0.0}, 100.0, 100, 100, {}};
   Segment s;
   s.space = Space::pixel;
   s.a = {10.0, 50.0};
@@ -376,17 +378,19 @@ TEST_CASE("trails keep the last N samples at a minimum interval", "[render][trai
 TEST_CASE("the frame's phase folder is the earliest phase still running", "[render][frames]") {
   Snapshot s;
   CHECK(frame_phase(s) == Phase::gathering);
+  CHECK(std::string(frame_folder(s)) == "0-run");  // no StringNet groups: a custom controller
   GroupSnapshot g;
   g.phase = Phase::herding;
   s.groups.push_back(g);
   g.phase = Phase::enclosing;
   s.groups.push_back(g);
   CHECK(frame_phase(s) == Phase::enclosing);
+  CHECK(std::string(frame_folder(s)) == "3-enclosing");
   s.groups[1].phase = Phase::done;
   CHECK(frame_phase(s) == Phase::herding);
   s.groups[0].phase = Phase::done;
   CHECK(frame_phase(s) == Phase::done);
-  CHECK(std::string(phase_folder(frame_phase(s))) == "4-herding");
+  CHECK(std::string(frame_folder(s)) == "4-herding");
 }
 
 TEST_CASE("frame sizes must be even", "[render][frames]") {
@@ -444,7 +448,7 @@ TEST_CASE("the touched rectangles cover every triangle and nothing far from one"
   // No triangles: nothing to resolve; a frame-filling mesh: one rectangle; too many: whole frame.
   CHECK(touched_rects(Mesh{}, 1280, 720).empty());
   DrawList big;
-  big.view = View{{0.0, 0.0}, 10.0, 1280, 720};
+  big.view = View{{0.0, 0.0}, 10.0, 1280, 720, {}};
   Disc d;
   d.radius = 1000.0;
   big.add(0, d);
@@ -453,7 +457,7 @@ TEST_CASE("the touched rectangles cover every triangle and nothing far from one"
   REQUIRE(one.size() == 1);
   CHECK(one[0].area() == 1280L * 720L);
   DrawList dots;
-  dots.view = View{{0.0, 0.0}, 1280.0, 1280, 720};
+  dots.view = View{{0.0, 0.0}, 1280.0, 1280, 720, {}};
   for (int i = 0; i < 10; ++i)
     for (int j = 0; j < 6; ++j) {
       Disc p;
@@ -468,4 +472,212 @@ TEST_CASE("the touched rectangles cover every triangle and nothing far from one"
   long covered = 0;
   for (const PixelRect& r : full) covered += r.area();
   CHECK(covered >= 60L * 32 * 32);
+}
+
+namespace {
+
+/// The primitives drawn into inset k.
+std::vector<const Primitive*> in_inset(const DrawList& dl, int k) {
+  std::vector<const Primitive*> out;
+  for (const Primitive& p : dl.items)
+    if (p.inset == k) out.push_back(&p);
+  return out;
+}
+
+int discs_in_inset(const DrawList& dl, int k, Rgba fill) {
+  int n = 0;
+  for (const Primitive* p : in_inset(dl, k))
+    if (const auto* d = std::get_if<Disc>(&p->shape); d && d->fill == fill) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("a net under 40 px across gets an inset, a bigger one does not", "[render][insets]") {
+  const scenes::Scene sc = scenes::closed_herding();  // a closed hexagon around 5 attackers
+  const Style style = paper_style();
+  const Box net = net_box(sc.scenario, sc.snapshot, sc.snapshot.groups[0], style);
+  const double across = std::max(net.size().x, net.size().y);
+  // The box holds the defenders' discs and the swarm's dashed circle.
+  for (const AgentSnapshot& a : sc.snapshot.agents) {
+    if (a.team != Team::defender) continue;
+    CHECK(a.r.x - sc.scenario.defenders.radius >= net.lo.x - 1e-9);
+    CHECK(a.r.y + sc.scenario.defenders.radius <= net.hi.y + 1e-9);
+  }
+  const SwarmSnapshot& sw = sc.snapshot.swarms[0];
+  CHECK(net.hi.x >= sw.center.x + swarm_circle_radius(sc.scenario, sw, style) - 1e-9);
+
+  // 1280×720 (ui scale 1): the net at 41 px has no inset, at 39 px it has one.
+  auto frame = [&](double net_px) {
+    const Camera cam = Camera::fixed(1280, 720, {0.0, 0.0}, across * 1280.0 / net_px);
+    return build_draw_list(sc.scenario, sc.snapshot, style, cam, scenes::trails_of(sc));
+  };
+  const DrawList big = frame(41.0);
+  CHECK(big.insets.empty());
+  CHECK(in_inset(big, 0).empty());
+  CHECK(has_text(big, "D1"));  // the group's label on the map
+  CHECK_FALSE(has_text(big, "D1 herding \u00b7 A1 (5)"));
+
+  const DrawList small = frame(39.0);
+  REQUIRE(small.insets.size() == 1);
+  CHECK(has_text(small, "D1"));
+  CHECK(has_text(small, "D1 herding \u00b7 A1 (5)"));  // group, phase, swarm and its size
+  const View& iv = small.insets[0];
+  // The inset's picture: centred on the net, showing it with the margin, square, in the top band
+  // right of the HUD, zoomed in by far.
+  CHECK(iv.center.x == Approx(net.center().x));
+  CHECK(iv.center.y == Approx(net.center().y));
+  CHECK(iv.width_m == Approx(across * (1.0 + 2.0 * style.inset_margin)));
+  CHECK(iv.width_px == iv.height_px);
+  CHECK(iv.origin.y + iv.height_px <= CameraParams{}.inset_band * 720.0);
+  CHECK(iv.width_px / iv.width_m > 3.0 / small.view.meters_per_pixel());
+  // The whole scene is drawn into it (6 defenders, 5 attackers, 6 strings), clipped to it.
+  CHECK(discs_in_inset(small, 0, style.defender) == 6);
+  CHECK(discs_in_inset(small, 0, style.attacker) == 5);
+  int strings = 0;
+  for (const Primitive* p : in_inset(small, 0))
+    if (const auto* g = std::get_if<Segment>(&p->shape); g && g->color == style.string_body)
+      ++strings;
+  CHECK(strings == 6);
+  Mesh mesh;
+  tessellate(small, nullptr, mesh);
+  CHECK(mesh.triangles() > 0);
+
+  // 320×180 (ui scale 0.6: 24 px, pictures of 35 px): a net of 23 px would be enlarged only
+  // 35 / (1.3 · 23) = 1.2 times, less than inset_min_zoom, so it gets none; one of 10 px does.
+  auto tiny = [&](double net_px) {
+    const Camera cam = Camera::fixed(320, 180, {0.0, 0.0}, across * 320.0 / net_px);
+    return build_draw_list(sc.scenario, sc.snapshot, style, cam, Trails());
+  };
+  CHECK(tiny(23.0).insets.empty());
+  REQUIRE(tiny(10.0).insets.size() == 1);
+  const View& t10 = tiny(10.0).insets[0];
+  CHECK(t10.width_px / t10.width_m >= style.inset_min_zoom * 10.0 / across);
+
+  Style off = style;
+  off.insets = false;
+  CHECK(build_draw_list(sc.scenario, sc.snapshot, off,
+                        Camera::fixed(1280, 720, {0.0, 0.0}, across * 1280.0 / 39.0), Trails())
+            .insets.empty());
+}
+
+TEST_CASE("the paper run at 3.4 km: one inset per net, in a row right of the HUD",
+          "[render][insets]") {
+  const scenes::Scene sc = scenes::paper_run();
+  const Style style = paper_style();
+  const DrawList dl =
+      build_draw_list(sc.scenario, sc.snapshot, style,
+                      Camera::fixed(1280, 720, {0.0, 850.0}, 3400.0), scenes::trails_of(sc));
+  REQUIRE(dl.insets.size() == 3);
+  double hud_right = 0.0;  // the HUD's panel: the first pixel-space polygon of the overlay layer
+  for (const Primitive& p : dl.items)
+    if (const auto* q = std::get_if<Polygon>(&p.shape); q && p.z == layer::overlay) {
+      hud_right = q->points[1].x;
+      break;
+    }
+  REQUIRE(hud_right > 0.0);
+  for (int k = 0; k < 3; ++k) {
+    const View& v = dl.insets[static_cast<std::size_t>(k)];
+    INFO("inset " << k);
+    CHECK(v.origin.x > hud_right);
+    CHECK(v.origin.x + v.width_px <= 1280.0);
+    if (k > 0) CHECK(v.origin.x > dl.insets[k - 1].origin.x + dl.insets[k - 1].width_px);
+    // By group id: group k's net is at the centre of inset k.
+    const Box net = net_box(sc.scenario, sc.snapshot, sc.snapshot.groups[k], style);
+    CHECK(v.center.x == Approx(net.center().x));
+    CHECK(discs_in_inset(dl, k, style.defender) >= 5 + k);
+  }
+  CHECK(has_text(dl, "D1 herding \u00b7 A1 (5)"));
+  CHECK(has_text(dl, "D2 herding \u00b7 A2 (6)"));
+  CHECK(has_text(dl, "D3 herding \u00b7 A3 (7)"));
+  for (const char* label : {"D1", "D2", "D3"}) CHECK(has_text(dl, label));
+}
+
+TEST_CASE("primitives of an inset are clipped to its rectangle", "[render][insets][mesh]") {
+  DrawList dl;
+  dl.view = View{{0.0, 0.0}, 100.0, 100, 100, {}};
+  const View inset{{0.0, 0.0}, 10.0, 20, 20, {30.0, 40.0}};
+  dl.insets.push_back(inset);
+  Disc d;
+  d.center = {0.0, 0.0};
+  d.radius = 4.0;  // 8 px in the inset: it sticks out of the 20 px picture on no side ...
+  d.fill = rgb(0xFF0000);
+  dl.add(0, d, 0);
+  d.radius = 30.0;  // ... this one on every side
+  dl.add(0, d, 0);
+  d.center = {100.0, 0.0};  // far outside the inset: nothing left
+  dl.add(0, d, 0);
+  Text t;
+  t.text = "x";
+  dl.add(0, t, 0);  // no font: skipped, no triangles
+  Mesh mesh;
+  tessellate(dl, nullptr, mesh);
+  REQUIRE(mesh.triangles() > 0);
+  double area = 0.0;
+  for (std::size_t i = 0; i < mesh.vertices.size(); i += 3) {
+    const Vertex* v = &mesh.vertices[i];
+    for (int j = 0; j < 3; ++j) {
+      CHECK(v[j].x >= 30.0f - 1e-4f);
+      CHECK(v[j].x <= 50.0f + 1e-4f);
+      CHECK(v[j].y >= 40.0f - 1e-4f);
+      CHECK(v[j].y <= 60.0f + 1e-4f);
+    }
+    area += 0.5 *
+            std::abs((v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y));
+  }
+  // The small disc (π·8² px², as a polygon within 0.1 px) and the clipped big one (the whole
+  // 20×20 picture).
+  CHECK(area == Approx(std::numbers::pi * 64.0 + 400.0).epsilon(0.01));
+  // The inset's view maps world points into its rectangle.
+  CHECK(inset.to_pixel({0.0, 0.0}) == Vec2{40.0, 50.0});
+  CHECK(inset.to_world({40.0, 50.0}) == Vec2{0.0, 0.0});
+}
+
+TEST_CASE("the groups view frames the nets and swarms below the insets' band", "[render][camera]") {
+  const scenes::Scene sc = scenes::paper_run();
+  RenderParams rp;
+  rp.view = ViewMode::groups;
+  Camera cam = Camera::from_render_params(rp, 1280, 720);
+  CHECK(cam.mode() == ViewMode::groups);
+  CHECK_FALSE(cam.is_fixed());
+  cam.update(sc.scenario, sc.snapshot);
+  const Box b = groups_box(sc.scenario, sc.snapshot);
+  // Safe areas and P are not part of it, every net and swarm is.
+  CHECK(b.hi.x < sc.scenario.safe_areas[0].center.x);
+  for (const AgentSnapshot& a : sc.snapshot.agents) {
+    const Vec2 p = cam.view().to_pixel(a.r);
+    CHECK(p.x > 0.0);
+    CHECK(p.x < 1280.0);
+    CHECK(p.y > cam.params().inset_band * 720.0);
+    CHECK(p.y < 720.0);
+  }
+  // The follow view of the same snapshot is wider (it holds P and the safe areas too).
+  Camera follow = Camera::from_render_params(RenderParams{}, 1280, 720);
+  follow.update(sc.scenario, sc.snapshot);
+  CHECK(follow.mode() == ViewMode::follow);
+  CHECK(follow.view().width_m > cam.view().width_m);
+}
+
+TEST_CASE("group labels name each net past gathering", "[render][draw_list]") {
+  scenes::Scene sc = scenes::two_groups();
+  const Camera cam = Camera::fixed(640, 360, {0.0, 200.0}, 900.0);
+  DrawList dl = build_draw_list(sc.scenario, sc.snapshot, paper_style(), cam, Trails());
+  std::vector<const Text*> labels;
+  for (const Text* t : dl.all<Text>())
+    if (t->color == paper_style().group_label) labels.push_back(t);
+  REQUIRE(labels.size() == 2);
+  CHECK(labels[0]->text == "D1");
+  CHECK(labels[1]->text == "D2");
+  // Beside the net: just right of and below its right-most defender on screen.
+  Vec2 right{-1e9, 0.0};
+  for (const AgentSnapshot& a : sc.snapshot.agents)
+    if (a.team == Team::defender && a.group == 0 && cam.view().to_pixel(a.r).x > right.x)
+      right = cam.view().to_pixel(a.r);
+  CHECK(labels[0]->pos.x > right.x);
+  CHECK(labels[0]->pos.x < right.x + 10.0);
+  CHECK(labels[0]->pos.y > right.y);
+  CHECK(labels[0]->pos.y < right.y + 10.0);
+  for (GroupSnapshot& g : sc.snapshot.groups) g.phase = Phase::gathering;
+  dl = build_draw_list(sc.scenario, sc.snapshot, paper_style(), cam, Trails());
+  CHECK_FALSE(has_text(dl, "D1"));
 }

@@ -45,7 +45,7 @@ TEST_CASE("the rasteriser draws discs where the view puts them, top row first",
   CHECK(r.samples() == 4);
   CHECK(r.renderer().find("OpenGL") != std::string::npos);
   DrawList dl;
-  dl.view = View{{0.0, 0.0}, 200.0, 200, 100};  // 1 m per pixel
+  dl.view = View{{0.0, 0.0}, 200.0, 200, 100, {}};  // 1 m per pixel
   Disc d;
   d.center = {-70.0, 30.0};  // pixel (30, 20): upper left
   d.radius = 10.0;
@@ -77,7 +77,7 @@ TEST_CASE("text is rasterised from the font atlas", "[render][raster]") {
   if (!Rasterizer::available()) return;
   Rasterizer r(160, 40);
   DrawList dl;
-  dl.view = View{{0.0, 0.0}, 160.0, 160, 40};
+  dl.view = View{{0.0, 0.0}, 160.0, 160, 40, {}};
   Text t;
   t.pos = {10.0, 28.0};
   t.text = "S1 herding";
@@ -125,7 +125,7 @@ TEST_CASE("the frame sink writes numbered frames into the phase folders", "[rend
   CHECK(sink.enabled());
   CHECK(sink.renderer().find("llvmpipe") != std::string::npos);
   Snapshot s = sc.snapshot;
-  s.groups.clear();  // no groups yet: gathering
+  s.groups.clear();  // no StringNet groups (a custom controller): 0-run
   for (int i = 0; i < 3; ++i, s.t += 0.1) sink.add(s);
   s.groups = sc.snapshot.groups;  // herding + seeking: seeking
   for (int i = 0; i < 2; ++i, s.t += 0.1) sink.add(s);
@@ -137,7 +137,7 @@ TEST_CASE("the frame sink writes numbered frames into the phase folders", "[rend
   CHECK(st.frames == 10);
   CHECK(st.width == 320);
   CHECK(st.height == 180);
-  CHECK(st.fps > 0.0);
+  CHECK(st.frames_per_wall_second > 0.0);
   CHECK(sink.finish().frames == 10);  // idempotent
 
   auto count = [&](const char* folder) {
@@ -148,20 +148,21 @@ TEST_CASE("the frame sink writes numbered frames into the phase folders", "[rend
     }
     return n;
   };
-  CHECK(count("1-gathering") == 3);
+  CHECK(count("0-run") == 3);
+  CHECK(count("1-gathering") == 0);
   CHECK(count("2-seeking") == 2);
   CHECK(count("3-enclosing") == 1);
   CHECK(count("4-herding") == 4);
-  CHECK(fs::exists(dir / "frames" / "1-gathering" / "frame_00000.png"));
-  CHECK(fs::exists(dir / "frames" / "1-gathering" / "frame_00002.png"));
+  CHECK(fs::exists(dir / "frames" / "0-run" / "frame_00000.png"));
+  CHECK(fs::exists(dir / "frames" / "0-run" / "frame_00002.png"));
   CHECK(fs::exists(dir / "frames" / "4-herding" / "frame_00003.png"));
   CHECK_FALSE(fs::exists(dir / "frames" / "3-enclosing" / "frame_00042.png"));
   const Image f = read_png(dir / "frames" / "2-seeking" / "frame_00001.png");
   CHECK(f.width == 320);
   CHECK(f.height == 180);
 
-  // The video: H.264 from the four folders in order, when ffmpeg is on PATH.
-  const VideoResult v = encode_video(dir, 10.0);
+  // The video: H.264 from the folders in order, when ffmpeg is on PATH.
+  const VideoResult v = encode_video(dir, 10.0, 1.0);
   if (ffmpeg_available()) {
     CHECK(v.encoded);
     CHECK(fs::exists(dir / "video.mp4"));
@@ -179,7 +180,7 @@ TEST_CASE("without ffmpeg on PATH the video is skipped with a notice, not an err
   const char* old = std::getenv("PATH");
   const std::string saved = old ? old : "";
   setenv("PATH", "/nonexistent", 1);
-  const VideoResult v = encode_video(dir, 10.0);
+  const VideoResult v = encode_video(dir, 10.0, 1.0);
   setenv("PATH", saved.c_str(), 1);
   CHECK_FALSE(v.encoded);
   CHECK(v.message.find("ffmpeg") != std::string::npos);

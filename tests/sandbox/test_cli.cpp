@@ -133,6 +133,45 @@ TEST_CASE("run writes every output and a summary that says what happened", "[cli
   CHECK(header == "t,id,team,x,y,vx,vy,ux,uy,group,phase");
 }
 
+TEST_CASE("run --render: one video timing, and frames of a controller without phases in 0-run",
+          "[cli][render]") {
+  const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "plain_render";
+  fs::remove_all(out);
+  const Result r = run_cli("run " + kFixture +
+                           " --controllers plain --t-max 2 --quiet --render --width 160 --height 90"
+                           " --fps 2 --video-speed 4 --view groups --out " +
+                           out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  std::ifstream in(out / "summary.json");
+  const auto render = nlohmann::json::parse(in)["render"];
+  INFO(render.dump());
+  // Frames every 1/2 simulated s, played 4x real time: 8 frames per video second, and the video
+  // lasts the frames over that rate (2 s of simulation plus the frame at t = 0: 0.625 s).
+  CHECK(render["frames_per_sim_second"] == 2.0);
+  CHECK(render["video_speed"] == 4.0);
+  CHECK(render["video_frame_rate"] == 8.0);
+  const int frames = render["frames"].get<int>();
+  CHECK(render["video_duration_s"].get<double>() == Approx(frames / 8.0));
+  CHECK(render["frames_written_per_wall_second"].get<double>() >= 0.0);
+  std::ifstream sc(out / "scenario.json");
+  const auto doc = nlohmann::json::parse(sc);
+  CHECK(doc["render"]["view"] == "groups");  // recorded, so that `render` re-renders it alike
+  CHECK(doc["render"]["video_speed"] == 4.0);
+  if (frames == 0) {
+    WARN("built without OSMesa: no frames to file");
+    return;
+  }
+  CHECK(frames == 5);
+  int in_run = 0;
+  for (const auto& e : fs::directory_iterator(out / "frames" / "0-run"))
+    in_run += e.is_regular_file();
+  CHECK(in_run == frames);
+  CHECK(fs::is_empty(out / "frames" / "1-gathering"));
+  CHECK(run_cli("run " + kFixture + " --t-max 1 --view wide").status == 2);
+  CHECK(run_cli("run " + kFixture + " --t-max 1 --video-speed -1").status == 2);
+}
+
 TEST_CASE("cluster and assign follow the command-line contract", "[cli]") {
   const fs::path dir = fs::path(STRINGNET_TEST_RUNS) / "cli";
   fs::create_directories(dir);

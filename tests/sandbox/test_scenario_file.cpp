@@ -169,7 +169,11 @@ TEST_CASE("optional keys are read into the model", "[sandbox]") {
   doc["strings"]["strict_attach"] = true;
   doc["herding"]["assignment"] = "hierarchical";
   doc["herding"]["gather_margin"] = 9.0;
-  doc["render"] = {{"fps", 25}, {"view_center", {10, -20}}, {"fixed_view", true}, {"width", 640}};
+  doc["render"] = {{"fps", 25},
+                   {"view_center", {10, -20}},
+                   {"view", "groups"},
+                   {"width", 640},
+                   {"video_speed", 4.5}};
   const Scenario s = scenario_from_json(doc, "case.json");
   CHECK(s.substeps == 4);
   CHECK(s.attackers.goal_gain == 0.25);
@@ -181,7 +185,8 @@ TEST_CASE("optional keys are read into the model", "[sandbox]") {
   CHECK(s.herding.gather_margin == 9.0);
   CHECK(s.render.fps == 25.0);
   CHECK(s.render.view_center == Vec2{10, -20});
-  CHECK(s.render.fixed_view);
+  CHECK(s.render.view == ViewMode::groups);
+  CHECK(s.render.video_speed == 4.5);
   CHECK(s.render.width == 640);
   CHECK(s.render.height == Scenario{}.render.height);
 }
@@ -285,6 +290,9 @@ TEST_CASE("wrong JSON types name the field and what was found", "[sandbox]") {
        "unknown value \"greedy\" (expected exact | milp | hierarchical)"},
       {"/render", 5, "render", "must be an object, got number 5"},
       {"/render/enabled", 1, "render.enabled", "must be true or false, got number 1"},
+      {"/render/view", "wide", "render.view",
+       "unknown value \"wide\" (expected follow | fixed | groups)"},
+      {"/render/video_speed", 0, "render.video_speed", "must be > 0"},
       {"/strings/rope_links", 1e10, "strings.rope_links", "must be in [-2147483648, 2147483647]"},
   };
   for (const Case& c : cases) {

@@ -82,30 +82,37 @@ struct Text {
 using Shape = std::variant<Disc, Circle, Segment, Polygon, Text>;
 
 /// One primitive and its z-order: higher z is drawn later (on top); equal z keep insertion order.
+/// `inset` k ≥ 0 puts it in DrawList::insets[k]: world geometry is mapped by that view and the
+/// triangles are clipped to its rectangle; -1 is the frame's own view, unclipped.
 struct Primitive {
   int z = 0;
   Shape shape;
+  int inset = -1;
 };
 
-/// The mapping from world coordinates to the image: `width_m` metres across `width_px` pixels,
-/// centred on `center`, square pixels.
+/// The mapping from world coordinates to a rectangle of the image: `width_m` metres across
+/// `width_px` pixels, centred on `center`, square pixels. The rectangle's top-left corner is
+/// image pixel `origin` ({0, 0} for a whole frame, elsewhere for an inset).
 struct View {
   Vec2 center;           // [m]
-  double width_m = 1.0;  // [m] across the image
+  double width_m = 1.0;  // [m] across the rectangle
   int width_px = 1;
   int height_px = 1;
+  Vec2 origin;  // [px]
 
   double meters_per_pixel() const { return width_m / width_px; }
   double height_m() const { return meters_per_pixel() * height_px; }
-  /// World point [m] -> pixel coordinates (x right, y down, pixel (i, j) spans [i, i+1)).
+  /// World point [m] -> image pixel coordinates (x right, y down, pixel (i, j) spans [i, i+1)).
   Vec2 to_pixel(Vec2 w) const {
     const double s = 1.0 / meters_per_pixel();
-    return {(w.x - center.x) * s + 0.5 * width_px, 0.5 * height_px - (w.y - center.y) * s};
+    return {(w.x - center.x) * s + 0.5 * width_px + origin.x,
+            0.5 * height_px - (w.y - center.y) * s + origin.y};
   }
-  /// Pixel coordinates -> world point [m].
+  /// Image pixel coordinates -> world point [m].
   Vec2 to_world(Vec2 p) const {
     const double s = meters_per_pixel();
-    return {(p.x - 0.5 * width_px) * s + center.x, (0.5 * height_px - p.y) * s + center.y};
+    return {(p.x - origin.x - 0.5 * width_px) * s + center.x,
+            (0.5 * height_px - (p.y - origin.y)) * s + center.y};
   }
 };
 
@@ -118,17 +125,22 @@ inline constexpr int swarms = 30;
 inline constexpr int strings = 40;
 inline constexpr int string_dashes = 41;
 inline constexpr int agents = 50;
-inline constexpr int overlay = 100;        // legend box, HUD background
-inline constexpr int overlay_items = 101;  // legend symbols, scale bar
-inline constexpr int overlay_text = 102;
+inline constexpr int group_labels = 60;    // "D1", "D2", ... by each net
+inline constexpr int inset_panel = 100;    // an inset's background and frame
+inline constexpr int inset_scene = 110;    // + the layer above: an inset's zoomed scene
+inline constexpr int inset_title = 170;    // its label
+inline constexpr int overlay = 200;        // legend box, HUD background
+inline constexpr int overlay_items = 201;  // legend symbols, scale bar
+inline constexpr int overlay_text = 202;
 }  // namespace layer
 
 struct DrawList {
   View view;
+  std::vector<View> insets;  // the zoomed views of the insets (Primitive::inset)
   Rgba background{255, 255, 255, 255};
   std::vector<Primitive> items;
 
-  void add(int z, Shape s) { items.push_back({z, std::move(s)}); }
+  void add(int z, Shape s, int inset = -1) { items.push_back({z, std::move(s), inset}); }
 
   /// The primitives of type T, in insertion order (for tests and tools).
   template <class T>

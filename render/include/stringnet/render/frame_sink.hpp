@@ -1,8 +1,10 @@
 #pragma once
 // The frame sink of a run: the simulation loop hands it snapshots, it renders each into
-// DIR/frames/<phase>/frame_NNNNN.png (the four phase folders of phase.hpp, numbered from 0
-// within each folder) on its own render thread, with PNG encoding on a writer thread; then
-// encode_video() joins the folders into DIR/video.mp4 with ffmpeg when it is on PATH.
+// DIR/frames/<folder>/frame_NNNNN.png (the four phase folders of phase.hpp, or 0-run for
+// snapshots without StringNet groups; numbered from 0 within each folder) on its own render
+// thread, with PNG encoding on a writer thread; then encode_video() joins the folders into
+// DIR/video.mp4 with ffmpeg when it is on PATH, at the rate video_frame_rate gives.
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <memory>
@@ -31,14 +33,23 @@ struct FrameSinkOptions {
 struct FrameStats {
   int frames = 0;  // frames written
   int width = 0, height = 0;
-  double fps = 0.0;  // frames written per wall second, from the first add() to finish()
-                     // (rendering, encoding and writing included)
+  double frames_per_wall_second = 0.0;  // from the first add() to finish() (rendering,
+                                        // encoding and writing included)
   double wall_s = 0.0;
 };
 
-/// The phase whose folder a frame goes to: the earliest phase still running among the groups
-/// (groups that are done do not count unless all are done); gathering when there are no groups.
+/// The phase of a frame: the earliest phase still running among the groups (groups that are
+/// done do not count unless all are done); gathering when there are no groups.
 Phase frame_phase(const Snapshot& snapshot);
+
+/// The frame folders, in video order: 0-run (frames of a controller that reports no StringNet
+/// groups, e.g. a custom one), then the four phase folders of phase.hpp.
+inline constexpr std::array<const char*, 5> kFrameFolders = {"0-run", "1-gathering", "2-seeking",
+                                                             "3-enclosing", "4-herding"};
+
+/// The folder a frame goes to: 0-run when the snapshot has no groups, else the folder of
+/// frame_phase (done frames go to 4-herding).
+const char* frame_folder(const Snapshot& snapshot);
 
 /// Throws std::invalid_argument unless width and height are even and in [2, 8192]
 /// (H.264 yuv420p needs even sizes).
@@ -46,8 +57,8 @@ void check_frame_size(int width, int height);
 
 class FrameSink {
  public:
-  /// Frames of width × height for `scenario` (its render.fixed_view/view_center/view_width pick
-  /// the camera), into run_dir/frames/. Old frame_*.png files in the four phase folders are
+  /// Frames of width × height for `scenario` (its render.view, view_center, view_width pick
+  /// the camera), into run_dir/frames/. Old frame_*.png files in the frame folders are
   /// removed, so that a re-render never mixes two runs. Throws std::invalid_argument for an odd
   /// size, std::runtime_error when the folders or the GL context cannot be made.
   FrameSink(std::filesystem::path run_dir, const Scenario& scenario, int width, int height,
@@ -82,11 +93,17 @@ struct VideoResult {
 /// True when an executable `ffmpeg` is on PATH.
 bool ffmpeg_available();
 
-/// Joins run_dir/frames/{1-gathering,2-seeking,3-enclosing,4-herding}/frame_%05d.png, in that
-/// order, into run_dir/video.mp4 (H.264, yuv420p, `fps` frames per second, i.e. real time when
-/// fps is the frames per simulated second). Without ffmpeg on PATH it prints one notice line on
-/// stderr and returns encoded = false; an ffmpeg failure is returned the same way (its log is
+/// The frame rate of video.mp4 [frames per video second] for frames taken every
+/// 1/frames_per_sim_second simulated seconds and played `video_speed` times faster than real
+/// time: the video lasts (simulated time) / video_speed.
+double video_frame_rate(double frames_per_sim_second, double video_speed);
+
+/// Joins the non-empty run_dir/frames/<kFrameFolders>/frame_%05d.png sequences, in that order,
+/// into run_dir/video.mp4 (H.264, yuv420p, at video_frame_rate(frames_per_sim_second,
+/// video_speed)). Without ffmpeg on PATH it prints one notice line on stderr and returns
+/// encoded = false; an ffmpeg failure is returned the same way (its log is
 /// run_dir/ffmpeg.log). Never leaves a partial video.mp4.
-VideoResult encode_video(const std::filesystem::path& run_dir, double fps);
+VideoResult encode_video(const std::filesystem::path& run_dir, double frames_per_sim_second,
+                         double video_speed);
 
 }  // namespace stringnet::render

@@ -30,7 +30,9 @@ struct Style {
   Rgba trail_attacker = rgb(0xD7263D, 150);
   Rgba text = rgb(0x1A1A1A);
   Rgba muted_text = rgb(0x555555);
-  Rgba panel_fill = rgb(0xFFFFFF, 215);
+  Rgba group_label = rgb(0x0B2466);      // "D1", "D2", ... by each net
+  Rgba panel_fill = rgb(0xFFFFFF, 235);  // behind the HUD, the scale bar and the legend
+  Rgba inset_fill = rgb(0xFFFFFF);       // an inset hides the map behind it
   Rgba panel_outline = rgb(0x9A9A9A);
   Rgba scale_bar_color = rgb(0x1A1A1A);
   /// Phase colours of T21 Fig. 7's phase bar: gathering cyan, seeking black, enclosing
@@ -52,12 +54,22 @@ struct Style {
   double font_px = 14.0;
   double area_label_px = 16.0;
   double swarm_label_px = 12.0;
+  double group_label_px = 12.0;
+  double inset_min_net_px = 40.0;     // a net smaller than this across gets an inset
+  double inset_margin = 0.15;         // share of the net's box added on each side in an inset
+  double inset_min_zoom = 2.0;        // ... when its inset shows it at least this much larger
+  double inset_min_width_m = 20.0;    // an inset never shows less than this across [m]
+  double inset_scale_bar_px = 100.0;  // insets smaller than this have no scale bar
+  double inset_gap_px = 8.0;
+  double inset_title_px = 12.0;
 
   bool trails = true;
   bool legend = true;
   bool scale_bar = true;
   bool hud = true;           // time and per-group phase, top left
   bool swarm_labels = true;  // "A1", "A2", ... beside each swarm circle
+  bool group_labels = true;  // "D1", "D2", ... beside each net (not while gathering)
+  bool insets = true;        // zoomed views of the nets too small to see (insets.hpp)
 
   Rgba phase_color(Phase p) const { return phase_colors[static_cast<int>(p)]; }
 };

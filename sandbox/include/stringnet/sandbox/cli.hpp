@@ -3,9 +3,16 @@
 // the CLI11 app; its callback stores the exit status (0 ok, 1 internal error, 2 bad input).
 #include <CLI/CLI.hpp>
 
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace stringnet::cli {
+
+/// `--video-speed X` and `--view follow|fixed|groups` (run and render), into `speed` (0: the
+/// scenario's) and `view` ("": the scenario's).
+void add_video_options(CLI::App& sub, double& speed, std::string& view);
+/// Writes the options given into the scenario document's render block.
+void apply_video_options(nlohmann::json& doc, double speed, const std::string& view);
 
 /// The command line of this process, as typed (set by main; written into run manifests).
 std::string& invocation();

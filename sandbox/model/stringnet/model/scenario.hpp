@@ -162,13 +162,22 @@ struct HerdingParams {
                            // beyond twice it [m] [ours]
 };
 
+/// What the camera frames (docs/rendering.md "The camera").
+enum class ViewMode {
+  follow,  // every agent, P and the safe areas herding groups head to, smoothly
+  fixed,   // view_center and view_width
+  groups,  // the defender groups and the identified swarms, leaving room for the insets
+};
+
 /// Rendering defaults (overridable on the command line).
 struct RenderParams {
   bool enabled = false;
   int width = 1280;
   int height = 720;
-  double fps = 10.0;  // frames per simulated second
-  bool fixed_view = false;
+  double fps = 10.0;          // frames per simulated second
+  double video_speed = 10.0;  // simulated seconds per second of video.mp4 [ours: the paper run's
+                              // 453 s make a 45 s video]
+  ViewMode view = ViewMode::follow;
   Vec2 view_center;            // fixed view centre [m]
   double view_width = 3400.0;  // fixed view width [m]
 };
