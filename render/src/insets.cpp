@@ -92,6 +92,7 @@ std::vector<Inset> plan_insets(const Scenario& scenario, const Snapshot& snapsho
   for (const Candidate& c : small) {
     Inset in;
     in.group = c.group->id;
+    in.phase = c.group->phase;
     in.title = inset_title(snapshot, *c.group);
     in.lo = {std::round(x), std::round(margin)};
     in.view.width_px = static_cast<int>(std::round(side));

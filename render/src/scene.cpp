@@ -368,7 +368,9 @@ void add_scene(Ctx& c, const Trails& trails) {
 /// Each inset: an opaque framed panel, a title strip (phase chip, group, phase, swarm size),
 /// and the scene through the inset's view, clipped to its picture, with its own scale bar.
 void add_insets(Ctx& c, const Trails& trails, const std::vector<Inset>& insets) {
-  for (const Inset& in : insets) {
+  for (const Inset& in : insets) c.out.insets.push_back(in.view);
+  for (std::size_t k = 0; k < insets.size(); ++k) {
+    const Inset& in = insets[k];
     Polygon panel;
     panel.points = {in.lo, {in.hi.x, in.lo.y}, in.hi, {in.lo.x, in.hi.y}};
     panel.fill = c.style.inset_fill;
@@ -376,31 +378,21 @@ void add_insets(Ctx& c, const Trails& trails, const std::vector<Inset>& insets) 
     panel.outline_px = std::max(1.0, c.s);
     c.add(layer::inset_panel, panel);
 
-    const GroupSnapshot* g = nullptr;
-    for (const GroupSnapshot& x : c.snapshot.groups)
-      if (x.id == in.group) g = &x;
     const double title_h = in.view.origin.y - in.lo.y, pad = 4.0 * c.s;
     const double chip = 0.45 * title_h;
     const double width = in.hi.x - in.lo.x - 3.0 * pad - chip;
     // The title shrinks to fit a narrow inset (0.62 em per character, as the panels assume).
     const double f = std::min(c.style.inset_title_px * c.s,
                               width / std::max(1.0, estimated_width(in.title, 1.0)));
-    add_phase_chip(c, {in.lo.x + pad, in.lo.y + 0.5 * (title_h - chip)}, chip, g->phase,
+    add_phase_chip(c, {in.lo.x + pad, in.lo.y + 0.5 * (title_h - chip)}, chip, in.phase,
                    layer::inset_title);
     Text t =
         label({in.lo.x + 2.0 * pad + chip, in.lo.y + 0.5 * title_h}, in.title, c.style.text, f);
     t.valign = VAlign::middle;
     c.add(layer::inset_title, t);
 
-    c.out.insets.push_back(in.view);
-    Ctx scene{c.scenario,
-              c.snapshot,
-              c.style,
-              c.out.insets.back(),
-              c.s,
-              c.out,
-              static_cast<int>(c.out.insets.size()) - 1,
-              layer::inset_scene};
+    Ctx scene{c.scenario, c.snapshot,          c.style,           c.out.insets[k], c.s,
+              c.out,      static_cast<int>(k), layer::inset_scene};
     add_scene(scene, trails);
     Ctx overlay = scene;
     overlay.z_offset = 0;
@@ -425,7 +417,6 @@ DrawList build_draw_list(const Scenario& scenario, const Snapshot& snapshot, con
   if (style.legend) add_legend(c);
   const std::vector<Inset> insets =
       plan_insets(scenario, snapshot, out.view, style, c.s, camera.params().inset_band, hud_right);
-  out.insets.reserve(insets.size());  // the insets' contexts refer to their views
   add_insets(c, trails, insets);
   return out;
 }

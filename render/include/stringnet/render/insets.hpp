@@ -16,7 +16,8 @@
 namespace stringnet::render {
 
 struct Inset {
-  int group = 0;      // GroupSnapshot::id
+  int group = 0;  // GroupSnapshot::id
+  Phase phase = Phase::gathering;
   View view;          // the picture: the zoomed view and its rectangle (origin, size) [px]
   Vec2 lo, hi;        // the whole inset, title strip included [px]
   std::string title;  // "D1 herding · A1 (6)"
