@@ -181,7 +181,7 @@ bool FrameTreeComparison::same() const {
                      [](const FrameResult& f) { return f.verdict == FrameVerdict::same; });
 }
 
-fs::path frame_folder(const fs::path& path) {
+fs::path frames_root(const fs::path& path) {
   if (!fs::is_directory(path)) throw std::invalid_argument(path.string() + ": is not a folder");
   return fs::is_directory(path / "frames") ? path / "frames" : path;
 }
@@ -189,8 +189,8 @@ fs::path frame_folder(const fs::path& path) {
 FrameTreeComparison compare_frame_trees(const fs::path& expected, const fs::path& actual,
                                         const FrameCompareOptions& options) {
   FrameTreeComparison cmp;
-  cmp.expected_dir = frame_folder(expected);
-  cmp.actual_dir = frame_folder(actual);
+  cmp.expected_dir = frames_root(expected);
+  cmp.actual_dir = frames_root(actual);
   const auto e_files = list_pngs(cmp.expected_dir), a_files = list_pngs(cmp.actual_dir);
   if (e_files.empty())
     throw std::invalid_argument(cmp.expected_dir.string() + ": has no PNG frames");

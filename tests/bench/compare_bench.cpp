@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: compare_bench RUN_OR_FRAMES_DIR [repeats=3]\n");
     return 2;
   }
-  const fs::path frames = frame_folder(argv[1]);
+  const fs::path frames = frames_root(argv[1]);
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
   const fs::path work = fs::path(STRINGNET_BINARY_DIR) / "bench-compare";
   const bool reuse = argc > 3 && std::string(argv[3]) == "--reuse";  // keep an earlier copy

@@ -47,9 +47,9 @@ struct FrameTreeComparison {
 
 /// The folder of frames of `path`: path/frames when it is there (a run folder), else `path`.
 /// Throws std::invalid_argument when `path` is not a folder.
-std::filesystem::path frame_folder(const std::filesystem::path& path);
+std::filesystem::path frames_root(const std::filesystem::path& path);
 
-/// Compares the PNGs under frame_folder(expected) with those under frame_folder(actual).
+/// Compares the PNGs under frames_root(expected) with those under frames_root(actual).
 /// Throws std::invalid_argument for bad input: a missing folder, a folder with no PNG, an
 /// unreadable PNG, or frames of different sizes (each such frame named).
 FrameTreeComparison compare_frame_trees(const std::filesystem::path& expected,
