@@ -114,6 +114,8 @@ def phase_of_run(timeline, t):
 def phase_bands(ax, summary, t_end):
     """Shades the run's phase as vertical bands; returns the legend handles."""
     timeline = summary.get("phase_timeline", {})
+    if not timeline:  # no defender groups (plain controllers): no phases to shade
+        return [], []
     cuts = sorted({0.0, t_end} | {m["t"] for ms in timeline.values() for m in ms if m["t"] < t_end})
     shown = {}
     for a, b in zip(cuts, cuts[1:]):
@@ -255,6 +257,9 @@ def plot_phases(plt, summary, t_end, out):
             if end - m["t"] > 0.06 * t_end:
                 ax.text((m["t"] + end) / 2, row, m["phase"], ha="center", va="center",
                         color="white", fontsize=8)
+    if not groups:
+        ax.text(0.5, 0.5, "no defender groups in this run (no phase timeline)",
+                transform=ax.transAxes, ha="center", va="center", color="#555555")
     ax.set_yticks(range(len(groups)))
     ax.set_yticklabels([f"D{int(g) + 1}" for g in groups])
     ax.invert_yaxis()
