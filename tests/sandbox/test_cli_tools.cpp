@@ -173,6 +173,21 @@ TEST_CASE("plot writes five PNG plots that are not blank; bad input is exit 2", 
     CHECK(dark > 500);
     CHECK(coloured > 500);
   }
+  // Without matplotlib (its import blocked in Debian's python3): exit 1 naming the package.
+  const std::string script = std::string(STRINGNET_SOURCE_DIR) + "/tools/plot_run.py";
+  const std::string blocked =
+      "/usr/bin/python3 -c \"import sys; sys.modules['matplotlib'] = None; sys.argv = ['" + script +
+      "', '" + run.string() + "', '" + (root / "p1").string() +
+      "']; exec(open(sys.argv[0]).read(), {'__name__': '__main__'})\" 2>&1";
+  std::FILE* pipe = popen(blocked.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string text;
+  for (int c; (c = std::fgetc(pipe)) != EOF;) text += static_cast<char>(c);
+  const int raw = pclose(pipe);
+  INFO(text);
+  CHECK((WIFEXITED(raw) && WEXITSTATUS(raw) == 1));
+  CHECK(text.find("apt-get install python3-matplotlib") != std::string::npos);
+
   const CliResult missing = run_cli("plot " + (root / "none").string());
   CHECK(missing.status == 2);
   CHECK(missing.output.find("none: is not a folder") != std::string::npos);
