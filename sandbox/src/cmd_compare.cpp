@@ -97,11 +97,11 @@ void register_compare(CLI::App& app, int& status) {
       ->required();
   sub->add_option("actual", args->actual, "B: the actual run folder or frame folder")->required();
   sub->add_option("--channel-tolerance", args->channel,
-                  "a pixel differs when a channel is off by more than N (0..255, default " +
-                      std::to_string(args->channel) + ")");
+                  "a pixel differs when a channel is off by more than N (0..255)")
+      ->capture_default_str();
   sub->add_option("--pixel-tolerance", args->pixel_percent,
-                  "a frame differs when more than P % of its pixels differ (default " +
-                      std::to_string(args->pixel_percent).substr(0, 3) + ")");
+                  "a frame differs when more than P % of its pixels differ")
+      ->capture_default_str();
   sub->add_option("--report", args->report,
                   "write DIR/index.html with expected, actual and diff of each differing frame");
   sub->add_option("--jobs", args->jobs, "worker threads (default 0: one per hardware thread)");
