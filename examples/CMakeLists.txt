@@ -1,4 +1,6 @@
-# Small programs on the public API; each also runs as a CTest smoke test.
+# Small programs on the public API; each also runs as a CTest smoke test. The four "how to add"
+# examples of docs/architecture.md: custom_controller (a controller registered by name),
+# custom_solver (an assignment solver registered by name), custom_output (an output sink).
 function(stringnet_add_example name)
   cmake_parse_arguments(E "" "" "LIBS;ARGS" ${ARGN})
   add_executable(${name} ${name}.cpp)
@@ -9,8 +11,10 @@ function(stringnet_add_example name)
   set_tests_properties(example.${name} PROPERTIES LABELS "example;smoke")
 endfunction()
 
-foreach(ex barrier_physics single_swarm custom_controller multi_swarm)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${ex}.cpp)
-    stringnet_add_example(${ex} LIBS stringnet::sandbox)
-  endif()
-endforeach()
+stringnet_add_example(barrier_physics LIBS stringnet::sandbox)
+stringnet_add_example(single_swarm LIBS stringnet::sandbox)
+stringnet_add_example(custom_controller LIBS stringnet::sandbox)
+stringnet_add_example(custom_solver LIBS stringnet::sandbox)
+stringnet_add_example(custom_output LIBS stringnet::sandbox
+  ARGS ${PROJECT_SOURCE_DIR}/assets/scenarios/reference_8v6.json 30
+       ${PROJECT_BINARY_DIR}/test-runs/custom_output)

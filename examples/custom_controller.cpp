@@ -1,20 +1,26 @@
-// A user's own attacker controller plugged into the step loop: a "kamikaze" swarm in which every
-// attacker flies at P with full thrust, u = ū_a·(r_P − r)/‖r_P − r‖, ignoring defenders, strings
-// and the other attackers (the quadratic drag alone caps its speed at v̄_a). It runs the paper
-// scenario twice against the same defenders (the StringNet herding team), first with the default
-// attacker model (AttackerSwarm), then with the kamikaze, and prints what happened.
+// A user's own attacker controller, registered by name and chosen by the scenario: a "kamikaze"
+// swarm in which every attacker flies at P with full thrust, u = ū_a·(r_P − r)/‖r_P − r‖,
+// ignoring defenders, strings and the other attackers (the quadratic drag alone caps its speed at
+// v̄_a). It registers "kamikaze" for the attackers, then runs the paper scenario twice against the
+// same defenders (the StringNet herding team): with the scenario's attackers ("swarm", the
+// AttackerSwarm model), then with controllers.attackers = "kamikaze" set as an override of the
+// scenario document (the loader checks the name against the registry), and prints what happened.
 //
 //   custom_controller [SCENARIO.json] [T_MAX]
 //
-// A controller reads an Observation and writes its part of the Commands (SPEC "The behaviours");
-// clone() must copy all its memory, so that a copied simulation state steps identically.
+// A controller reads an Observation and writes its part of the Commands (act); perceive, allocate,
+// fill_snapshot and drain_events are optional stages. clone() must copy all its memory, so that a
+// copied simulation state steps identically.
 // Exit status 0 when both runs completed (whatever their outcome), 1 on an invariant broken.
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
 
+#include <fstream>
+
 #include "stringnet/controllers/controller.hpp"
+#include "stringnet/controllers/registry.hpp"
 #include "stringnet/model/scenario.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 #include "stringnet/sandbox/simulation.hpp"
@@ -51,15 +57,15 @@ struct Summary {
   int splits = 0;  // split-plan entries fired (the default model's ground-truth events)
 };
 
-/// Runs the scenario to its end with the given attacker controller (nullptr: the default model).
-Summary run(const Scenario& scenario, std::unique_ptr<Controller> attackers) {
-  Simulation sim(scenario, std::move(attackers));
+/// Runs the scenario to its end with the controllers it names.
+Summary run(const Scenario& scenario) {
+  Simulation sim(scenario);
   Summary s;
   while (!sim.finished()) {
     sim.tick();
     for (const Event& e : sim.tick_events()) {
-      if (e.type == "breach" && s.first_breach < 0.0) s.first_breach = e.t;
-      if (e.type == "split") ++s.splits;
+      if (std::holds_alternative<BreachEvent>(e.data) && s.first_breach < 0.0) s.first_breach = e.t;
+      if (std::holds_alternative<AttackerSplitEvent>(e.data)) ++s.splits;
     }
   }
   s.outcome = sim.outcome();
@@ -83,20 +89,27 @@ void print(const char* who, const Summary& s, int num_attackers) {
 int main(int argc, char** argv) {
   const std::string path =
       argc > 1 ? argv[1] : std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/paper_18v18.json";
-  Scenario scenario;
+  // Registered before the scenario that names it is loaded.
+  register_controller(Team::attacker, "kamikaze",
+                      [](const Scenario& s) { return std::make_unique<Kamikaze>(s); });
+  Scenario scenario, kamikaze_scenario;
   try {
     scenario = load_scenario_file(path);
+    std::ifstream in(path);
+    nlohmann::json doc = nlohmann::json::parse(in);
+    apply_override(doc, "controllers.attackers=\"kamikaze\"", path);
+    kamikaze_scenario = scenario_from_json(doc, path);
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }
-  if (argc > 2) scenario.t_max = std::atof(argv[2]);
+  if (argc > 2) scenario.t_max = kamikaze_scenario.t_max = std::atof(argv[2]);
 
   std::printf("%s: %d attackers, %d defenders, t_max %.0f s\n", scenario.name.c_str(),
               scenario.num_attackers(), scenario.num_defenders(), scenario.t_max);
-  const Summary model = run(scenario, nullptr);
+  const Summary model = run(scenario);
   print("AttackerSwarm", model, scenario.num_attackers());
-  const Summary kamikaze = run(scenario, std::make_unique<Kamikaze>(scenario));
+  const Summary kamikaze = run(kamikaze_scenario);
   print("Kamikaze", kamikaze, scenario.num_attackers());
 
   // The loop clamps every control to ū; the barrier keeps every attacker on its side.

@@ -26,12 +26,12 @@ int main(int argc, char** argv) {
   while (!sim.finished()) {
     sim.tick();
     for (const Event& e : sim.tick_events()) {
-      if (e.type == "phase")
-        std::printf("  t = %7.2f s  group %d: %s\n", e.t, e.data.value("group", -1),
-                    e.data.value("to", "?").c_str());
-      else if (e.type == "herded" || e.type == "breach")
-        std::printf("  t = %7.2f s  attacker %d %s\n", e.t, e.data.value("attacker", -1),
-                    e.type.c_str());
+      if (const auto* p = std::get_if<PhaseEvent>(&e.data))
+        std::printf("  t = %7.2f s  group %d: %s\n", e.t, p->group, phase_name(p->to));
+      else if (const auto* h = std::get_if<HerdedEvent>(&e.data))
+        std::printf("  t = %7.2f s  attacker %d herded\n", e.t, h->attacker);
+      else if (const auto* b = std::get_if<BreachEvent>(&e.data))
+        std::printf("  t = %7.2f s  attacker %d breach\n", e.t, b->attacker);
     }
   }
   const RunFigures& f = sim.figures();

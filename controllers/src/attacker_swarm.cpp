@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "stringnet/controllers/potentials.hpp"
+#include "stringnet/model/terminal_speed.hpp"
 
 namespace stringnet {
 
@@ -54,7 +55,7 @@ AttackerSwarm::AttackerSwarm(const Scenario& scenario)
     : p_(scenario.attackers),
       goal_(scenario.protected_area),
       drag_(scenario.drag),
-      v_bar_(std::sqrt(scenario.attackers.u_max / std::max(scenario.drag, 1e-12))),
+      v_bar_(terminal_speed(scenario.attackers.u_max, scenario.drag)),
       n_(scenario.num_attackers()) {
   assert(scenario.drag > 0.0);
   // W needs R_lo∞ < R̆ [T21 Def. 1]; σ needs a band inside its range.
@@ -266,36 +267,21 @@ void AttackerSwarm::split(int entry, int parent, const Observation& obs) {
       swarms_.push_back(SubSwarm{});
     }
   }
-  nlohmann::json into = nlohmann::json::array(), sizes = nlohmann::json::array(),
-                 ids = nlohmann::json::array(), sides = nlohmann::json::array(),
-                 waypoints = nlohmann::json::array();
-  const std::vector<int> parent_members = swarms_[static_cast<std::size_t>(parent)].members;
+  AttackerSplitEvent ev;
+  ev.entry = entry;
+  ev.swarm = swarms_[static_cast<std::size_t>(parent)].members;
+  ev.trigger = plan.trigger.kind;
   for (std::size_t q = 0; q < m; ++q) {
     for (int i : parts[q].members) sub_swarm_of_[static_cast<std::size_t>(i)] = index_of[q];
-    into.push_back(parts[q].members);
-    sizes.push_back(parts[q].members.size());
-    ids.push_back(index_of[q]);
-    sides.push_back(parts[q].side);
-    waypoints.push_back(parts[q].detour
-                            ? nlohmann::json::array({parts[q].waypoint.x, parts[q].waypoint.y})
-                            : nlohmann::json());
+    ev.into.push_back(parts[q].members);
+    ev.sub_swarms.push_back(index_of[q]);
+    ev.sides.push_back(parts[q].side);
+    ev.waypoints.push_back(parts[q].detour ? std::optional<Vec2>(parts[q].waypoint) : std::nullopt);
     swarms_[static_cast<std::size_t>(index_of[q])] = std::move(parts[q]);
   }
   fired_[static_cast<std::size_t>(entry)] = true;
   fired_at_[static_cast<std::size_t>(entry)] = obs.t;
-  Event ev;
-  ev.t = obs.t;
-  ev.type = "split";
-  ev.data = {{"entry", entry},
-             {"swarm", parent_members},
-             {"into", into},
-             {"sizes", sizes},
-             {"trigger",
-              plan.trigger.kind == SplitTrigger::Kind::time ? "time" : "nearest_defender_within"},
-             {"sub_swarms", ids},
-             {"sides", sides},
-             {"waypoints", waypoints}};
-  pending_.push_back(std::move(ev));
+  pending_.push_back(Event{obs.t, std::move(ev)});
 }
 
 void AttackerSwarm::act(const Observation& obs, Commands& cmd) {

@@ -12,6 +12,9 @@
 #include "stringnet/controllers/formations.hpp"
 #include "stringnet/controllers/min_time.hpp"
 #include "stringnet/controllers/potentials.hpp"
+#include "stringnet/controllers/solver_registry.hpp"
+#include "stringnet/model/attach_rule.hpp"
+#include "stringnet/model/names.hpp"
 
 namespace stringnet {
 namespace {
@@ -28,17 +31,6 @@ int slot_of(const DefenderGroup& g, int j) {
 bool has_string(const Observation& obs, int a, int b) {
   const StringLink l = make_link(a, b);
   return std::binary_search(obs.strings.begin(), obs.strings.end(), l);
-}
-
-nlohmann::json vec_json(Vec2 v) { return nlohmann::json::array({v.x, v.y}); }
-
-const char* solver_kind_name(AssignmentSolverKind k) {
-  switch (k) {
-    case AssignmentSolverKind::milp: return "milp";
-    case AssignmentSolverKind::exact: return "exact";
-    case AssignmentSolverKind::hierarchical: return "hierarchical";
-  }
-  return "?";
 }
 
 /// Brakes to rest: u = Ω_ū(C_D‖v‖v − k v).
@@ -82,24 +74,34 @@ std::vector<int> defenders_per_swarm(int m, const std::vector<int>& sizes) {
   return R;
 }
 
-AssignmentChain solve_with_fallback(const AssignmentProblem& problem, AssignmentSolverKind first,
+AssignmentChain solve_with_fallback(const AssignmentProblem& problem, const std::string& first,
                                     int leaf_swarms, Budget budget, Vec2 line_axis) {
-  const std::vector<AssignmentSolverKind> order{
-      AssignmentSolverKind::milp, AssignmentSolverKind::exact, AssignmentSolverKind::hierarchical};
-  std::size_t c = 0;
-  while (c < order.size() && order[c] != first) ++c;
+  const std::vector<std::string> builtin{name_of(AssignmentSolverKind::milp),
+                                         name_of(AssignmentSolverKind::exact),
+                                         name_of(AssignmentSolverKind::hierarchical)};
+  std::vector<std::string> chain;
+  auto below = std::find(builtin.begin(), builtin.end(), first);
+  if (below == builtin.end()) {
+    chain.push_back(first);
+    below = builtin.begin();
+  }
+  chain.insert(chain.end(), below, builtin.end());
   AssignmentChain out;
-  for (; c < order.size(); ++c) {
-    std::unique_ptr<AssignmentSolver> s = make_assignment_solver(order[c], leaf_swarms);
+  for (const std::string& name : chain) {
+    std::unique_ptr<AssignmentSolver> s = make_assignment_solver(name, leaf_swarms);
+    if (!s) {
+      out.failures.push_back({name, status_name(SolveStatus::error), "no solver of that name"});
+      continue;
+    }
     const AssignmentSolver::Outcome o = s->solve(problem, budget);
     if ((o.status == SolveStatus::optimal || o.status == SolveStatus::feasible) &&
         is_feasible(problem, o.result.swarm_of_defender)) {
       out.result = o.result;
-      out.solver = solver_kind_name(order[c]);
+      out.solver = name;
       out.status = status_name(o.status);
       return out;
     }
-    out.failures.push_back({solver_kind_name(order[c]), status_name(o.status),
+    out.failures.push_back({name, status_name(o.status),
                             o.message.empty() ? std::string("infeasible result") : o.message});
   }
   // Last resort: contiguous runs in the order the swarms appear along the line.
@@ -133,11 +135,7 @@ DefenderTeam::DefenderTeam(const Scenario& s)
   p_.v_a = terminal_speed(p_.u_a, p_.drag);
   p_.rho_d = s.defenders.radius;
   p_.R_s = s.strings.max_length;
-  p_.attach_distance = s.attach_distance();
-  p_.strict_attach = s.strings.strict_attach;
-  p_.strict_distance = s.strings.strict_attach_distance > 0 ? s.strings.strict_attach_distance
-                                                            : 0.95 * s.strings.max_length;
-  p_.strict_speed = s.strings.strict_attach_speed;
+  p_.strings = s.strings;
   p_.protected_area = s.protected_area;
   p_.safe_areas = s.safe_areas;
   p_.num_attackers = s.num_attackers();
@@ -149,9 +147,9 @@ DefenderTeam::DefenderTeam(const Scenario& s)
   // ū^s1_df = ū^s2_df = share·ū_a [T21 eq 14; code 0.6 ū_a]; at most 30 % of ū_d each so that the
   // defenders keep a tracking budget (Assumption 4a).
   p_.u_df = std::min(h.centre_u_share * p_.u_a, 0.3 * p_.u_d);
-  p_.v_df = std::sqrt(2.0 * p_.u_df / p_.drag);  // v̄^s_df = sqrt((ū^s1 + ū^s2)/C_D)
-  p_.k2_df = h.centre_k2 > 0 ? h.centre_k2 : p_.u_df / p_.v_a;
-  p_.k1_df = h.centre_k1 > 0 ? h.centre_k1 : 0.25 * p_.k2_df * p_.k2_df;
+  p_.v_df = terminal_speed(2.0 * p_.u_df, p_.drag);  // v̄^s_df = sqrt((ū^s1 + ū^s2)/C_D)
+  p_.k2_df = h.centre_k2.value_or(p_.u_df / p_.v_a);
+  p_.k1_df = h.centre_k1.value_or(0.25 * p_.k2_df * p_.k2_df);
   // Seeking budget [T21 Assumption 4a]: ū_d > ‖η̇‖ + ū1 + ū2 with ‖η̇‖ ≤ ū^s1_df + ū^s2_df plus
   // the rotation of the line; 10 % of what is left is kept for the rotation [code: the "+1" of
   // ū_d = 7.5 + 5 + 2·4.32 + 1].
@@ -178,21 +176,13 @@ void DefenderTeam::drain_events(EventLog& out) {
   events_.clear();
 }
 
-void DefenderTeam::event(double t, const std::string& type, nlohmann::json data) {
-  events_.push_back(Event{t, type, std::move(data)});
-}
+void DefenderTeam::event(double t, EventData e) { events_.push_back(Event{t, std::move(e)}); }
 
 void DefenderTeam::set_phase(DefenderGroup& g, Phase to, double t) {
   if (g.phase == to) return;
-  event(t, "phase", {{"group", g.id}, {"from", phase_name(g.phase)}, {"to", phase_name(to)}});
+  event(t, PhaseEvent{g.id, g.phase, to});
   g.phase = to;
   g.timeline.push_back({to, t});
-}
-
-void DefenderTeam::act(const Observation& obs, Commands& cmd) {
-  perceive(obs);
-  allocate(obs);
-  control(obs, cmd);
 }
 
 // --- perceive: swarm tracking [C20 §IV-A] --------------------------------------------------
@@ -204,22 +194,22 @@ void DefenderTeam::perceive(const Observation& obs) {
   for (const DefenderGroup& g : groups_)
     if (g.closed || g.phase == Phase::herding || g.phase == Phase::done) frozen.push_back(g.swarm);
   std::vector<SwarmSplit> splits;
-  if (p_.h.sensing_radius < 1e8) {
+  if (p_.h.sensing_radius) {
     // Only attackers inside the central sensing zone Z_d are seen [T21 Assumption 1].
     Observation sensed = obs;
     sensed.attacker_active.resize(obs.attackers.size(), true);
     for (std::size_t i = 0; i < obs.attackers.size(); ++i)
-      if (distance(obs.attackers[i].r, p_.protected_area.center) > p_.h.sensing_radius)
+      if (distance(obs.attackers[i].r, p_.protected_area.center) > *p_.h.sensing_radius)
         sensed.attacker_active[i] = false;
     splits = tracker_.update(sensed, frozen);
   } else {
     splits = tracker_.update(obs, frozen);
   }
   for (const SwarmSplit& s : splits) {
-    nlohmann::json children = nlohmann::json::array();
+    SwarmSplitEvent e{s.parent, {}};
     for (std::size_t k = 0; k < s.children.size(); ++k)
-      children.push_back({{"swarm", s.children[k]}, {"size", s.sizes[k]}});
-    event(obs.t, "swarm_split", {{"parent", s.parent}, {"children", children}});
+      e.children.push_back({s.children[k], s.sizes[k]});
+    event(obs.t, std::move(e));
   }
 }
 
@@ -247,7 +237,7 @@ void DefenderTeam::allocate(const Observation& obs) {
                desc.end());
     if (desc.empty()) {
       // Nothing left to herd (every attacker of the swarm is out of play).
-      event(obs.t, "swarm_lost", {{"group", g.id}, {"swarm", g.swarm}});
+      event(obs.t, SwarmLostEvent{g.id, g.swarm});
       g.swarm = -1;
       set_phase(g, Phase::done, obs.t);
       continue;
@@ -273,10 +263,8 @@ void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarm_ids
   const int K_max = m / 3;
   if (static_cast<int>(swarm_ids.size()) > K_max) {
     for (std::size_t k = std::max(K_max, 1); k < swarm_ids.size(); ++k) {
-      event(obs.t, "swarm_unassigned",
-            {{"swarm", swarm_ids[k]},
-             {"group", parent.id},
-             {"reason", "fewer than 3 defenders per swarm"}});
+      event(obs.t,
+            SwarmUnassignedEvent{swarm_ids[k], parent.id, "fewer than 3 defenders per swarm"});
       unassigned_.push_back(swarm_ids[k]);
     }
     swarm_ids.resize(std::max(K_max, 1));
@@ -300,7 +288,7 @@ void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarm_ids
       solve_with_fallback(problem, p_.h.assignment, p_.h.leaf_swarms,
                           Budget{p_.h.assignment_budget_s}, heading(parent.phi + pi / 2));
   for (const AssignmentChain::Failure& f : chain.failures)
-    event(obs.t, "solver_fallback", {{"solver", f.solver}, {"status", f.status}, {"why", f.why}});
+    event(obs.t, SolverFallbackEvent{f.solver, f.status, f.why});
   const AssignmentResult& result = chain.result;
   const std::string& solver = chain.solver;
   const std::string& status = chain.status;
@@ -326,8 +314,8 @@ void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarm_ids
     for (std::size_t r = 1; r < made.size(); ++r)
       if (made[r].members.size() > made[keep].members.size()) keep = r;
 
-  nlohmann::json groups_json = nlohmann::json::array();
-  nlohmann::json children_json = nlohmann::json::array();
+  AssignmentEvent assigned{solver, status, result.cost, result.solve_ms, parent.id, {}};
+  GroupSplitEvent divided{parent.id, {}};
   std::vector<DefenderGroup> fresh;
   for (std::size_t r = 0; r < made.size(); ++r) {
     DefenderGroup& g = made[r];
@@ -343,27 +331,19 @@ void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarm_ids
     g.v_df = v / static_cast<double>(g.members.size());
     g.phi = parent.phase == Phase::enclosing ? parent.phi_e : parent.phi;
     g.phi_dot = 0.0;
-    nlohmann::json members = g.members;
-    groups_json.push_back({{"group", g.id}, {"swarm", g.swarm}, {"members", members}});
-    children_json.push_back({{"group", g.id}, {"size", g.members.size()}});
+    assigned.groups.push_back({g.id, g.swarm, g.members});
+    divided.children.push_back({g.id, static_cast<int>(g.members.size())});
     if (r == keep) {
       set_phase(g, Phase::seeking, obs.t);
       groups_[gi] = g;
     } else {
-      event(obs.t, "phase",
-            {{"group", g.id}, {"from", phase_name(parent.phase)}, {"to", "seeking"}});
+      event(obs.t, PhaseEvent{g.id, parent.phase, Phase::seeking});
       fresh.push_back(g);
     }
   }
   for (DefenderGroup& g : fresh) groups_.push_back(std::move(g));
-  event(obs.t, "assignment",
-        {{"solver", solver},
-         {"status", status},
-         {"cost", result.cost},
-         {"solve_ms", result.solve_ms},
-         {"parent_group", parent.id},
-         {"groups", groups_json}});
-  event(obs.t, "group_split", {{"parent", parent.id}, {"children", children_json}});
+  event(obs.t, std::move(assigned));
+  event(obs.t, std::move(divided));
 }
 
 // --- control ------------------------------------------------------------------------------
@@ -398,34 +378,24 @@ void DefenderTeam::start_gathering(const Observation& obs) {
   g.phi = plan_.phi;
   g.phi_dot = 0.0;
   g.gather_start = obs.t;
-  event(obs.t, "phase", {{"group", g.id}, {"from", "none"}, {"to", "gathering"}});
+  event(obs.t, PhaseEvent{g.id, std::nullopt, Phase::gathering});
   g.timeline.front().t = obs.t;
   // Past this time the attackers are at the line: gathering stops waiting for stragglers.
   g.gather_deadline = obs.t + plan_.t_gather + p_.h.gather_margin;
-  nlohmann::json slots = nlohmann::json::array();
-  for (Vec2 s : plan_.slots) slots.push_back(vec_json(s));
-  event(obs.t, "gathering_plan",
-        {{"center", vec_json(plan_.center)},
-         {"phi", plan_.phi},
-         {"gamma", plan_.gamma},
-         {"path_length", plan_.path_length},
-         {"t_gather", plan_.t_gather},
-         {"lead", plan_.lead},
-         {"feasible", plan_.feasible},
-         {"iterations", plan_.iterations},
-         {"exact_assignment", plan_.assignment.exact},
-         {"members", g.members},
-         {"slots", slots}});
+  event(obs.t, GatheringPlanEvent{plan_.center, plan_.phi, plan_.gamma, plan_.path_length,
+                                  plan_.t_gather, plan_.lead, plan_.feasible, plan_.iterations,
+                                  plan_.assignment.exact, g.members, plan_.slots});
 }
 
-void DefenderTeam::control(const Observation& obs, Commands& cmd) {
+void DefenderTeam::act(const Observation& obs, Commands& cmd) {
   if (static_cast<int>(cmd.u_defenders.size()) < p_.num_defenders)
     cmd.u_defenders.resize(p_.num_defenders);
   if (!planned_) {
     bool trigger = false;
     for (std::size_t i = 0; i < obs.attackers.size(); ++i)
       if ((obs.attacker_active.empty() || obs.attacker_active[i]) &&
-          distance(obs.attackers[i].r, p_.protected_area.center) <= p_.h.gather_trigger_radius)
+          (!p_.h.gather_trigger_radius ||
+           distance(obs.attackers[i].r, p_.protected_area.center) <= *p_.h.gather_trigger_radius))
         trigger = true;
     if (!trigger) {
       for (int j = 0; j < p_.num_defenders; ++j)
@@ -469,8 +439,8 @@ void DefenderTeam::control(const Observation& obs, Commands& cmd) {
 TrackingGains DefenderTeam::gains(double eta_bar, double u_track) const {
   TrackingGains k;
   k.alpha2 = p_.h.alpha2;
-  k.k0 = p_.h.k0 > 0 ? p_.h.k0
-                     : tracking_gain(p_.drag, p_.v_d, std::min(eta_bar, 0.95 * p_.v_d), k.alpha2);
+  k.k0 = p_.h.k0 ? *p_.h.k0
+                 : tracking_gain(p_.drag, p_.v_d, std::min(eta_bar, 0.95 * p_.v_d), k.alpha2);
   k.u1 = p_.h.u_pos_share * u_track;
   k.u2 = (1.0 - p_.h.u_pos_share) * u_track;
   k.k1 = p_.h.pd_k1;
@@ -480,18 +450,11 @@ TrackingGains DefenderTeam::gains(double eta_bar, double u_track) const {
   return k;
 }
 
-bool DefenderTeam::may_attach(const Observation& obs, int a, int b) const {
-  const AgentState& da = obs.defenders[a];
-  const AgentState& db = obs.defenders[b];
-  const double d = distance(da.r, db.r);
-  if (p_.strict_attach) return d <= p_.strict_distance && distance(da.v, db.v) <= p_.strict_speed;
-  return d <= p_.attach_distance;
-}
-
 void DefenderTeam::request_attach(const Observation& obs, Commands& cmd, int a, int b) const {
   // Requested only while missing and while the attach rule holds, so the loop never has to
   // reject it; re-requested every tick while wanted.
-  if (!has_string(obs, a, b) && may_attach(obs, a, b)) cmd.attach.push_back(make_link(a, b));
+  if (!has_string(obs, a, b) && may_attach(p_.strings, obs.defenders[a], obs.defenders[b]))
+    cmd.attach.push_back(make_link(a, b));
 }
 
 Vec2 DefenderTeam::collision_term(const DefenderGroup& g, int j, const Observation& obs,
@@ -507,7 +470,7 @@ Vec2 DefenderTeam::collision_term(const DefenderGroup& g, int j, const Observati
   other.R_hi = std::max(p_.h.group_avoid_distance, contact + 1.0);
   other.R_lo = 0.5 * (other.R_contact + other.R_hi);
   Vec2 u;
-  // Defender k is in g iff owner_[k] == g.id (owner_ is filled by control() for this tick).
+  // Defender k is in g iff owner_[k] == g.id (owner_ is filled by act() for this tick).
   auto mine = [&](int k) { return owner_[static_cast<std::size_t>(k)] == g.id; };
   for (std::size_t k = 0; k < obs.defenders.size(); ++k) {
     if (static_cast<int>(k) == j) continue;
@@ -583,8 +546,7 @@ void DefenderTeam::control_gathering(DefenderGroup& g, const Observation& obs, C
   const bool timeout = obs.t >= g.gather_deadline;
   if ((all_in && all_strings) || timeout) {
     if (timeout && !(all_in && all_strings))
-      event(obs.t, "gathering_timeout",
-            {{"group", g.id}, {"all_in_slots", all_in}, {"all_strings", all_strings}});
+      event(obs.t, GatheringTimeoutEvent{g.id, all_in, all_strings});
     // Seeking starts from the gathering formation at rest [T21 Alg. 2 step 2].
     g.r_df = plan_.center;
     g.v_df = {};
@@ -640,9 +602,7 @@ double DefenderTeam::net_radius(const DefenderGroup& g, double rho_ac, double t,
   const double chord_max = p_.spacing;
   const double rho_max = n >= 2 ? chord_max / (2.0 * std::sin(pi / n)) : required;
   if (required <= rho_max) return required;
-  if (log)
-    event(t, "net_radius_limited",
-          {{"group", g.id}, {"required", required}, {"used", rho_max}, {"swarm_radius", rho_ac}});
+  if (log) event(t, NetRadiusLimitedEvent{g.id, required, rho_max, rho_ac});
   return rho_max;
 }
 
@@ -660,7 +620,7 @@ void DefenderTeam::control_seeking(DefenderGroup& g, const Observation& obs, Com
   const double theta = std::atan2(d.y, d.x);
   // Transition [T21 §III-B]: ‖r_df − r_ac‖ < E^s_trans and |φ − θ| < E^s_rot (both).
   const double rho_now = net_radius(g, s->radius, obs.t, false);
-  const double e_trans = p_.h.seek_distance > 0 ? p_.h.seek_distance : 2.0 * rho_now;
+  const double e_trans = p_.h.seek_distance.value_or(2.0 * rho_now);
   if (dist < e_trans && std::abs(wrap_angle(g.phi - theta)) < p_.h.seek_heading) {
     g.rho_sn = net_radius(g, s->radius, obs.t, true);
     g.phi_e = g.phi;  // θ^{e*}_df,k = φ_k at the start of enclosing [C20 eq 3]
@@ -730,7 +690,7 @@ void DefenderTeam::control_enclosing(DefenderGroup& g, const Observation& obs, C
   };
   if (g.enclose_stage == 1 && n >= 3 && err(0) < p_.h.b_d && err(n - 1) < p_.h.b_d) {
     g.enclose_stage = 2;  // both ends within b_d of their stage-1 slots [C20 §III-3]
-    event(obs.t, "enclosing_stage", {{"group", g.id}, {"stage", 2}});
+    event(obs.t, EnclosingStageEvent{g.id, 2});
   }
   if (g.enclose_stage == 2) {
     if (err(0) <= p_.h.b_d && err(n - 1) <= p_.h.b_d) request_attach(obs, cmd, first, last);
@@ -848,8 +808,8 @@ void DefenderTeam::control_herding(DefenderGroup& g, const Observation& obs, Com
   FormationFrame f{g.r_df, g.v_df, a_df, g.phi, 0.0, 0.0};
   // The feed-forward η̇ + C_D‖η‖η is exactly u_df here (η = v_df), at most ū^h1_df: the rest of
   // ū_d is the tracking budget.
-  const TrackingGains k =
-      gains(std::min(std::sqrt(p_.u_h / p_.drag), p_.h.slot_speed_share * p_.v_d), p_.u_d - p_.u_h);
+  const TrackingGains k = gains(
+      std::min(terminal_speed(p_.u_h, p_.drag), p_.h.slot_speed_share * p_.v_d), p_.u_d - p_.u_h);
   for (int l = 0; l < n; ++l) {
     const int j = g.members[l];
     const Slot slot = circle_slot(f, n, l, g.rho_sn);

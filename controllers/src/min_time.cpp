@@ -26,8 +26,6 @@ double atanh_sqrt_tanh(double z) {
 
 }  // namespace
 
-double terminal_speed(double u_max, double drag) { return std::sqrt(u_max / drag); }
-
 double braking_distance(double v, double u_max, double drag) {
   return std::log1p(drag * v * v / u_max) / (2.0 * drag);
 }

@@ -2,13 +2,15 @@
 
 #include <cmath>
 
+#include "stringnet/model/terminal_speed.hpp"
+
 namespace stringnet {
 
 PlainAttackers::PlainAttackers(const Scenario& s)
     : goal_(s.protected_area.center),
       u_max_(s.attackers.u_max),
       drag_(s.drag),
-      v_bar_(std::sqrt(s.attackers.u_max / s.drag)) {}
+      v_bar_(terminal_speed(s.attackers.u_max, s.drag)) {}
 
 void PlainAttackers::act(const Observation& obs, Commands& cmd) {
   for (std::size_t i = 0; i < obs.attackers.size(); ++i) {

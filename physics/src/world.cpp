@@ -164,10 +164,10 @@ int World::attach_string(const StringDef& def) {
   detail::String s;
   s.id = id;
   s.def = def;
-  if (def.model == BarrierModel::ideal)
-    detail::build_ideal(w, s);
-  else
-    detail::build_rope(w, s);
+  switch (def.model) {
+    case BarrierModel::ideal: detail::build_ideal(w, s); break;
+    case BarrierModel::rope: detail::build_rope(w, s); break;
+  }
   w.strings.emplace(id, std::move(s));
   return id;
 }
@@ -199,8 +199,11 @@ double World::string_chord(int string_id) const {
 
 std::vector<Vec2> World::string_polyline(int string_id) const {
   const detail::String& s = impl_->string(string_id);
-  if (s.def.model == BarrierModel::ideal) return {position(s.def.a), position(s.def.b)};
-  return detail::rope_polyline(s);
+  switch (s.def.model) {
+    case BarrierModel::ideal: return {position(s.def.a), position(s.def.b)};
+    case BarrierModel::rope: return detail::rope_polyline(s);
+  }
+  return {};
 }
 
 void World::set_control(int agent, Vec2 u) {
@@ -229,8 +232,10 @@ void World::step() {
   const float h = static_cast<float>(w.h);
   for (int k = 0; k < w.def.substeps; ++k) {
     w.apply_forces();
-    for (auto& [id, s] : w.strings)
-      if (s.def.model == BarrierModel::ideal) detail::update_ideal(w, s);
+    for (auto& [id, s] : w.strings) switch (s.def.model) {
+        case BarrierModel::ideal: detail::update_ideal(w, s); break;
+        case BarrierModel::rope: break;  // the links move with the bodies
+      }
     w.world.Step(h, w.def.velocity_iterations, w.def.position_iterations);
     w.gather_contacts();
   }

@@ -20,6 +20,8 @@
 #include <nlohmann/json.hpp>
 
 #include "stringnet/controllers/c2gap.hpp"
+#include "stringnet/controllers/solver_registry.hpp"
+#include "stringnet/model/names.hpp"
 #include "stringnet/sandbox/cli.hpp"
 #include "stringnet/sandbox/input_error.hpp"
 
@@ -97,21 +99,18 @@ struct AssignArgs {
 
 int do_assign(const AssignArgs& a) {
   try {
-    static const std::map<std::string, AssignmentSolverKind> kinds = {
-        {"exact", AssignmentSolverKind::exact},
-        {"milp", AssignmentSolverKind::milp},
-        {"hierarchical", AssignmentSolverKind::hierarchical}};
-    const auto kind = kinds.find(a.solver);
-    if (kind == kinds.end())
-      throw InputError("command line", "--solver",
-                       "must be exact, milp or hierarchical, got \"" + a.solver + "\"");
-    if (a.leaf_swarms < 1)
+    auto solver = make_assignment_solver(a.solver, a.leaf_swarms);
+    if (!solver)
+      throw InputError(
+          "command line", "--solver",
+          "must be one of " + assignment_solver_names_list() + ", got \"" + a.solver + "\"");
+    if (a.leaf_swarms < kMinLeafSwarms)
       throw InputError("command line", "--leaf-swarms",
-                       "must be at least 1, got " + std::to_string(a.leaf_swarms));
+                       "must be at least " + std::to_string(kMinLeafSwarms) + ", got " +
+                           std::to_string(a.leaf_swarms));
     if (!(a.budget > 0.0) || !std::isfinite(a.budget))
       throw InputError("command line", "--budget", "must be a positive number of seconds");
     const AssignmentProblem problem = read_problem(a.input);
-    auto solver = make_assignment_solver(kind->second, a.leaf_swarms);
     const AssignmentSolver::Outcome out = solver->solve(problem, Budget{a.budget});
     nlohmann::ordered_json result = {{"status", status_name(out.status)},
                                      {"cost", out.result.cost},
@@ -125,7 +124,8 @@ int do_assign(const AssignArgs& a) {
       stats["solver"] = solver->name();
       stats["defenders"] = problem.defenders.size();
       stats["swarms"] = problem.swarms.size();
-      if (kind->second == AssignmentSolverKind::hierarchical) stats["leaf_swarms"] = a.leaf_swarms;
+      if (a.solver == name_of(AssignmentSolverKind::hierarchical))
+        stats["leaf_swarms"] = a.leaf_swarms;
       std::cerr << stats.dump() << "\n";
     }
     if (out.status == SolveStatus::error) {
@@ -150,7 +150,7 @@ void register_assign(CLI::App& app, int& status) {
                   "PROBLEM.json: {\"defenders\": [[x,y],...], \"swarms\": [{\"center\": [x,y], "
                   "\"size\": n},...]}")
       ->required();
-  sub->add_option("--solver", args->solver, "exact | milp | hierarchical")->required();
+  sub->add_option("--solver", args->solver, assignment_solver_names_list())->required();
   sub->add_option("--leaf-swarms", args->leaf_swarms,
                   "N̲_ac: largest group the hierarchical solver solves exactly (default 4)");
   sub->add_option("--budget", args->budget, "time budget of the solve [s] (default 60)");

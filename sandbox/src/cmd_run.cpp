@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "stringnet/controllers/registry.hpp"
 #include "stringnet/sandbox/cli.hpp"
 #include "stringnet/sandbox/input_error.hpp"
 #include "stringnet/sandbox/recorder.hpp"
@@ -48,9 +49,32 @@ struct RunArgs {
   double t_max = -1;
   int log_every = -1;
   bool profile = false, quiet = false;
-  std::string controllers = "stringnet";
-  std::vector<std::string> sets;  // key=value overrides
+  std::string controllers, defenders, attackers;  // registered names ("": the scenario's)
+  std::vector<std::string> sets;                  // key=value overrides
 };
+
+/// --defenders, --attackers and the shorthand --controllers NAME (the defenders NAME, the
+/// attackers NAME when an attacker controller of that name is registered, else the default
+/// attackers) into doc.controllers. True when one was given.
+bool choose_controllers(const RunArgs& a, nlohmann::json& doc) {
+  auto pick = [&](Team team, const std::string& name, const char* option, const char* key) {
+    const std::vector<std::string> known = controller_names(team);
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      throw InputError(
+          "command line", option,
+          "unknown value \"" + name + "\" (expected " + controller_names_list(team) + ")");
+    doc["controllers"][key] = name;
+  };
+  if (!a.controllers.empty()) {
+    pick(Team::defender, a.controllers, "--controllers", "defenders");
+    const std::vector<std::string> attackers = controller_names(Team::attacker);
+    if (std::find(attackers.begin(), attackers.end(), a.controllers) != attackers.end())
+      doc["controllers"]["attackers"] = a.controllers;
+  }
+  if (!a.defenders.empty()) pick(Team::defender, a.defenders, "--defenders", "defenders");
+  if (!a.attackers.empty()) pick(Team::attacker, a.attackers, "--attackers", "attackers");
+  return !a.controllers.empty() || !a.defenders.empty() || !a.attackers.empty();
+}
 
 int do_run(const RunArgs& a, const std::string& command_line) {
   try {
@@ -59,7 +83,8 @@ int do_run(const RunArgs& a, const std::string& command_line) {
     if (a.t_max > 0) doc["time"]["t_max"] = a.t_max;
     if (a.log_every > 0) doc["time"]["log_every"] = a.log_every;
     for (const std::string& kv : a.sets) apply_override(doc, kv, a.scenario);
-    if (a.seed >= 0 || a.t_max > 0 || a.log_every > 0 || !a.sets.empty())
+    const bool chosen = choose_controllers(a, doc);
+    if (a.seed >= 0 || a.t_max > 0 || a.log_every > 0 || !a.sets.empty() || chosen)
       scenario = scenario_from_json(doc, a.scenario);
     RunOptions opt;
     opt.out_dir = a.out.empty() ? "out/" + scenario.name : a.out;
@@ -73,7 +98,6 @@ int do_run(const RunArgs& a, const std::string& command_line) {
                            std::to_string(opt.height));
     opt.profile = a.profile;
     opt.quiet = a.quiet;
-    opt.controllers = a.controllers;
     opt.command_line = command_line;
     const RunResult r = run_scenario(scenario, doc, opt);
     if (!a.quiet)
@@ -249,8 +273,15 @@ void register_run(CLI::App& app, int& status) {
   sub->add_option("--set", args->sets, "key=value override of a scenario key (repeatable)");
   sub->add_flag("--profile", args->profile, "Print the time spent in each tick stage");
   sub->add_flag("--quiet", args->quiet, "No progress on stderr");
-  sub->add_option("--controllers", args->controllers, "stringnet (default) or plain")
-      ->check(CLI::IsMember({"stringnet", "plain"}));
+  sub->add_option("--defenders", args->defenders,
+                  "Defender controller: " + controller_names_list(Team::defender) +
+                      " (default: the scenario's controllers.defenders)");
+  sub->add_option("--attackers", args->attackers,
+                  "Attacker controller: " + controller_names_list(Team::attacker) +
+                      " (default: the scenario's controllers.attackers)");
+  sub->add_option("--controllers", args->controllers,
+                  "Both teams by one name: the defenders NAME, the attackers NAME when registered "
+                  "for them (plain), else the scenario's");
   sub->callback([args, &status] { status = do_run(*args, invocation()); });
 }
 

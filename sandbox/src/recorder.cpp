@@ -1,10 +1,14 @@
 #include "stringnet/sandbox/recorder.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+
+#include "stringnet/sandbox/event_json.hpp"
+#include "stringnet/sandbox/simulation.hpp"
 
 namespace stringnet {
 
@@ -32,7 +36,8 @@ void write_file_atomic(const std::string& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
-Recorder::Recorder(const std::string& dir, const nlohmann::json& scenario_doc) : dir_(dir) {
+Recorder::Recorder(const std::string& dir, const nlohmann::json& scenario_doc, int log_every)
+    : dir_(dir), log_every_(std::max(1, log_every)) {
   fs::create_directories(dir_);
   // A previous run's summary in the same folder must not survive next to new logs.
   fs::remove(dir_ + "/summary.json");
@@ -58,10 +63,7 @@ void Recorder::log_state(const Snapshot& snap) {
 
 void Recorder::log_events(const EventLog& events) {
   for (const Event& e : events) {
-    nlohmann::json j = {{"t", std::round(e.t * 1000.0) / 1000.0}, {"type", e.type}};
-    if (e.data.is_object())
-      for (auto it = e.data.begin(); it != e.data.end(); ++it) j[it.key()] = it.value();
-    const std::string line = j.dump() + "\n";
+    const std::string line = event_json(e).dump() + "\n";
     std::fputs(line.c_str(), events_);
   }
 }
@@ -73,6 +75,18 @@ void Recorder::finish(const nlohmann::json& summary, const nlohmann::json& manif
   }
   write_file_atomic(dir_ + "/manifest.json", manifest.dump(2) + "\n");
   write_file_atomic(dir_ + "/summary.json", summary.dump(2) + "\n");
+}
+
+void Recorder::begin(const Simulation& sim) { log_state(sim.snapshot()); }
+
+void Recorder::event(const Event& e) { log_events({e}); }
+
+void Recorder::tick(const Simulation& sim) {
+  if (sim.steps() % log_every_ == 0 || sim.finished()) log_state(sim.snapshot());
+}
+
+void Recorder::end(const Simulation& /*sim*/, RunRecord& record) {
+  finish(record.summary, record.manifest);
 }
 
 }  // namespace stringnet

@@ -1,22 +1,22 @@
 #include "stringnet/sandbox/run.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
-#include <iostream>
+#include <memory>
+#include <vector>
 
 #include "stringnet/controllers/versions.hpp"
 #include "stringnet/model/random.hpp"
 #include "stringnet/physics/world.hpp"
-#include "stringnet/render/frame_sink.hpp"
 #include "stringnet/sandbox/recorder.hpp"
+
+#include "frame_output.hpp"
+#include "summary_collector.hpp"
 
 namespace stringnet {
 
 namespace {
-
-/// Playback rate of video.mp4: frames are taken every 1/fps simulated seconds, so the video runs
-/// at kVideoFps/fps times real time.
-constexpr double kVideoFps = 30.0;
 
 double round_to(double x, double q) { return std::round(x / q) * q; }
 
@@ -52,27 +52,53 @@ nlohmann::json summary_of(const Simulation& sim, double wall_s) {
   return s;
 }
 
-void collect_summary_events(const EventLog& events, nlohmann::json& s) {
-  for (const Event& e : events) {
-    const double t = round_to(e.t, 1e-3);
-    if (e.type == "swarm_split") {
-      nlohmann::json j = e.data;
-      j["t"] = t;
-      j["sizes"] = nlohmann::json::array();
-      for (const auto& c : e.data.value("children", nlohmann::json::array()))
-        j["sizes"].push_back(c.value("size", 0));
-      s["splits"].push_back(j);
-    } else if (e.type == "split") {
-      nlohmann::json j = e.data;
-      j["t"] = t;
-      s["attacker_splits"].push_back(j);
-    } else if (e.type == "assignment") {
-      nlohmann::json j = e.data;
-      j["t"] = t;
-      s["assignments"].push_back(j);
-    }
-  }
+nlohmann::json manifest_of(const Simulation& sim, const nlohmann::json& doc,
+                           const RunOptions& options) {
+  const Scenario& sc = sim.scenario();
+  nlohmann::json m;
+  m["project"] = {{"name", "stringnet"}, {"version", STRINGNET_VERSION}};
+  m["box2d"] = physics::box2d_version();
+  m["glpk"] = glpk_version();
+  m["renderer"] = "none";  // the frame output says which one it used
+  m["scenario"] = {
+      {"name", sc.name}, {"file", sc.source_path}, {"hash_fnv1a64", hash_hex(doc.dump())}};
+  m["seed"] = sc.seed;
+  m["command_line"] = options.command_line;
+  m["final_state_hash"] = hash_hex(std::to_string(sim.state_hash()));
+  return m;
 }
+
+nlohmann::json profile_json(const StageProfile& p) {
+  return {{"observe", p.observe}, {"perceive", p.perceive}, {"allocate", p.allocate},
+          {"control", p.control}, {"act", p.act},           {"step", p.step},
+          {"record", p.record}};
+}
+
+void print_profile(const StageProfile& p, double wall_s) {
+  std::fprintf(stderr,
+               "profile [s]: observe %.3f perceive %.3f allocate %.3f control %.3f act %.3f "
+               "step %.3f record %.3f (total %.3f, wall %.3f)\n",
+               p.observe, p.perceive, p.allocate, p.control, p.act, p.step, p.record, p.total(),
+               wall_s);
+}
+
+/// Progress on stderr every 10 simulated seconds.
+class Progress final : public RunObserver {
+ public:
+  void tick(const Simulation& sim) override {
+    if (sim.time() < next_) return;
+    const Scenario& sc = sim.scenario();
+    std::fprintf(stderr, "\r%s: t = %7.1f s  breached %d  herded %d/%d", sc.name.c_str(),
+                 sim.time(), sim.figures().breached, sim.figures().herded, sc.num_attackers());
+    next_ += 10.0;
+  }
+  void end(const Simulation& /*sim*/, RunRecord& /*record*/) override {
+    std::fprintf(stderr, "\n");
+  }
+
+ private:
+  double next_ = 0.0;  // [s]
+};
 
 }  // namespace
 
@@ -86,61 +112,40 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
                        const RunOptions& options, std::unique_ptr<Controller> attackers,
                        std::unique_ptr<Controller> defenders) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (!attackers || !defenders) {
-    auto made = make_controllers(scenario, options.controllers);
-    if (!attackers) attackers = std::move(made.first);
-    if (!defenders) defenders = std::move(made.second);
-  }
   Simulation sim(scenario, std::move(attackers), std::move(defenders));
   sim.set_profiling(options.profile);
-  std::unique_ptr<Recorder> rec;
-  if (!options.out_dir.empty()) rec = std::make_unique<Recorder>(options.out_dir, doc);
-  std::unique_ptr<render::FrameSink> frames;
-  if (options.render && !options.out_dir.empty()) {
-    frames = std::make_unique<render::FrameSink>(options.out_dir, scenario, options.width,
-                                                 options.height);
-    if (!frames->enabled() && !options.quiet)
-      std::fprintf(stderr, "stringnet: built without OSMesa (STRINGNET_RENDER=OFF): no frames\n");
+
+  // The outputs, in the order they end: the recorder last (it writes the summary).
+  std::vector<std::unique_ptr<RunObserver>> owned;
+  owned.push_back(std::make_unique<SummaryCollector>());
+  if (!options.quiet) owned.push_back(std::make_unique<Progress>());
+  const bool files = !options.out_dir.empty();
+  if (files && options.render)
+    owned.push_back(std::make_unique<FrameOutput>(options.out_dir, scenario, options.width,
+                                                  options.height, options.fps, options.quiet));
+  std::vector<RunObserver*> outputs;
+  for (auto& o : owned) outputs.push_back(o.get());
+  outputs.insert(outputs.end(), options.observers.begin(), options.observers.end());
+  std::unique_ptr<Recorder> recorder;
+  if (files) {
+    recorder = std::make_unique<Recorder>(options.out_dir, doc, scenario.log_every);
+    outputs.push_back(recorder.get());
   }
-  // A frame every 1/fps simulated seconds, the first at t = 0 (ticks are counted, not
-  // accumulated, so the frame times do not drift).
-  const double frame_dt = 1.0 / options.fps;
-  std::int64_t frames_added = 0;
-  auto maybe_frame = [&] {
-    if (!frames) return;
-    if (sim.time() + 0.5 * scenario.dt >= frames_added * frame_dt || sim.finished()) {
-      frames->add(sim.snapshot());
-      ++frames_added;
-    }
-  };
 
-  nlohmann::json summary_events;
-  summary_events["splits"] = nlohmann::json::array();
-  summary_events["attacker_splits"] = nlohmann::json::array();
-  summary_events["assignments"] = nlohmann::json::array();
-
-  const int log_every = std::max(1, scenario.log_every);
-  if (rec) rec->log_state(sim.snapshot());
-  maybe_frame();
-  double next_progress = 0.0;
+  for (RunObserver* o : outputs) o->begin(sim);
   while (!sim.finished()) {
     sim.tick();
-    collect_summary_events(sim.tick_events(), summary_events);
-    if (rec) {
-      rec->log_events(sim.tick_events());
-      if (sim.steps() % log_every == 0 || sim.finished()) rec->log_state(sim.snapshot());
-    }
-    maybe_frame();
-    if (!options.quiet && sim.time() >= next_progress) {
-      std::fprintf(stderr, "\r%s: t = %7.1f s  breached %d  herded %d/%d", scenario.name.c_str(),
-                   sim.time(), sim.figures().breached, sim.figures().herded,
-                   scenario.num_attackers());
-      next_progress += 10.0;
-    }
+    for (const Event& e : sim.tick_events())
+      for (RunObserver* o : outputs) o->event(e);
+    for (RunObserver* o : outputs) o->tick(sim);
   }
-  if (!options.quiet) std::fprintf(stderr, "\n");
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  RunRecord record{summary_of(sim, wall_s), manifest_of(sim, doc, options)};
+  if (options.profile) record.summary["profile_s"] = profile_json(sim.profile());
+  for (RunObserver* o : outputs) o->end(sim, record);
+  if (options.profile) print_profile(sim.profile(), wall_s);
 
   RunResult result;
   result.outcome = sim.outcome();
@@ -148,48 +153,7 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
   result.t_end = sim.time();
   result.steps = sim.steps();
   result.wall_s = wall_s;
-  result.summary = summary_of(sim, wall_s);
-  for (const char* k : {"splits", "attacker_splits", "assignments"})
-    result.summary[k] = summary_events[k];
-  const StageProfile& p = sim.profile();
-  if (options.profile) {
-    result.summary["profile_s"] = {{"observe", p.observe},   {"perceive", p.perceive},
-                                   {"allocate", p.allocate}, {"control", p.control},
-                                   {"act", p.act},           {"step", p.step},
-                                   {"record", p.record}};
-    std::fprintf(stderr,
-                 "profile [s]: observe %.3f perceive %.3f allocate %.3f control %.3f act %.3f "
-                 "step %.3f record %.3f (total %.3f, wall %.3f)\n",
-                 p.observe, p.perceive, p.allocate, p.control, p.act, p.step, p.record, p.total(),
-                 wall_s);
-  }
-  std::string renderer = "none";
-  if (frames) {
-    const render::FrameStats fs = frames->finish();
-    renderer = frames->renderer();
-    result.summary["render"] = {
-        {"frames", fs.frames}, {"width", fs.width}, {"height", fs.height}, {"fps", fs.fps}};
-    if (frames->enabled()) {
-      const render::VideoResult v = render::encode_video(options.out_dir, kVideoFps);
-      result.summary["render"]["video"] = v.encoded ? "video.mp4" : "";
-      if (!v.encoded && !options.quiet)
-        std::fprintf(stderr, "stringnet: no video: %s\n", v.message.c_str());
-    }
-  }
-  if (rec) {
-    nlohmann::json manifest;
-    manifest["project"] = {{"name", "stringnet"}, {"version", STRINGNET_VERSION}};
-    manifest["box2d"] = physics::box2d_version();
-    manifest["glpk"] = glpk_version();
-    manifest["renderer"] = renderer;
-    manifest["scenario"] = {{"name", scenario.name},
-                            {"file", scenario.source_path},
-                            {"hash_fnv1a64", hash_hex(doc.dump())}};
-    manifest["seed"] = scenario.seed;
-    manifest["command_line"] = options.command_line;
-    manifest["final_state_hash"] = hash_hex(std::to_string(sim.state_hash()));
-    rec->finish(result.summary, manifest);
-  }
+  result.summary = std::move(record.summary);
   return result;
 }
 

@@ -21,6 +21,10 @@
 #include <variant>
 #include <vector>
 
+#include "stringnet/controllers/registry.hpp"
+#include "stringnet/controllers/solver_registry.hpp"
+#include "stringnet/model/names.hpp"
+
 namespace stringnet {
 namespace {
 
@@ -219,6 +223,14 @@ std::vector<Vec2> read_points(const Node& n) {
 template <class E>
 using Options = std::vector<std::pair<std::string, E>>;
 
+/// The options of a named choice, from its one name table (model/names.hpp).
+template <class E>
+Options<E> options_of() {
+  Options<E> out;
+  for (const auto& row : Names<E>::table) out.emplace_back(row.name, row.value);
+  return out;
+}
+
 template <class E>
 E read_choice(const Node& n, const Options<E>& options) {
   if (!n.value.is_string()) n.fail("must be a string, got " + describe(n.value));
@@ -361,6 +373,20 @@ template <class Get>
 Reader number(Get get, Bound b) {
   return [get, b](Scenario& s, const Node& n) { get(s) = read_number(n, b); };
 }
+/// A setting that may be left unset (std::optional). The file format keeps its documented
+/// "automatic" values: a number for which `automatic` holds leaves the setting unset.
+template <class Get, class Automatic>
+Reader unless(Get get, Bound b, Automatic automatic) {
+  return [get, b, automatic](Scenario& s, const Node& n) {
+    const double v = read_number(n, b);
+    if (automatic(v))
+      get(s).reset();
+    else
+      get(s) = v;
+  };
+}
+constexpr auto negative = [](double v) { return v < 0.0; };
+constexpr auto not_positive = [](double v) { return v <= 0.0; };
 template <class Get>
 Reader integer(Get get, Bound b) {
   return [get, b](Scenario& s, const Node& n) { get(s) = read_int(n, b); };
@@ -396,6 +422,21 @@ Reader even_size(Get get) {
     const int v = read_int(n, positive());
     if (v % 2 != 0) n.fail("must be an even positive integer, got " + std::to_string(v));
     get(s) = v;
+  };
+}
+/// A name registered at run time (a controller, an assignment solver): `known` lists them.
+template <class Get, class Known>
+Reader registered(Get get, Known known) {
+  return [get, known](Scenario& s, const Node& n) {
+    const std::string name = read_text(n);
+    const std::vector<std::string> names = known();
+    if (std::find(names.begin(), names.end(), name) != names.end()) {
+      get(s) = name;
+      return;
+    }
+    std::string expected;
+    for (const std::string& k : names) expected += (expected.empty() ? "" : " | ") + k;
+    n.fail("unknown value \"" + name + "\" (expected " + expected + ")");
   };
 }
 template <class Get, class Parse>
@@ -469,11 +510,10 @@ const std::vector<Field>& fields() {
       {"defenders.position_jitter", optional, number(AT(defenders.position_jitter), non_negative())},
 
       {"strings.max_length", required, number(AT(strings.max_length), positive())},
-      {"strings.model", required, choice(AT(strings.model), Options<BarrierModel>{
-           {"ideal", BarrierModel::ideal}, {"rope", BarrierModel::rope}})},
-      {"strings.attach_distance", optional, number(AT(strings.attach_distance), any_value())},  // ≤ R̄_s: check_strings
+      {"strings.model", required, choice(AT(strings.model), options_of<BarrierModel>())},
+      {"strings.attach_distance", optional, unless(AT(strings.attach_distance), any_value(), negative)},  // ≤ R̄_s: check_strings
       {"strings.strict_attach", optional, flag(AT(strings.strict_attach))},
-      {"strings.strict_attach_distance", optional, number(AT(strings.strict_attach_distance), non_negative())},
+      {"strings.strict_attach_distance", optional, unless(AT(strings.strict_attach_distance), non_negative(), not_positive)},
       {"strings.strict_attach_speed", optional, number(AT(strings.strict_attach_speed), positive())},
       {"strings.thickness", optional, number(AT(strings.thickness), positive())},
       {"strings.rope_links", optional, integer(AT(strings.rope_links), positive())},
@@ -481,10 +521,8 @@ const std::vector<Field>& fields() {
       {"strings.rope_slack", optional, number(AT(strings.rope_slack), positive())},
       {"strings.rope_damping", optional, number(AT(strings.rope_damping), non_negative())},
 
-      {"herding.assignment", required, choice(AT(herding.assignment), Options<AssignmentSolverKind>{
-           {"exact", AssignmentSolverKind::exact}, {"milp", AssignmentSolverKind::milp},
-           {"hierarchical", AssignmentSolverKind::hierarchical}})},
-      {"herding.leaf_swarms", optional, integer(AT(herding.leaf_swarms), at_least(2))},
+      {"herding.assignment", required, registered(AT(herding.assignment), assignment_solver_names)},
+      {"herding.leaf_swarms", optional, integer(AT(herding.leaf_swarms), at_least(kMinLeafSwarms))},
       {"herding.assignment_budget_s", optional, number(AT(herding.assignment_budget_s), positive())},
       {"herding.dbscan_phi", required, number(AT(herding.dbscan_phi), non_negative())},
       {"herding.dbscan_min_pts", optional, integer(AT(herding.dbscan_min_pts), at_least(2))},
@@ -493,10 +531,10 @@ const std::vector<Field>& fields() {
       {"herding.gather_margin", optional, number(AT(herding.gather_margin), non_negative())},
       {"herding.line_spacing", optional, number(AT(herding.line_spacing), upper_unit())},
       {"herding.alpha2", optional, number(AT(herding.alpha2), open_unit())},
-      {"herding.k0", optional, number(AT(herding.k0), any_value())},
+      {"herding.k0", optional, unless(AT(herding.k0), any_value(), not_positive)},
       {"herding.u_pos_share", optional, number(AT(herding.u_pos_share), open_unit())},
       {"herding.b_d", optional, number(AT(herding.b_d), positive())},
-      {"herding.seek_distance", optional, number(AT(herding.seek_distance), any_value())},
+      {"herding.seek_distance", optional, unless(AT(herding.seek_distance), any_value(), not_positive)},
       {"herding.seek_heading", optional, number(AT(herding.seek_heading), positive())},
       {"herding.centre_u_share", optional, number(AT(herding.centre_u_share), positive())},
       {"herding.herd_speed_share", optional, number(AT(herding.herd_speed_share), open_unit())},
@@ -505,8 +543,8 @@ const std::vector<Field>& fields() {
       {"herding.group_avoid_distance", optional, number(AT(herding.group_avoid_distance), non_negative())},
       {"herding.gather_tolerance", optional, number(AT(herding.gather_tolerance), positive())},
       {"herding.gather_u_share", optional, number(AT(herding.gather_u_share), upper_unit())},
-      {"herding.centre_k1", optional, number(AT(herding.centre_k1), any_value())},
-      {"herding.centre_k2", optional, number(AT(herding.centre_k2), any_value())},
+      {"herding.centre_k1", optional, unless(AT(herding.centre_k1), any_value(), not_positive)},
+      {"herding.centre_k2", optional, unless(AT(herding.centre_k2), any_value(), not_positive)},
       {"herding.heading_omega", optional, number(AT(herding.heading_omega), positive())},
       {"herding.slot_speed_share", optional, number(AT(herding.slot_speed_share), upper_unit())},
       {"herding.herd_k1", optional, number(AT(herding.herd_k1), non_negative())},
@@ -523,6 +561,9 @@ const std::vector<Field>& fields() {
       {"render.fixed_view", optional, flag(AT(render.fixed_view))},
       {"render.view_center", optional, point(AT(render.view_center))},
       {"render.view_width", optional, number(AT(render.view_width), positive())},
+
+      {"controllers.defenders", optional, registered(AT(controllers.defenders), [] { return controller_names(Team::defender); })},
+      {"controllers.attackers", optional, registered(AT(controllers.attackers), [] { return controller_names(Team::attacker); })},
   };
   return table;
 }
@@ -641,11 +682,11 @@ void check_strings(const Scenario& s, const std::string& file) {
   if (st.attach_distance > st.max_length)
     throw InputError(file, "strings.attach_distance",
                      "must be <= strings.max_length (" + format_number(st.max_length) + "), got " +
-                         format_number(st.attach_distance));
+                         format_number(*st.attach_distance));
   if (st.strict_attach_distance > st.max_length)
     throw InputError(file, "strings.strict_attach_distance",
                      "must be <= strings.max_length (" + format_number(st.max_length) + "), got " +
-                         format_number(st.strict_attach_distance));
+                         format_number(*st.strict_attach_distance));
 }
 
 /// ids in 0..n-1, no id twice; returns the sorted ids.

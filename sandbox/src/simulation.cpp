@@ -5,11 +5,12 @@
 #include <chrono>
 #include <cmath>
 
-#include "stringnet/controllers/attacker_swarm.hpp"
-#include "stringnet/controllers/defender_team.hpp"
 #include "stringnet/controllers/net_geometry.hpp"
-#include "stringnet/controllers/plain.hpp"
+#include "stringnet/controllers/registry.hpp"
+#include "stringnet/model/attach_rule.hpp"
 #include "stringnet/model/random.hpp"
+#include "stringnet/model/terminal_speed.hpp"
+#include "stringnet/sandbox/input_error.hpp"
 
 namespace stringnet {
 
@@ -33,6 +34,16 @@ std::vector<Vec2> jittered(const std::vector<Vec2>& p, double r, std::mt19937_64
   return out;
 }
 
+/// Is the string's chord its barrier line? A rope bends, so its chord is no barrier line: rope
+/// runs are judged by breaches alone.
+bool chord_is_barrier(BarrierModel m) {
+  switch (m) {
+    case BarrierModel::ideal: return true;
+    case BarrierModel::rope: return false;
+  }
+  return false;
+}
+
 /// Signed side of point p relative to the directed segment a→b (cross product).
 double side(Vec2 a, Vec2 b, Vec2 p) { return cross(b - a, p - a); }
 
@@ -54,12 +65,18 @@ const char* outcome_name(Outcome o) {
   return "?";
 }
 
-std::pair<std::unique_ptr<Controller>, std::unique_ptr<Controller>> make_controllers(
-    const Scenario& scenario, const std::string& name) {
-  if (name == "plain")
-    return {std::make_unique<PlainAttackers>(scenario), std::make_unique<HoldDefenders>(scenario)};
-  assert(name == "stringnet");
-  return {std::make_unique<AttackerSwarm>(scenario), std::make_unique<DefenderTeam>(scenario)};
+/// The scenario's controller for `team` from the registry (a scenario built in code may name one
+/// that is not registered: bad input, as in a file).
+std::unique_ptr<Controller> scenario_controller(const Scenario& s, Team team) {
+  const bool def = team == Team::defender;
+  const std::string& name = def ? s.controllers.defenders : s.controllers.attackers;
+  std::unique_ptr<Controller> c = make_controller(team, name, s);
+  if (!c)
+    throw InputError(
+        s.source_path.empty() ? "scenario" : s.source_path,
+        def ? "controllers.defenders" : "controllers.attackers",
+        "unknown value \"" + name + "\" (expected " + controller_names_list(team) + ")");
+  return c;
 }
 
 Simulation::Simulation(const Scenario& scenario, std::unique_ptr<Controller> attackers,
@@ -67,10 +84,8 @@ Simulation::Simulation(const Scenario& scenario, std::unique_ptr<Controller> att
     : scenario_(scenario),
       world_(physics::WorldDef{scenario.dt, scenario.drag, scenario.substeps,
                                scenario.velocity_iterations, scenario.position_iterations}) {
-  auto defaults = make_controllers(scenario_, "stringnet");
-  attackers_ = attackers ? std::move(attackers) : std::move(defaults.first);
-  defenders_ = defenders ? std::move(defenders) : std::move(defaults.second);
-  team_ = dynamic_cast<DefenderTeam*>(defenders_.get());
+  attackers_ = attackers ? std::move(attackers) : scenario_controller(scenario_, Team::attacker);
+  defenders_ = defenders ? std::move(defenders) : scenario_controller(scenario_, Team::defender);
 
   // Initial positions, jittered from the seed's "spawn" stream (the only use of that stream).
   std::mt19937_64 spawn = random_stream(scenario_.seed, "spawn");
@@ -109,11 +124,7 @@ Simulation::~Simulation() = default;
 
 double Simulation::time() const { return world_.time(); }
 
-const DefenderTeam* Simulation::team() const { return team_; }
-
-void Simulation::emit(const std::string& type, nlohmann::json data) {
-  tick_events_.push_back(Event{time(), type, std::move(data)});
-}
+void Simulation::emit(EventData e) { tick_events_.push_back(Event{time(), std::move(e)}); }
 
 // --- the stages -----------------------------------------------------------------------------
 
@@ -132,11 +143,13 @@ void Simulation::observe() {
 }
 
 void Simulation::perceive() {
-  if (team_) team_->perceive(obs_);
+  attackers_->perceive(obs_);
+  defenders_->perceive(obs_);
 }
 
 void Simulation::allocate() {
-  if (team_) team_->allocate(obs_);
+  attackers_->allocate(obs_);
+  defenders_->allocate(obs_);
 }
 
 void Simulation::control() {
@@ -144,27 +157,14 @@ void Simulation::control() {
   std::fill(cmd_.u_attackers.begin(), cmd_.u_attackers.end(), Vec2{});
   std::fill(cmd_.u_defenders.begin(), cmd_.u_defenders.end(), Vec2{});
   attackers_->act(obs_, cmd_);
-  if (team_)
-    team_->control(obs_, cmd_);
-  else
-    defenders_->act(obs_, cmd_);
+  defenders_->act(obs_, cmd_);
   attackers_->drain_events(tick_events_);
   defenders_->drain_events(tick_events_);
   for (Event& e : tick_events_) e.t = obs_.t;
 }
 
 bool Simulation::may_attach(int a, int b) const {
-  const AgentState& da = obs_.defenders[a];
-  const AgentState& db = obs_.defenders[b];
-  const double d = distance(da.r, db.r);
-  if (scenario_.strings.strict_attach) {
-    // The paper's physical rule: ‖r_j − r_j'‖ ≤ R̲_s and ‖v_j − v_j'‖ ≤ ε [T21 §III].
-    const double r_lo = scenario_.strings.strict_attach_distance > 0
-                            ? scenario_.strings.strict_attach_distance
-                            : 0.95 * scenario_.strings.max_length;
-    return d <= r_lo && distance(da.v, db.v) <= scenario_.strings.strict_attach_speed;
-  }
-  return d <= scenario_.attach_distance();
+  return stringnet::may_attach(scenario_.strings, obs_.defenders[a], obs_.defenders[b]);
 }
 
 void Simulation::act() {
@@ -185,7 +185,7 @@ void Simulation::act() {
     if (it == string_ids_.end()) continue;
     world_.cut_string(it->second);
     string_ids_.erase(it);
-    emit("string_cut", {{"a", l.a}, {"b", l.b}});
+    emit(StringCutEvent{l.a, l.b});
   }
   for (StringLink l : cmd_.attach) {
     l = make_link(l.a, l.b);
@@ -205,7 +205,7 @@ void Simulation::act() {
     s.rope_slack = scenario_.strings.rope_slack;
     s.rope_damping = scenario_.strings.rope_damping;
     string_ids_[l] = world_.attach_string(s);
-    emit("string_attach", {{"a", l.a}, {"b", l.b}});
+    emit(StringAttachEvent{l.a, l.b});
   }
 }
 
@@ -213,8 +213,8 @@ void Simulation::step() { world_.step(); }
 
 void Simulation::check_invariants(const Observation& before) {
   const int na = scenario_.num_attackers(), nd = scenario_.num_defenders();
-  const double vbar_a = std::sqrt(scenario_.attackers.u_max / scenario_.drag);
-  const double vbar_d = std::sqrt(scenario_.defenders.u_max / scenario_.drag);
+  const double vbar_a = terminal_speed(scenario_.attackers.u_max, scenario_.drag);
+  const double vbar_d = terminal_speed(scenario_.defenders.u_max, scenario_.drag);
   const double ra = scenario_.attackers.radius, rd = scenario_.defenders.radius;
   for (int i = 0; i < na; ++i) {
     const AgentState& s = obs_.attackers[i];
@@ -246,12 +246,11 @@ void Simulation::check_invariants(const Observation& before) {
   figures_.ratio_aa = std::max(figures_.ratio_aa, 2 * ra / std::sqrt(aa2));
   // Strings: longest chord, and crossings: an attacker that changes side of a string present
   // before and after the step, inside its span at both times (as tools/check_run.py judges).
-  // A rope bends, so its chord is no barrier line: rope runs are judged by breaches alone.
-  const bool rope = scenario_.strings.model == BarrierModel::rope;
+  const bool chord = chord_is_barrier(scenario_.strings.model);
   for (const StringLink& l : obs_.strings) {
     const Vec2 a1 = obs_.defenders[l.a].r, b1 = obs_.defenders[l.b].r;
     figures_.max_string_length = std::max(figures_.max_string_length, distance(a1, b1));
-    if (rope || !std::binary_search(before.strings.begin(), before.strings.end(), l)) continue;
+    if (!chord || !std::binary_search(before.strings.begin(), before.strings.end(), l)) continue;
     const Vec2 a0 = before.defenders[l.a].r, b0 = before.defenders[l.b].r;
     for (int i = 0; i < na; ++i) {
       if (crossed_[i]) continue;
@@ -261,7 +260,7 @@ void Simulation::check_invariants(const Observation& before) {
       if (l0 < 0 || l0 > 1 || l1 < 0 || l1 > 1) continue;
       crossed_[i] = true;
       ++figures_.string_crossings;
-      emit("string_crossed", {{"attacker", i}, {"a", l.a}, {"b", l.b}});
+      emit(StringCrossedEvent{i, l.a, l.b});
     }
   }
 }
@@ -273,7 +272,7 @@ void Simulation::decide_outcome() {
     if (!breached_[i] && scenario_.protected_area.contains(obs_.attackers[i].r)) {
       breached_[i] = true;
       ++figures_.breached;
-      emit("breach", {{"attacker", i}});
+      emit(BreachEvent{i});
     }
   }
   // Herded: inside a closed net whose... centre is inside a safe area (the attacker's centre).
@@ -292,7 +291,7 @@ void Simulation::decide_outcome() {
     bool in_net = false;
     for (const auto& poly : polys) in_net = in_net || inside_polygon(p, poly);
     const bool h = !breached_[i] && in_safe && in_net;
-    if (h && !herded_[i]) emit("herded", {{"attacker", i}});
+    if (h && !herded_[i]) emit(HerdedEvent{i});
     herded_[i] = h;
     herded += h;
   }
@@ -307,11 +306,9 @@ void Simulation::decide_outcome() {
 
 void Simulation::record() {
   // Phase marks for the summary's per-group timeline.
-  for (const Event& e : tick_events_) {
-    if (e.type != "phase") continue;
-    const auto to = parse_phase(e.data.value("to", ""));
-    if (to) phase_marks_.push_back({e.data.value("group", 0), *to, e.t});
-  }
+  for (const Event& e : tick_events_)
+    if (const auto* p = std::get_if<PhaseEvent>(&e.data))
+      phase_marks_.push_back({p->group, p->to, e.t});
 }
 
 void Simulation::tick() {
@@ -358,7 +355,8 @@ Snapshot Simulation::snapshot() const {
     s.agents.push_back({j, Team::defender, obs_.defenders[j].r, obs_.defenders[j].v,
                         world_.control(first_defender_ + j), -1, Phase::gathering});
   s.strings = obs_.strings;
-  if (team_) team_->fill_snapshot(s);
+  attackers_->fill_snapshot(s);
+  defenders_->fill_snapshot(s);
   return s;
 }
 

@@ -320,12 +320,15 @@ TEST_CASE(
   EventLog events;
   a.drain_events(events);
   REQUIRE(events.size() == 1);
-  CHECK(events[0].type == "split");
+  const auto* split = std::get_if<AttackerSplitEvent>(&events[0].data);
+  REQUIRE(split);
   CHECK(events[0].t == Approx(a.fired_at()[0]));
-  CHECK(events[0].data["entry"] == 0);
-  CHECK(events[0].data["sizes"] == nlohmann::json::array({5, 13}));
-  CHECK(events[0].data["into"][0] == nlohmann::json(five));
-  CHECK(events[0].data["swarm"].size() == kNa);
+  CHECK(split->entry == 0);
+  REQUIRE(split->into.size() == 2);
+  CHECK(split->into[0].size() == 5);
+  CHECK(split->into[1].size() == 13);
+  CHECK(split->into[0] == five);
+  CHECK(split->swarm.size() == kNa);
   a.drain_events(events);
   CHECK(events.size() == 1);  // drained once
   // Heading −y, the five on the −x side are on the right of the approach axis.
@@ -379,8 +382,8 @@ TEST_CASE("split plan: nested entries fire in either order", "[attacker]") {
     EventLog events;
     a.drain_events(events);
     REQUIRE(events.size() == 2);
-    CHECK(events[0].data["entry"] == 1);
-    CHECK(events[1].data["entry"] == 0);
+    CHECK(std::get<AttackerSplitEvent>(events[0].data).entry == 1);
+    CHECK(std::get<AttackerSplitEvent>(events[1].data).entry == 0);
   }
   SECTION("the inner trigger holds first: it waits for its swarm, then fires in the same tick") {
     s.attackers.split_plan = {entry(SplitTrigger::Kind::time, 5.0, thirteen, {six, seven}),
@@ -536,7 +539,13 @@ TEST_CASE("clone() copies the whole memory so continuations are identical", "[at
   a.drain_events(ea);
   b->drain_events(eb);
   REQUIRE(ea.size() == eb.size());
-  for (std::size_t e = 0; e < ea.size(); ++e) CHECK(ea[e].data == eb[e].data);
+  for (std::size_t e = 0; e < ea.size(); ++e) {
+    const auto& sa = std::get<AttackerSplitEvent>(ea[e].data);
+    const auto& sb = std::get<AttackerSplitEvent>(eb[e].data);
+    CHECK(sa.entry == sb.entry);
+    CHECK(sa.into == sb.into);
+    CHECK(sa.sub_swarms == sb.sub_swarms);
+  }
 }
 
 TEST_CASE("malformed plans and parameters are rejected with the field named", "[attacker]") {

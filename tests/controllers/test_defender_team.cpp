@@ -95,13 +95,14 @@ struct PlainWorld {
     Commands cmd;
     cmd.u_defenders.assign(obs.defenders.size(), {});
     cmd.u_attackers.assign(obs.attackers.size(), {});
-    team.act(obs, cmd);
+    control_tick(team, obs, cmd);
     for (const Vec2& u : cmd.u_defenders) max_u = std::max(max_u, norm(u));
     for (StringLink l : cmd.cut) strings.erase(make_link(l.a, l.b));
     last_attach = cmd.attach;
     for (StringLink l : cmd.attach) {
       l = make_link(l.a, l.b);
-      if (distance(obs.defenders[l.a].r, obs.defenders[l.b].r) <= sc.attach_distance())
+      if (distance(obs.defenders[l.a].r, obs.defenders[l.b].r) <=
+          sc.strings.attach_distance_or_default())
         strings.insert(l);
       else
         ++rejected;
@@ -261,7 +262,7 @@ TEST_CASE("DefenderTeam gathers in time, seeks, encloses, closes and herds one s
   EventLog ev;
   team.drain_events(ev);
   int phases = 0;
-  for (const Event& e : ev) phases += e.type == "phase";
+  for (const Event& e : ev) phases += std::holds_alternative<PhaseEvent>(e.data);
   CHECK(phases == 5);  // none → gathering → seeking → enclosing → herding → done
   EventLog again;
   team.drain_events(again);
@@ -319,13 +320,13 @@ TEST_CASE("DefenderTeam splits into groups of the swarms' sizes along contiguous
   team.drain_events(ev);
   bool assignment = false, group_split = false, swarm_split = false;
   for (const Event& e : ev) {
-    if (e.type == "assignment") {
+    if (const auto* a = std::get_if<AssignmentEvent>(&e.data)) {
       assignment = true;
-      CHECK(e.data.at("status") == "optimal");
-      CHECK(e.data.at("groups").size() == 2);
+      CHECK(a->status == "optimal");
+      CHECK(a->groups.size() == 2);
     }
-    group_split = group_split || e.type == "group_split";
-    swarm_split = swarm_split || e.type == "swarm_split";
+    group_split = group_split || std::holds_alternative<GroupSplitEvent>(e.data);
+    swarm_split = swarm_split || std::holds_alternative<SwarmSplitEvent>(e.data);
   }
   CHECK(assignment);
   CHECK(group_split);
@@ -395,16 +396,14 @@ TEST_CASE("assignment falls back down the solver chain to contiguous runs in ang
   p.swarms.push_back({{-100, 200}, 3});
   p.swarms.push_back({{100, 200}, 3});
   // Well-formed: the first solver answers.
-  const AssignmentChain ok =
-      solve_with_fallback(p, AssignmentSolverKind::exact, 4, Budget{1.0}, Vec2{-1, 0});
+  const AssignmentChain ok = solve_with_fallback(p, "exact", 4, Budget{1.0}, Vec2{-1, 0});
   CHECK(ok.failures.empty());
   CHECK(ok.solver == "exact");
   CHECK(ok.result.swarm_of_defender == std::vector<int>{0, 0, 0, 1, 1, 1});
   // A non-finite swarm centre makes every solver refuse the problem: milp, exact and hierarchical
   // fail in turn, and the runs follow the order of the centres along the line axis.
   p.swarms[1].center = {std::nan(""), 200.0};
-  const AssignmentChain fb =
-      solve_with_fallback(p, AssignmentSolverKind::milp, 4, Budget{1.0}, Vec2{-1, 0});
+  const AssignmentChain fb = solve_with_fallback(p, "milp", 4, Budget{1.0}, Vec2{-1, 0});
   REQUIRE(fb.failures.size() == 3);
   CHECK(fb.failures[0].solver == "milp");
   CHECK(fb.failures[1].solver == "exact");
@@ -412,6 +411,5 @@ TEST_CASE("assignment falls back down the solver chain to contiguous runs in ang
   CHECK(fb.solver == "angle_order");
   CHECK(is_feasible(p, fb.result.swarm_of_defender));
   // Starting lower in the chain skips the solvers above.
-  CHECK(solve_with_fallback(p, AssignmentSolverKind::hierarchical, 4, Budget{1.0}, Vec2{-1, 0})
-            .failures.size() == 1);
+  CHECK(solve_with_fallback(p, "hierarchical", 4, Budget{1.0}, Vec2{-1, 0}).failures.size() == 1);
 }

@@ -67,6 +67,15 @@ TEST_CASE("usage errors are bad input (exit 2)", "[cli]") {
   CHECK(missing.status == 2);
   CHECK(missing.output.find("/no/such/file.json") != std::string::npos);
   CHECK(run_cli("run " + kFixture + " --render --no-render").status == 2);
+  // Controllers by registered name: an unknown one is bad input naming the option and the names.
+  const Result defenders = run_cli("run " + kFixture + " --defenders nonesuch --quiet");
+  CHECK(defenders.status == 2);
+  CHECK(defenders.output.find("--defenders") != std::string::npos);
+  CHECK(defenders.output.find("stringnet | plain") != std::string::npos);
+  const Result attackers = run_cli("run " + kFixture + " --attackers stringnet --quiet");
+  CHECK(attackers.status == 2);
+  CHECK(attackers.output.find("swarm | plain") != std::string::npos);
+  CHECK(run_cli("run " + kFixture + " --controllers nonesuch --quiet").status == 2);
   CHECK(run_cli("sweep " + kFixture + " --seeds 5..2 --out " + STRINGNET_TEST_RUNS + "/cli/sw")
             .status == 2);
 }

@@ -130,7 +130,7 @@ TEST_CASE("the minimal fixture loads with its values and the model's defaults", 
   CHECK(s.defenders.u_max == 22.14);
   CHECK(s.strings.max_length == 40.0);
   CHECK(s.strings.model == BarrierModel::ideal);
-  CHECK(s.herding.assignment == AssignmentSolverKind::exact);
+  CHECK(s.herding.assignment == "exact");
   CHECK(s.herding.dbscan_phi == 0.1);
 
   REQUIRE(s.attackers.split_plan.size() == 2);
@@ -177,7 +177,7 @@ TEST_CASE("optional keys are read into the model", "[sandbox]") {
   CHECK(s.strings.model == BarrierModel::rope);
   CHECK(s.strings.rope_links == 12);
   CHECK(s.strings.strict_attach);
-  CHECK(s.herding.assignment == AssignmentSolverKind::hierarchical);
+  CHECK(s.herding.assignment == "hierarchical");
   CHECK(s.herding.gather_margin == 9.0);
   CHECK(s.render.fps == 25.0);
   CHECK(s.render.view_center == Vec2{10, -20});
@@ -283,6 +283,10 @@ TEST_CASE("wrong JSON types name the field and what was found", "[sandbox]") {
       {"/strings/model", 1, "strings.model", "must be a string"},
       {"/herding/assignment", "greedy", "herding.assignment",
        "unknown value \"greedy\" (expected exact | milp | hierarchical)"},
+      {"/controllers/defenders", "swarm", "controllers.defenders",
+       "unknown value \"swarm\" (expected stringnet | plain)"},
+      {"/controllers/attackers", "stringnet", "controllers.attackers",
+       "unknown value \"stringnet\" (expected swarm | plain)"},
       {"/render", 5, "render", "must be an object, got number 5"},
       {"/render/enabled", 1, "render.enabled", "must be true or false, got number 1"},
       {"/strings/rope_links", 1e10, "strings.rope_links", "must be in [-2147483648, 2147483647]"},
@@ -370,9 +374,11 @@ TEST_CASE("values out of range are rejected with the bound and the value", "[san
                  "t_max/dt = 10000000000 steps, more than 1e9");
   CHECK_NOTHROW(
       scenario_from_json(with(with(doc, "/time/t_max", 1e7), "/time/dt", 0.01), "case.json"));
-  // Sentinel values documented as "< 0: automatic" are accepted.
-  CHECK_NOTHROW(scenario_from_json(with(doc, "/strings/attach_distance", -1), "case.json"));
-  CHECK_NOTHROW(scenario_from_json(with(doc, "/herding/k0", -1), "case.json"));
+  // Values documented as "automatic" are accepted and leave the setting unset.
+  CHECK_FALSE(scenario_from_json(with(doc, "/strings/attach_distance", -1), "case.json")
+                  .strings.attach_distance.has_value());
+  CHECK_FALSE(scenario_from_json(with(doc, "/herding/k0", -1), "case.json").herding.k0.has_value());
+  CHECK(scenario_from_json(with(doc, "/herding/k0", 2.5), "case.json").herding.k0 == 2.5);
 }
 
 TEST_CASE("team sizes, velocities and starting positions are checked", "[sandbox]") {
@@ -622,7 +628,7 @@ TEST_CASE("apply_override sets values by key path and rejects unknown keys", "[s
   apply_override(doc, "seed=42", "case.json");
   apply_override(doc, "strings.strict_attach=true", "case.json");
   const Scenario s = scenario_from_json(doc, "case.json");
-  CHECK(s.herding.assignment == AssignmentSolverKind::milp);
+  CHECK(s.herding.assignment == "milp");
   CHECK(s.attackers.u_max == 8.0);
   CHECK(s.herding.gather_margin == 10.5);
   CHECK(s.render.fps == 25.0);
@@ -731,13 +737,10 @@ std::vector<std::pair<std::string, std::string>> model_fields() {
 TEST_CASE("every field of the scenario model is a key of the format and is documented",
           "[sandbox]") {
   const std::map<std::string, std::string> sections = {
-      {"AttackerParams", "attackers"},
-      {"DefenderParams", "defenders"},
-      {"StringParams", "strings"},
-      {"HerdingParams", "herding"},
-      {"RenderParams", "render"},
-      {"DiscArea", "protected_area"},
-      {"SplitPlanEntry", "attackers.split_plan[0]"}};
+      {"AttackerParams", "attackers"}, {"DefenderParams", "defenders"},
+      {"StringParams", "strings"},     {"HerdingParams", "herding"},
+      {"RenderParams", "render"},      {"ControllerNames", "controllers"},
+      {"DiscArea", "protected_area"},  {"SplitPlanEntry", "attackers.split_plan[0]"}};
   const std::map<std::string, std::string> scenario_keys = {
       {"name", "name"},
       {"seed", "seed"},
@@ -754,7 +757,8 @@ TEST_CASE("every field of the scenario model is a key of the format and is docum
       {"defenders", "defenders"},
       {"strings", "strings"},
       {"herding", "herding"},
-      {"render", "render"}};
+      {"render", "render"},
+      {"controllers", "controllers"}};
   const std::string docs = slurp(kSource + "/docs/scenario-format.md");
   const auto fields = model_fields();
   REQUIRE(fields.size() > 80);

@@ -59,8 +59,10 @@ TEST_CASE("the same scenario and seed give the same state, step for step",
 }
 
 TEST_CASE("two runs write bit-identical logs", "[sandbox][determinism]") {
+  // Past the first split of the paper run (t = 87.18 s): its assignment event is in the log,
+  // and the solve's wall time is not (it is in summary.json "timings").
   Scenario sc = load_scenario_file(kPaper);
-  sc.t_max = 60.0;
+  sc.t_max = 90.0;
   std::ifstream in(kPaper);
   const auto doc = nlohmann::json::parse(in);
   const fs::path root = fs::path(STRINGNET_TEST_RUNS) / "determinism";
@@ -72,6 +74,14 @@ TEST_CASE("two runs write bit-identical logs", "[sandbox][determinism]") {
   }
   for (const char* f : {"trajectory.csv", "strings.csv", "events.jsonl"})
     CHECK(slurp(root / "a" / f) == slurp(root / "b" / f));
+  const std::string events = slurp(root / "a" / "events.jsonl");
+  CHECK(events.find("\"type\":\"assignment\"") != std::string::npos);
+  CHECK(events.find("solve_ms") == std::string::npos);
+  std::ifstream summary(root / "a" / "summary.json");
+  const auto timings = nlohmann::json::parse(summary).at("timings").at("assignments");
+  REQUIRE(timings.size() == 1);
+  CHECK(timings[0].at("solver") == "exact");
+  CHECK(timings[0].at("solve_ms").get<double>() >= 0.0);
 }
 
 TEST_CASE("strings attach only within the attach distance", "[sandbox]") {
@@ -80,5 +90,6 @@ TEST_CASE("strings attach only within the attach distance", "[sandbox]") {
   const auto& d = sim.observation().defenders;
   for (int a = 0; a < sc.num_defenders(); ++a)
     for (int b = a + 1; b < sc.num_defenders(); ++b)
-      CHECK(sim.may_attach(a, b) == (distance(d[a].r, d[b].r) <= sc.attach_distance()));
+      CHECK(sim.may_attach(a, b) ==
+            (distance(d[a].r, d[b].r) <= sc.strings.attach_distance_or_default()));
 }

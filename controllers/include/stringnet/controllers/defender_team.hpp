@@ -35,8 +35,9 @@ namespace stringnet {
 /// earlier swarm.
 std::vector<int> defenders_per_swarm(int m, const std::vector<int>& sizes);
 
-/// One C2GAP solve with the fallback chain: `first`, then the solvers below it in the order
-/// milp → exact → hierarchical, then contiguous runs in the order of the swarm centres along
+/// One C2GAP solve with the fallback chain: `first` (a registered solver, solver_registry.hpp),
+/// then the built-in solvers below it in the order milp → exact → hierarchical (all three when
+/// `first` is not one of them), then contiguous runs in the order of the swarm centres along
 /// `line_axis` (slot 1 on its + side), which is always feasible. A solver fails when its status is
 /// not optimal/feasible or its result is not a feasible assignment.
 struct AssignmentChain {
@@ -48,7 +49,7 @@ struct AssignmentChain {
   };
   std::vector<Failure> failures;  // the solvers tried before, in order
 };
-AssignmentChain solve_with_fallback(const AssignmentProblem& problem, AssignmentSolverKind first,
+AssignmentChain solve_with_fallback(const AssignmentProblem& problem, const std::string& first,
                                     int leaf_swarms, Budget budget, Vec2 line_axis);
 
 /// When a group entered each of its phases.
@@ -85,21 +86,16 @@ class DefenderTeam final : public Controller {
  public:
   explicit DefenderTeam(const Scenario& scenario);
 
-  /// perceive + allocate + control.
+  /// Swarm tracking: radius check, DBSCAN when violated, stable ids [C20 §IV-A].
+  void perceive(const Observation& obs) override;
+  /// On a split of a group's swarm: C2GAP, strings cut between runs, new groups [C20 §IV-B].
+  void allocate(const Observation& obs) override;
+  /// Per group phase machine → cmd.u_defenders (‖u‖ ≤ ū_d), cmd.attach, cmd.cut.
   void act(const Observation& obs, Commands& cmd) override;
   std::unique_ptr<Controller> clone() const override;
   void drain_events(EventLog& out) override;
-
-  /// Swarm tracking: radius check, DBSCAN when violated, stable ids [C20 §IV-A].
-  void perceive(const Observation& obs);
-  /// On a split of a group's swarm: C2GAP, strings cut between runs, new groups [C20 §IV-B].
-  void allocate(const Observation& obs);
-  /// Per group phase machine → cmd.u_defenders (‖u‖ ≤ ū_d), cmd.attach, cmd.cut.
-  void control(const Observation& obs, Commands& cmd);
-
-  /// Groups, swarms and per-agent group/phase (snap.agents must already hold the agents,
-  /// attackers first by id, then defenders by id).
-  void fill_snapshot(Snapshot& snap) const;
+  /// Groups, swarms and per-agent group/phase.
+  void fill_snapshot(Snapshot& snap) const override;
   std::vector<GroupSnapshot> groups() const;
   std::vector<SwarmSnapshot> swarms() const;
   /// Phase timeline per group id (a group made by a split starts with its seeking phase).
@@ -111,35 +107,37 @@ class DefenderTeam final : public Controller {
   const SwarmTracker& tracker() const { return tracker_; }
 
  private:
-  // Parameters copied from the scenario (the team must not refer to it after construction).
+  // Parameters copied from the scenario (the team must not refer to it after construction);
+  // every field is set by the constructor, the derived ones from the scenario's values.
   struct Params {
     HerdingParams h;
-    double drag = 0.2;
-    double dt = 0.01;
-    double u_d = 22.14, v_d = 10.52;  // ū_d, v̄_d
-    double u_a = 7.2, v_a = 6.0;      // ū_a, v̄_a
-    double rho_d = 0.5;
-    double R_s = 40.0;  // R̄_s
-    double attach_distance = 40.0;
-    bool strict_attach = false;
-    double strict_distance = 38.0, strict_speed = 1.0;
+    StringParams strings;  // R̄_s and the attach rule
+    double drag = 0.0;     // C_D [1/m]
+    double dt = 0.0;       // [s]
+    double u_d = 0.0;      // ū_d [m/s²]
+    double v_d = 0.0;      // v̄_d [m/s]
+    double u_a = 0.0;      // ū_a [m/s²]
+    double v_a = 0.0;      // v̄_a [m/s]
+    double rho_d = 0.0;    // ρ_d [m]
+    double R_s = 0.0;      // R̄_s [m]
     DiscArea protected_area;
     std::vector<DiscArea> safe_areas;
     int num_attackers = 0, num_defenders = 0;
     // Derived.
-    double spacing = 38.0;            // line slot spacing [m]
-    double u_gather = 21.0;           // along-track bound of the gathering bang-bang [m/s²]
-    double u_df = 4.32;               // ū^s1_df = ū^s2_df [m/s²]
-    double v_df = 6.57;               // v̄^s_df [m/s]
-    double k1_df = 0.1, k2_df = 0.7;  // centre gains (seeking)
-    double u_rot = 1.35;              // rotational share of the seeking budget [m/s²]
-    double u_track_seek = 12.15;      // ū1 + ū2 in seeking [m/s²]
-    double u_h = 5.04;                // ū^h1_df [m/s²]
+    double spacing = 0.0;   // line slot spacing [m]
+    double u_gather = 0.0;  // along-track bound of the gathering bang-bang [m/s²]
+    double u_df = 0.0;      // ū^s1_df = ū^s2_df [m/s²]
+    double v_df = 0.0;      // v̄^s_df [m/s]
+    double k1_df = 0.0;     // centre gains (seeking) [1/s², 1/s]
+    double k2_df = 0.0;
+    double u_rot = 0.0;         // rotational share of the seeking budget [m/s²]
+    double u_track_seek = 0.0;  // ū1 + ū2 in seeking [m/s²]
+    double u_h = 0.0;           // ū^h1_df [m/s²]
   };
 
   void start_gathering(const Observation& obs);
   void set_phase(DefenderGroup& g, Phase to, double t);
-  void event(double t, const std::string& type, nlohmann::json data);
+  void event(double t, EventData e);
 
   // Per-phase control of one group; they write cmd.u_defenders for the members.
   void control_gathering(DefenderGroup& g, const Observation& obs, Commands& cmd);
@@ -158,7 +156,6 @@ class DefenderTeam final : public Controller {
   /// Centre-level avoidance of P and of other groups' footprints (herding).
   Vec2 centre_avoidance(const DefenderGroup& g, Vec2 goal) const;
   double footprint(const DefenderGroup& g) const;
-  bool may_attach(const Observation& obs, int a, int b) const;
   void request_attach(const Observation& obs, Commands& cmd, int a, int b) const;
   /// Integrates a virtual agent with drag over one tick (RK4, control held) [T21 eq 13].
   void integrate_centre(DefenderGroup& g, Vec2 u_df) const;
@@ -173,7 +170,7 @@ class DefenderTeam final : public Controller {
   std::vector<int> unassigned_;  // swarms no group could take (fewer than 3 defenders each)
   int next_group_id_ = 1;
   EventLog events_;
-  // Working memory of control(), rewritten each tick before it is read (kept so that a tick does
+  // Working memory of act(), rewritten each tick before it is read (kept so that a tick does
   // not allocate; clone() copying it changes nothing).
   std::vector<int> owner_;           // per defender: the id of its group this tick, or -1
   std::vector<StringLink> allowed_;  // the strings the groups keep this tick, sorted

@@ -1,15 +1,15 @@
 #pragma once
 // Straight-line minimum-time motion of the damped double integrator v̇ = u − C_D|v|v, |u| ≤ ū
-// (papers.md §1.1, §3.1 [A21 eq 12]): full acceleration, then full braking (bang-bang).
+// [T21 eq 1; A21 eq 12]: full acceleration, then full braking (bang-bang).
 //   accelerating v0 → v covers  ln((ū − C_D v0²)/(ū − C_D v²))/(2C_D) in (atanh(v/v̄) −
 //   atanh(v0/v̄))/λ0, braking      v → 0  covers  ln(1 + C_D v²/ū)/(2C_D)               in
 //   atan(v/v̄)/λ0,
 // with v̄ = sqrt(ū/C_D) and λ0 = sqrt(ū C_D). From rest to rest over ρ̄: λ = e^{2C_D ρ̄},
 // v_sw = sqrt((λ−1)ū/((λ+1)C_D)), T = (atanh(v_sw/v̄) + atan(v_sw/v̄))/λ0.
+#include "stringnet/model/terminal_speed.hpp"
+
 namespace stringnet {
 
-/// v̄ = sqrt(ū/C_D), the terminal speed under full acceleration [papers.md §1.1].
-double terminal_speed(double u_max, double drag);
 /// Distance to stop from speed v under full braking: ln(1 + C_D v²/ū)/(2C_D) [T21 Assumption 3].
 double braking_distance(double v, double u_max, double drag);
 /// Time to stop from speed v under full braking: atan(v/v̄)/λ0.

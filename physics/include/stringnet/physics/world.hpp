@@ -51,11 +51,11 @@ struct StringDef {
   int b = -1;
   double max_length = 40.0;  // R̄_s [m]
   BarrierModel model = BarrierModel::ideal;
-  double thickness = 0.1;        // collision radius of the barrier [m]
-  int rope_links = 20;           // rope only
-  double rope_link_mass = 0.05;  // [kg], rope only
-  double rope_slack = 1.0;       // rope length / max_length, rope only
-  double rope_damping = 0.0;     // linear and angular damping of the links [1/s], rope only
+  double thickness = 0.1;                             // collision radius of the barrier [m]
+  int rope_links = 20;                                // rope only
+  double rope_link_mass = 0.05;                       // [kg], rope only
+  double rope_slack = 1.0;                            // rope length / max_length, rope only
+  double rope_damping = StringParams{}.rope_damping;  // link damping [1/s], rope only
 };
 
 /// An attacker touching a string barrier during the last step (in any of its substeps); one per

@@ -1,7 +1,9 @@
 #pragma once
-// The recorder: one folder per run (SPEC "What a run produces"): trajectory.csv, strings.csv,
+// The recorder: one folder per run (docs/outputs.md): trajectory.csv, strings.csv,
 // events.jsonl while running; summary.json and manifest.json at the end (summary last, written
 // under a temporary name and renamed, so a killed run never leaves a summary that looks complete).
+// As a RunObserver it logs the state every `log_every` ticks (and at the first and last), each
+// event, and writes the run record at the end.
 #include <cstdio>
 #include <string>
 
@@ -10,17 +12,16 @@
 #include "stringnet/model/event.hpp"
 #include "stringnet/model/scenario.hpp"
 #include "stringnet/model/snapshot.hpp"
+#include "stringnet/sandbox/observer.hpp"
 
 namespace stringnet {
 
-class Simulation;
-
-class Recorder {
+class Recorder final : public RunObserver {
  public:
   /// Creates `dir` (and parents) and opens the logs. Writes the resolved scenario document to
   /// DIR/scenario.json (so `stringnet render DIR` can re-render without the original file).
-  Recorder(const std::string& dir, const nlohmann::json& scenario_doc);
-  ~Recorder();
+  Recorder(const std::string& dir, const nlohmann::json& scenario_doc, int log_every = 1);
+  ~Recorder() override;
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
@@ -33,8 +34,14 @@ class Recorder {
 
   const std::string& dir() const { return dir_; }
 
+  void begin(const Simulation& sim) override;
+  void event(const Event& e) override;
+  void tick(const Simulation& sim) override;
+  void end(const Simulation& sim, RunRecord& record) override;
+
  private:
   std::string dir_;
+  int log_every_ = 1;  // [ticks]
   std::FILE* trajectory_ = nullptr;
   std::FILE* strings_ = nullptr;
   std::FILE* events_ = nullptr;

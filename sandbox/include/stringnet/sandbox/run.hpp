@@ -4,24 +4,27 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "stringnet/controllers/controller.hpp"
 #include "stringnet/model/scenario.hpp"
+#include "stringnet/sandbox/observer.hpp"
 #include "stringnet/sandbox/simulation.hpp"
 
 namespace stringnet {
 
 struct RunOptions {
-  std::string out_dir;                    // empty: no files written
-  bool render = false;                    // write frames (and a video when ffmpeg exists)
-  int width = 1280, height = 720;         // frame size [px], even
-  double fps = 10.0;                      // frames per simulated second
-  bool profile = false;                   // print the stage profile to stderr
-  bool quiet = false;                     // no progress on stderr
-  std::string controllers = "stringnet";  // "stringnet" or "plain"
-  std::string command_line;               // for the manifest
+  std::string out_dir;                  // empty: no files written
+  bool render = false;                  // write frames (and a video when ffmpeg exists)
+  int width = 1280, height = 720;       // frame size [px], even
+  double fps = 10.0;                    // frames per simulated second
+  bool profile = false;                 // print the stage profile to stderr
+  bool quiet = false;                   // no progress on stderr
+  std::string command_line;             // for the manifest
+  std::vector<RunObserver*> observers;  // more outputs (not owned), notified after the
+                                        // built-in ones and before the recorder
 };
 
 struct RunResult {
@@ -34,7 +37,7 @@ struct RunResult {
 };
 
 /// Runs a validated scenario to its end. `doc` is the scenario document as loaded (copied to
-/// DIR/scenario.json). Custom controllers may be passed (nullptr: by options.controllers).
+/// DIR/scenario.json). Custom controllers may be passed (nullptr: the scenario's, by name).
 RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
                        const RunOptions& options, std::unique_ptr<Controller> attackers = nullptr,
                        std::unique_ptr<Controller> defenders = nullptr);

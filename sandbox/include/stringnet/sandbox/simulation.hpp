@@ -19,8 +19,6 @@
 
 namespace stringnet {
 
-class DefenderTeam;
-
 enum class Outcome { running, herded, breached, timeout };
 const char* outcome_name(Outcome o);
 
@@ -58,8 +56,9 @@ struct PhaseMark {
 
 class Simulation {
  public:
-  /// Builds the world from the scenario. `attackers` defaults to the AttackerSwarm model,
-  /// `defenders` to the DefenderTeam (StringNet herding). `plain` picks the plain controllers.
+  /// Builds the world from the scenario. `attackers` and `defenders` default to the controllers
+  /// the scenario names (scenario.controllers, from the registry: controllers/registry.hpp);
+  /// an unregistered name throws InputError.
   explicit Simulation(const Scenario& scenario, std::unique_ptr<Controller> attackers = nullptr,
                       std::unique_ptr<Controller> defenders = nullptr);
   ~Simulation();
@@ -90,8 +89,6 @@ class Simulation {
   /// Hash of the physics state (bodies' bits): equal for equal runs.
   std::uint64_t state_hash() const { return world_.state_hash(); }
   physics::World& world() { return world_; }
-  /// The defender team when the default defender controller is used, else nullptr.
-  const DefenderTeam* team() const;
 
   /// The applied attach rule: can a string join defenders a and b now?
   bool may_attach(int a, int b) const;
@@ -106,13 +103,12 @@ class Simulation {
   void record();
   void check_invariants(const Observation& before);
   void decide_outcome();
-  void emit(const std::string& type, nlohmann::json data);
+  void emit(EventData e);
 
   Scenario scenario_;
   physics::World world_;
   std::unique_ptr<Controller> attackers_;
   std::unique_ptr<Controller> defenders_;
-  DefenderTeam* team_ = nullptr;          // defenders_ when it is a DefenderTeam
   int first_defender_ = 0;                // World id of defender 0 (attackers come first)
   std::map<StringLink, int> string_ids_;  // attached strings → World string id
   StringCycleCache nets_;                 // the closed nets of the attached strings
@@ -130,10 +126,5 @@ class Simulation {
   Outcome outcome_ = Outcome::running;
   std::int64_t steps_ = 0;
 };
-
-/// Builds the default controllers by name: "stringnet" (AttackerSwarm + DefenderTeam) or
-/// "plain" (PlainAttackers + HoldDefenders).
-std::pair<std::unique_ptr<Controller>, std::unique_ptr<Controller>> make_controllers(
-    const Scenario& scenario, const std::string& name);
 
 }  // namespace stringnet

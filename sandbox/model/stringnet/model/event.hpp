@@ -1,19 +1,188 @@
 #pragma once
-// One event of a run (phase change, split, assignment, string attach/cut, breach, herded...).
-// Written one per line to events.jsonl as {"t": ..., "type": ..., ...data}.
+// The events of a run: one struct per kind, held in a std::variant. Each struct names its
+// `type` as written to events.jsonl ({"t": ..., "type": ..., fields}); the one JSON writer is
+// sandbox/src/event_json.cpp. Controllers raise the controller events (drain_events); the loop
+// raises the string, breach and herded events.
+#include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include "stringnet/model/phase.hpp"
+#include "stringnet/model/scenario.hpp"
+#include "stringnet/model/vec2.hpp"
 
 namespace stringnet {
 
-struct Event {
-  double t = 0.0;
-  std::string type;     // "phase", "split", "assignment", "string_attach", "string_cut",
-                        // "breach", "herded", "swarm_split", "solver_fallback", ...
-  nlohmann::json data;  // type-specific fields (an object)
+// --- defender team ---------------------------------------------------------------------------
+
+/// A defender group changed phase (`from` unset: the group's first phase).
+struct PhaseEvent {
+  static constexpr const char* type = "phase";
+  int group = 0;
+  std::optional<Phase> from;
+  Phase to = Phase::gathering;
 };
+
+/// The line formation of the gathering phase was planned [T21 §III-A].
+struct GatheringPlanEvent {
+  static constexpr const char* type = "gathering_plan";
+  Vec2 center;               // r_df of the line [m]
+  double phi = 0.0;          // line heading [rad]
+  double gamma = 0.0;        // [rad]
+  double path_length = 0.0;  // [m]
+  double t_gather = 0.0;     // [s]
+  double lead = 0.0;         // [s]
+  bool feasible = false;
+  int iterations = 0;
+  bool exact_assignment = false;
+  std::vector<int> members;  // defender per slot
+  std::vector<Vec2> slots;   // [m]
+};
+
+/// Gathering ended at its deadline before every defender and string was in place.
+struct GatheringTimeoutEvent {
+  static constexpr const char* type = "gathering_timeout";
+  int group = 0;
+  bool all_in_slots = false;
+  bool all_strings = false;
+};
+
+/// The tracked attackers' swarm `parent` split into `children` [C20 §IV-A].
+struct SwarmSplitEvent {
+  static constexpr const char* type = "swarm_split";
+  struct Child {
+    int swarm = 0;
+    int size = 0;
+  };
+  int parent = 0;
+  std::vector<Child> children;
+};
+
+/// A group's swarm has no attacker left in play.
+struct SwarmLostEvent {
+  static constexpr const char* type = "swarm_lost";
+  int group = 0;
+  int swarm = 0;
+};
+
+/// A swarm no group can take (fewer than 3 defenders per swarm).
+struct SwarmUnassignedEvent {
+  static constexpr const char* type = "swarm_unassigned";
+  int swarm = 0;
+  int group = 0;
+  std::string reason;
+};
+
+/// An assignment solver failed; the next one of the chain is tried.
+struct SolverFallbackEvent {
+  static constexpr const char* type = "solver_fallback";
+  std::string solver, status, why;
+};
+
+/// The C2GAP assignment of a split group [C20 §IV-B]. solve_ms is wall-clock: it goes to the
+/// summary's timings, never to events.jsonl (which stays byte-identical run to run).
+struct AssignmentEvent {
+  static constexpr const char* type = "assignment";
+  struct Group {
+    int group = 0;
+    int swarm = 0;
+    std::vector<int> members;
+  };
+  std::string solver, status;
+  double cost = 0.0;
+  double solve_ms = 0.0;  // [ms] wall-clock
+  int parent_group = 0;
+  std::vector<Group> groups;
+};
+
+/// A group was divided into the groups of an assignment.
+struct GroupSplitEvent {
+  static constexpr const char* type = "group_split";
+  struct Child {
+    int group = 0;
+    int size = 0;
+  };
+  int parent = 0;
+  std::vector<Child> children;
+};
+
+/// The enclosing formation moved to its stage (2: the closed circle) [C20 §III-3].
+struct EnclosingStageEvent {
+  static constexpr const char* type = "enclosing_stage";
+  int group = 0;
+  int stage = 2;
+};
+
+/// The net radius a swarm needs is more than the string length allows.
+struct NetRadiusLimitedEvent {
+  static constexpr const char* type = "net_radius_limited";
+  int group = 0;
+  double required = 0.0;      // [m]
+  double used = 0.0;          // [m]
+  double swarm_radius = 0.0;  // [m]
+};
+
+// --- attackers -------------------------------------------------------------------------------
+
+/// A split-plan entry fired (ground truth of the attackers' plan; the defenders never read it).
+struct AttackerSplitEvent {
+  static constexpr const char* type = "split";
+  int entry = 0;
+  std::vector<int> swarm;              // the attackers that split
+  std::vector<std::vector<int>> into;  // the parts
+  SplitTrigger::Kind trigger = SplitTrigger::Kind::time;
+  std::vector<int> sub_swarms;                 // sub-swarm index per part
+  std::vector<int> sides;                      // +1 left, −1 right, 0 straight, per part
+  std::vector<std::optional<Vec2>> waypoints;  // detour waypoint per part [m]
+};
+
+// --- the loop --------------------------------------------------------------------------------
+
+struct StringAttachEvent {
+  static constexpr const char* type = "string_attach";
+  int a = 0, b = 0;  // defender ids
+};
+
+struct StringCutEvent {
+  static constexpr const char* type = "string_cut";
+  int a = 0, b = 0;
+};
+
+/// An attacker crossed the chord of string a–b (ideal strings).
+struct StringCrossedEvent {
+  static constexpr const char* type = "string_crossed";
+  int attacker = 0;
+  int a = 0, b = 0;
+};
+
+/// An attacker's centre entered P.
+struct BreachEvent {
+  static constexpr const char* type = "breach";
+  int attacker = 0;
+};
+
+/// An attacker is now inside a closed net inside a safe area.
+struct HerdedEvent {
+  static constexpr const char* type = "herded";
+  int attacker = 0;
+};
+
+using EventData =
+    std::variant<PhaseEvent, GatheringPlanEvent, GatheringTimeoutEvent, SwarmSplitEvent,
+                 SwarmLostEvent, SwarmUnassignedEvent, SolverFallbackEvent, AssignmentEvent,
+                 GroupSplitEvent, EnclosingStageEvent, NetRadiusLimitedEvent, AttackerSplitEvent,
+                 StringAttachEvent, StringCutEvent, StringCrossedEvent, BreachEvent, HerdedEvent>;
+
+struct Event {
+  double t = 0.0;  // [s]
+  EventData data;
+};
+
+/// The event's "type" in events.jsonl.
+inline const char* event_type(const Event& e) {
+  return std::visit([](const auto& d) -> const char* { return d.type; }, e.data);
+}
 
 using EventLog = std::vector<Event>;
 

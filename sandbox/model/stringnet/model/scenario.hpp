@@ -102,11 +102,12 @@ enum class BarrierModel { ideal, rope };
 struct StringParams {
   double max_length = 40.0;  // R̄_s [m]
   BarrierModel model = BarrierModel::ideal;
-  double attach_distance = -1.0;  // attach when ‖r_j − r_j'‖ ≤ this; < 0 means R̄_s [code]
+  std::optional<double> attach_distance;  // attach when ‖r_j − r_j'‖ ≤ this [m]; unset: R̄_s
+                                          // [code]
   bool strict_attach = false;  // paper rule: ‖Δr‖ ≤ R̲_s and ‖Δv‖ ≤ ε [T21 §III]
-  double strict_attach_distance = 0.0;  // R̲_s [m]; 0 means 0.95 R̄_s
-  double strict_attach_speed = 1.0;     // ε [m/s]
-  double thickness = 0.1;               // radius of the collision segment [m] [ours]
+  std::optional<double> strict_attach_distance;  // R̲_s [m]; unset: 0.95 R̄_s [ours]
+  double strict_attach_speed = 1.0;              // ε [m/s]
+  double thickness = 0.1;                        // radius of the collision segment [m] [ours]
   // rope model only
   int rope_links = 20;           // links per string
   double rope_link_mass = 0.05;  // [kg] per link
@@ -114,42 +115,54 @@ struct StringParams {
   double rope_damping = 0.5;     // linear and angular damping of the links [1/s] [ours: the
                                  // paper run keeps ‖v‖ ≤ v̄ with 0.5; undamped links whip
                                  // agents to 1.22 v̄, 2 and more drag the nets (docs/method.md)]
+
+  /// The attach distance in force: attach_distance, or R̄_s when unset.
+  double attach_distance_or_default() const { return attach_distance.value_or(max_length); }
+  /// R̲_s in force: strict_attach_distance, or 0.95 R̄_s when unset.
+  double strict_attach_distance_or_default() const {
+    return strict_attach_distance.value_or(0.95 * max_length);
+  }
 };
 
 enum class AssignmentSolverKind { exact, milp, hierarchical };
 
+/// Smallest N̲_ac: a leaf of one swarm has no order to choose [ours].
+constexpr int kMinLeafSwarms = 2;
+
 /// Defender (herding) parameters: the four phases and the multi-swarm layer.
 struct HerdingParams {
-  AssignmentSolverKind assignment = AssignmentSolverKind::exact;
+  std::string assignment = "exact";  // the C2GAP solver, by registered name (built-ins: the names
+                                     // of AssignmentSolverKind, model/names.hpp) [C20 §IV-B]
   int leaf_swarms = 4;               // N̲_ac, leaf size of the hierarchical solver [ours]
   double assignment_budget_s = 1.0;  // time budget per assignment solve [s]
   double dbscan_phi = 0.1;           // φ in M = diag(1,1,φ,φ) [ours; C20 gives φ < 1 only]
   int dbscan_min_pts = 3;            // m_pts [C20 §IV-A]
-  double sensing_radius = 1e9;  // ϱ_d: the central sensing zone around P [m] [ours: all sensed]
-  double gather_trigger_radius =
-      1e9;                      // ϱ_d^a: gathering starts when an attacker is this close to P [m]
+  std::optional<double> sensing_radius;  // ϱ_d: the central sensing zone around P [m]; unset:
+                                         // every attacker is sensed [ours]
+  std::optional<double> gather_trigger_radius;  // ϱ_d^a: gathering starts when an attacker is
+                                                // this close to P [m]; unset: at once
   double gather_margin = 16.0;  // ΔT^g_d, lead of the defenders over the attackers [s] [code ΔT_s]
   double line_spacing = 0.95;   // line slot spacing / R̄_s [ours; T23 R̂ ≤ R̄_sb]
   double alpha2 = 0.9;          // α2; α1 = α2/(2−α2) [T21 §V-A]
-  double k0 = -1.0;             // tracking gain; < 0: C_D v̄_d²/(v̄_d − η̄)^α2 [T21 Thm 3]
-  double u_pos_share = 0.6;     // ū^s1_d / (ū^s1_d + ū^s2_d) [code 7.5 : 5]
-  double b_d = 4.0;             // b_d, closing tolerance of the net [m] [ours; code uses 15]
-  double seek_distance = -1.0;         // E^s_trans; < 0: 2 ρ_sn [code]
-  double seek_heading = 0.35;          // E^s_rot [rad] [ours]
-  double centre_u_share = 0.6;         // ū^s_df = share·ū_a per channel [code 0.6 ū_a]
-  double herd_speed_share = 0.7;       // ū^h1_df = share·ū_a (< ū_a) [code 0.7 ū_a]
-  double net_margin = 6.0;             // ρ_sn = swarm radius + b_d + margin [m] [ours]
-  double avoid_distance = 6.0;         // defender–defender avoidance starts below this [m]
-  double group_avoid_distance = 25.0;  // other groups' nets are avoided below this [m]
+  std::optional<double> k0;  // tracking gain; unset: C_D v̄_d²/(v̄_d − η̄)^α2 [T21 Thm 3]
+  double u_pos_share = 0.6;  // ū^s1_d / (ū^s1_d + ū^s2_d) [code 7.5 : 5]
+  double b_d = 4.0;          // b_d, closing tolerance of the net [m] [ours; code uses 15]
+  std::optional<double> seek_distance;  // E^s_trans [m]; unset: 2 ρ_sn [code]
+  double seek_heading = 0.35;           // E^s_rot [rad] [ours]
+  double centre_u_share = 0.6;          // ū^s_df = share·ū_a per channel [code 0.6 ū_a]
+  double herd_speed_share = 0.7;        // ū^h1_df = share·ū_a (< ū_a) [code 0.7 ū_a]
+  double net_margin = 6.0;              // ρ_sn = swarm radius + b_d + margin [m] [ours]
+  double avoid_distance = 6.0;          // defender–defender avoidance starts below this [m]
+  double group_avoid_distance = 25.0;   // other groups' nets are avoided below this [m]
   // Herding controller details (controllers/defender_team.hpp; docs/method.md "Parameters").
   double gather_tolerance =
       1.0;  // gathering ends when every defender is this close to its slot [m] [ours; code 1e-3 m]
   double gather_u_share = 0.95;  // ū_g = share·ū_d, along-track bound of the gathering bang-bang;
                                  // the rest corrects sideways [ours; code plans with 0.8 ū_d]
-  double centre_k1 =
-      -1.0;  // k1 of the seeking centre [T21 eq 14]; < 0: k2²/4 (critical damping) [ours]
-  double centre_k2 = -1.0;  // k2 of the seeking centre; < 0: ū^s1_df/v̄_a (closing speed v̄_a while
-                            // saturated) [ours]
+  std::optional<double> centre_k1;  // k1 of the seeking centre [T21 eq 14] [1/s²]; unset: k2²/4
+                                    // (critical damping) [ours]
+  std::optional<double> centre_k2;  // k2 of the seeking centre [1/s]; unset: ū^s1_df/v̄_a (closing
+                                    // speed v̄_a while saturated) [ours]
   double heading_omega = 0.5;  // bandwidth of the heading loop towards the swarm [rad/s] [ours]
   double slot_speed_share = 0.9;  // η̄ ≤ share·v̄_d: bound on the seeking line's slot speeds [ours]
   double herd_k1 = 0.02;          // k1 of the herding centre towards S [T21 eq 23] [code k_DFphir]
@@ -171,6 +184,12 @@ struct RenderParams {
   bool fixed_view = false;
   Vec2 view_center;            // fixed view centre [m]
   double view_width = 3400.0;  // fixed view width [m]
+};
+
+/// The teams' controllers by registered name (controllers/registry.hpp).
+struct ControllerNames {
+  std::string defenders = "stringnet";  // StringNet herding [C20]
+  std::string attackers = "swarm";      // the attacker swarm model
 };
 
 /// The whole immutable scenario.
@@ -196,12 +215,10 @@ struct Scenario {
   StringParams strings;
   HerdingParams herding;
   RenderParams render;
+  ControllerNames controllers;
 
   int num_attackers() const { return static_cast<int>(attackers.positions.size()); }
   int num_defenders() const { return static_cast<int>(defenders.positions.size()); }
-  double attach_distance() const {
-    return strings.attach_distance < 0 ? strings.max_length : strings.attach_distance;
-  }
 };
 
 }  // namespace stringnet

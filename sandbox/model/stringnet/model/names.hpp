@@ -1,0 +1,42 @@
+#pragma once
+// The one name table of each named choice of a scenario (the barrier model, the assignment
+// solver): the loader, the command line, the summary, the events and the docs use these names.
+// Adding a value to one of the enums: add its row here (the row is what makes the name known).
+#include <array>
+
+#include "stringnet/model/scenario.hpp"
+
+namespace stringnet {
+
+template <class E>
+struct NamedValue {
+  const char* name;
+  E value;
+};
+
+/// Names<E>::table lists every value of E with its name.
+template <class E>
+struct Names;
+
+template <>
+struct Names<BarrierModel> {
+  static constexpr std::array<NamedValue<BarrierModel>, 2> table{
+      {{"ideal", BarrierModel::ideal}, {"rope", BarrierModel::rope}}};
+};
+
+template <>
+struct Names<AssignmentSolverKind> {
+  static constexpr std::array<NamedValue<AssignmentSolverKind>, 3> table{
+      {{"exact", AssignmentSolverKind::exact},
+       {"milp", AssignmentSolverKind::milp},
+       {"hierarchical", AssignmentSolverKind::hierarchical}}};
+};
+
+template <class E>
+const char* name_of(E value) {
+  for (const auto& row : Names<E>::table)
+    if (row.value == value) return row.name;
+  return "?";
+}
+
+}  // namespace stringnet
