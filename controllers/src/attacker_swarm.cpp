@@ -29,12 +29,6 @@ Vec2 centroid(const std::vector<Vec2>& pts) {
   return pts.empty() ? c : c / static_cast<double>(pts.size());
 }
 
-/// λ of the nearest point of the segment [a, b] to p (clamped to [0, 1]).
-double segment_lambda(Vec2 point, Vec2 a, Vec2 b) {
-  const double l2 = norm2(b - a);
-  return l2 > 0.0 ? dot(point - a, b - a) / l2 : 0.0;
-}
-
 /// A repulsive avoidance band against defenders or strings [C19 eq (10)-(11)], its barrier
 /// bounded by ū_a: μν = ū_a.
 AvoidanceBand repulsion_band(double r_contact, double range, double band, double gain,
@@ -254,7 +248,7 @@ void AttackerSwarm::split(int entry, int parent, const Observation& obs) {
   }
 
   // Identity: the part with most members keeps the parent's index (ties: the first listed), the
-  // others are appended in the order of `into` (as the defenders' swarm ids, SPEC multi-swarm).
+  // others are appended in the order of `into` (as the defenders' swarm ids, docs/method.md).
   std::size_t keep = 0;
   for (std::size_t q = 1; q < m; ++q)
     if (parts[q].members.size() > parts[keep].members.size()) keep = q;
@@ -287,13 +281,22 @@ void AttackerSwarm::split(int entry, int parent, const Observation& obs) {
 void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
   assert(static_cast<int>(obs.attackers.size()) == n_);
   const std::size_t n = static_cast<std::size_t>(n_);
-  const int nd = static_cast<int>(obs.defenders.size());
   if (cmd.u_attackers.size() < n) cmd.u_attackers.resize(n);
 
   fire_split_plan(obs);
+  locate_nets(obs);
+  form_flock_groups(obs);
+  aim_targets();
+  const Terms terms = make_terms();
+  pair_attackers(obs, terms);
+  for (std::size_t i = 0; i < n; ++i) cmd.u_attackers[i] = control(i, obs, terms);
+}
 
-  // Who is out (breached: inactive inside P), and which closed net each attacker is inside. The
-  // nets (cycles of the string graph) change only when a string is attached or cut.
+// Who is out (breached: inactive inside P), and which closed net each attacker is inside. The
+// nets (cycles of the string graph) change only when a string is attached or cut.
+void AttackerSwarm::locate_nets(const Observation& obs) {
+  const std::size_t n = static_cast<std::size_t>(n_);
+  const int nd = static_cast<int>(obs.defenders.size());
   const std::vector<std::vector<int>>& cycles = nets_.cycles(obs.strings, nd);
   const std::size_t nc = cycles.size();
   polygons_.resize(nc);
@@ -301,16 +304,14 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
   net_velocity_.assign(nc, Vec2{});
   for (std::size_t c = 0; c < nc; ++c) {
     std::vector<Vec2>& poly = polygons_[c];
-    poly.clear();
+    net_polygon(cycles[c], obs.defenders, poly);
     NetBox& box = net_box_[c];
-    box.lo = box.hi = obs.defenders[static_cast<std::size_t>(cycles[c].front())].r;
-    for (int j : cycles[c]) {
-      const Vec2 r = obs.defenders[static_cast<std::size_t>(j)].r;
-      poly.push_back(r);
+    box.lo = box.hi = poly.front();
+    for (const Vec2 r : poly) {
       box.lo = {std::min(box.lo.x, r.x), std::min(box.lo.y, r.y)};
       box.hi = {std::max(box.hi.x, r.x), std::max(box.hi.y, r.y)};
-      net_velocity_[c] += obs.defenders[static_cast<std::size_t>(j)].v;
     }
+    for (int j : cycles[c]) net_velocity_[c] += obs.defenders[static_cast<std::size_t>(j)].v;
     net_velocity_[c] = net_velocity_[c] / static_cast<double>(cycles[c].size());
   }
   out_.assign(n, false);
@@ -327,24 +328,26 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
       if (inside_polygon(r, polygons_[c])) net_of_[i] = static_cast<int>(c);
     }
   }
-  const std::vector<bool>& out = out_;
-  const std::vector<int>& net_of = net_of_;
+}
 
-  // Flock groups: attackers of one sub-swarm in the same closed net (or free), numbered in the
-  // order of their first member. Their centre is the virtual leader the goal direction and the
-  // cohesion refer to.
+int AttackerSwarm::find_group(std::pair<int, int> key) const {
+  for (std::size_t q = 0; q < group_key_.size(); ++q)
+    if (group_key_[q] == key) return static_cast<int>(q);
+  return -1;
+}
+
+// Flock groups: attackers of one sub-swarm in the same closed net (or free), numbered in the
+// order of their first member. Their centre is the virtual leader the goal direction and the
+// cohesion refer to.
+void AttackerSwarm::form_flock_groups(const Observation& obs) {
+  const std::size_t n = static_cast<std::size_t>(n_);
   group_key_.clear();
   group_of_.assign(n, -1);
   group_centre_.clear();
   group_size_.clear();
-  auto find_group = [&](std::pair<int, int> key) {
-    for (std::size_t q = 0; q < group_key_.size(); ++q)
-      if (group_key_[q] == key) return static_cast<int>(q);
-    return -1;
-  };
   for (std::size_t i = 0; i < n; ++i) {
-    if (out[i]) continue;
-    const auto key = std::make_pair(sub_swarm_of_[i], net_of[i]);
+    if (out_[i]) continue;
+    const auto key = std::make_pair(sub_swarm_of_[i], net_of_[i]);
     int q = find_group(key);
     if (q < 0) {
       q = static_cast<int>(group_key_.size());
@@ -358,46 +361,59 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
   }
   for (std::size_t g = 0; g < group_centre_.size(); ++g)
     group_centre_[g] = group_centre_[g] / static_cast<double>(group_size_[g]);
-  const std::vector<int>& group_of = group_of_;
-  const std::vector<Vec2>& group_centre = group_centre_;
+}
 
-  // Targets: a detouring sub-swarm aims at its waypoint until its free part has passed the line
-  // through the waypoint normal to the detour direction; then, like every other, at P.
+// Targets: a detouring sub-swarm aims at its waypoint until its free part has passed the line
+// through the waypoint normal to the detour direction; then, like every other, at P.
+void AttackerSwarm::aim_targets() {
   target_.assign(swarms_.size(), goal_.center);
   for (std::size_t k = 0; k < swarms_.size(); ++k) {
     SubSwarm& s = swarms_[k];
     if (!s.detour) continue;
     const int q = find_group({static_cast<int>(k), -1});
     if (q >= 0 &&
-        dot(s.waypoint - group_centre[static_cast<std::size_t>(q)], s.detour_direction) <= 0.0)
+        dot(s.waypoint - group_centre_[static_cast<std::size_t>(q)], s.detour_direction) <= 0.0)
       s.detour = false;
     if (s.detour) target_[k] = s.waypoint;
   }
-  const std::vector<Vec2>& target = target_;
+}
 
-  // The T21 potentials W [T21 eq (7)]: between attackers of a flock group, minimum at the
-  // nominal spacing (only its repulsive side is used); across groups, minimum at the split gap.
-  // Defenders and strings: avoidance bands whose W has its minimum at the end of the range, so
-  // the repulsion vanishes there, C¹ with σ.
+// The T21 potentials W [T21 eq (7)]: between attackers of a flock group, minimum at the nominal
+// spacing (only its repulsive side is used); across groups, minimum at the split gap. Defenders
+// and strings: avoidance bands whose W has its minimum at the end of the range, so the repulsion
+// vanishes there, C¹ with σ.
+AttackerSwarm::Terms AttackerSwarm::make_terms() const {
   const double u_bar = p_.u_max;
-  const LogBarrierPotential w_flock(p_.attacker_min_distance, p_.separation_distance,
-                                    2.0 * p_.neighbour_range);
-  const LogBarrierPotential w_gap(p_.attacker_min_distance, p_.split_gap, 2.0 * p_.split_gap);
-  const double nu_a = p_.separation_gain > 0.0 ? u_bar / p_.separation_gain : 0.0;
   const AvoidanceBand band_def =
       repulsion_band(p_.defender_min_distance, p_.defender_repulsion_range, p_.repulsion_band,
                      p_.defender_repulsion_gain, p_.defender_damping, u_bar);
   const AvoidanceBand band_str =
       repulsion_band(p_.string_min_distance, p_.string_repulsion_range, p_.repulsion_band,
                      p_.string_repulsion_gain, p_.string_damping, u_bar);
-  const double v_cruise = p_.cruise_speed_share * v_bar_;
-  const double reach = std::max(p_.neighbour_range, p_.split_gap);
-  const double cull_def = std::min(p_.sensing_radius, band_def.R_hi) + kCullSlack;
-  const double cull_str = std::min(p_.sensing_radius, band_str.R_hi) + kCullSlack;
+  return Terms{
+      LogBarrierPotential(p_.attacker_min_distance, p_.separation_distance,
+                          2.0 * p_.neighbour_range),
+      LogBarrierPotential(p_.attacker_min_distance, p_.split_gap, 2.0 * p_.split_gap),
+      p_.separation_gain > 0.0 ? u_bar / p_.separation_gain : 0.0,
+      band_def,
+      band_str,
+      p_.cruise_speed_share * v_bar_,
+      std::max(p_.neighbour_range, p_.split_gap),
+      std::min(p_.sensing_radius, band_def.R_hi) + kCullSlack,
+      std::min(p_.sensing_radius, band_str.R_hi) + kCullSlack,
+  };
+}
 
-  // Attacker pairs: R, σ(R) and the W′ coefficient are the same seen from either attacker (only
-  // ê changes sign), so they are evaluated once per pair i < j within reach; pairs with σ = 0 add
-  // nothing and are dropped. Per attacker, its pairs are listed in increasing order of the other.
+// Attacker pairs: R, σ(R) and the W′ coefficient are the same seen from either attacker (only ê
+// changes sign), so they are evaluated once per pair i < j within reach; pairs with σ = 0 add
+// nothing and are dropped. Per attacker, its pairs are listed in increasing order of the other.
+void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
+  const std::size_t n = static_cast<std::size_t>(n_);
+  const std::vector<bool>& out = out_;
+  const std::vector<int>& group_of = group_of_;
+  const double reach = t.reach, nu_a = t.nu_a;
+  const LogBarrierPotential& w_flock = t.w_flock;
+  const LogBarrierPotential& w_gap = t.w_gap;
   pairs_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     if (out[i]) continue;
@@ -439,80 +455,100 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
     neighbours_[neighbour_fill_[pairs_[q].i]++] = q;
     neighbours_[neighbour_fill_[pairs_[q].j]++] = q;
   }
+}
 
-  for (std::size_t i = 0; i < n; ++i) {
-    if (out[i]) {
-      cmd.u_attackers[i] = {};
-      modes_[i] = Mode::out;
-      continue;
-    }
-    const Vec2 r = obs.attackers[i].r, v = obs.attackers[i].v;
-    const int g = group_of[i];
-    const int k = sub_swarm_of_[i];
-    const bool in_net = net_of[i] >= 0 || !is_active(obs, static_cast<int>(i));
-    Vec2 u;
+// One attacker's control: the goal (or the net's motion when in a net), cohesion, flocking and
+// repulsion from the other attackers, repulsion from sensed defenders and strings, drag
+// compensation, saturation. The terms are summed into u in this order.
+Vec2 AttackerSwarm::control(std::size_t i, const Observation& obs, const Terms& t) {
+  if (out_[i]) {
+    modes_[i] = Mode::out;
+    return {};
+  }
+  const Vec2 r = obs.attackers[i].r, v = obs.attackers[i].v;
+  Vec2 u;
+  add_goal(i, obs, t, u);
+  // Cohesion towards the group centre.
+  u += saturate(p_.cohesion_gain * (group_centre_[static_cast<std::size_t>(group_of_[i])] - r),
+                p_.cohesion_max);
+  add_attackers(i, obs, u);
+  add_defenders(r, v, obs, t, u);
+  add_strings(r, v, obs, t, u);
+  // Drag compensation, then the saturation Ω_ū_a [T21 eq (6); C19 eq (12)].
+  u += drag_ * norm(v) * v;
+  u = saturate(u, p_.u_max);
+  assert(is_finite(u));
+  return is_finite(u) ? u : Vec2{};
+}
 
-    if (in_net) {
-      // Risk-averse in-net attacker: no goal; move with the net (v_net = 0 for a herded attacker
-      // found in no net) and let the string and defender repulsion keep it off the strings.
-      const Vec2 v_net =
-          net_of[i] >= 0 ? net_velocity_[static_cast<std::size_t>(net_of[i])] : Vec2{};
-      u += p_.net_damping * (v_net - v);
-      modes_[i] = Mode::in_net;
-    } else {
-      // Goal: velocity loop on v_c ĝ, ĝ from the group centre to the target [C19 eq (7); code PD].
-      const Vec2 g_hat =
-          unit(target[static_cast<std::size_t>(k)] - group_centre[static_cast<std::size_t>(g)]);
-      u += saturate(p_.goal_gain * (v_cruise * g_hat - v), p_.goal_u_share * u_bar);
-      modes_[i] = swarms_[static_cast<std::size_t>(k)].detour ? Mode::detour : Mode::cruise;
-    }
+void AttackerSwarm::add_goal(std::size_t i, const Observation& obs, const Terms& t, Vec2& u) {
+  const std::vector<int>& net_of = net_of_;
+  const Vec2 v = obs.attackers[i].v;
+  const int g = group_of_[i];
+  const int k = sub_swarm_of_[i];
+  const bool in_net = net_of[i] >= 0 || !is_active(obs, static_cast<int>(i));
+  if (in_net) {
+    // Risk-averse in-net attacker: no goal; move with the net (v_net = 0 for a herded attacker
+    // found in no net) and let the string and defender repulsion keep it off the strings.
+    const Vec2 v_net = net_of[i] >= 0 ? net_velocity_[static_cast<std::size_t>(net_of[i])] : Vec2{};
+    u += p_.net_damping * (v_net - v);
+    modes_[i] = Mode::in_net;
+  } else {
+    // Goal: velocity loop on v_c ĝ, ĝ from the group centre to the target [C19 eq (7); code PD].
+    const Vec2 g_hat =
+        unit(target_[static_cast<std::size_t>(k)] - group_centre_[static_cast<std::size_t>(g)]);
+    u += saturate(p_.goal_gain * (t.v_cruise * g_hat - v), p_.goal_u_share * p_.u_max);
+    modes_[i] = swarms_[static_cast<std::size_t>(k)].detour ? Mode::detour : Mode::cruise;
+  }
+}
 
-    // Cohesion towards the group centre.
-    u += saturate(p_.cohesion_gain * (group_centre[static_cast<std::size_t>(g)] - r),
-                  p_.cohesion_max);
+// Other attackers: flocking within the group, repulsion only across groups (the pair
+// coefficients of pair_attackers, in increasing order of j).
+void AttackerSwarm::add_attackers(std::size_t i, const Observation& obs, Vec2& u) const {
+  const Vec2 r = obs.attackers[i].r, v = obs.attackers[i].v;
+  for (std::size_t m = neighbour_start_[i]; m < neighbour_start_[i + 1]; ++m) {
+    const AttackerPair& pr = pairs_[neighbours_[m]];
+    const std::size_t j = pr.i == i ? pr.j : pr.i;
+    const Vec2 e = away(r - obs.attackers[j].r, pr.dist, j > i ? Vec2{-1.0, 0.0} : Vec2{1.0, 0.0});
+    if (pr.same_group)
+      u += pr.sigma * (-p_.alignment_gain * (v - obs.attackers[j].v) - pr.c * e);
+    else
+      u -= pr.c * e;
+  }
+}
 
-    // Other attackers: flocking within the group, repulsion only across groups (the pair
-    // coefficients from above, in increasing order of j).
-    for (std::size_t m = neighbour_start_[i]; m < neighbour_start_[i + 1]; ++m) {
-      const AttackerPair& pr = pairs_[neighbours_[m]];
-      const std::size_t j = pr.i == i ? pr.j : pr.i;
-      const Vec2 e =
-          away(r - obs.attackers[j].r, pr.dist, j > i ? Vec2{-1.0, 0.0} : Vec2{1.0, 0.0});
-      if (pr.same_group)
-        u += pr.sigma * (-p_.alignment_gain * (v - obs.attackers[j].v) - pr.c * e);
-      else
-        u -= pr.c * e;
-    }
+// Sensed defenders [C19 eq (10)]. Beyond min(sensing radius, band range) the term is zero: those
+// are skipped on their coordinates.
+void AttackerSwarm::add_defenders(Vec2 r, Vec2 v, const Observation& obs, const Terms& t,
+                                  Vec2& u) const {
+  const double cull_def = t.cull_def;
+  const AvoidanceBand& band_def = t.band_def;
+  for (const AgentState& d : obs.defenders) {
+    const Vec2 delta = r - d.r;
+    if (std::abs(delta.x) > cull_def || std::abs(delta.y) > cull_def) continue;
+    if (norm2(delta) > p_.sensing_radius * p_.sensing_radius) continue;
+    u += avoidance_term(delta, v - d.v, band_def);
+  }
+}
 
-    // Sensed defenders [C19 eq (10)]. Beyond min(sensing radius, band range) the term is zero:
-    // those are skipped on their coordinates.
-    for (const AgentState& d : obs.defenders) {
-      const Vec2 delta = r - d.r;
-      if (std::abs(delta.x) > cull_def || std::abs(delta.y) > cull_def) continue;
-      if (norm2(delta) > p_.sensing_radius * p_.sensing_radius) continue;
-      u += avoidance_term(delta, v - d.v, band_def);
-    }
-
-    // Sensed strings, through the attacker's projection on each (a β-agent) [C19 eq (11)]; the
-    // projection moves with the string's material point, v_a + λ(v_b − v_a). Strings whose
-    // bounding box is beyond min(sensing radius, band range) give zero and are skipped.
-    for (const StringLink& s : obs.strings) {
-      if (s.a < 0 || s.b < 0 || s.a >= nd || s.b >= nd) continue;
-      const AgentState& da = obs.defenders[static_cast<std::size_t>(s.a)];
-      const AgentState& db = obs.defenders[static_cast<std::size_t>(s.b)];
-      if (outside_segment_box(r, da.r, db.r, cull_str)) continue;
-      const Vec2 q = closest_point_on_segment(r, da.r, db.r);
-      const Vec2 delta = r - q;
-      if (norm2(delta) > p_.sensing_radius * p_.sensing_radius) continue;
-      const Vec2 v_q = da.v + segment_lambda(q, da.r, db.r) * (db.v - da.v);
-      u += avoidance_term(delta, v - v_q, band_str);
-    }
-
-    // Drag compensation, then the saturation Ω_ū_a [T21 eq (6); C19 eq (12)].
-    u += drag_ * norm(v) * v;
-    u = saturate(u, u_bar);
-    assert(is_finite(u));
-    cmd.u_attackers[i] = is_finite(u) ? u : Vec2{};
+// Sensed strings, through the attacker's projection on each (a β-agent) [C19 eq (11)]; the
+// projection moves with the string's material point, v_a + λ(v_b − v_a). Strings whose bounding
+// box is beyond min(sensing radius, band range) give zero and are skipped.
+void AttackerSwarm::add_strings(Vec2 r, Vec2 v, const Observation& obs, const Terms& t,
+                                Vec2& u) const {
+  const int nd = static_cast<int>(obs.defenders.size());
+  const double cull_str = t.cull_str;
+  const AvoidanceBand& band_str = t.band_str;
+  for (const StringLink& s : obs.strings) {
+    if (s.a < 0 || s.b < 0 || s.a >= nd || s.b >= nd) continue;
+    const AgentState& da = obs.defenders[static_cast<std::size_t>(s.a)];
+    const AgentState& db = obs.defenders[static_cast<std::size_t>(s.b)];
+    if (outside_segment_box(r, da.r, db.r, cull_str)) continue;
+    const Vec2 q = closest_point_on_segment(r, da.r, db.r);
+    const Vec2 delta = r - q;
+    if (norm2(delta) > p_.sensing_radius * p_.sensing_radius) continue;
+    const Vec2 v_q = da.v + segment_param(q, da.r, db.r) * (db.v - da.v);
+    u += avoidance_term(delta, v - v_q, band_str);
   }
 }
 

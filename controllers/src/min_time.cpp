@@ -1,4 +1,4 @@
-// Bang-bang minimum time along a straight line under quadratic drag [A21 eq 12; papers.md §3.1].
+// Bang-bang minimum time along a straight line under quadratic drag [A21 eq 12].
 #include "stringnet/controllers/min_time.hpp"
 
 #include <algorithm>
@@ -66,8 +66,8 @@ double min_time_straight(double distance, double v0, double u_max, double drag) 
     return braking_time(v0, u_max, drag) + min_time_straight(s_stop - distance, u_max, drag);
   }
   // Accelerate from v0 to v_peak, then brake to rest: (1+x)/(1−x) = e^{2C_D ρ̄}·ū/(ū − C_D v0²)
-  // with x = C_D v_peak²/ū (matlab-reference.md §5.2, with the plus sign: the code's middle-segment
-  // minus sign is a bug, §9.20).
+  // with x = C_D v_peak²/ū (the authors' MATLAB code has a minus sign in its middle segment;
+  // the plus sign is the one the dynamics give).
   const double v0c = std::min(v0, (1.0 - 1e-12) * v_bar);
   const double z = drag * distance + 0.5 * std::log(u_max / (u_max - drag * v0c * v0c));
   const double v_peak = v_bar * std::sqrt(std::tanh(z));

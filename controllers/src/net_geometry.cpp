@@ -93,4 +93,10 @@ bool inside_polygon(Vec2 p, const std::vector<Vec2>& polygon) {
   return inside;
 }
 
+void net_polygon(const std::vector<int>& net, const std::vector<AgentState>& defenders,
+                 std::vector<Vec2>& out) {
+  out.clear();
+  for (int j : net) out.push_back(defenders[static_cast<std::size_t>(j)].r);
+}
+
 }  // namespace stringnet

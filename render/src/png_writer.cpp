@@ -1,54 +1,87 @@
 // Background PNG writer with a bounded queue (png_writer.hpp).
 #include "stringnet/render/png_writer.hpp"
 
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <utility>
+#include <vector>
 
 namespace stringnet::render {
 
+struct PngWriter::Pool {
+  struct Job {
+    std::filesystem::path path;
+    Image image;
+  };
+  void work();
+
+  PngOptions options_;
+  std::size_t capacity_;
+  mutable std::mutex mutex_;
+  std::condition_variable not_empty_, not_full_, idle_;
+  std::deque<Job> queue_;
+  std::vector<Image> spare_;
+  std::size_t busy_ = 0;
+  std::size_t written_ = 0;
+  bool stop_ = false;
+  std::exception_ptr error_;
+  std::vector<std::thread> workers_;
+};
+
 PngWriter::PngWriter(PngOptions options, std::size_t capacity, int threads)
-    : options_(options), capacity_(capacity < 1 ? 1 : capacity) {
-  for (int i = 0; i < (threads < 1 ? 1 : threads); ++i) workers_.emplace_back([this] { work(); });
+    : pool_(std::make_unique<Pool>()) {
+  Pool& p = *pool_;
+  p.options_ = options;
+  p.capacity_ = capacity < 1 ? 1 : capacity;
+  for (int i = 0; i < (threads < 1 ? 1 : threads); ++i) p.workers_.emplace_back([&p] { p.work(); });
 }
 
 PngWriter::~PngWriter() {
+  Pool& p = *pool_;
   {
-    std::unique_lock lock(mutex_);
-    idle_.wait(lock, [&] { return queue_.empty() && busy_ == 0; });
-    stop_ = true;
+    std::unique_lock lock(p.mutex_);
+    p.idle_.wait(lock, [&] { return p.queue_.empty() && p.busy_ == 0; });
+    p.stop_ = true;
   }
-  not_empty_.notify_all();
-  for (std::thread& t : workers_) t.join();
+  p.not_empty_.notify_all();
+  for (std::thread& t : p.workers_) t.join();
 }
 
 void PngWriter::write(std::filesystem::path path, Image image) {
-  std::unique_lock lock(mutex_);
-  not_full_.wait(lock, [&] { return queue_.size() < capacity_ || error_; });
-  if (error_) std::rethrow_exception(error_);
-  queue_.push_back({std::move(path), std::move(image)});
+  Pool& p = *pool_;
+  std::unique_lock lock(p.mutex_);
+  p.not_full_.wait(lock, [&] { return p.queue_.size() < p.capacity_ || p.error_; });
+  if (p.error_) std::rethrow_exception(p.error_);
+  p.queue_.push_back({std::move(path), std::move(image)});
   lock.unlock();
-  not_empty_.notify_one();
+  p.not_empty_.notify_one();
 }
 
 void PngWriter::flush() {
-  std::unique_lock lock(mutex_);
-  idle_.wait(lock, [&] { return queue_.empty() && busy_ == 0; });
-  if (error_) std::rethrow_exception(error_);
+  Pool& p = *pool_;
+  std::unique_lock lock(p.mutex_);
+  p.idle_.wait(lock, [&] { return p.queue_.empty() && p.busy_ == 0; });
+  if (p.error_) std::rethrow_exception(p.error_);
 }
 
 Image PngWriter::recycled() {
-  std::lock_guard lock(mutex_);
-  if (spare_.empty()) return {};
-  Image img = std::move(spare_.back());
-  spare_.pop_back();
+  Pool& p = *pool_;
+  std::lock_guard lock(p.mutex_);
+  if (p.spare_.empty()) return {};
+  Image img = std::move(p.spare_.back());
+  p.spare_.pop_back();
   return img;
 }
 
 std::size_t PngWriter::written() const {
-  std::lock_guard lock(mutex_);
-  return written_;
+  std::lock_guard lock(pool_->mutex_);
+  return pool_->written_;
 }
 
-void PngWriter::work() {
+void PngWriter::Pool::work() {
   for (;;) {
     Job job;
     {

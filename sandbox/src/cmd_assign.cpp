@@ -1,5 +1,5 @@
 // `stringnet assign --input PROBLEM.json --solver exact|milp|hierarchical [--leaf-swarms N]
-//                   [--budget S] [--stats]` (SPEC "The command line"): one C2GAP solve [C20 eq
+//                   [--budget S] [--stats]` (README.md "Using it"): one C2GAP solve [C20 eq
 //                   (2)].
 //
 // PROBLEM.json: {"defenders": [[x, y], ...] in Open-StringNet order,

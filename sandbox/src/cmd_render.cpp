@@ -1,5 +1,5 @@
 // `stringnet render RUN_DIR`: re-renders a recorded run from its logs, without simulating
-// (SPEC "What a run produces"). Reads RUN_DIR/scenario.json (the resolved copy the recorder
+// (docs/rendering.md). Reads RUN_DIR/scenario.json (the resolved copy the recorder
 // writes), trajectory.csv and strings.csv; rebuilds one Snapshot per frame (positions linearly
 // interpolated between logged times; swarm circles from the attackers' swarm ids; groups from the
 // defenders' group and phase columns); renders them with the FrameSink into DIR/frames/ and
@@ -234,8 +234,7 @@ Snapshot snapshot_at(const std::vector<LoggedState>& states, double t) {
     g.formation_center = g.formation_center / static_cast<double>(n);
     // A Closed-StringNet: a cycle of n strings among the group's n ≥ 3 defenders; herding
     // groups are closed by construction [T21 §III-D].
-    g.closed =
-        (n >= 3 && links_within[id] >= n) || g.phase == Phase::herding || g.phase == Phase::done;
+    g.closed = (n >= 3 && links_within[id] >= n) || phase_holds_closed_net(g.phase);
     snap.groups.push_back(g);
   }
   return snap;

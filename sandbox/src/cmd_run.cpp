@@ -1,4 +1,4 @@
-// `stringnet run`, `stringnet validate` and `stringnet sweep` (SPEC "The command line").
+// `stringnet run`, `stringnet validate` and `stringnet sweep` (README.md "Using it").
 #include <algorithm>
 #include <atomic>
 #include <cstdio>

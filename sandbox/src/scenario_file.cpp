@@ -1,4 +1,4 @@
-// Scenario files: load and validate (SPEC "Scenario files"; every key is described in
+// Scenario files: load and validate (docs/scenario-format.md; every key is described in
 // docs/scenario-format.md).
 //
 // The loader is table-driven: `fields()` has one line per key (dotted path, required or optional,
@@ -708,11 +708,11 @@ std::vector<int> check_ids(const std::vector<int>& ids, int n, const std::string
   return sorted;
 }
 
-/// SPEC: `swarm` is the whole attacker set or a part produced by an earlier entry; `into`
-/// partitions it; entries may fire in any order. So the entries form a tree rooted at the whole
-/// set: every swarm is split by one entry only, and is the whole set or a part of exactly one other
-/// entry. (A cycle is impossible: a part of a partition into ≥ 2 non-empty parts is strictly
-/// smaller than the swarm it comes from.)
+/// docs/scenario-format.md "Split plan": `swarm` is the whole attacker set or a part produced by an
+/// earlier entry; `into` partitions it; entries may fire in any order. So the entries form a tree
+/// rooted at the whole set: every swarm is split by one entry only, and is the whole set or a part
+/// of exactly one other entry. (A cycle is impossible: a part of a partition into ≥ 2 non-empty
+/// parts is strictly smaller than the swarm it comes from.)
 void check_split_plan(const Scenario& s, const std::string& file) {
   const auto& plan = s.attackers.split_plan;
   const int n = s.num_attackers();

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "stringnet/controllers/net_geometry.hpp"
+#include "stringnet/controllers/potentials.hpp"
 #include "stringnet/controllers/registry.hpp"
 #include "stringnet/model/attach_rule.hpp"
 #include "stringnet/model/random.hpp"
@@ -46,12 +47,6 @@ bool chord_is_barrier(BarrierModel m) {
 
 /// Signed side of point p relative to the directed segment a→b (cross product).
 double side(Vec2 a, Vec2 b, Vec2 p) { return cross(b - a, p - a); }
-
-/// Projection parameter of p on segment a→b (unclamped).
-double lambda_on(Vec2 a, Vec2 b, Vec2 p) {
-  const double l2 = norm2(b - a);
-  return l2 > 0 ? dot(p - a, b - a) / l2 : -1.0;
-}
 
 }  // namespace
 
@@ -169,7 +164,7 @@ bool Simulation::may_attach(int a, int b) const {
 
 void Simulation::act() {
   const int na = scenario_.num_attackers(), nd = scenario_.num_defenders();
-  // Controls: the World clamps ‖u‖ ≤ ū (SPEC "act: clamp ‖u‖ <= ū").
+  // Controls: the World clamps ‖u‖ ≤ ū [T21 eq 3].
   for (int i = 0; i < na; ++i) {
     const Vec2 u = is_finite(cmd_.u_attackers[i]) ? cmd_.u_attackers[i] : Vec2{};
     world_.set_control(i, u);
@@ -256,7 +251,8 @@ void Simulation::check_invariants(const Observation& before) {
       if (crossed_[i]) continue;
       const Vec2 p0 = before.attackers[i].r, p1 = obs_.attackers[i].r;
       if ((side(a0, b0, p0) >= 0) == (side(a1, b1, p1) >= 0)) continue;
-      const double l0 = lambda_on(a0, b0, p0), l1 = lambda_on(a1, b1, p1);
+      if (norm2(b0 - a0) == 0.0 || norm2(b1 - a1) == 0.0) continue;  // a chord of no length
+      const double l0 = segment_param(p0, a0, b0), l1 = segment_param(p1, a1, b1);
       if (l0 < 0 || l0 > 1 || l1 < 0 || l1 > 1) continue;
       crossed_[i] = true;
       ++figures_.string_crossings;
@@ -267,7 +263,7 @@ void Simulation::check_invariants(const Observation& before) {
 
 void Simulation::decide_outcome() {
   const int na = scenario_.num_attackers();
-  // Breach: an attacker's centre inside P (SPEC "The physical model").
+  // Breach: an attacker's centre inside P [T21 §II].
   for (int i = 0; i < na; ++i) {
     if (!breached_[i] && scenario_.protected_area.contains(obs_.attackers[i].r)) {
       breached_[i] = true;
@@ -277,12 +273,8 @@ void Simulation::decide_outcome() {
   }
   // Herded: inside a closed net whose... centre is inside a safe area (the attacker's centre).
   const auto& nets = nets_.cycles(obs_.strings, scenario_.num_defenders());
-  std::vector<std::vector<Vec2>> polys;
-  for (const auto& net : nets) {
-    std::vector<Vec2> poly;
-    for (int j : net) poly.push_back(obs_.defenders[j].r);
-    polys.push_back(std::move(poly));
-  }
+  std::vector<std::vector<Vec2>> polys(nets.size());
+  for (std::size_t c = 0; c < nets.size(); ++c) net_polygon(nets[c], obs_.defenders, polys[c]);
   int herded = 0;
   for (int i = 0; i < na; ++i) {
     const Vec2 p = obs_.attackers[i].r;

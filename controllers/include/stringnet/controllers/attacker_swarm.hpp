@@ -1,6 +1,6 @@
 #pragma once
-// The attackers' demonstration model (papers.md §2; docs/method.md "Attacker model"), with the
-// split law of this project (the papers give none, papers.md §2.5 and §8 item 2).
+// The attackers' demonstration model (docs/method.md "Attacker model": the T21 attacker terms
+// [T21 eq 6-8; C19 eq 7, 10-12]), with the split law of this project (the papers give none).
 //
 // Each active attacker i of flock group g (its sub-swarm, and the closed net it is in, if any)
 // gets, before the saturation Ω_ū_a [T21 eq (6)]:
@@ -37,6 +37,7 @@
 
 #include "stringnet/controllers/controller.hpp"
 #include "stringnet/controllers/net_geometry.hpp"
+#include "stringnet/controllers/potentials.hpp"
 #include "stringnet/model/scenario.hpp"
 
 namespace stringnet {
@@ -90,6 +91,28 @@ class AttackerSwarm final : public Controller {
   bool trigger_holds(const SplitPlanEntry& e, int swarm, const Observation& obs) const;
   int find_swarm(const std::vector<int>& sorted_ids) const;
   bool is_active(const Observation& obs, int i) const;
+
+  // The stages of act(), in order.
+  void locate_nets(const Observation& obs);
+  void form_flock_groups(const Observation& obs);
+  void aim_targets();
+  /// The potentials, bands and ranges of this tick's terms.
+  struct Terms {
+    LogBarrierPotential w_flock, w_gap;     // W within a flock group, across groups [T21 eq (7)]
+    double nu_a = 0.0;                      // ν of the attacker pair terms (μ_a ν = ū_a)
+    AvoidanceBand band_def, band_str;       // defender and string repulsion [C19 eq (10)-(11)]
+    double v_cruise = 0.0;                  // v_c [m/s]
+    double reach = 0.0;                     // attacker pairs interact below this [m]
+    double cull_def = 0.0, cull_str = 0.0;  // terms vanish beyond these [m]
+  };
+  Terms make_terms() const;
+  void pair_attackers(const Observation& obs, const Terms& t);
+  Vec2 control(std::size_t i, const Observation& obs, const Terms& t);
+  void add_goal(std::size_t i, const Observation& obs, const Terms& t, Vec2& u);
+  void add_attackers(std::size_t i, const Observation& obs, Vec2& u) const;
+  void add_defenders(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, Vec2& u) const;
+  void add_strings(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, Vec2& u) const;
+  int find_group(std::pair<int, int> key) const;
 
   AttackerParams p_;    // the model's parameters (positions and split plan included)
   DiscArea goal_;       // P

@@ -22,6 +22,7 @@
 
 #include "stringnet/controllers/c2gap.hpp"
 #include "stringnet/controllers/controller.hpp"
+#include "stringnet/controllers/defender_group.hpp"
 #include "stringnet/controllers/gathering.hpp"
 #include "stringnet/controllers/swarm_tracking.hpp"
 #include "stringnet/controllers/tracking.hpp"
@@ -52,36 +53,6 @@ struct AssignmentChain {
 AssignmentChain solve_with_fallback(const AssignmentProblem& problem, const std::string& first,
                                     int leaf_swarms, Budget budget, Vec2 line_axis);
 
-/// When a group entered each of its phases.
-struct PhaseStart {
-  Phase phase = Phase::gathering;
-  double t = 0.0;  // [s]
-};
-
-/// The state of one defender group (controller memory).
-struct DefenderGroup {
-  int id = 0;
-  Phase phase = Phase::gathering;
-  std::vector<int> members;  // defender ids in Open-StringNet order: member l takes slot l
-  int swarm = -1;            // assigned swarm id (-1: none)
-  // Virtual formation centre r_df with the agents' dynamics [T21 eq 13], and heading φ.
-  Vec2 r_df, v_df;
-  double phi = 0.0, phi_dot = 0.0;
-  // Gathering.
-  std::vector<Vec2> gather_slots;    // ξ^g per member
-  std::vector<bool> gather_handoff;  // member switched from bang-bang to the tracking law
-  double gather_start = 0.0, gather_deadline = 0.0;  // [s]
-  // Enclosing / herding.
-  int enclose_stage = 1;    // 1: semicircle (Open-StringNet), 2: circle (Closed-StringNet)
-  double rho_sn = 0.0;      // ρ_sn,k [m]
-  double phi_e = 0.0;       // θ^{e*}_df,k: φ at the start of enclosing [rad]
-  bool closed = false;      // closing string attached
-  int safe_area = -1;       // ς(k)
-  double herd_start = 0.0;  // [s]
-  Vec2 hold_point;          // where a done group's net holds [m]
-  std::vector<PhaseStart> timeline;
-};
-
 class DefenderTeam final : public Controller {
  public:
   explicit DefenderTeam(const Scenario& scenario);
@@ -107,34 +78,6 @@ class DefenderTeam final : public Controller {
   const SwarmTracker& tracker() const { return tracker_; }
 
  private:
-  // Parameters copied from the scenario (the team must not refer to it after construction);
-  // every field is set by the constructor, the derived ones from the scenario's values.
-  struct Params {
-    HerdingParams h;
-    StringParams strings;  // R̄_s and the attach rule
-    double drag = 0.0;     // C_D [1/m]
-    double dt = 0.0;       // [s]
-    double u_d = 0.0;      // ū_d [m/s²]
-    double v_d = 0.0;      // v̄_d [m/s]
-    double u_a = 0.0;      // ū_a [m/s²]
-    double v_a = 0.0;      // v̄_a [m/s]
-    double rho_d = 0.0;    // ρ_d [m]
-    double R_s = 0.0;      // R̄_s [m]
-    DiscArea protected_area;
-    std::vector<DiscArea> safe_areas;
-    int num_attackers = 0, num_defenders = 0;
-    // Derived.
-    double spacing = 0.0;   // line slot spacing [m]
-    double u_gather = 0.0;  // along-track bound of the gathering bang-bang [m/s²]
-    double u_df = 0.0;      // ū^s1_df = ū^s2_df [m/s²]
-    double v_df = 0.0;      // v̄^s_df [m/s]
-    double k1_df = 0.0;     // centre gains (seeking) [1/s², 1/s]
-    double k2_df = 0.0;
-    double u_rot = 0.0;         // rotational share of the seeking budget [m/s²]
-    double u_track_seek = 0.0;  // ū1 + ū2 in seeking [m/s²]
-    double u_h = 0.0;           // ū^h1_df [m/s²]
-  };
-
   void start_gathering(const Observation& obs);
   void set_phase(DefenderGroup& g, Phase to, double t);
   void event(double t, EventData e);
@@ -162,7 +105,7 @@ class DefenderTeam final : public Controller {
   /// Re-assigns group gi over the given swarms: C2GAP, then one new group per run.
   void split_group(std::size_t gi, const std::vector<int>& swarm_ids, const Observation& obs);
 
-  Params p_;
+  DefenderTeamParams p_;
   SwarmTracker tracker_;
   std::vector<DefenderGroup> groups_;
   GatheringPlan plan_;

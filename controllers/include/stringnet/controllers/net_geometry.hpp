@@ -32,6 +32,11 @@ class StringCycleCache {
   std::vector<std::vector<int>> cycles_;
 };
 
+/// The polygon of a net: its defenders' positions in cycle order (written into `out`, reusing its
+/// storage).
+void net_polygon(const std::vector<int>& net, const std::vector<AgentState>& defenders,
+                 std::vector<Vec2>& out);
+
 /// Even-odd point-in-polygon test.
 bool inside_polygon(Vec2 p, const std::vector<Vec2>& polygon);
 

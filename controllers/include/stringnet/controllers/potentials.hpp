@@ -11,8 +11,8 @@
 namespace stringnet {
 
 // Ω_ū(g) = min(‖g‖, ū)·g/‖g‖ [T21 eq 6] is `saturate` in stringnet/model/vec2.hpp. It returns g
-// unchanged when ‖g‖ ≤ ū, so Ω(0) = 0 (the MATLAB reference divides by ‖g‖ unguarded and gives
-// NaN there, matlab-reference.md §9.7).
+// unchanged when ‖g‖ ≤ ū, so Ω(0) = 0 (the authors' MATLAB code divides by ‖g‖ unguarded and
+// gives NaN there).
 
 /// sig^α(x) = x‖x‖^(α−1) [T21 §II notation]; sig^α(0) = 0 for α > 0.
 Vec2 sig(Vec2 x, double alpha);
@@ -27,7 +27,7 @@ inline double blend(double R, double R_lo, double R_hi);
 ///   w0 = R_lo∞, w1 = (R̆ − R_lo∞)/(R_hi∞ − R̆), w2 = w1·R_hi∞,
 ///   W(R) = ln(X + 1/X), X = (w2 − w1 R)/(R − w0).
 /// The paper prints X = (w1 R − w2)/(R − w0), which is negative on the interval; the sign inside is
-/// corrected here (same function, same derivative as printed) — papers.md §1.5.
+/// corrected here (same function, same derivative as printed) [T21 eq 7].
 class LogBarrierPotential {
  public:
   /// Requires R_lo_inf < R_rest < R_hi_inf.
@@ -66,6 +66,13 @@ struct AvoidanceBand {
 /// σ(R)·u_p for the band; zero when R ≥ R_hi. The damping is applied only to the approaching part
 /// of the relative velocity, so the band never slows down agents that are moving apart.
 inline Vec2 avoidance_term(Vec2 rel_r, Vec2 rel_v, const AvoidanceBand& band);
+
+/// Projection parameter λ of p on the segment a→b, unclamped: the projection is a + λ(b − a)
+/// (0 for a segment of zero length).
+inline double segment_param(Vec2 p, Vec2 a, Vec2 b) {
+  const double l2 = norm2(b - a);
+  return l2 > 0.0 ? dot(p - a, b - a) / l2 : 0.0;
+}
 
 /// Closest point of the segment [a, b] to p (vector projection with λ clamped to [0, 1]; the
 /// MATLAB reference used slope–intercept forms that fail on vertical strings, §9.11). Inline: it

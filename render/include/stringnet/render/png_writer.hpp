@@ -1,14 +1,9 @@
 #pragma once
 // A background PNG writer: frames are encoded and written on worker threads, through a bounded
 // queue (write() blocks when it is full: back-pressure instead of unbounded memory).
-#include <condition_variable>
 #include <cstddef>
-#include <deque>
-#include <exception>
 #include <filesystem>
-#include <mutex>
-#include <thread>
-#include <vector>
+#include <memory>
 
 #include "stringnet/render/image.hpp"
 #include "stringnet/render/png_io.hpp"
@@ -34,23 +29,8 @@ class PngWriter {
   std::size_t written() const;
 
  private:
-  struct Job {
-    std::filesystem::path path;
-    Image image;
-  };
-  void work();
-
-  PngOptions options_;
-  std::size_t capacity_;
-  mutable std::mutex mutex_;
-  std::condition_variable not_empty_, not_full_, idle_;
-  std::deque<Job> queue_;
-  std::vector<Image> spare_;
-  std::size_t busy_ = 0;
-  std::size_t written_ = 0;
-  bool stop_ = false;
-  std::exception_ptr error_;
-  std::vector<std::thread> workers_;
+  struct Pool;  // the queue and the worker threads (png_writer.cpp)
+  std::unique_ptr<Pool> pool_;
 };
 
 }  // namespace stringnet::render

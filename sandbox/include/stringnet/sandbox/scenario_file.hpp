@@ -1,5 +1,5 @@
 #pragma once
-// Scenario files (JSON; SPEC "Scenario files", docs/scenario-format.md): load and validate.
+// Scenario files (JSON; docs/scenario-format.md): load and validate.
 #include <string>
 
 #include <nlohmann/json.hpp>

@@ -1,5 +1,6 @@
 #pragma once
-// The step loop (DESIGN "One tick"): observe, perceive, allocate, control, act, step, record.
+// The step loop (docs/architecture.md "One tick"): perceive, allocate, control, act, step,
+// observe, record; it calls the controllers only through the Controller interface.
 // A Simulation owns the physics World, the controllers (whose memory is the controller state)
 // and the run's bookkeeping (strings, outcome, invariants). The Recorder writes the logs.
 #include <cstdint>
@@ -28,7 +29,7 @@ struct StageProfile {
   double total() const { return observe + perceive + allocate + control + act + step + record; }
 };
 
-/// Invariants and safety figures measured while running (SPEC "Invariants").
+/// Invariants and safety figures measured while running (docs/outputs.md).
 struct RunFigures {
   int breached = 0;                       // attackers that entered P
   int herded = 0;                         // attackers inside a closed net inside a safe area (now)
@@ -38,7 +39,7 @@ struct RunFigures {
   double max_speed_ratio_defender = 0.0;  // max ‖v‖/v̄_d
   double max_u_attacker = 0.0;            // max applied ‖u‖ [m/s²]
   double max_u_defender = 0.0;
-  // Critical distance ratios [T21 §V, papers.md §1.7]: minimum allowed distance (the contact
+  // Critical distance ratios [T21 §V]: minimum allowed distance (the contact
   // distance of the two discs) over the smallest distance seen; all below 1 means no contact.
   double ratio_dd = 0.0;     // Δ_d^d
   double ratio_da = 0.0;     // Δ_d^a

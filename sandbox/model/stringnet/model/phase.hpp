@@ -24,6 +24,10 @@ inline std::optional<Phase> parse_phase(std::string_view s) {
   return std::nullopt;
 }
 
+/// Herding and done hold the swarm in a closed net (the net closed before herding started)
+/// [T21 §III-D].
+inline bool phase_holds_closed_net(Phase p) { return p == Phase::herding || p == Phase::done; }
+
 /// Frame folder of a phase: 1-gathering, 2-seeking, 3-enclosing, 4-herding (done frames go to 4).
 inline const char* phase_folder(Phase p) {
   switch (p) {

@@ -4,7 +4,7 @@
 // sandbox/scenario_file.hpp; read by physics, controllers and render; never written after load.
 //
 // Defaults cite their source: [T21] T-RO 2021, [C20] CDC 2020 (the seed paper), [code] the
-// authors' MATLAB configuration (shared/reference/matlab-reference.md §2), [ours] a choice of
+// authors' MATLAB configuration of the T21 simulations, [ours] a choice of
 // this project, explained in docs/method.md.
 #include <cstdint>
 #include <optional>
@@ -22,7 +22,7 @@ struct DiscArea {
   bool contains(Vec2 p) const { return norm2(p - center) < radius * radius; }
 };
 
-/// What triggers one split-plan entry (SPEC "Scenario files").
+/// What triggers one split-plan entry (docs/scenario-format.md "Split plan").
 struct SplitTrigger {
   enum class Kind { time, nearest_defender_within };
   Kind kind = Kind::time;
@@ -37,7 +37,7 @@ struct SplitPlanEntry {
   std::vector<std::vector<int>> into;  // a partition of swarm
 };
 
-/// Attacker team parameters: the demonstration attacker model of papers.md §2.
+/// Attacker team parameters: the demonstration attacker model (docs/method.md "Attacker model").
 struct AttackerParams {
   double radius = 0.5;            // ρ_a [m] [T21 §V-A]
   double mass = 1.0;              // [kg] (forces are m·u; the value only scales impulses) [ours]
@@ -81,7 +81,7 @@ struct AttackerParams {
   double repulsion_band =
       10.0;                  // width of the σ band of defender/string repulsion [m] [ours; code 5]
   double net_damping = 0.5;  // k_n: inside a closed net, v → v_net at this rate [1/s] [ours]
-  // Splitting (ours; papers.md §2.5).
+  // Splitting (ours: the papers give no split law).
   double split_lateral_offset =
       150.0;  // how far beyond the defenders on its side a split part aims [m] [ours]
 };
@@ -98,7 +98,7 @@ struct DefenderParams {
 
 enum class BarrierModel { ideal, rope };
 
-/// String-barrier parameters (SPEC "The physical model").
+/// String-barrier parameters: a string of length ≤ R̄_s joins two defenders [T21 §II].
 struct StringParams {
   double max_length = 40.0;  // R̄_s [m]
   BarrierModel model = BarrierModel::ideal;

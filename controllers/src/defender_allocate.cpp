@@ -1,0 +1,225 @@
+// Allocate: on a split of a group's swarm, the C2GAP assignment of the group's defenders to the
+// swarms (with its solver fallback chain), strings cut between the runs, one group per run
+// [C20 §IV-B].
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+#include "defender_common.hpp"
+#include "stringnet/controllers/c2gap.hpp"
+#include "stringnet/controllers/solver_registry.hpp"
+#include "stringnet/model/names.hpp"
+
+namespace stringnet {
+
+std::vector<int> defenders_per_swarm(int m, const std::vector<int>& sizes) {
+  const int K = static_cast<int>(sizes.size());
+  assert(3 * K <= m || K <= 1);
+  int N = 0;
+  for (int n : sizes) N += n;
+  if (N == m) return sizes;  // R_d(|A_k|) = |A_k| [C20 §IV-B]
+  std::vector<int> R(K);
+  std::vector<double> target(K);
+  for (int k = 0; k < K; ++k) {
+    target[k] = static_cast<double>(m) * sizes[k] / std::max(N, 1);
+    R[k] = std::max(3, static_cast<int>(std::floor(target[k])));
+  }
+  int sum = 0;
+  for (int r : R) sum += r;
+  while (sum > m) {  // take from the most over-allocated swarm that can spare one
+    int pick = -1;
+    for (int k = 0; k < K; ++k)
+      if (R[k] > 3 && (pick < 0 || R[k] - target[k] > R[pick] - target[pick])) pick = k;
+    assert(pick >= 0);
+    --R[pick];
+    --sum;
+  }
+  while (sum < m) {  // give to the largest remainder
+    int pick = 0;
+    for (int k = 1; k < K; ++k)
+      if (target[k] - R[k] > target[pick] - R[pick]) pick = k;
+    ++R[pick];
+    ++sum;
+  }
+  return R;
+}
+
+AssignmentChain solve_with_fallback(const AssignmentProblem& problem, const std::string& first,
+                                    int leaf_swarms, Budget budget, Vec2 line_axis) {
+  const std::vector<std::string> builtin{name_of(AssignmentSolverKind::milp),
+                                         name_of(AssignmentSolverKind::exact),
+                                         name_of(AssignmentSolverKind::hierarchical)};
+  std::vector<std::string> chain;
+  auto below = std::find(builtin.begin(), builtin.end(), first);
+  if (below == builtin.end()) {
+    chain.push_back(first);
+    below = builtin.begin();
+  }
+  chain.insert(chain.end(), below, builtin.end());
+  AssignmentChain out;
+  for (const std::string& name : chain) {
+    std::unique_ptr<AssignmentSolver> s = make_assignment_solver(name, leaf_swarms);
+    if (!s) {
+      out.failures.push_back({name, status_name(SolveStatus::error), "no solver of that name"});
+      continue;
+    }
+    const AssignmentSolver::Outcome o = s->solve(problem, budget);
+    if ((o.status == SolveStatus::optimal || o.status == SolveStatus::feasible) &&
+        is_feasible(problem, o.result.swarm_of_defender)) {
+      out.result = o.result;
+      out.solver = name;
+      out.status = status_name(o.status);
+      return out;
+    }
+    out.failures.push_back({name, status_name(o.status),
+                            o.message.empty() ? std::string("infeasible result") : o.message});
+  }
+  // Last resort: contiguous runs in the order the swarms appear along the line.
+  const int K = static_cast<int>(problem.swarms.size());
+  std::vector<int> by_angle(K);
+  for (int k = 0; k < K; ++k) by_angle[k] = k;
+  auto key = [&](int k) {
+    const double d = dot(problem.swarms[k].center, line_axis);
+    return std::isfinite(d) ? d : -std::numeric_limits<double>::infinity();
+  };
+  std::stable_sort(by_angle.begin(), by_angle.end(), [&](int a, int b) { return key(a) > key(b); });
+  for (int k : by_angle)
+    for (int r = 0; r < problem.swarms[k].size; ++r) out.result.swarm_of_defender.push_back(k);
+  out.result.cost = assignment_cost(problem, out.result.swarm_of_defender);
+  out.solver = "angle_order";
+  out.status = "feasible";
+  return out;
+}
+
+void DefenderTeam::allocate(const Observation& obs) {
+  for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
+    DefenderGroup& g = groups_[gi];
+    // Not while gathering (the line is not formed yet; the split is handled when it is), and
+    // not once the net is closed.
+    if (g.phase == Phase::gathering || net_closed(g) || g.swarm < 0) continue;
+    // The swarms that came out of this group's swarm and no other group has taken (nor was
+    // given up for lack of defenders).
+    std::vector<int> desc = tracker_.descendants(g.swarm);
+    desc.erase(std::remove_if(desc.begin(), desc.end(),
+                              [&](int id) {
+                                if (std::count(unassigned_.begin(), unassigned_.end(), id))
+                                  return true;
+                                for (const DefenderGroup& o : groups_)
+                                  if (o.id != g.id && o.swarm == id) return true;
+                                return false;
+                              }),
+               desc.end());
+    if (desc.empty()) {
+      // Nothing left to herd (every attacker of the swarm is out of play).
+      event(obs.t, SwarmLostEvent{g.id, g.swarm});
+      g.swarm = -1;
+      set_phase(g, Phase::done, obs.t);
+      continue;
+    }
+    if (desc.size() == 1) {
+      if (desc[0] != g.swarm) g.swarm = desc[0];  // the swarm's id moved to its only child
+      continue;
+    }
+    split_group(gi, desc, obs);
+  }
+}
+
+void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarm_ids_in,
+                               const Observation& obs) {
+  const DefenderGroup parent = groups_[gi];
+  const int m = static_cast<int>(parent.members.size());
+  // Swarms by size (largest first, then id) so that, when the group is too small for all of them
+  // (3 per swarm), the largest are kept.
+  std::vector<int> swarm_ids = swarm_ids_in;
+  std::stable_sort(swarm_ids.begin(), swarm_ids.end(), [&](int a, int b) {
+    return tracker_.find(a)->size() > tracker_.find(b)->size();
+  });
+  const int K_max = m / 3;
+  if (static_cast<int>(swarm_ids.size()) > K_max) {
+    for (std::size_t k = std::max(K_max, 1); k < swarm_ids.size(); ++k) {
+      event(obs.t,
+            SwarmUnassignedEvent{swarm_ids[k], parent.id, "fewer than 3 defenders per swarm"});
+      unassigned_.push_back(swarm_ids[k]);
+    }
+    swarm_ids.resize(std::max(K_max, 1));
+  }
+  std::sort(swarm_ids.begin(), swarm_ids.end());
+  if (swarm_ids.size() < 2) {
+    groups_[gi].swarm = swarm_ids[0];
+    return;
+  }
+  std::vector<int> sizes;
+  for (int id : swarm_ids) sizes.push_back(tracker_.find(id)->size());
+  const std::vector<int> R = defenders_per_swarm(m, sizes);
+
+  AssignmentProblem problem;
+  for (int j : parent.members) problem.defenders.push_back(obs.defenders[j].r);
+  for (std::size_t k = 0; k < swarm_ids.size(); ++k)
+    problem.swarms.push_back({tracker_.find(swarm_ids[k])->center, R[k]});
+
+  // The scenario's solver first, then the ones below it (solve_with_fallback).
+  const AssignmentChain chain =
+      solve_with_fallback(problem, p_.h.assignment, p_.h.leaf_swarms,
+                          Budget{p_.h.assignment_budget_s}, heading(parent.phi + pi / 2));
+  for (const AssignmentChain::Failure& f : chain.failures)
+    event(obs.t, SolverFallbackEvent{f.solver, f.status, f.why});
+  const AssignmentResult& result = chain.result;
+  const std::string& solver = chain.solver;
+  const std::string& status = chain.status;
+
+  // Runs → groups. The run of the swarm that kept the parent's swarm id keeps the group id.
+  std::vector<DefenderGroup> made;
+  int l = 0;
+  while (l < m) {
+    const int k = result.swarm_of_defender[l];
+    DefenderGroup g;
+    g.swarm = swarm_ids[k];
+    while (l < m && result.swarm_of_defender[l] == k) g.members.push_back(parent.members[l++]);
+    made.push_back(std::move(g));
+  }
+  std::size_t keep = 0;
+  bool found = false;
+  for (std::size_t r = 0; r < made.size(); ++r)
+    if (made[r].swarm == parent.swarm) {
+      keep = r;
+      found = true;
+    }
+  if (!found)
+    for (std::size_t r = 1; r < made.size(); ++r)
+      if (made[r].members.size() > made[keep].members.size()) keep = r;
+
+  AssignmentEvent assigned{solver, status, result.cost, result.solve_ms, parent.id, {}};
+  GroupSplitEvent divided{parent.id, {}};
+  std::vector<DefenderGroup> fresh;
+  for (std::size_t r = 0; r < made.size(); ++r) {
+    DefenderGroup& g = made[r];
+    g.id = r == keep ? parent.id : next_group_id_++;
+    g.phase = r == keep ? parent.phase : Phase::seeking;
+    g.timeline = r == keep ? parent.timeline : std::vector<PhaseStart>{{Phase::seeking, obs.t}};
+    // Own formation centre at the midpoint of the run, moving with it; the parent's heading
+    // (the run's defenders are on the parent's line, so its slots start where they are).
+    const Vec2 a = obs.defenders[g.members.front()].r, b = obs.defenders[g.members.back()].r;
+    g.r_df = 0.5 * (a + b);
+    Vec2 v;
+    for (int j : g.members) v += obs.defenders[j].v;
+    g.v_df = v / static_cast<double>(g.members.size());
+    g.phi = parent.phase == Phase::enclosing ? parent.phi_e : parent.phi;
+    g.phi_dot = 0.0;
+    assigned.groups.push_back({g.id, g.swarm, g.members});
+    divided.children.push_back({g.id, static_cast<int>(g.members.size())});
+    if (r == keep) {
+      set_phase(g, Phase::seeking, obs.t);
+      groups_[gi] = g;
+    } else {
+      event(obs.t, PhaseEvent{g.id, parent.phase, Phase::seeking});
+      fresh.push_back(g);
+    }
+  }
+  for (DefenderGroup& g : fresh) groups_.push_back(std::move(g));
+  event(obs.t, std::move(assigned));
+  event(obs.t, std::move(divided));
+}
+
+}  // namespace stringnet

@@ -1,0 +1,74 @@
+// Enclosing [C20 §III-3]: the Open-StringNet semicircle, then the Closed-StringNet circle around
+// the swarm.
+#include <cmath>
+#include <limits>
+#include "defender_common.hpp"
+#include "stringnet/controllers/formations.hpp"
+
+namespace stringnet {
+
+// Enclosing [C20 §III-3]: stage 1 the semicircle ξ = r̂_ac + ρ_sn ô(φ_e + π/2 + π(l−1)/(n−1)),
+// stage 2 the circle ξ = r̂_ac + ρ_sn ô(φ_e + π(2l−1)/n), both moving with the swarm (η = v_ac);
+// tracked with T21 eq 17-18 (C20 keeps the finite-time law here).
+void DefenderTeam::control_enclosing(DefenderGroup& g, const Observation& obs, Commands& cmd) {
+  const TrackedSwarm* s = tracker_.find(g.swarm);
+  if (!s) {
+    hold(g, obs, cmd);
+    return;
+  }
+  const int n = static_cast<int>(g.members.size());
+  const int first = g.members.front(), last = g.members.back();
+  FormationFrame f;
+  f.r = s->center;
+  f.v = s->velocity;
+  f.phi = g.phi_e;
+  auto shape = [&] {
+    return g.enclose_stage == 1 ? FormationShape::semicircle : FormationShape::circle;
+  };
+  auto err = [&](int l) {
+    return distance(obs.defenders[g.members[l]].r, formation_slot(shape(), f, n, l, g.rho_sn).r);
+  };
+  if (g.enclose_stage == 1 && n >= 3 && err(0) < p_.h.b_d && err(n - 1) < p_.h.b_d) {
+    g.enclose_stage = 2;  // both ends within b_d of their stage-1 slots [C20 §III-3]
+    event(obs.t, EnclosingStageEvent{g.id, 2});
+  }
+  if (g.enclose_stage == 2) {
+    if (err(0) <= p_.h.b_d && err(n - 1) <= p_.h.b_d) request_attach(obs, cmd, first, last);
+    g.closed = has_string(obs, first, last);
+    bool all_in = g.closed;
+    for (int l = 0; l < n && all_in; ++l) all_in = err(l) <= p_.h.b_d;
+    if (all_in) {
+      // StringNet achieved [C20 §III-3]: herd from the swarm's centre [T21 §III-D].
+      g.r_df = s->center;
+      g.v_df = s->velocity;
+      g.phi = g.phi_e;
+      g.phi_dot = 0.0;
+      g.herd_start = obs.t;
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t m = 0; m < p_.safe_areas.size(); ++m) {
+        const double dm = distance(g.r_df, p_.safe_areas[m].center);  // ς(k) [C20 §III-4]
+        if (dm < best) {
+          best = dm;
+          g.safe_area = static_cast<int>(m);
+        }
+      }
+      set_phase(g, Phase::herding, obs.t);
+      control_herding(g, obs, cmd);
+      return;
+    }
+  }
+  g.r_df = s->center;
+  g.v_df = s->velocity;
+  // η̇ = 0 (the swarm's acceleration is unknown, a bounded disturbance): the whole ū_d is left
+  // for the two channels.
+  const TrackingGains k = gains(std::min(p_.v_a, p_.h.slot_speed_share * p_.v_d), p_.u_d);
+  for (int l = 0; l < n; ++l) {
+    const int j = g.members[l];
+    const Slot slot = formation_slot(shape(), f, n, l, g.rho_sn);
+    cmd.u_defenders[j] = slot_tracking(obs.defenders[j].r, obs.defenders[j].v, slot,
+                                       collision_term(g, j, obs, s), k, p_.drag, p_.u_d);
+  }
+  for (int l = 0; l + 1 < n; ++l) request_attach(obs, cmd, g.members[l], g.members[l + 1]);
+}
+
+}  // namespace stringnet

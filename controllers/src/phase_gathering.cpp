@@ -1,0 +1,114 @@
+// Gathering [T21 §III-A, Alg. 1; C20 §III-1]: the line formation planned across the attackers'
+// path, reached by bang-bang moves, its strings attached on arrival.
+#include <algorithm>
+#include <cmath>
+#include "defender_common.hpp"
+#include "stringnet/controllers/min_time.hpp"
+
+namespace stringnet {
+
+void DefenderTeam::start_gathering(const Observation& obs) {
+  Vec2 acom;
+  int n = 0;
+  for (std::size_t i = 0; i < obs.attackers.size(); ++i)
+    if (obs.attacker_active.empty() || obs.attacker_active[i]) {
+      acom += obs.attackers[i].r;
+      ++n;
+    }
+  if (n > 0) acom = acom / static_cast<double>(n);  // r_ac(0) [T21 Alg. 1 step 1]
+  GatheringParams gp;
+  gp.spacing = p_.spacing;
+  gp.u_max = p_.u_gather;
+  gp.drag = p_.drag;
+  gp.attacker_speed = p_.v_a;
+  gp.margin = p_.h.gather_margin;
+  gp.protected_radius = p_.protected_area.radius;
+  plan_ = plan_gathering(obs.defenders, acom, p_.protected_area.center, gp);
+  planned_ = true;
+
+  DefenderGroup& g = groups_.front();
+  const int nd = p_.num_defenders;
+  g.members.assign(nd, -1);
+  for (int j = 0; j < nd; ++j) g.members[plan_.assignment.slot_of_defender[j]] = j;
+  g.gather_slots = plan_.slots;
+  g.gather_handoff.assign(nd, false);
+  g.r_df = plan_.center;
+  g.v_df = {};
+  g.phi = plan_.phi;
+  g.phi_dot = 0.0;
+  g.gather_start = obs.t;
+  event(obs.t, PhaseEvent{g.id, std::nullopt, Phase::gathering});
+  g.timeline.front().t = obs.t;
+  // Past this time the attackers are at the line: gathering stops waiting for stragglers.
+  g.gather_deadline = obs.t + plan_.t_gather + p_.h.gather_margin;
+  event(obs.t, GatheringPlanEvent{plan_.center, plan_.phi, plan_.gamma, plan_.path_length,
+                                  plan_.t_gather, plan_.lead, plan_.feasible, plan_.iterations,
+                                  plan_.assignment.exact, g.members, plan_.slots});
+}
+
+// Gathering [T21 §III-A; C20 §III-1]: each defender runs the straight-line bang-bang towards its
+// slot (accelerate at ū_g until the braking distance ln(1 + C_D v²/ū_g)/(2C_D) reaches the
+// remaining distance, then brake), with the rest of ū_d killing the sideways velocity; near the
+// slot it hands over to the tracking law of T21 eq 17-18 on the static slot.
+void DefenderTeam::control_gathering(DefenderGroup& g, const Observation& obs, Commands& cmd) {
+  const int n = static_cast<int>(g.members.size());
+  const double tol = p_.h.gather_tolerance;
+  bool all_in = true;
+  for (int l = 0; l < n; ++l)
+    all_in = all_in && distance(obs.defenders[g.members[l]].r, g.gather_slots[l]) <= tol;
+  bool all_strings = true;
+  for (int l = 0; l + 1 < n; ++l)
+    all_strings = all_strings && has_string(obs, g.members[l], g.members[l + 1]);
+  const bool timeout = obs.t >= g.gather_deadline;
+  if ((all_in && all_strings) || timeout) {
+    if (timeout && !(all_in && all_strings))
+      event(obs.t, GatheringTimeoutEvent{g.id, all_in, all_strings});
+    // Seeking starts from the gathering formation at rest [T21 Alg. 2 step 2].
+    g.r_df = plan_.center;
+    g.v_df = {};
+    g.phi = plan_.phi;
+    g.phi_dot = 0.0;
+    set_phase(g, Phase::seeking, obs.t);
+    control_seeking(g, obs, cmd);
+    return;
+  }
+  const double u_lat_max = std::sqrt(std::max(0.0, p_.u_d * p_.u_d - p_.u_gather * p_.u_gather));
+  const TrackingGains k = gains(0.0, p_.u_d);
+  for (int l = 0; l < n; ++l) {
+    const int j = g.members[l];
+    const AgentState& s = obs.defenders[j];
+    const Vec2 goal = g.gather_slots[l];
+    const Vec2 d = goal - s.r;
+    const double L = norm(d);
+    // Hand over once the remaining distance is about what one tick covers; re-arm the bang-bang
+    // if the defender is pushed far away again.
+    const double handoff = std::max(kHandoffMin, kHandoffTicks * norm(s.v) * p_.dt);
+    if (!g.gather_handoff[l] && L < handoff) g.gather_handoff[l] = true;
+    if (g.gather_handoff[l] && L > kRearmFactor * handoff + kRearmSlack)
+      g.gather_handoff[l] = false;
+    const Vec2 u_col = collision_term(g, j, obs, nullptr);
+    Vec2 u;
+    if (g.gather_handoff[l]) {
+      u = slot_tracking(s.r, s.v, Slot{goal, {}, {}}, u_col, k, p_.drag, p_.u_d);
+    } else {
+      const Vec2 e = d / L;
+      const double v_along = dot(s.v, e);
+      const Vec2 v_lat = s.v - v_along * e;
+      const double a = bang_bang_accel(L, v_along, p_.u_gather, p_.drag);
+      // Avoidance first, the bang-bang and the sideways correction in what is left.
+      const Vec2 col = saturate(u_col, p_.u_d);
+      u = col + saturate(a * e + saturate(-kBrakeGain * v_lat, u_lat_max), p_.u_d - norm(col));
+    }
+    cmd.u_defenders[j] = u;
+  }
+  // Strings attach between line neighbours once both are near their slots (Open-StringNet).
+  const double near = std::max(kNearTolerances * tol, kNearSpacing * p_.spacing);
+  for (int l = 0; l + 1 < n; ++l) {
+    const int a = g.members[l], b = g.members[l + 1];
+    if (distance(obs.defenders[a].r, g.gather_slots[l]) <= near &&
+        distance(obs.defenders[b].r, g.gather_slots[l + 1]) <= near)
+      request_attach(obs, cmd, a, b);
+  }
+}
+
+}  // namespace stringnet
