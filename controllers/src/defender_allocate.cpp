@@ -126,26 +126,68 @@ void DefenderTeam::allocate(const Observation& obs) {
   }
 }
 
-void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarm_ids_in,
-                               const Observation& obs) {
-  const DefenderGroup parent = groups_[gi];
+namespace {
+
+/// The runs of a split group's line: one group per run of defenders assigned to one swarm, in
+/// line order (ids, phases and centres still to be set).
+std::vector<DefenderGroup> runs_of(const DefenderGroup& parent, const std::vector<int>& swarm_of,
+                                   const std::vector<int>& swarm_ids) {
+  const int m = static_cast<int>(parent.members.size());
+  std::vector<DefenderGroup> made;
+  int l = 0;
+  while (l < m) {
+    const int k = swarm_of[l];
+    DefenderGroup g;
+    g.swarm = swarm_ids[k];
+    while (l < m && swarm_of[l] == k) g.members.push_back(parent.members[l++]);
+    made.push_back(std::move(g));
+  }
+  return made;
+}
+
+/// The run that keeps the parent's group id: the one of the parent's swarm id, else the largest
+/// (the first of the largest).
+std::size_t kept_run(const std::vector<DefenderGroup>& made, const DefenderGroup& parent) {
+  std::size_t keep = 0;
+  bool found = false;
+  for (std::size_t r = 0; r < made.size(); ++r)
+    if (made[r].swarm == parent.swarm) {
+      keep = r;
+      found = true;
+    }
+  if (!found)
+    for (std::size_t r = 1; r < made.size(); ++r)
+      if (made[r].members.size() > made[keep].members.size()) keep = r;
+  return keep;
+}
+
+}  // namespace
+
+std::vector<int> DefenderTeam::takeable_swarms(const DefenderGroup& parent,
+                                               std::vector<int> swarm_ids, double t) {
   const int m = static_cast<int>(parent.members.size());
   // Swarms by size (largest first, then id) so that, when the group is too small for all of them
   // (3 per swarm), the largest are kept.
-  std::vector<int> swarm_ids = swarm_ids_in;
   std::stable_sort(swarm_ids.begin(), swarm_ids.end(), [&](int a, int b) {
     return tracker_.find(a)->size() > tracker_.find(b)->size();
   });
   const int K_max = m / 3;
   if (static_cast<int>(swarm_ids.size()) > K_max) {
     for (std::size_t k = std::max(K_max, 1); k < swarm_ids.size(); ++k) {
-      event(obs.t,
-            SwarmUnassignedEvent{swarm_ids[k], parent.id, "fewer than 3 defenders per swarm"});
+      event(t, SwarmUnassignedEvent{swarm_ids[k], parent.id, "fewer than 3 defenders per swarm"});
       unassigned_.push_back(swarm_ids[k]);
     }
     swarm_ids.resize(std::max(K_max, 1));
   }
   std::sort(swarm_ids.begin(), swarm_ids.end());
+  return swarm_ids;
+}
+
+void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarms,
+                               const Observation& obs) {
+  const DefenderGroup parent = groups_[gi];
+  const int m = static_cast<int>(parent.members.size());
+  const std::vector<int> swarm_ids = takeable_swarms(parent, swarms, obs.t);
   if (swarm_ids.size() < 2) {
     groups_[gi].swarm = swarm_ids[0];
     return;
@@ -170,25 +212,8 @@ void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarm_ids
   const std::string& status = chain.status;
 
   // Runs → groups. The run of the swarm that kept the parent's swarm id keeps the group id.
-  std::vector<DefenderGroup> made;
-  int l = 0;
-  while (l < m) {
-    const int k = result.swarm_of_defender[l];
-    DefenderGroup g;
-    g.swarm = swarm_ids[k];
-    while (l < m && result.swarm_of_defender[l] == k) g.members.push_back(parent.members[l++]);
-    made.push_back(std::move(g));
-  }
-  std::size_t keep = 0;
-  bool found = false;
-  for (std::size_t r = 0; r < made.size(); ++r)
-    if (made[r].swarm == parent.swarm) {
-      keep = r;
-      found = true;
-    }
-  if (!found)
-    for (std::size_t r = 1; r < made.size(); ++r)
-      if (made[r].members.size() > made[keep].members.size()) keep = r;
+  std::vector<DefenderGroup> made = runs_of(parent, result.swarm_of_defender, swarm_ids);
+  const std::size_t keep = kept_run(made, parent);
 
   AssignmentEvent assigned{solver, status, result.cost, result.solve_ms, parent.id, {}};
   GroupSplitEvent divided{parent.id, {}};

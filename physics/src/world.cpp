@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "stringnet/model/fnv.hpp"
 #include "world_impl.hpp"
 
 namespace stringnet::physics {
@@ -263,15 +264,13 @@ const std::vector<AgentContact>& World::agent_contacts() const { return impl_->a
 
 namespace {
 
-// FNV-1a, 64 bit.
+// FNV-1a (model/fnv.hpp) of the bodies' float bits, low byte first.
 struct Fnv1a {
-  std::uint64_t value = 14695981039346656037ull;
+  std::uint64_t value = kFnvOffsetBasis;
   void add(float x) {
     const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
-    for (int i = 0; i < 4; ++i) {
-      value ^= (bits >> (8 * i)) & 0xffu;
-      value *= 1099511628211ull;
-    }
+    for (int i = 0; i < 4; ++i)
+      value = fnv1a_byte(value, static_cast<unsigned char>((bits >> (8 * i)) & 0xffu));
   }
   void add(const b2Body* b) {
     add(b->GetPosition().x);

@@ -1,11 +1,13 @@
 #pragma once
 // Named random streams: one seed feeds independent streams ("spawn", "attacker", "sensing", ...),
-// so adding a stream never shifts the numbers another one draws (DESIGN "Data and state").
+// so adding a stream never shifts the numbers another one draws.
 #include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <random>
 #include <string_view>
+
+#include "stringnet/model/fnv.hpp"
 
 namespace stringnet {
 
@@ -15,16 +17,6 @@ constexpr std::uint64_t mix64(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
-}
-
-/// FNV-1a of a name.
-constexpr std::uint64_t fnv1a(std::string_view s) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (char c : s) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
 }
 
 /// The stream `name` of `seed`. std::mt19937_64 is fully specified by the standard, so the raw
