@@ -22,6 +22,7 @@ StringDef string_def(int a, int b, BarrierModel model) {
   s.b = b;
   s.max_length = r_bar;
   s.model = model;
+  s.rope_damping = 0.0;  // undamped links: the hardest case for the stretch bounds below
   return s;
 }
 

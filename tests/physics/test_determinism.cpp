@@ -84,6 +84,7 @@ TEST_CASE("golden state hash", "[physics][determinism][golden]") {
     s.max_length = 12.0;
     s.model = j % 2 == 1 ? BarrierModel::rope : BarrierModel::ideal;
     s.rope_links = 6;
+    s.rope_damping = 0.0;  // the golden value was taken with undamped links
     w.attach_string(s);
   }
   for (int k = 0; k < 1000; ++k) {
