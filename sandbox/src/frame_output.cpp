@@ -5,18 +5,13 @@
 #include "stringnet/sandbox/simulation.hpp"
 
 namespace stringnet {
-namespace {
-
-/// Playback rate of video.mp4: frames are taken every 1/fps simulated seconds, so the video runs
-/// at kVideoFps/fps times real time.
-constexpr double kVideoFps = 30.0;
-
-}  // namespace
 
 FrameOutput::FrameOutput(const std::string& dir, const Scenario& scenario, int width, int height,
                          double fps, bool quiet)
     : dir_(dir),
       sink_(dir, scenario, width, height),
+      fps_(fps),
+      video_speed_(scenario.render.video_speed),
       frame_dt_(1.0 / fps),
       dt_(scenario.dt),
       quiet_(quiet) {
@@ -39,10 +34,17 @@ void FrameOutput::tick(const Simulation& sim) { maybe_frame(sim); }
 void FrameOutput::end(const Simulation& /*sim*/, RunRecord& record) {
   const render::FrameStats fs = sink_.finish();
   record.manifest["renderer"] = sink_.renderer();
-  record.summary["render"] = {
-      {"frames", fs.frames}, {"width", fs.width}, {"height", fs.height}, {"fps", fs.fps}};
+  const double rate = render::video_frame_rate(fps_, video_speed_);
+  record.summary["render"] = {{"frames", fs.frames},
+                              {"width", fs.width},
+                              {"height", fs.height},
+                              {"frames_per_sim_second", fps_},
+                              {"frames_written_per_wall_second", fs.frames_per_wall_second},
+                              {"video_speed", video_speed_},
+                              {"video_frame_rate", rate},
+                              {"video_duration_s", fs.frames / rate}};
   if (!sink_.enabled()) return;
-  const render::VideoResult v = render::encode_video(dir_, kVideoFps);
+  const render::VideoResult v = render::encode_video(dir_, fps_, video_speed_);
   record.summary["render"]["video"] = v.encoded ? "video.mp4" : "";
   if (!v.encoded && !quiet_) std::fprintf(stderr, "stringnet: no video: %s\n", v.message.c_str());
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The rendered outputs of a run: a PNG frame every 1/fps simulated seconds (the first at t = 0,
-// the last at the end) and, when ffmpeg is there, video.mp4 (render::FrameSink does the work).
+// the last at the end) and, when ffmpeg is there, video.mp4 at render.video_speed times real time
+// (render::FrameSink does the work).
 #include <cstdint>
 #include <string>
 
@@ -23,8 +24,10 @@ class FrameOutput final : public RunObserver {
 
   std::string dir_;
   render::FrameSink sink_;
-  double frame_dt_ = 0.1;  // [s] of simulated time between frames
-  double dt_ = 0.01;       // the tick [s]
+  double fps_ = 10.0;          // frames per simulated second
+  double video_speed_ = 10.0;  // simulated seconds per second of video
+  double frame_dt_ = 0.1;      // [s] of simulated time between frames
+  double dt_ = 0.01;           // the tick [s]
   bool quiet_ = false;
   std::int64_t frames_ = 0;
 };

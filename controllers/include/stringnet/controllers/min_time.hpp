@@ -28,7 +28,7 @@ double min_time_straight(double distance, double u_max, double drag);
 
 /// Minimum time to come to rest at a point `distance` ≥ 0 ahead when starting with signed speed
 /// v0 along the line (|v0| < v̄; v0 < 0 moves away first). Used to account for a nonzero initial
-/// defender speed (papers.md fn. 3): brake first when needed, then the bang-bang move.
+/// defender speed (T21 starts at rest): brake first when needed, then the bang-bang move.
 double min_time_straight(double distance, double v0, double u_max, double drag);
 
 /// The bang-bang control along the line for the remaining distance `remaining` and the speed
