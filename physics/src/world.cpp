@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "stringnet/model/fnv.hpp"
 #include "world_impl.hpp"
 
 namespace stringnet::physics {
@@ -164,10 +165,10 @@ int World::attach_string(const StringDef& def) {
   detail::String s;
   s.id = id;
   s.def = def;
-  if (def.model == BarrierModel::ideal)
-    detail::build_ideal(w, s);
-  else
-    detail::build_rope(w, s);
+  switch (def.model) {
+    case BarrierModel::ideal: detail::build_ideal(w, s); break;
+    case BarrierModel::rope: detail::build_rope(w, s); break;
+  }
   w.strings.emplace(id, std::move(s));
   return id;
 }
@@ -199,8 +200,11 @@ double World::string_chord(int string_id) const {
 
 std::vector<Vec2> World::string_polyline(int string_id) const {
   const detail::String& s = impl_->string(string_id);
-  if (s.def.model == BarrierModel::ideal) return {position(s.def.a), position(s.def.b)};
-  return detail::rope_polyline(s);
+  switch (s.def.model) {
+    case BarrierModel::ideal: return {position(s.def.a), position(s.def.b)};
+    case BarrierModel::rope: return detail::rope_polyline(s);
+  }
+  return {};
 }
 
 void World::set_control(int agent, Vec2 u) {
@@ -229,8 +233,10 @@ void World::step() {
   const float h = static_cast<float>(w.h);
   for (int k = 0; k < w.def.substeps; ++k) {
     w.apply_forces();
-    for (auto& [id, s] : w.strings)
-      if (s.def.model == BarrierModel::ideal) detail::update_ideal(w, s);
+    for (auto& [id, s] : w.strings) switch (s.def.model) {
+        case BarrierModel::ideal: detail::update_ideal(w, s); break;
+        case BarrierModel::rope: break;  // the links move with the bodies
+      }
     w.world.Step(h, w.def.velocity_iterations, w.def.position_iterations);
     w.gather_contacts();
   }
@@ -258,15 +264,13 @@ const std::vector<AgentContact>& World::agent_contacts() const { return impl_->a
 
 namespace {
 
-// FNV-1a, 64 bit.
+// FNV-1a (model/fnv.hpp) of the bodies' float bits, low byte first.
 struct Fnv1a {
-  std::uint64_t value = 14695981039346656037ull;
+  std::uint64_t value = kFnvOffsetBasis;
   void add(float x) {
     const std::uint32_t bits = std::bit_cast<std::uint32_t>(x);
-    for (int i = 0; i < 4; ++i) {
-      value ^= (bits >> (8 * i)) & 0xffu;
-      value *= 1099511628211ull;
-    }
+    for (int i = 0; i < 4; ++i)
+      value = fnv1a_byte(value, static_cast<unsigned char>((bits >> (8 * i)) & 0xffu));
   }
   void add(const b2Body* b) {
     add(b->GetPosition().x);

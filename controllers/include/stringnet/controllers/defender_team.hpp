@@ -22,6 +22,7 @@
 
 #include "stringnet/controllers/c2gap.hpp"
 #include "stringnet/controllers/controller.hpp"
+#include "stringnet/controllers/defender_group.hpp"
 #include "stringnet/controllers/gathering.hpp"
 #include "stringnet/controllers/swarm_tracking.hpp"
 #include "stringnet/controllers/tracking.hpp"
@@ -35,8 +36,9 @@ namespace stringnet {
 /// earlier swarm.
 std::vector<int> defenders_per_swarm(int m, const std::vector<int>& sizes);
 
-/// One C2GAP solve with the fallback chain: `first`, then the solvers below it in the order
-/// milp → exact → hierarchical, then contiguous runs in the order of the swarm centres along
+/// One C2GAP solve with the fallback chain: `first` (a registered solver, solver_registry.hpp),
+/// then the built-in solvers below it in the order milp → exact → hierarchical (all three when
+/// `first` is not one of them), then contiguous runs in the order of the swarm centres along
 /// `line_axis` (slot 1 on its + side), which is always feasible. A solver fails when its status is
 /// not optimal/feasible or its result is not a feasible assignment.
 struct AssignmentChain {
@@ -48,58 +50,23 @@ struct AssignmentChain {
   };
   std::vector<Failure> failures;  // the solvers tried before, in order
 };
-AssignmentChain solve_with_fallback(const AssignmentProblem& problem, AssignmentSolverKind first,
+AssignmentChain solve_with_fallback(const AssignmentProblem& problem, const std::string& first,
                                     int leaf_swarms, Budget budget, Vec2 line_axis);
-
-/// When a group entered each of its phases.
-struct PhaseStart {
-  Phase phase = Phase::gathering;
-  double t = 0.0;  // [s]
-};
-
-/// The state of one defender group (controller memory).
-struct DefenderGroup {
-  int id = 0;
-  Phase phase = Phase::gathering;
-  std::vector<int> members;  // defender ids in Open-StringNet order: member l takes slot l
-  int swarm = -1;            // assigned swarm id (-1: none)
-  // Virtual formation centre r_df with the agents' dynamics [T21 eq 13], and heading φ.
-  Vec2 r_df, v_df;
-  double phi = 0.0, phi_dot = 0.0;
-  // Gathering.
-  std::vector<Vec2> gather_slots;    // ξ^g per member
-  std::vector<bool> gather_handoff;  // member switched from bang-bang to the tracking law
-  double gather_start = 0.0, gather_deadline = 0.0;  // [s]
-  // Enclosing / herding.
-  int enclose_stage = 1;    // 1: semicircle (Open-StringNet), 2: circle (Closed-StringNet)
-  double rho_sn = 0.0;      // ρ_sn,k [m]
-  double phi_e = 0.0;       // θ^{e*}_df,k: φ at the start of enclosing [rad]
-  bool closed = false;      // closing string attached
-  int safe_area = -1;       // ς(k)
-  double herd_start = 0.0;  // [s]
-  Vec2 hold_point;          // where a done group's net holds [m]
-  std::vector<PhaseStart> timeline;
-};
 
 class DefenderTeam final : public Controller {
  public:
   explicit DefenderTeam(const Scenario& scenario);
 
-  /// perceive + allocate + control.
+  /// Swarm tracking: radius check, DBSCAN when violated, stable ids [C20 §IV-A].
+  void perceive(const Observation& obs) override;
+  /// On a split of a group's swarm: C2GAP, strings cut between runs, new groups [C20 §IV-B].
+  void allocate(const Observation& obs) override;
+  /// Per group phase machine → cmd.u_defenders (‖u‖ ≤ ū_d), cmd.attach, cmd.cut.
   void act(const Observation& obs, Commands& cmd) override;
   std::unique_ptr<Controller> clone() const override;
   void drain_events(EventLog& out) override;
-
-  /// Swarm tracking: radius check, DBSCAN when violated, stable ids [C20 §IV-A].
-  void perceive(const Observation& obs);
-  /// On a split of a group's swarm: C2GAP, strings cut between runs, new groups [C20 §IV-B].
-  void allocate(const Observation& obs);
-  /// Per group phase machine → cmd.u_defenders (‖u‖ ≤ ū_d), cmd.attach, cmd.cut.
-  void control(const Observation& obs, Commands& cmd);
-
-  /// Groups, swarms and per-agent group/phase (snap.agents must already hold the agents,
-  /// attackers first by id, then defenders by id).
-  void fill_snapshot(Snapshot& snap) const;
+  /// Groups, swarms and per-agent group/phase.
+  void fill_snapshot(Snapshot& snap) const override;
   std::vector<GroupSnapshot> groups() const;
   std::vector<SwarmSnapshot> swarms() const;
   /// Phase timeline per group id (a group made by a split starts with its seeking phase).
@@ -111,35 +78,9 @@ class DefenderTeam final : public Controller {
   const SwarmTracker& tracker() const { return tracker_; }
 
  private:
-  // Parameters copied from the scenario (the team must not refer to it after construction).
-  struct Params {
-    HerdingParams h;
-    double drag = 0.2;
-    double dt = 0.01;
-    double u_d = 22.14, v_d = 10.52;  // ū_d, v̄_d
-    double u_a = 7.2, v_a = 6.0;      // ū_a, v̄_a
-    double rho_d = 0.5;
-    double R_s = 40.0;  // R̄_s
-    double attach_distance = 40.0;
-    bool strict_attach = false;
-    double strict_distance = 38.0, strict_speed = 1.0;
-    DiscArea protected_area;
-    std::vector<DiscArea> safe_areas;
-    int num_attackers = 0, num_defenders = 0;
-    // Derived.
-    double spacing = 38.0;            // line slot spacing [m]
-    double u_gather = 21.0;           // along-track bound of the gathering bang-bang [m/s²]
-    double u_df = 4.32;               // ū^s1_df = ū^s2_df [m/s²]
-    double v_df = 6.57;               // v̄^s_df [m/s]
-    double k1_df = 0.1, k2_df = 0.7;  // centre gains (seeking)
-    double u_rot = 1.35;              // rotational share of the seeking budget [m/s²]
-    double u_track_seek = 12.15;      // ū1 + ū2 in seeking [m/s²]
-    double u_h = 5.04;                // ū^h1_df [m/s²]
-  };
-
   void start_gathering(const Observation& obs);
   void set_phase(DefenderGroup& g, Phase to, double t);
-  void event(double t, const std::string& type, nlohmann::json data);
+  void event(double t, EventData e);
 
   // Per-phase control of one group; they write cmd.u_defenders for the members.
   void control_gathering(DefenderGroup& g, const Observation& obs, Commands& cmd);
@@ -158,14 +99,17 @@ class DefenderTeam final : public Controller {
   /// Centre-level avoidance of P and of other groups' footprints (herding).
   Vec2 centre_avoidance(const DefenderGroup& g, Vec2 goal) const;
   double footprint(const DefenderGroup& g) const;
-  bool may_attach(const Observation& obs, int a, int b) const;
   void request_attach(const Observation& obs, Commands& cmd, int a, int b) const;
   /// Integrates a virtual agent with drag over one tick (RK4, control held) [T21 eq 13].
   void integrate_centre(DefenderGroup& g, Vec2 u_df) const;
   /// Re-assigns group gi over the given swarms: C2GAP, then one new group per run.
   void split_group(std::size_t gi, const std::vector<int>& swarm_ids, const Observation& obs);
+  /// The swarms a group of its size can take (3 defenders each), the largest first; the others
+  /// are given up (swarm_unassigned). Sorted by id.
+  std::vector<int> takeable_swarms(const DefenderGroup& parent, std::vector<int> swarm_ids,
+                                   double t);
 
-  Params p_;
+  DefenderTeamParams p_;
   SwarmTracker tracker_;
   std::vector<DefenderGroup> groups_;
   GatheringPlan plan_;
@@ -173,7 +117,7 @@ class DefenderTeam final : public Controller {
   std::vector<int> unassigned_;  // swarms no group could take (fewer than 3 defenders each)
   int next_group_id_ = 1;
   EventLog events_;
-  // Working memory of control(), rewritten each tick before it is read (kept so that a tick does
+  // Working memory of act(), rewritten each tick before it is read (kept so that a tick does
   // not allocate; clone() copying it changes nothing).
   std::vector<int> owner_;           // per defender: the id of its group this tick, or -1
   std::vector<StringLink> allowed_;  // the strings the groups keep this tick, sorted
