@@ -6,9 +6,10 @@
 //
 //   custom_controller [SCENARIO.json] [T_MAX]
 //
-// A controller reads an Observation and writes its part of the Commands (SPEC "The behaviours");
-// clone() must copy all its memory, so that a copied simulation state steps identically.
-// Exit status 0 when both runs completed (whatever their outcome), 1 on an invariant broken.
+// A controller reads an Observation and writes its part of the Commands
+// (controllers/controller.hpp); clone() must copy all its memory, so that a copied simulation state
+// steps identically. Exit status 0 when both runs completed (whatever their outcome), 1 on an
+// invariant broken.
 #include <cstdio>
 #include <cstdlib>
 #include <memory>

@@ -33,12 +33,12 @@ Vec2 predicted_velocity(const Impl& w, int agent) {
 }  // namespace
 
 // `ideal`: R̄_s is a unilateral limit, ‖r_a − r_b‖ ≤ R̄_s (a b2DistanceJoint with min length 0 —
-// Box2D clamps it to b2_linearSlop —, max length R̄_s and zero stiffness, i.e. limits only;
-// performance-notes §1.6). The barrier itself is a two-sided edge of radius `thickness` on a
-// kinematic body laid along the chord. A kinematic body has infinite mass for the contact
-// solver: the attackers cannot push it, and the defenders feel no reaction from it (the ideal
-// string is massless and its reaction on the defenders is neglected; the `rope` model is the
-// one with reactions, mass and stretch).
+// Box2D clamps it to b2_linearSlop —, max length R̄_s and zero stiffness, i.e. limits only:
+// since Box2D 2.4.1 zero stiffness turns the spring off, b2_distance_joint.cpp). The barrier itself
+// is a two-sided edge of radius `thickness` on a kinematic body laid along the chord. A kinematic
+// body has infinite mass for the contact solver: the attackers cannot push it, and the defenders
+// feel no reaction from it (the ideal string is massless and its reaction on the defenders is
+// neglected; the `rope` model is the one with reactions, mass and stretch).
 void build_ideal(Impl& w, String& s) {
   b2Body* a = end_body(w, s.def.a);
   b2Body* b = end_body(w, s.def.b);

@@ -1,4 +1,4 @@
-// DBSCAN benchmark on the data set of performance-notes §2.3: n points in the unit square, 90% in
+// DBSCAN benchmark on a clustered data set: n points in the unit square, 90% in
 // 50 Gaussian blobs (σ = 0.01) and 10% uniform noise, ε = 0.5·√(20/(πn)), m_pts = 5. Times the
 // position-only run (φ = 0) and the 4-D run (each blob with its own velocity, φ = 0.1), and writes
 // the points and labels for the scikit-learn comparison (dbscan_sklearn.py).
@@ -31,9 +31,9 @@ namespace {
 
 constexpr double kPhi = 0.1;  // φ of the 4-D run
 
-/// The §2.3 data set; velocities (for the 4-D run): per blob a random velocity (σ = 1) plus a
-/// jitter whose metric share √φ·|Δv| is about 0.3 ε, uniform-noise points a random velocity (σ =
-/// 1).
+/// The data set (file comment); velocities (for the 4-D run): per blob a random velocity (σ = 1)
+/// plus a jitter whose metric share √φ·|Δv| is about 0.3 ε, uniform-noise points a random velocity
+/// (σ = 1).
 std::vector<ClusterPoint> make_points(std::size_t n, double eps, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   constexpr int kBlobs = 50;
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
       return a == "--help" ? 0 : 2;
     }
   }
-  // ε = 0.5·√(20/(πn)): about 10² neighbours per point in the blob cores [perf-notes §2.3].
+  // ε = 0.5·√(20/(πn)): about 10² neighbours per point in the blob cores.
   const double eps = 0.5 * std::sqrt(20.0 / (std::numbers::pi * static_cast<double>(n)));
   const auto pts = make_points(n, eps, seed);
   const DbscanParams prm{eps, 5, 0.0};

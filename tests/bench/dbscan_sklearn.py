@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""DBSCAN: stringnet's grid DBSCAN against scikit-learn on the same points (performance-notes §2.3).
+"""DBSCAN: stringnet's grid DBSCAN against scikit-learn on the same points.
 
 For each n, runs `dbscan_bench --n N --out DIR` (which generates the points, times stringnet's
 DBSCAN in-process and writes points and labels), then times scikit-learn's

@@ -1,4 +1,4 @@
-# Controller tests, one .cmake per area (each optional while its owner writes it).
-include(${CMAKE_CURRENT_SOURCE_DIR}/dbscan_c2gap.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/herding.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/attacker.cmake OPTIONAL)
+# Controller tests, one .cmake per area.
+include(${CMAKE_CURRENT_SOURCE_DIR}/dbscan_c2gap.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/herding.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/attacker.cmake)

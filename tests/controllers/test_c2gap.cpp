@@ -1,8 +1,8 @@
 // C2GAP solvers [C20 eq (2)]: one conformance suite for `exact`, `milp` and `hierarchical`
-// (DESIGN "Interfaces"), checked against brute force over swarm orders and an independent
-// subset DP written here; the paper's Algorithm 1 (`hierarchical_paper`) against an independent
-// implementation of C20 §IV-C / T23 Algorithm 2 written here, and the refined `hierarchical`
-// (Algorithm 1 + our local search) against both.
+// (the AssignmentSolver interface of c2gap.hpp), checked against brute force over swarm orders and
+// an independent subset DP written here; the paper's Algorithm 1 (`hierarchical_paper`) against an
+// independent implementation of C20 §IV-C / T23 Algorithm 2 written here, and the refined
+// `hierarchical` (Algorithm 1 + our local search) against both.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -58,8 +58,8 @@ double subset_dp_optimum(const AssignmentProblem& p) {
 bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * (1.0 + std::abs(b)); }
 
 /// C20 Algorithm 1 (T23 Algorithm 2, splitClustersEqual + assignHierarchical) written again from
-/// papers.md §4.5: the cost of the swarms `swarms` on the defenders [first, first + Σ n_k), leaves
-/// of ≤ leaf swarms solved by brute force over their orders.
+/// T23 §III-C-2 (Chipade & Panagou, T-RO 2023): the cost of the swarms `swarms` on the defenders
+/// [first, first + Σ n_k), leaves of ≤ leaf swarms solved by brute force over their orders.
 double algorithm1_cost(const AssignmentProblem& p, std::vector<int> swarms, int first, int leaf) {
   int count = 0;
   for (int k : swarms) count += p.swarms[static_cast<std::size_t>(k)].size;

@@ -1,5 +1,5 @@
 // Potentials [T21 eq 5-8], formation slots [C20 §III; T21 eq 15-16] and the straight-line
-// bang-bang minimum time under quadratic drag [A21 eq 12; papers.md §3.1].
+// bang-bang minimum time under quadratic drag [A21 eq 12: Zhang, Chipade & Panagou, ACC 2021].
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -206,7 +206,7 @@ TEST_CASE("bang-bang minimum time matches a simulated bang-bang run within 1% [A
   CHECK(T6 - T5 == Approx(1000.0 / std::sqrt(u / cd)).epsilon(1e-6));
 }
 
-TEST_CASE("bang-bang minimum time with an initial speed (papers.md fn. 3)", "[controllers]") {
+TEST_CASE("bang-bang minimum time with an initial speed (T21 §III-A fn. 3)", "[controllers]") {
   const double u = 21.03, cd = 0.2;
   CHECK(min_time_straight(100.0, 0.0, u, cd) == Approx(min_time_straight(100.0, u, cd)));
   for (double v0 : {2.0, 6.0, 9.0}) {

@@ -1,5 +1,5 @@
-// String barriers: impenetrable, never longer than R̄_s, slack below it (SPEC "The physical
-// model"; performance-notes §1.6 for the rope's stretch).
+// String barriers: impenetrable, never longer than R̄_s, slack below it (docs/method.md
+// "Barrier physics"; a chain of joints stretches, Box2D manual "Loose Ends").
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -58,9 +58,8 @@ TEST_CASE("full thrust reaches the speed bound v̄ = sqrt(ū/C_D)", "[physics][d
 
 // Full braking from v̄: v' = −ū − C_D v² (1-D). Separating variables,
 //   time:     t_stop = atan(v0·sqrt(C_D/ū)) / sqrt(ū C_D),
-//   distance: S = ln(1 + C_D v0²/ū) / (2 C_D)          [papers.md §1.1; T21 Assumption 3]
-// (from v0 = v̄, S = ln 2/(2 C_D) for both teams). The issue text quotes the distance formula as
-// the stopping time; the time has the atan form above, so both are tested.
+//   distance: S = ln(1 + C_D v0²/ū) / (2 C_D)          [T21 Assumption 3]
+// (from v0 = v̄, S = ln 2/(2 C_D) for both teams). Both the time and the distance are tested.
 //
 // Box2D integrates with symplectic Euler, v_{n+1} = v_n + h·a(v_n), x_{n+1} = x_n + h·v_{n+1}:
 // read as leapfrog, v_n is the velocity over the half-open step that ended at x_n, so braking

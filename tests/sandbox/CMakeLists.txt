@@ -1,5 +1,5 @@
 # Sandbox tests: scenario files, the CLI contract, the loop, whole-scenario outcomes.
-include(${CMAKE_CURRENT_SOURCE_DIR}/scenario_file.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/scenario_file.cmake)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(CHECK_RUN ${PROJECT_SOURCE_DIR}/tools/check_run.py)
@@ -14,8 +14,8 @@ target_compile_definitions(test_sandbox PRIVATE STRINGNET_EXE="$<TARGET_FILE:str
                            STRINGNET_TEST_RUNS="${RUNS}")
 add_dependencies(test_sandbox stringnet)
 
-# Whole scenarios: run, then the independent check of the logs (shared tools/check_run.py),
-# then the scenario's own expectations (check_scenario.py).
+# Whole scenarios (scenario_test.py): run, then the independent check of the logs
+# (tools/check_run.py), then the scenario's own expectations.
 function(stringnet_scenario_test name scenario)
   cmake_parse_arguments(S "" "TIMEOUT" "RUN_ARGS;CHECK_ARGS;EXPECT_ARGS" ${ARGN})
   add_test(NAME scenario.${name}

@@ -67,7 +67,7 @@ def check_single(args, scenario, out_dir, failures):
         failures.append(f"{summary['string_crossings']} string crossings")
     if summary.get("nonfinite_states", 0) != 0:
         failures.append("non-finite states")
-    # Controls within ū and speeds within v̄ (2%) for both teams (SPEC "Invariants").
+    # Controls within ū and speeds within v̄ (2%) for both teams (v̄ = sqrt(ū/C_D), T21 eq (1)-(3)).
     for team in ("attacker", "defender"):
         u_max = scenario[team + "s"]["u_max"]
         if summary["max_control"][team] > u_max:

@@ -1,5 +1,5 @@
-// The command-line contract (SPEC "The command line"): exit codes 0/1/2, messages that name the
-// file and the field, no output folder on bad input.
+// The command-line contract (README.md "Using it", docs/outputs.md): exit codes 0/1/2, messages
+// that name the file and the field, no output folder on bad input.
 #include <catch2/catch.hpp>
 
 #include <array>

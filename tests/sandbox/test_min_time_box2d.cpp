@@ -1,5 +1,6 @@
-// The bang-bang minimum time under quadratic drag [A21 eq 12, papers.md §3.1] against a Box2D
-// disc driven open loop by the same bang-bang profile (the physics of a run): within 3%.
+// The bang-bang minimum time under quadratic drag [A21 eq 12: Zhang, Chipade & Panagou, ACC 2021]
+// against a Box2D disc driven open loop by the same bang-bang profile (the physics of a run):
+// within 3%.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Scenario files (SPEC "Scenario files", docs/scenario-format.md): a valid file loads with its
+// Scenario files (docs/scenario-format.md): a valid file loads with its
 // values and the model's defaults; every kind of bad input is an InputError naming the file, the
 // full field path and the problem, and nothing else ever escapes the loader.
 #include <algorithm>

@@ -1,8 +1,8 @@
 #pragma once
 // Which side of a string barrier a point is on: the geometry behind "no attacker crosses a
-// string" (SPEC invariants). Plain geometry on the barrier's polyline (World::string_polyline),
-// no Box2D: a crossing is the side flipping between two consecutive observations while the
-// point stays within the span.
+// string" (`string_crossings` in summary.json, docs/outputs.md). Plain geometry on the barrier's
+// polyline (World::string_polyline), no Box2D: a crossing is the side flipping between two
+// consecutive observations while the point stays within the span.
 #include <limits>
 #include <vector>
 

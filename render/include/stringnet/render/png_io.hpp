@@ -1,6 +1,6 @@
 #pragma once
 // PNG files with libpng, tuned for flat 2-D frames: zlib level 1 and no row filter by default
-// (measured on real frames, docs/benchmarks.md "Rendering"; performance-notes §4.2).
+// (measured on real frames, docs/benchmarks.md "Rendering").
 // Files are written under a temporary name and renamed, so a killed run never leaves half a PNG.
 #include <cstdint>
 #include <filesystem>

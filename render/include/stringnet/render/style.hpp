@@ -1,8 +1,8 @@
 #pragma once
-// The look of a frame: the palette and stroke sizes of the paper's figures (C20 Fig. 3,
-// papers.md §7): blue defenders, red attackers, strings as wide blue strokes with white dashes,
-// a periwinkle protected area P, light-green safe areas S_m, red dashed swarm circles.
-// Sizes are pixels at a 720-pixel-high frame and scale with the frame height (ui_scale).
+// The look of a frame: the palette and stroke sizes of the paper's figures (Chipade &
+// Panagou, CDC 2020, §V Fig. 3): blue defenders, red attackers, strings as wide blue strokes with
+// white dashes, a periwinkle protected area P, light-green safe areas S_m, red dashed swarm
+// circles. Sizes are pixels at a 720-pixel-high frame and scale with the frame height (ui_scale).
 #include <string>
 
 #include "stringnet/model/phase.hpp"
