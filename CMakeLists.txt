@@ -27,7 +27,8 @@ if(STRINGNET_WERROR)
   list(APPEND STRINGNET_WARNINGS -Werror)
 endif()
 if(STRINGNET_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # A report must fail the test that triggers it: UBSan aborts instead of printing and going on.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

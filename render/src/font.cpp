@@ -40,7 +40,7 @@ char32_t next_codepoint(std::string_view s, std::size_t& i) {
 class FreeTypeFont final : public Font {
  public:
   FreeTypeFont(FT_Library lib, FT_Face face)
-      : lib_(lib), face_(face), atlas_(kInitial * kInitial, 0) {}
+      : lib_(lib), face_(face), atlas_(static_cast<std::size_t>(kInitial) * kInitial, 0) {}
   ~FreeTypeFont() override {
     FT_Done_Face(face_);
     FT_Done_FreeType(lib_);
@@ -105,7 +105,7 @@ class FreeTypeFont final : public Font {
     if (auto it = cache_.find(key); it != cache_.end()) return &it->second;
     // Light hinting: vertical-only grid fitting keeps DejaVu's shapes while snapping stems.
     if (FT_Load_Glyph(face_, index, FT_LOAD_RENDER | FT_LOAD_TARGET_LIGHT) != 0) return nullptr;
-    const FT_GlyphSlot slot = face_->glyph;
+    const FT_GlyphSlotRec* slot = face_->glyph;
     const FT_Bitmap& bm = slot->bitmap;
     Cached c;
     c.w = static_cast<int>(bm.width);

@@ -69,7 +69,7 @@ struct FrameSink::Impl {
         scenario(s),
         width(w),
         height(h),
-        options(std::move(o)),
+        options(o),
         writer(options.png, options.queue, options.png_threads) {}
 
   std::filesystem::path folder(Phase p) const { return dir / "frames" / phase_folder(p); }
@@ -120,7 +120,7 @@ struct FrameSink::Impl {
 FrameSink::FrameSink(std::filesystem::path run_dir, const Scenario& scenario, int width, int height,
                      FrameSinkOptions options) {
   check_frame_size(width, height);
-  impl_ = std::make_unique<Impl>(std::move(run_dir), scenario, width, height, std::move(options));
+  impl_ = std::make_unique<Impl>(std::move(run_dir), scenario, width, height, options);
   impl_->stats.width = width;
   impl_->stats.height = height;
   if (!Rasterizer::available()) return;  // the null renderer: no frames

@@ -84,10 +84,13 @@ struct Gl {
   STRINGNET_GL_FUNCTIONS(STRINGNET_GL_MEMBER)
 #undef STRINGNET_GL_MEMBER
 
+  template <class F>
+  static void load_one(F& f, const char* name) {
+    f = reinterpret_cast<F>(OSMesaGetProcAddress(name));
+    if (!f) throw std::runtime_error(std::string("rasterizer: OSMesa lacks ") + name);
+  }
   void load() {
-#define STRINGNET_GL_LOAD(type, name)                         \
-  name = reinterpret_cast<type>(OSMesaGetProcAddress(#name)); \
-  if (!name) throw std::runtime_error("rasterizer: OSMesa lacks " #name);
+#define STRINGNET_GL_LOAD(type, name) load_one(name, #name);
     STRINGNET_GL_FUNCTIONS(STRINGNET_GL_LOAD)
 #undef STRINGNET_GL_LOAD
   }
@@ -275,7 +278,8 @@ struct Rasterizer::Impl {
     make_current();
     upload_atlas();
     const Rgba bg = list.background;
-    glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, bg.a / 255.0f);
+    glClearColor(static_cast<float>(bg.r) / 255.0f, static_cast<float>(bg.g) / 255.0f,
+                 static_cast<float>(bg.b) / 255.0f, static_cast<float>(bg.a) / 255.0f);
     glViewport(0, 0, width, height);
     glDisable(GL_SCISSOR_TEST);
     gl.glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
@@ -354,7 +358,7 @@ struct Rasterizer::Impl {
   }
 };
 
-Rasterizer::Rasterizer(int width, int height, RasterizerOptions options)
+Rasterizer::Rasterizer(int width, int height, const RasterizerOptions& options)
     : impl_(std::make_unique<Impl>()) {
   check_size(width, height);
   if (options.channels != 3 && options.channels != 4)
@@ -378,7 +382,7 @@ struct Rasterizer::Impl {
   RasterTimings timings;
 };
 
-Rasterizer::Rasterizer(int width, int height, RasterizerOptions options)
+Rasterizer::Rasterizer(int width, int height, const RasterizerOptions& options)
     : impl_(std::make_unique<Impl>()) {
   check_size(width, height);
   impl_->width = width;

@@ -1,4 +1,4 @@
-// The paper scene (scene.hpp): papers.md §7, C20 Fig. 3.
+// The paper scene (scene.hpp): the look of Chipade & Panagou, CDC 2020, §V Fig. 3.
 #include "stringnet/render/scene.hpp"
 
 #include <algorithm>
@@ -89,7 +89,7 @@ void add_trails(Ctx& c, const Trails& trails) {
     const int n = static_cast<int>(tr.size());  // segments: tr[i] -> tr[i+1], last -> a.r
     for (int i = 0; i < n; ++i) {
       const Vec2 p0 = tr[static_cast<std::size_t>(i)];
-      const Vec2 p1 = i + 1 < n ? tr[static_cast<std::size_t>(i + 1)] : a.r;
+      const Vec2 p1 = i + 1 < n ? tr[static_cast<std::size_t>(i) + 1] : a.r;
       if (norm2(p1 - p0) == 0.0) continue;
       Segment seg;
       seg.a = p0;

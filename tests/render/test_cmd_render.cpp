@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "skip.hpp"
 #include "stringnet/render/png_io.hpp"
 #include "stringnet/render/rasterizer.hpp"
 #include "stringnet/sandbox/cli.hpp"
@@ -115,10 +116,7 @@ int count_pngs(const fs::path& dir) {
 }  // namespace
 
 TEST_CASE("stringnet render re-renders a recorded run into the phase folders", "[render][cli]") {
-  if (!stringnet::render::Rasterizer::available()) {
-    WARN("built without OSMesa");
-    return;
-  }
+  if (!stringnet::render::Rasterizer::available()) STRINGNET_SKIP("built without OSMesa");
   const fs::path run = make_run("cmd_render_run");
   const fs::path out = run.parent_path() / "cmd_render_out";
   fs::remove_all(out);

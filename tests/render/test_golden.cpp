@@ -4,6 +4,7 @@
 
 #include "golden.hpp"
 #include "scenes.hpp"
+#include "skip.hpp"
 #include "stringnet/render/rasterizer.hpp"
 #include "stringnet/render/scene.hpp"
 
@@ -15,10 +16,7 @@ constexpr int kWidth = 320, kHeight = 180;
 }  // namespace
 
 TEST_CASE("golden frames of the paper scenes", "[render][golden]") {
-  if (!Rasterizer::available()) {
-    WARN("built without OSMesa: golden frames not compared");
-    return;
-  }
+  if (!Rasterizer::available()) STRINGNET_SKIP("built without OSMesa: golden frames not compared");
   Rasterizer raster(kWidth, kHeight);
   for (const scenes::Scene& sc : scenes::golden_scenes()) {
     SECTION(sc.name) {

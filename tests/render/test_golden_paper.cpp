@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "golden.hpp"
+#include "skip.hpp"
 #include "stringnet/render/rasterizer.hpp"
 #include "stringnet/render/scene.hpp"
 #include "stringnet/render/trails.hpp"
@@ -16,10 +17,7 @@ using namespace stringnet;
 using namespace stringnet::render;
 
 TEST_CASE("golden frames of the paper run at 60, 120 and 200 s", "[render][golden]") {
-  if (!Rasterizer::available()) {
-    WARN("built without OSMesa: golden frames not compared");
-    return;
-  }
+  if (!Rasterizer::available()) STRINGNET_SKIP("built without OSMesa: golden frames not compared");
   constexpr int kWidth = 320, kHeight = 180;
   const Scenario sc =
       load_scenario_file(std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/paper_18v18.json");

@@ -1,4 +1,5 @@
-// The OSMesa rasteriser and the frame sink (skipped, with a note, in a build without OSMesa).
+// The OSMesa rasteriser and the frame sink (skipped in a build without OSMesa, the video without
+// ffmpeg on PATH: skip.hpp).
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -6,6 +7,7 @@
 #include <set>
 
 #include "scenes.hpp"
+#include "skip.hpp"
 #include "stringnet/render/frame_sink.hpp"
 #include "stringnet/render/png_io.hpp"
 #include "stringnet/render/rasterizer.hpp"
@@ -37,10 +39,7 @@ Image render_scene(Rasterizer& r, const scenes::Scene& sc) {
 
 TEST_CASE("the rasteriser draws discs where the view puts them, top row first",
           "[render][raster]") {
-  if (!Rasterizer::available()) {
-    WARN("built without OSMesa: the null renderer has nothing to draw");
-    return;
-  }
+  if (!Rasterizer::available()) STRINGNET_SKIP("built without OSMesa");
   Rasterizer r(200, 100);
   CHECK(r.samples() == 4);
   CHECK(r.renderer().find("OpenGL") != std::string::npos);
@@ -111,10 +110,7 @@ TEST_CASE("two renders of the same scene are byte-identical PNGs", "[render][ras
 }
 
 TEST_CASE("the frame sink writes numbered frames into the phase folders", "[render][frames]") {
-  if (!Rasterizer::available()) {
-    WARN("built without OSMesa: FrameSink writes nothing");
-    return;
-  }
+  if (!Rasterizer::available()) STRINGNET_SKIP("built without OSMesa");
   const fs::path dir = fresh_dir("frame_sink");
   // A stale frame from an earlier render is removed.
   fs::create_directories(dir / "frames" / "3-enclosing");
@@ -159,18 +155,22 @@ TEST_CASE("the frame sink writes numbered frames into the phase folders", "[rend
   const Image f = read_png(dir / "frames" / "2-seeking" / "frame_00001.png");
   CHECK(f.width == 320);
   CHECK(f.height == 180);
+}
 
-  // The video: H.264 from the four folders in order, when ffmpeg is on PATH.
+TEST_CASE("the video is H.264 from the four phase folders in order", "[render][frames]") {
+  if (!Rasterizer::available()) STRINGNET_SKIP("built without OSMesa");
+  if (!ffmpeg_available()) STRINGNET_SKIP("no ffmpeg on PATH");
+  const fs::path dir = fresh_dir("video");
+  scenes::Scene sc = scenes::two_groups();
+  FrameSink sink(dir, sc.scenario, 320, 180);
+  Snapshot s = sc.snapshot;
+  for (int i = 0; i < 5; ++i, s.t += 0.1) sink.add(s);
+  CHECK(sink.finish().frames == 5);
   const VideoResult v = encode_video(dir, 10.0);
-  if (ffmpeg_available()) {
-    CHECK(v.encoded);
-    CHECK(fs::exists(dir / "video.mp4"));
-    CHECK(fs::file_size(dir / "video.mp4") > 1000);
-    CHECK_FALSE(fs::exists(dir / "video.mp4.tmp"));
-  } else {
-    CHECK_FALSE(v.encoded);
-    CHECK_FALSE(v.message.empty());
-  }
+  CHECK(v.encoded);
+  CHECK(fs::exists(dir / "video.mp4"));
+  CHECK(fs::file_size(dir / "video.mp4") > 1000);
+  CHECK_FALSE(fs::exists(dir / "video.mp4.tmp"));
 }
 
 TEST_CASE("without ffmpeg on PATH the video is skipped with a notice, not an error",

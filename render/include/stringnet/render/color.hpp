@@ -20,7 +20,8 @@ constexpr Rgba rgb(std::uint32_t hex, std::uint8_t alpha = 255) {
 /// The same colour with its alpha multiplied by `factor` in [0, 1].
 constexpr Rgba faded(Rgba c, double factor) {
   const double f = std::clamp(factor, 0.0, 1.0);
-  c.a = static_cast<std::uint8_t>(c.a * f + 0.5);
+  // a·f >= 0, so +0.5 rounds to nearest; std::lround is not constexpr.
+  c.a = static_cast<std::uint8_t>(c.a * f + 0.5);  // NOLINT(bugprone-incorrect-roundings)
   return c;
 }
 

@@ -31,7 +31,7 @@ class Rasterizer {
  public:
   /// Creates the context for width × height frames. Throws std::runtime_error when OSMesa
   /// cannot make a context, std::invalid_argument for a bad size.
-  Rasterizer(int width, int height, RasterizerOptions options = {});
+  Rasterizer(int width, int height, const RasterizerOptions& options = {});
   ~Rasterizer();
   Rasterizer(const Rasterizer&) = delete;
   Rasterizer& operator=(const Rasterizer&) = delete;
