@@ -44,7 +44,7 @@ TEST_CASE("the rasteriser draws discs where the view puts them, top row first",
   CHECK(r.samples() == 4);
   CHECK(r.renderer().find("OpenGL") != std::string::npos);
   DrawList dl;
-  dl.view = View{{0.0, 0.0}, 200.0, 200, 100};  // 1 m per pixel
+  dl.view = View{{0.0, 0.0}, 200.0, 200, 100, {}};  // 1 m per pixel
   Disc d;
   d.center = {-70.0, 30.0};  // pixel (30, 20): upper left
   d.radius = 10.0;
@@ -73,10 +73,10 @@ TEST_CASE("the rasteriser draws discs where the view puts them, top row first",
 }
 
 TEST_CASE("text is rasterised from the font atlas", "[render][raster]") {
-  if (!Rasterizer::available()) return;
+  if (!Rasterizer::available()) STRINGNET_SKIP("built without OSMesa");
   Rasterizer r(160, 40);
   DrawList dl;
-  dl.view = View{{0.0, 0.0}, 160.0, 160, 40};
+  dl.view = View{{0.0, 0.0}, 160.0, 160, 40, {}};
   Text t;
   t.pos = {10.0, 28.0};
   t.text = "S1 herding";
@@ -98,7 +98,7 @@ TEST_CASE("text is rasterised from the font atlas", "[render][raster]") {
 }
 
 TEST_CASE("two renders of the same scene are byte-identical PNGs", "[render][raster]") {
-  if (!Rasterizer::available()) return;
+  if (!Rasterizer::available()) STRINGNET_SKIP("built without OSMesa");
   const scenes::Scene sc = scenes::two_groups();
   Rasterizer a(320, 180);
   Rasterizer b(320, 180);
@@ -121,7 +121,7 @@ TEST_CASE("the frame sink writes numbered frames into the phase folders", "[rend
   CHECK(sink.enabled());
   CHECK(sink.renderer().find("llvmpipe") != std::string::npos);
   Snapshot s = sc.snapshot;
-  s.groups.clear();  // no groups yet: gathering
+  s.groups.clear();  // no StringNet groups (a custom controller): 0-run
   for (int i = 0; i < 3; ++i, s.t += 0.1) sink.add(s);
   s.groups = sc.snapshot.groups;  // herding + seeking: seeking
   for (int i = 0; i < 2; ++i, s.t += 0.1) sink.add(s);
@@ -133,7 +133,7 @@ TEST_CASE("the frame sink writes numbered frames into the phase folders", "[rend
   CHECK(st.frames == 10);
   CHECK(st.width == 320);
   CHECK(st.height == 180);
-  CHECK(st.fps > 0.0);
+  CHECK(st.frames_per_wall_second > 0.0);
   CHECK(sink.finish().frames == 10);  // idempotent
 
   auto count = [&](const char* folder) {
@@ -144,12 +144,13 @@ TEST_CASE("the frame sink writes numbered frames into the phase folders", "[rend
     }
     return n;
   };
-  CHECK(count("1-gathering") == 3);
+  CHECK(count("0-run") == 3);
+  CHECK(count("1-gathering") == 0);
   CHECK(count("2-seeking") == 2);
   CHECK(count("3-enclosing") == 1);
   CHECK(count("4-herding") == 4);
-  CHECK(fs::exists(dir / "frames" / "1-gathering" / "frame_00000.png"));
-  CHECK(fs::exists(dir / "frames" / "1-gathering" / "frame_00002.png"));
+  CHECK(fs::exists(dir / "frames" / "0-run" / "frame_00000.png"));
+  CHECK(fs::exists(dir / "frames" / "0-run" / "frame_00002.png"));
   CHECK(fs::exists(dir / "frames" / "4-herding" / "frame_00003.png"));
   CHECK_FALSE(fs::exists(dir / "frames" / "3-enclosing" / "frame_00042.png"));
   const Image f = read_png(dir / "frames" / "2-seeking" / "frame_00001.png");
@@ -157,7 +158,7 @@ TEST_CASE("the frame sink writes numbered frames into the phase folders", "[rend
   CHECK(f.height == 180);
 }
 
-TEST_CASE("the video is H.264 from the four phase folders in order", "[render][frames]") {
+TEST_CASE("the video is H.264 from the frame folders in order", "[render][frames]") {
   if (!Rasterizer::available()) STRINGNET_SKIP("built without OSMesa");
   if (!ffmpeg_available()) STRINGNET_SKIP("no ffmpeg on PATH");
   const fs::path dir = fresh_dir("video");
@@ -166,7 +167,7 @@ TEST_CASE("the video is H.264 from the four phase folders in order", "[render][f
   Snapshot s = sc.snapshot;
   for (int i = 0; i < 5; ++i, s.t += 0.1) sink.add(s);
   CHECK(sink.finish().frames == 5);
-  const VideoResult v = encode_video(dir, 10.0);
+  const VideoResult v = encode_video(dir, 10.0, 1.0);
   CHECK(v.encoded);
   CHECK(fs::exists(dir / "video.mp4"));
   CHECK(fs::file_size(dir / "video.mp4") > 1000);
@@ -179,7 +180,7 @@ TEST_CASE("without ffmpeg on PATH the video is skipped with a notice, not an err
   const char* old = std::getenv("PATH");
   const std::string saved = old ? old : "";
   setenv("PATH", "/nonexistent", 1);
-  const VideoResult v = encode_video(dir, 10.0);
+  const VideoResult v = encode_video(dir, 10.0, 1.0);
   setenv("PATH", saved.c_str(), 1);
   CHECK_FALSE(v.encoded);
   CHECK(v.message.find("ffmpeg") != std::string::npos);
