@@ -185,6 +185,7 @@ TEST_CASE("DBSCAN with huge and widely spread coordinates", "[controllers][dbsca
   std::mt19937_64 rng(7);
   // Far from the origin: cell indices beyond 32 bits.
   std::vector<ClusterPoint> far;
+  far.reserve(300);
   for (int i = 0; i < 300; ++i)
     far.push_back({{1e13 + 40.0 * uniform01(rng), -3e12 + 40.0 * uniform01(rng)}, {}});
   check_against_brute_force(far, {1.5, 3, 0.0});
@@ -200,6 +201,7 @@ TEST_CASE("DBSCAN with huge and widely spread coordinates", "[controllers][dbsca
   check_against_brute_force(spread, {0.2, 3, 0.0});
   // Sparse points over a wide box (more cells than points).
   std::vector<ClusterPoint> sparse;
+  sparse.reserve(450);
   for (int i = 0; i < 400; ++i)
     sparse.push_back({{1e6 * uniform01(rng), 1e3 * uniform01(rng)}, {}});
   for (int i = 0; i < 50; ++i) sparse.push_back({{5e5 + uniform01(rng), 5e2 + uniform01(rng)}, {}});

@@ -150,6 +150,7 @@ TEST_CASE("gathering bisection returns a lead within 0.5 s of the margin [T21 Al
   for (int trial = 0; trial < 6; ++trial) {
     const int n = trial % 2 == 0 ? 6 : 18;
     std::vector<AgentState> d;
+    d.reserve(static_cast<std::size_t>(n));
     for (int j = 0; j < n; ++j) d.push_back({{uniform(g, -500, 500), uniform(g, -400, 500)}, {}});
     const Vec2 acom{uniform(g, -300, 300), 1050.0};
     const GatheringPlan plan = plan_gathering(d, acom, P, gp);

@@ -45,7 +45,7 @@ RunResult run(Vec2 r, Vec2 v, const std::function<Slot(double)>& slot, const Tra
   bool inside = false;
   const long steps = std::lround(t_end / dt);
   for (long step = 0; step < steps; ++step) {
-    const double t = step * dt;
+    const double t = static_cast<double>(step) * dt;
     const Slot s = slot(t);
     out.final_err = distance(r, s.r);
     if (!tracking_unsaturated(r, v, s, k, cd)) out.left_unsaturated = true;
