@@ -63,6 +63,7 @@ struct World {
 
   std::vector<Vec2> positions(const std::vector<int>& ids) const {
     std::vector<Vec2> p;
+    p.reserve(ids.size());
     for (int i : ids) p.push_back(obs.attackers[static_cast<std::size_t>(i)].r);
     return p;
   }
@@ -86,8 +87,10 @@ std::vector<int> ids(int from, int to) {
 /// n positions on a grid of `spacing` around c (rows of 5).
 std::vector<Vec2> block(Vec2 c, int n, double spacing) {
   std::vector<Vec2> p;
-  for (int i = 0; i < n; ++i)
-    p.push_back(c + Vec2{(i % 5 - 2.0) * spacing, (i / 5 - (n - 1) / 10.0) * spacing});
+  p.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)  // row i / 5 (integer), the rows centred on c
+    p.push_back(
+        c + Vec2{(i % 5 - 2.0) * spacing, (static_cast<double>(i / 5) - (n - 1) / 10.0) * spacing});
   return p;
 }
 

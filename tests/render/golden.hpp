@@ -37,7 +37,7 @@ inline Comparison compare(const Image& golden, const Image& actual) {
       int d = 0;
       for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int(g[k]) - int(a[k])));
       c.max_delta = std::max(c.max_delta, d);
-      std::uint8_t* o = c.diff.row(y) + 3 * x;
+      std::uint8_t* o = c.diff.row(y) + 3 * static_cast<std::ptrdiff_t>(x);
       if (d > kPixelTolerance) {
         ++c.differing;
         o[0] = 255, o[1] = 0, o[2] = 0;

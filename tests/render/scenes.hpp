@@ -106,6 +106,7 @@ inline GroupSnapshot add_group(Snapshot& s, int id, Phase phase, const std::vect
 
 inline std::vector<Vec2> line_slots(Vec2 c, double theta, int n, double spacing) {
   std::vector<Vec2> out;
+  out.reserve(static_cast<std::size_t>(n));
   for (int l = 0; l < n; ++l) out.push_back(c + heading(theta) * ((l - 0.5 * (n - 1)) * spacing));
   return out;
 }

@@ -49,7 +49,7 @@ void write(const fs::path& p, const std::string& text) {
 /// t = 0.5 (so x = 0 at t = 0.25). Defenders: group 0 gathering at t = 0, seeking at 0.5,
 /// enclosing at 1.0; with `groups` false, never in a group (a custom controller's log).
 fs::path make_run(const std::string& name, bool groups = true) {
-  const fs::path dir = fs::path(STRINGNET_BINARY_DIR) / "test-output" / name;
+  fs::path dir = fs::path(STRINGNET_BINARY_DIR) / "test-output" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   write(dir / "scenario.json", kScenario);
@@ -80,7 +80,7 @@ fs::path make_run(const std::string& name, bool groups = true) {
 }
 
 /// Runs `stringnet ARGS...` through the CLI registration and returns (status, stderr text).
-std::pair<int, std::string> run_cli(std::vector<std::string> args) {
+std::pair<int, std::string> run_cli(const std::vector<std::string>& args) {
   CLI::App app{"stringnet"};
   app.require_subcommand(1);
   int status = -1;

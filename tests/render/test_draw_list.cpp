@@ -124,7 +124,7 @@ TEST_CASE("draw list of an open line facing a swarm has the paper's primitives",
         g->color.g == style.trail_attacker.g && g->color.a < 255)
       trail.push_back(g);
   // 10 attackers × 24 samples one second apart (the last sample is the current position).
-  REQUIRE(trail.size() == 10 * 24);
+  REQUIRE(trail.size() == std::size_t{10} * 24);
   for (std::size_t i = 1; i < 24; ++i) CHECK(trail[i]->color.a >= trail[i - 1]->color.a);
   CHECK(trail[0]->color.a < trail[23]->color.a);
   CHECK(trail[23]->b == sc.snapshot.agents[0].r);

@@ -40,7 +40,7 @@ fs::path numbered(const fs::path& dir, int threads, int i) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(STRINGNET_BINARY_DIR) / "test-output" / name;
+  fs::path d = fs::path(STRINGNET_BINARY_DIR) / "test-output" / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -105,6 +105,7 @@ TEST_CASE("write_png replaces a file atomically and cleans up on failure", "[ren
 TEST_CASE("the background writer writes every frame through a bounded queue", "[render][png]") {
   const fs::path dir = fresh_dir("png_writer");
   std::vector<Image> images;
+  images.reserve(12);
   for (int i = 0; i < 12; ++i)
     images.push_back(test_image(40, 30, 3, static_cast<std::uint64_t>(i)));
   for (int threads : {1, 2}) {

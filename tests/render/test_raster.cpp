@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(STRINGNET_BINARY_DIR) / "test-output" / name;
+  fs::path d = fs::path(STRINGNET_BINARY_DIR) / "test-output" / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

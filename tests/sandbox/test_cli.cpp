@@ -42,7 +42,7 @@ nlohmann::json fixture() {
 std::string write_temp(const std::string& name, const nlohmann::json& doc) {
   const fs::path dir = fs::path(STRINGNET_TEST_RUNS) / "cli";
   fs::create_directories(dir);
-  const std::string path = (dir / name).string();
+  std::string path = (dir / name).string();
   std::ofstream(path) << doc.dump(2);
   return path;
 }

@@ -86,7 +86,7 @@ void check_rejected(const json& doc, const std::string& field, const std::string
 std::string write_temp(const std::string& name, const std::string& text) {
   const fs::path dir = fs::path(STRINGNET_BINARY_DIR) / "test-runs" / "scenario_file";
   fs::create_directories(dir);
-  const std::string path = (dir / name).string();
+  std::string path = (dir / name).string();
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
@@ -674,7 +674,7 @@ TEST_CASE("no input crashes the loader: every value replaced by every kind of ba
                                                                         const std::string& at) {
     if (!at.empty()) pointers.push_back(at);
     if (v.is_object())
-      for (const auto& [k, child] : v.items()) walk(child, at + "/" + k);
+      for (const auto& [k, child] : v.items()) walk(child, std::string(at).append("/").append(k));
     if (v.is_array())
       for (std::size_t i = 0; i < v.size(); ++i) walk(v[i], at + "/" + std::to_string(i));
   };
