@@ -6,6 +6,7 @@ function(stringnet_add_example name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${E_LIBS})
   target_compile_definitions(${name} PRIVATE STRINGNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(${name} PRIVATE -UNDEBUG)  # the smoke tests keep their assertions
   stringnet_warnings(${name})
   add_test(NAME example.${name} COMMAND ${name} ${E_ARGS})
   set_tests_properties(example.${name} PROPERTIES LABELS "example;smoke")

@@ -122,7 +122,7 @@ Vec2 finite_time_tracking(Vec2 r, Vec2 v, const Slot& slot, Vec2 u_col, const Tr
   // without a steady error; the slot's own drag C_D‖η‖η goes to the feed-forward instead and the
   // channel keeps C_D(‖v‖v − ‖η‖η). Unsaturated, the closed loop is T21's exactly.
   // The budget stays within u_max by construction (the MATLAB reference let feed-forward + ū1 + ū2
-  // exceed ū_d, matlab-reference.md §9.8).
+  // exceed ū_d, the authors' MATLAB code controlFiniteTimeTrajTracking.m).
   const TrackingBudget b = split_budget(slot, g, drag, u_max);
   return b.ff + channels(-g.k0 * sig(p, g.alpha1()), u_col, -g.k0 * sig(v_err, g.alpha2),
                          drag * (norm(v) * v - norm(slot.v) * slot.v), b);

@@ -1,5 +1,5 @@
 // `stringnet cluster --input POINTS.csv --eps E --min-pts M [--phi P] [--stats]`
-// (SPEC "The command line"): DBSCAN [C20 §IV-A] on a CSV of points.
+// (docs/cli.md): DBSCAN [C20 §IV-A] on a CSV of points.
 //
 // POINTS.csv: a header `x,y` or `x,y,vx,vy`, then one point per line; blank lines are skipped.
 // Prints the CSV `index,label,core` on stdout (label −1 = noise, core 0/1); with --stats,

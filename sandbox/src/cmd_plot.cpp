@@ -1,4 +1,4 @@
-// `stringnet plot RUN_DIR [--out DIR]` (SPEC "The command line"): PNG plots of a finished run
+// `stringnet plot RUN_DIR [--out DIR]` (docs/cli.md): PNG plots of a finished run
 // from its logs, drawn by tools/plot_run.py with matplotlib under Debian's own python3
 // (program.hpp). The plots and their contents: docs/cli.md. Exit status: the script's, 0 done,
 // 1 when python3 or matplotlib is missing, 2 for bad input (a missing or malformed log).
