@@ -5,9 +5,15 @@
 #include <cmath>
 #include <numbers>
 
+#include "stringnet/model/limits.hpp"
 #include "world_impl.hpp"
 
 namespace stringnet::physics {
+
+// The limits table states Box2D's constants (docs/scenario-format.md "Limits"): they must be the
+// engine's.
+static_assert(static_cast<float>(limits::kBox2dLinearSlop) == b2_linearSlop);
+static_assert(static_cast<float>(limits::kBox2dMaxTranslation) == b2_maxTranslation);
 
 namespace detail {
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdio>
 #include <deque>
 #include <exception>
@@ -12,6 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "stringnet/model/limits.hpp"
 #include "stringnet/render/png_writer.hpp"
 #include "stringnet/render/rasterizer.hpp"
 #include "stringnet/render/scene.hpp"
@@ -36,11 +38,14 @@ Phase frame_phase(const Snapshot& snapshot) {
 }
 
 void check_frame_size(int width, int height) {
-  if (width < 2 || height < 2 || width > 8192 || height > 8192 || width % 2 != 0 || height % 2 != 0)
+  const int side = limits::kMaxFrameSide;
+  if (width < 2 || height < 2 || width > side || height > side || width % 2 != 0 ||
+      height % 2 != 0 || std::int64_t{width} * height > limits::kMaxFramePixels)
     throw std::invalid_argument("frame size " + std::to_string(width) + "x" +
-                                std::to_string(height) +
-                                " is invalid: width and height must be even numbers in 2..8192 "
-                                "(H.264 yuv420p video needs even sizes)");
+                                std::to_string(height) + " is invalid: width and height must be " +
+                                "even numbers in 2.." + std::to_string(side) +
+                                " (H.264 yuv420p video needs even sizes), width × height at most " +
+                                std::to_string(limits::kMaxFramePixels) + " pixels");
 }
 
 struct FrameSink::Impl {

@@ -10,8 +10,9 @@
 // that do not sum to the defenders) gives a message naming the file, the field and the problem,
 // and exit status 2. A solver error is exit status 1; every other status (optimal, feasible,
 // time_limit, infeasible) is a completed run, exit status 0.
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <cstdint>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -20,20 +21,52 @@
 #include <nlohmann/json.hpp>
 
 #include "stringnet/controllers/c2gap.hpp"
+#include "stringnet/model/limits.hpp"
 #include "stringnet/sandbox/cli.hpp"
+#include "stringnet/sandbox/cli_inputs.hpp"
 #include "stringnet/sandbox/input_error.hpp"
+#include "stringnet/sandbox/input_file.hpp"
 
 namespace stringnet::cli {
 namespace {
 
 using nlohmann::json;
 
+/// A value for a message: compact, at most 80 characters, invalid UTF-8 replaced.
+std::string shown(const json& v) {
+  return v.dump(-1, ' ', false, json::error_handler_t::replace).substr(0, 80);
+}
+
 Vec2 read_point(const json& v, const std::string& file, const std::string& field) {
   if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-    throw InputError(file, field, "must be [x, y] with two numbers, got " + v.dump());
+    throw InputError(file, field, "must be [x, y] with two numbers, got " + shown(v));
   const Vec2 p{v[0].get<double>(), v[1].get<double>()};
   if (!is_finite(p)) throw InputError(file, field, "is not finite");
+  // The costs ‖r_ac,k − r_dj‖ [C20 eq (2a)] and their sums must be finite.
+  if (std::max(std::abs(p.x), std::abs(p.y)) > limits::kMaxMagnitude)
+    throw InputError(file, field,
+                     "has a coordinate beyond ±1e12 m (the costs ‖r_ac,k − r_dj‖ and their sums "
+                     "would not be finite)");
   return p;
+}
+
+/// Counts and the memory of a solve, before anything is allocated for it.
+void check_assignment_limits(std::int64_t n, std::int64_t k, AssignmentSolverKind solver,
+                             const std::string& file) {
+  using namespace limits;
+  if (n > kMaxAgents)
+    throw InputError(file, "defenders",
+                     "has " + std::to_string(n) + " defenders, more than the limit " +
+                         std::to_string(kMaxAgents));
+  std::int64_t bytes = n * k * kBytesPerCostPair;
+  if (solver == AssignmentSolverKind::milp) bytes += n * k * kBytesPerMilpPair;
+  if (solver == AssignmentSolverKind::exact) bytes += k * k * kBytesPerExactSwarmPair;
+  if (bytes > kMaxMemoryBytes)
+    throw InputError(file, "swarms",
+                     std::to_string(k) + " swarms and " + std::to_string(n) +
+                         " defenders would need about " + std::to_string(bytes >> 20) +
+                         " MiB, more than the limit " + std::to_string(kMaxMemoryBytes >> 20) +
+                         " MiB");
 }
 
 void reject_unknown_keys(const json& obj, std::initializer_list<const char*> known,
@@ -45,14 +78,14 @@ void reject_unknown_keys(const json& obj, std::initializer_list<const char*> kno
   }
 }
 
-/// Reads PROBLEM.json; every problem is an InputError naming the file and the field.
-AssignmentProblem read_problem(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot be read");
+}  // namespace
+
+AssignmentProblem parse_assignment_problem(const std::string& text, const std::string& path,
+                                           AssignmentSolverKind solver) {
   json doc;
   try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
+    doc = json::parse(text);
+  } catch (const json::exception& e) {
     throw InputError(path, "", std::string("is not valid JSON: ") + e.what());
   }
   if (!doc.is_object())
@@ -62,6 +95,8 @@ AssignmentProblem read_problem(const std::string& path) {
     if (!doc.contains(key)) throw InputError(path, key, "is missing");
     if (!doc[key].is_array()) throw InputError(path, key, "must be an array");
   }
+  check_assignment_limits(static_cast<std::int64_t>(doc["defenders"].size()),
+                          static_cast<std::int64_t>(doc["swarms"].size()), solver, path);
   AssignmentProblem p;
   for (std::size_t j = 0; j < doc["defenders"].size(); ++j)
     p.defenders.push_back(
@@ -79,13 +114,15 @@ AssignmentProblem read_problem(const std::string& path) {
     const json& size = s["size"];
     if (!size.is_number_integer() || size.get<long long>() < 1 ||
         size.get<long long>() > 1'000'000'000)
-      throw InputError(path, where + ".size", "must be a positive integer, got " + size.dump());
+      throw InputError(path, where + ".size", "must be a positive integer, got " + shown(size));
     swarm.size = size.get<int>();
     p.swarms.push_back(swarm);
   }
   if (const std::string why = check_problem(p); !why.empty()) throw InputError(path, "swarms", why);
   return p;
 }
+
+namespace {
 
 struct AssignArgs {
   std::string input;
@@ -110,13 +147,17 @@ int do_assign(const AssignArgs& a) {
                        "must be at least 1, got " + std::to_string(a.leaf_swarms));
     if (!(a.budget > 0.0) || !std::isfinite(a.budget))
       throw InputError("command line", "--budget", "must be a positive number of seconds");
-    const AssignmentProblem problem = read_problem(a.input);
+    const AssignmentProblem problem =
+        parse_assignment_problem(read_input_file(a.input), a.input, kind->second);
     auto solver = make_assignment_solver(kind->second, a.leaf_swarms);
     const AssignmentSolver::Outcome out = solver->solve(problem, Budget{a.budget});
     nlohmann::ordered_json result = {{"status", status_name(out.status)},
-                                     {"cost", out.result.cost},
+                                     {"cost", nullptr},
                                      {"swarm_of_defender", out.result.swarm_of_defender},
                                      {"solve_ms", out.result.solve_ms}};
+    // No assignment (time limit before any, infeasible, error): no cost either.
+    if (!out.result.swarm_of_defender.empty() || problem.defenders.empty())
+      result["cost"] = out.result.cost;
     if (!out.message.empty()) result["message"] = out.message;
     std::cout << result.dump() << std::endl;
     if (a.stats) {

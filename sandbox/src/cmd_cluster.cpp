@@ -12,7 +12,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -23,7 +22,9 @@
 
 #include "stringnet/controllers/dbscan.hpp"
 #include "stringnet/sandbox/cli.hpp"
+#include "stringnet/sandbox/cli_inputs.hpp"
 #include "stringnet/sandbox/input_error.hpp"
+#include "stringnet/sandbox/input_file.hpp"
 
 namespace stringnet::cli {
 namespace {
@@ -52,10 +53,10 @@ std::vector<std::string_view> split_fields(std::string_view line) {
   }
 }
 
-/// Reads POINTS.csv; every problem is an InputError naming the file and the line.
-std::vector<ClusterPoint> read_points(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot be read");
+}  // namespace
+
+std::vector<ClusterPoint> parse_points_csv(const std::string& csv, const std::string& path) {
+  std::istringstream in(csv);
   std::string line;
   if (!std::getline(in, line))
     throw InputError(path, "line 1", "is empty (expected the header x,y or x,y,vx,vy)");
@@ -95,9 +96,10 @@ std::vector<ClusterPoint> read_points(const std::string& path) {
     }
     points.push_back({{v[0], v[1]}, {v[2], v[3]}});
   }
-  if (in.bad()) throw InputError(path, "", "read error");
   return points;
 }
+
+namespace {
 
 struct ClusterArgs {
   std::string input;
@@ -118,7 +120,7 @@ int do_cluster(const ClusterArgs& a) {
     if (!(a.phi >= 0.0) || !std::isfinite(a.phi))
       throw InputError("command line", "--phi",
                        "must be a finite number >= 0, got " + number(a.phi));
-    const std::vector<ClusterPoint> points = read_points(a.input);
+    const std::vector<ClusterPoint> points = parse_points_csv(read_input_file(a.input), a.input);
     const auto t0 = std::chrono::steady_clock::now();
     const ClusterResult r = dbscan(points, DbscanParams{a.eps, a.min_pts, a.phi});
     const double ms =

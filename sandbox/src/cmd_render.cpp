@@ -19,6 +19,7 @@
 #include "stringnet/render/frame_sink.hpp"
 #include "stringnet/render/rasterizer.hpp"
 #include "stringnet/sandbox/cli.hpp"
+#include "stringnet/sandbox/cli_parse.hpp"
 #include "stringnet/sandbox/input_error.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 
@@ -50,6 +51,9 @@ std::vector<std::string_view> split(std::string_view line) {
 class CsvReader {
  public:
   CsvReader(const fs::path& path, std::string_view header) : file_(path.string()), in_(path) {
+    std::error_code ec;
+    if (fs::is_directory(path, ec))
+      throw InputError(file_, "", "is a directory, not a log file (is it a recorded run?)");
     if (!in_) throw InputError(file_, "", "cannot be read (is it a recorded run?)");
     std::string line;
     if (!std::getline(in_, line))
@@ -267,6 +271,7 @@ int do_render(const RenderArgs& a) {
     } catch (const std::invalid_argument& e) {
       throw InputError("command line", "--width/--height", e.what());
     }
+    check_frame_limits(width, height, fps, "command line", {"--width", "--height", "--fps"});
     if (a.fixed_view) scenario.render.fixed_view = true;
 
     std::vector<LoggedState> states = read_trajectory(run / "trajectory.csv");
@@ -315,7 +320,7 @@ void register_render(CLI::App& app, int& status) {
   sub->add_option("--out", args->out, "Output folder for frames/ and video.mp4 (default RUN_DIR)");
   sub->add_option("--width", args->width, "Frame width [px] (even)")->check(CLI::PositiveNumber);
   sub->add_option("--height", args->height, "Frame height [px] (even)")->check(CLI::PositiveNumber);
-  sub->add_option("--fps", args->fps, "Frames per simulated second")->check(CLI::PositiveNumber);
+  sub->add_option("--fps", args->fps, "Frames per simulated second")->check(finite_positive());
   sub->add_flag("--fixed-view", args->fixed_view,
                 "Fixed view (scenario render.view_center/view_width)");
   sub->callback([args, &status] { status = do_render(*args); });

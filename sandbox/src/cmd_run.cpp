@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "stringnet/sandbox/cli.hpp"
+#include "stringnet/sandbox/cli_parse.hpp"
 #include "stringnet/sandbox/input_error.hpp"
 #include "stringnet/sandbox/recorder.hpp"
 #include "stringnet/sandbox/run.hpp"
@@ -44,7 +45,7 @@ struct RunArgs {
   bool render = false, no_render = false;
   int width = 0, height = 0;
   double fps = 0;
-  long long seed = -1;
+  std::string seed;  // exact decimal digits (parse_seed)
   double t_max = -1;
   int log_every = -1;
   bool profile = false, quiet = false;
@@ -55,11 +56,11 @@ struct RunArgs {
 int do_run(const RunArgs& a, const std::string& command_line) {
   try {
     auto [scenario, doc] = load_with_document(a.scenario);
-    if (a.seed >= 0) doc["seed"] = a.seed;
+    if (!a.seed.empty()) doc["seed"] = parse_seed(a.seed, "--seed");
     if (a.t_max > 0) doc["time"]["t_max"] = a.t_max;
     if (a.log_every > 0) doc["time"]["log_every"] = a.log_every;
     for (const std::string& kv : a.sets) apply_override(doc, kv, a.scenario);
-    if (a.seed >= 0 || a.t_max > 0 || a.log_every > 0 || !a.sets.empty())
+    if (!a.seed.empty() || a.t_max > 0 || a.log_every > 0 || !a.sets.empty())
       scenario = scenario_from_json(doc, a.scenario);
     RunOptions opt;
     opt.out_dir = a.out.empty() ? "out/" + scenario.name : a.out;
@@ -67,6 +68,8 @@ int do_run(const RunArgs& a, const std::string& command_line) {
     opt.width = a.width > 0 ? a.width : scenario.render.width;
     opt.height = a.height > 0 ? a.height : scenario.render.height;
     opt.fps = a.fps > 0 ? a.fps : scenario.render.fps;
+    check_frame_limits(opt.width, opt.height, opt.fps, "command line",
+                       {"--width", "--height", "--fps"});
     if (opt.width % 2 || opt.height % 2)
       throw InputError("command line", "--width/--height",
                        "must be even (H.264 yuv420p), got " + std::to_string(opt.width) + "x" +
@@ -87,21 +90,16 @@ int do_run(const RunArgs& a, const std::string& command_line) {
   }
 }
 
-/// "A..B" → [A, B].
-std::pair<long long, long long> parse_seed_range(const std::string& text) {
+/// "A..B" → [A, B] (or "A" → [A, A]), seeds as parse_seed.
+std::pair<std::uint64_t, std::uint64_t> parse_seed_range(const std::string& text) {
   const auto dots = text.find("..");
-  try {
-    if (dots == std::string::npos) {
-      const long long s = std::stoll(text);
-      return {s, s};
-    }
-    const long long a = std::stoll(text.substr(0, dots)), b = std::stoll(text.substr(dots + 2));
-    if (a < 0 || b < a) throw std::invalid_argument("order");
-    return {a, b};
-  } catch (const std::exception&) {
+  const std::uint64_t a = parse_seed(text.substr(0, dots), "--seeds");
+  const std::uint64_t b =
+      dots == std::string::npos ? a : parse_seed(text.substr(dots + 2), "--seeds");
+  if (b < a)
     throw InputError("command line", "--seeds",
                      "must be A..B with 0 <= A <= B, got \"" + text + "\"");
-  }
+  return {a, b};
 }
 
 struct SweepArgs {
@@ -114,7 +112,7 @@ struct SweepArgs {
 };
 
 struct SweepRun {
-  long long seed = 0;
+  std::uint64_t seed = 0;
   std::string settings;  // "key=value;key=value"
   nlohmann::json doc;
   Scenario scenario;
@@ -156,7 +154,7 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
         apply_override(doc, s, a.scenario);
         settings += (settings.empty() ? "" : ";") + s;
       }
-      for (long long seed = s0; seed <= s1; ++seed) {
+      for (std::uint64_t seed = s0;; ++seed) {
         SweepRun r;
         r.seed = seed;
         r.settings = settings;
@@ -164,6 +162,7 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
         r.doc["seed"] = seed;
         r.scenario = scenario_from_json(r.doc, a.scenario);  // validate before anything runs
         runs.push_back(std::move(r));
+        if (seed == s1) break;  // s1 may be 2^64−1
       }
     }
     std::filesystem::create_directories(a.out);
@@ -183,8 +182,9 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
           r.error = e.what();
         }
         std::lock_guard<std::mutex> lock(print);
-        std::fprintf(stderr, "[%zu/%zu] seed %lld%s%s: %s (t = %.1f s, %.2f s wall)\n", ++done,
-                     runs.size(), r.seed, r.settings.empty() ? "" : " ", r.settings.c_str(),
+        std::fprintf(stderr, "[%zu/%zu] seed %llu%s%s: %s (t = %.1f s, %.2f s wall)\n", ++done,
+                     runs.size(), static_cast<unsigned long long>(r.seed),
+                     r.settings.empty() ? "" : " ", r.settings.c_str(),
                      r.error.empty() ? outcome_name(r.result.outcome) : "error", r.result.t_end,
                      r.result.wall_s);
       }
@@ -206,9 +206,10 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
       errors += !r.error.empty();
       t_sum += r.result.t_end;
       char line[256];
-      std::snprintf(line, sizeof line, "%lld,%s,%d,%d,%d,%.3f,%.3f", r.seed, oc.c_str(),
-                    r.result.figures.breached, r.result.figures.herded,
-                    r.result.figures.string_crossings, r.result.t_end, r.result.wall_s);
+      std::snprintf(line, sizeof line, "%llu,%s,%d,%d,%d,%.3f,%.3f",
+                    static_cast<unsigned long long>(r.seed), oc.c_str(), r.result.figures.breached,
+                    r.result.figures.herded, r.result.figures.string_crossings, r.result.t_end,
+                    r.result.wall_s);
       csv << line << (keys.empty() ? "" : ",\"" + r.settings + "\"") << "\n";
     }
     write_file_atomic(a.out + "/results.csv", csv.str());
@@ -240,10 +241,9 @@ void register_run(CLI::App& app, int& status) {
   sub->add_flag("--no-render", args->no_render, "Do not render")->excludes(r);
   sub->add_option("--width", args->width, "Frame width [px] (even)")->check(CLI::PositiveNumber);
   sub->add_option("--height", args->height, "Frame height [px] (even)")->check(CLI::PositiveNumber);
-  sub->add_option("--fps", args->fps, "Frames per simulated second")->check(CLI::PositiveNumber);
-  sub->add_option("--seed", args->seed, "Override the scenario seed")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--t-max", args->t_max, "Override time.t_max [s]")->check(CLI::PositiveNumber);
+  sub->add_option("--fps", args->fps, "Frames per simulated second")->check(finite_positive());
+  sub->add_option("--seed", args->seed, "Override the scenario seed (0..2^64-1)");
+  sub->add_option("--t-max", args->t_max, "Override time.t_max [s]")->check(finite_positive());
   sub->add_option("--log-every", args->log_every, "Override time.log_every [steps]")
       ->check(CLI::PositiveNumber);
   sub->add_option("--set", args->sets, "key=value override of a scenario key (repeatable)");

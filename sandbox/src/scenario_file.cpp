@@ -7,7 +7,11 @@
 // with '_' and keys named "comment" or "source" are annotations and are ignored anywhere.
 #include "stringnet/sandbox/scenario_file.hpp"
 
+#include "stringnet/model/limits.hpp"
+#include "stringnet/sandbox/input_file.hpp"
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -27,8 +31,6 @@ namespace {
 using nlohmann::json;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kMaxSteps = 1e9;  // t_max/dt above this is certainly a unit mistake
-constexpr int kMaxSpawnCount = 1000000;
 
 // ------------------------------------------------------------------------------------ messages
 
@@ -169,6 +171,8 @@ double read_number(const Node& n, const Bound& b) {
   if (!n.value.is_number()) n.fail("must be a number, got " + describe(n.value));
   const double v = n.value.get<double>();
   if (!std::isfinite(v)) n.fail("must be finite, got " + format_number(v));
+  if (std::abs(v) > limits::kMaxMagnitude)  // docs/scenario-format.md "Limits"
+    n.fail("must be within ±1e12, got " + format_number(v));
   check_bound(n, v, b);
   return v;
 }
@@ -181,12 +185,20 @@ int read_int(const Node& n, const Bound& b) {
   return static_cast<int>(v);
 }
 
+/// A seed: an integer in 0..2^64−1, exact (JSON integers are read as 64-bit integers, never
+/// through a double); a number written with a fraction or an exponent only up to 2^53.
 std::uint64_t read_seed(const Node& n) {
+  const std::string range = "must be an integer in 0..18446744073709551615";
   if (n.value.is_number_unsigned()) return n.value.get<std::uint64_t>();
-  const double v = read_number(n, non_negative());
-  if (v != std::floor(v) || v > 9007199254740992.0)  // 2^53: above it a double is not exact
-    n.fail("must be an integer in 0..18446744073709551615 written without exponent, got " +
-           format_number(v));
+  if (n.value.is_number_integer()) {
+    const std::int64_t v = n.value.get<std::int64_t>();
+    if (v < 0) n.fail(range + ", got " + std::to_string(v));
+    return static_cast<std::uint64_t>(v);
+  }
+  if (!n.value.is_number_float()) n.fail(range + ", got " + describe(n.value));
+  const double v = n.value.get<double>();
+  if (!(v >= 0.0) || v != std::floor(v) || v > 9007199254740992.0)  // 2^53: exact in a double
+    n.fail(range + " written without exponent, got " + format_number(v));
   return static_cast<std::uint64_t>(v);
 }
 
@@ -295,9 +307,9 @@ std::vector<Vec2> read_spawn(const Node& n) {
   const Vec2 center = read_point(n.required("center"));
   const Node count_node = n.required("count");
   const int count = read_int(count_node, positive());
-  if (count > kMaxSpawnCount)
-    count_node.fail("must be <= " + std::to_string(kMaxSpawnCount) + ", got " +
-                    std::to_string(count));
+  if (count > limits::kMaxAgents)  // before any site is made (docs/scenario-format.md "Limits")
+    count_node.fail("must be <= " + std::to_string(limits::kMaxAgents) +
+                    " (agents per team), got " + std::to_string(count));
   const double spacing = read_number(n.required("spacing"), positive());
   return hexagonal_spawn(center, count, spacing);
 }
@@ -628,12 +640,168 @@ void check_agents(const Scenario& s, const json& doc, const std::string& file) {
   }
 }
 
-void check_time(const Scenario& s, const std::string& file) {
+// ------------------------------------------------------------------------------ the limits
+
+/// v in [lo, hi], else "must be in [lo, hi] (why), got v" (docs/scenario-format.md "Limits").
+void check_range(const std::string& file, const std::string& field, double v, double lo, double hi,
+                 const std::string& why) {
+  if (v >= lo && v <= hi) return;
+  throw InputError(file, field,
+                   "must be in [" + format_number(lo) + ", " + format_number(hi) + "] (" + why +
+                       "), got " + format_number(v));
+}
+
+/// Every position of a team at t = 0 (with its jitter) inside the world bound.
+void check_team_in_world(const std::vector<Vec2>& positions, double jitter, const json& doc,
+                         const std::string& team, const std::string& file) {
+  const bool spawned = doc.at(team).contains("spawn");
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    const Vec2 r = positions[i];
+    const double reach = std::max(std::abs(r.x), std::abs(r.y)) + jitter;
+    if (reach <= limits::kWorldBound) continue;
+    throw InputError(file, spawned ? team + ".spawn" : indexed(team + ".positions", i),
+                     (spawned ? "site " + std::to_string(i) + " " : std::string()) + "at (" +
+                         format_number(r.x) + ", " + format_number(r.y) + ")" +
+                         (jitter > 0 ? " with position_jitter " + format_number(jitter) : "") +
+                         " reaches beyond the world bound |x|, |y| <= " +
+                         format_number(limits::kWorldBound) + " m (Box2D float precision)");
+  }
+}
+
+/// The fastest an agent moves: max over both teams of v̄ = √(ū/C_D) [T21 eq (3)] and of the
+/// initial speeds; `what` says which it is, for messages.
+double fastest_speed(const Scenario& s, std::string& what) {
+  double v_max = 0.0;
+  const auto consider = [&](double v, const std::string& name) {
+    if (v > v_max) v_max = v, what = name;
+  };
+  consider(std::sqrt(s.attackers.u_max / s.drag), "the attackers' v̄ = √(ū_a/C_D)");
+  consider(std::sqrt(s.defenders.u_max / s.drag), "the defenders' v̄ = √(ū_d/C_D)");
+  for (const Vec2 v : s.attackers.velocities) consider(norm(v), "an attacker's initial speed");
+  for (const Vec2 v : s.defenders.velocities) consider(norm(v), "a defender's initial speed");
+  return v_max;
+}
+
+/// Step length against the speeds, radii and drag (docs/scenario-format.md "Limits").
+void check_stability(const Scenario& s, const std::string& file) {
+  std::string what;
+  const double v_max = fastest_speed(s, what);
+  const double h = s.dt / s.substeps;
+  const double rho_min = std::min(s.attackers.radius, s.defenders.radius);
+  const std::string step = "a (sub)step h = time.dt/world.substeps = " + format_number(h) + " s";
+  const std::string speed = " (v_max = " + format_number(v_max) + " m/s, " + what + ")";
+  const std::string fix = ": lower time.dt, raise world.substeps or lower the speeds";
+  if (v_max * h > limits::kBox2dMaxTranslation)
+    throw InputError(file, "time.dt",
+                     step + " moves the fastest agent" + speed + " " + format_number(v_max * h) +
+                         " m, more than Box2D's b2_maxTranslation = 2 m per step" + fix);
+  if (2.0 * v_max * h > rho_min)
+    throw InputError(
+        file, "time.dt",
+        step + " lets two discs close by 2 v_max h = " + format_number(2.0 * v_max * h) + " m" +
+            speed + ", more than the smaller radius " + format_number(rho_min) + " m" + fix);
+  if (2.0 * s.drag * v_max * h > limits::kMaxDragRateStep)
+    throw InputError(file, "time.dt",
+                     step + " integrates the drag with 2 C_D v_max h = " +
+                         format_number(2.0 * s.drag * v_max * h) + speed +
+                         ", more than 1 (the speed would overshoot)" + fix);
+}
+
+/// Agent counts and the memory a run needs, estimated before anything is built.
+void check_counts(const Scenario& s, const json& doc, const std::string& file) {
+  for (const std::string team : {"attackers", "defenders"}) {
+    const std::size_t count =
+        team == "attackers" ? s.attackers.positions.size() : s.defenders.positions.size();
+    if (count > static_cast<std::size_t>(limits::kMaxAgents))
+      throw InputError(file, positions_key(doc, team),
+                       "has " + std::to_string(count) + " agents, more than the limit " +
+                           std::to_string(limits::kMaxAgents) + " per team");
+  }
+  const std::int64_t agents = s.num_attackers() + s.num_defenders();
+  const std::int64_t links = s.strings.model == BarrierModel::rope
+                                 ? std::int64_t{s.num_defenders()} * s.strings.rope_links
+                                 : 0;  // at most one string per defender
+  const std::int64_t bytes = agents * limits::kBytesPerAgent + links * limits::kBytesPerRopeLink;
+  if (bytes > limits::kMaxMemoryBytes)
+    throw InputError(file, s.strings.model == BarrierModel::rope ? "strings.rope_links" : "",
+                     "the run would need about " + std::to_string(bytes >> 20) + " MiB (" +
+                         std::to_string(agents) + " agents, " + std::to_string(links) +
+                         " rope links), more than the limit " +
+                         std::to_string(limits::kMaxMemoryBytes >> 20) + " MiB");
+}
+
+}  // namespace
+
+void check_frame_limits(int width, int height, double fps, const std::string& file,
+                        const std::array<std::string, 3>& fields) {
+  const std::string side =
+      "a frame side is at most " + std::to_string(limits::kMaxFrameSide) + " px";
+  check_range(file, fields[0], width, 2, limits::kMaxFrameSide, side);
+  check_range(file, fields[1], height, 2, limits::kMaxFrameSide, side);
+  const std::int64_t pixels = std::int64_t{width} * height;
+  if (pixels > limits::kMaxFramePixels)
+    throw InputError(file, fields[0] + "/" + fields[1],
+                     "a frame of " + std::to_string(width) + "x" + std::to_string(height) +
+                         " has " + std::to_string(pixels) + " pixels, more than the limit " +
+                         std::to_string(limits::kMaxFramePixels) + " (8K UHD)");
+  if (!(fps > 0.0)) throw InputError(file, fields[2], "must be > 0, got " + format_number(fps));
+  check_range(file, fields[2], fps, 0.0, limits::kMaxFps, "frames per simulated second");
+}
+
+namespace {
+
+/// Whatever passes here a run can represent (docs/scenario-format.md "Limits", the table in
+/// model/limits.hpp): ranges of the physical parameters, positions inside the world bound,
+/// consistency of the time fields, the step against speeds and radii, counts and memory,
+/// frames.
+void check_limits(const Scenario& s, const json& doc, const std::string& file) {
+  using namespace limits;
+  if (s.dt > s.t_max)
+    throw InputError(
+        file, "time.dt",
+        "must be <= time.t_max (" + format_number(s.t_max) + "), got " + format_number(s.dt));
   const double steps = s.t_max / s.dt;
   if (steps > kMaxSteps)
     throw InputError(file, "time.t_max",
                      "t_max/dt = " + format_number(steps) +
                          " steps, more than 1e9 (time.dt = " + format_number(s.dt) + ")");
+
+  check_range(file, "world.drag", s.drag, kMinDrag, kMaxDrag, "C_D, float range");
+  check_range(file, "world.velocity_iterations", s.velocity_iterations, 1, kMaxSolverIterations,
+              "Box2D solver work per step");
+  check_range(file, "world.position_iterations", s.position_iterations, 1, kMaxSolverIterations,
+              "Box2D solver work per step");
+  check_range(file, "world.substeps", s.substeps, 1, kMaxSubsteps, "Box2D steps per tick");
+  const std::string body = "Box2D bodies of 10 b2_linearSlop to 50 m";
+  check_range(file, "attackers.radius", s.attackers.radius, kMinRadius, kMaxRadius, body);
+  check_range(file, "defenders.radius", s.defenders.radius, kMinRadius, kMaxRadius, body);
+  const std::string mass = "float masses";
+  check_range(file, "attackers.mass", s.attackers.mass, kMinMass, kMaxMass, mass);
+  check_range(file, "defenders.mass", s.defenders.mass, kMinMass, kMaxMass, mass);
+  check_range(file, "strings.rope_link_mass", s.strings.rope_link_mass, kMinMass, kMaxMass, mass);
+  check_range(file, "attackers.u_max", s.attackers.u_max, 0.0, kMaxControl, "float forces");
+  check_range(file, "defenders.u_max", s.defenders.u_max, 0.0, kMaxControl, "float forces");
+  check_range(file, "strings.thickness", s.strings.thickness, kMinThickness, kMaxThickness,
+              "Box2D's polygon skin 2 b2_linearSlop at least");
+  check_range(file, "strings.rope_links", s.strings.rope_links, 1, kMaxRopeLinks, "links per rope");
+  check_range(file, "strings.max_length", s.strings.max_length, 0.0, 2.0 * kWorldBound,
+              "the world's width");
+
+  const std::string world = "the world bound |x|, |y| <= " + format_number(kWorldBound) + " m";
+  const auto check_area = [&](const DiscArea& a, const std::string& path) {
+    check_range(file, path + ".center[0]", a.center.x, -kWorldBound, kWorldBound, world);
+    check_range(file, path + ".center[1]", a.center.y, -kWorldBound, kWorldBound, world);
+    check_range(file, path + ".radius", a.radius, 0.0, 2.0 * kWorldBound, "the world's width");
+  };
+  check_area(s.protected_area, "protected_area");
+  for (std::size_t m = 0; m < s.safe_areas.size(); ++m)
+    check_area(s.safe_areas[m], indexed("safe_areas", m));
+  check_counts(s, doc, file);
+  check_team_in_world(s.attackers.positions, s.attackers.position_jitter, doc, "attackers", file);
+  check_team_in_world(s.defenders.positions, s.defenders.position_jitter, doc, "defenders", file);
+  check_stability(s, file);
+  check_frame_limits(s.render.width, s.render.height, s.render.fps, file,
+                     {"render.width", "render.height", "render.fps"});
 }
 
 void check_strings(const Scenario& s, const std::string& file) {
@@ -924,23 +1092,19 @@ Scenario scenario_from_json(const nlohmann::json& doc, const std::string& file) 
     if (present) f.read(s, {*value, f.path, file});
   }
 
-  check_time(s, file);
   check_agents(s, doc, file);
+  check_limits(s, doc, file);
   check_strings(s, file);
   check_split_plan(s, file);
   return s;
 }
 
 Scenario load_scenario_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path, "", "cannot open file (it is a directory)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "cannot read file");
-  return scenario_from_json(parse_document(text.str(), path), path);
+  return scenario_from_text(read_input_file(path), path);
+}
+
+Scenario scenario_from_text(const std::string& text, const std::string& file) {
+  return scenario_from_json(parse_document(text, file), file);
 }
 
 void apply_override(nlohmann::json& doc, const std::string& assignment, const std::string& file) {
@@ -974,11 +1138,21 @@ void apply_override(nlohmann::json& doc, const std::string& assignment, const st
         (schema_path.starts_with("attackers.spawn.") ||
          schema_path.starts_with("defenders.spawn.")) &&
         std::find(kSpawnKeys.begin(), kSpawnKeys.end(), name) != kSpawnKeys.end();
+    // Annotations may be set anywhere, as in a file.
     const bool known =
-        !indexed_path && (is_field(schema_path) || is_section(schema_path) || spawn_key);
-    if (!known || !(at->is_object() || at->is_null()))
-      throw InputError(file, key,
-                       "unknown key (not in the scenario and not a field of the scenario format)");
+        is_annotation(name) ||
+        (!indexed_path && (is_field(schema_path) || is_section(schema_path) || spawn_key));
+    if (!known || !(at->is_object() || at->is_null())) {
+      const std::string section =
+          schema_path.substr(0, schema_path.size() - name.size() - (schema_path == name ? 0 : 1));
+      const std::vector<std::string> keys =
+          schema_path.ends_with("spawn." + name) ? kSpawnKeys : section_keys(section);
+      throw InputError(
+          file, key,
+          indexed_path || keys.empty()
+              ? "unknown key (not in the scenario and not a field of the scenario format)"
+              : unknown_key_problem(name, keys));
+    }
     at = &(*at)[name];  // creates the object or the key
   }
 

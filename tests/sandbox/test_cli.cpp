@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -193,4 +194,128 @@ TEST_CASE("run --set overrides a scenario key; an unknown key is bad input", "[c
   CHECK(bad.status == 2);
   CHECK(bad.output.find("time.t_maxx") != std::string::npos);
   CHECK_FALSE(fs::exists(out.string() + "_bad"));
+}
+
+TEST_CASE("run --set suggests the nearest key and allows annotations, as files do", "[cli]") {
+  const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "set_suggest";
+  fs::remove_all(out);
+  const Result typo =
+      run_cli("run " + kFixture + " --set herding.asignment=milp --out " + out.string());
+  CHECK(typo.status == 2);
+  CHECK(typo.output.find("herding.asignment: unknown key (did you mean \"assignment\"?)") !=
+        std::string::npos);
+  const Result note =
+      run_cli("run " + kFixture +
+              " --controllers plain --quiet --t-max 1 --set _note=sweep --out " + out.string());
+  INFO(note.output);
+  CHECK(note.status == 0);
+}
+
+TEST_CASE("seeds are 64-bit integers on the command line", "[cli]") {
+  const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "seed64";
+  const auto run_seed = [&](const std::string& seed) {
+    fs::remove_all(out);
+    return run_cli("run " + kFixture + " --controllers plain --quiet --t-max 1 --seed " + seed +
+                   " --out " + out.string());
+  };
+  // 2^53 + 1 (a double would make it 2^53), 2^63 − 1 and 2^64 − 1 run with that exact seed.
+  for (const std::string seed :
+       {"9007199254740993", "9223372036854775807", "18446744073709551615"}) {
+    const Result r = run_seed(seed);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    std::ifstream in(out / "summary.json");
+    CHECK(nlohmann::json::parse(in)["seed"].get<std::uint64_t>() == std::stoull(seed));
+  }
+  for (const std::string seed : {"18446744073709551616", "-1", "1e3", "7.5", "0x10", "seven"}) {
+    const Result r = run_seed(seed);
+    INFO(seed << ": " << r.output);
+    CHECK(r.status == 2);
+    CHECK(r.output.find("--seed") != std::string::npos);
+  }
+  const Result sweep = run_cli("sweep " + kFixture + " --seeds 1..18446744073709551616 --out " +
+                               (out.string() + "_sweep"));
+  CHECK(sweep.status == 2);
+  CHECK(sweep.output.find("--seeds: must be an integer in 0..18446744073709551615") !=
+        std::string::npos);
+}
+
+TEST_CASE("non-finite and out-of-limit command-line numbers are bad input", "[cli]") {
+  const std::string out = std::string(STRINGNET_TEST_RUNS) + "/cli/nan_options";
+  for (const std::string option :
+       {"--t-max nan", "--t-max inf", "--fps nan", "--fps -inf", "--fps 1e9", "--width 100000"}) {
+    const Result r = run_cli("run " + kFixture + " " + option + " --out " + out);
+    INFO(option << ": " << r.output);
+    CHECK(r.status == 2);
+    CHECK(r.output.find(option.substr(0, option.find(' '))) != std::string::npos);
+  }
+  CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("cluster, assign and render given a directory say so", "[cli]") {
+  const std::string dir = std::string(STRINGNET_SOURCE_DIR) + "/tests";
+  const Result c = run_cli("cluster --input " + dir + " --eps 1 --min-pts 2");
+  CHECK(c.status == 2);
+  CHECK(c.output.find(dir + ": cannot open file (it is a directory)") != std::string::npos);
+  const Result a = run_cli("assign --input " + dir + " --solver exact");
+  CHECK(a.status == 2);
+  CHECK(a.output.find(dir + ": cannot open file (it is a directory)") != std::string::npos);
+  // A run folder whose trajectory.csv is a directory.
+  const fs::path run = fs::path(STRINGNET_TEST_RUNS) / "cli" / "render_dir";
+  fs::remove_all(run);
+  fs::create_directories(run / "trajectory.csv");
+  fs::copy_file(kFixture, run / "scenario.json");
+  const Result r = run_cli("render " + run.string());
+  CHECK(r.status == 2);
+  CHECK(r.output.find("trajectory.csv: is a directory") != std::string::npos);
+}
+
+TEST_CASE("assign rejects non-finite costs and checks its limits up front", "[cli]") {
+  // Coordinates near 1e200: ‖r_ac,k − r_dj‖ overflows.
+  const nlohmann::json far = {{"defenders", {{1e200, 0.0}, {0.0, 1.0}, {2.0, 2.0}}},
+                              {"swarms", {{{"center", {0.0, 0.0}}, {"size", 3}}}}};
+  const Result f = run_cli("assign --input " + write_temp("far.json", far) + " --solver exact");
+  CHECK(f.status == 2);
+  CHECK(f.output.find("defenders[0]: has a coordinate beyond ±1e12 m") != std::string::npos);
+  // K = 100000 swarms of one defender each: refused before anything is allocated.
+  nlohmann::json big = {{"defenders", nlohmann::json::array()},
+                        {"swarms", nlohmann::json::array()}};
+  for (int j = 0; j < 100000; ++j) {
+    big["defenders"].push_back({j * 1.0, 0.0});
+    big["swarms"].push_back({{"center", {j * 1.0, 10.0}}, {"size", 1}});
+  }
+  const Result b = run_cli("assign --input " + write_temp("big.json", big) + " --solver exact");
+  CHECK(b.status == 2);
+  CHECK(b.output.find("defenders: has 100000 defenders, more than the limit 10000") !=
+        std::string::npos);
+  // 5000 defenders in 5000 swarms: within the count, beyond the memory of a milp solve.
+  big["defenders"].erase(big["defenders"].begin() + 5000, big["defenders"].end());
+  big["swarms"].erase(big["swarms"].begin() + 5000, big["swarms"].end());
+  const Result m = run_cli("assign --input " + write_temp("big.json", big) + " --solver milp");
+  CHECK(m.status == 2);
+  CHECK(m.output.find("swarms: 5000 swarms and 5000 defenders would need about 12588 MiB") !=
+        std::string::npos);
+}
+
+TEST_CASE("milp out of budget says so: time_limit, no cost, no assignment", "[cli]") {
+  // 300 defenders in 60 swarms: GLPK finds no integer solution within 10 ms.
+  nlohmann::json p = {{"defenders", nlohmann::json::array()}, {"swarms", nlohmann::json::array()}};
+  for (int j = 0; j < 300; ++j) p["defenders"].push_back({(j * 37 % 200) - 100.0, j * 0.5});
+  for (int k = 0; k < 60; ++k)
+    p["swarms"].push_back(
+        {{"center", {(k * 71 % 1000) - 500.0, (k * 53 % 1000) - 500.0}}, {"size", 5}});
+  const Result r = run_cli("assign --input " + write_temp("milp_budget.json", p) +
+                           " --solver milp --budget 0.01");
+  INFO(r.output);
+  CHECK(r.status == 0);
+  const nlohmann::json out = nlohmann::json::parse(r.output);
+  CHECK(out["status"] != "optimal");
+  if (out["status"] == "time_limit") {
+    CHECK(out["cost"].is_null());
+    CHECK(out["swarm_of_defender"].empty());
+    CHECK(out["message"] == "GLPK time limit before any integer solution");
+  } else {
+    CHECK(out["status"] == "feasible");  // a solution found in time, not proven optimal
+    CHECK(out["swarm_of_defender"].size() == 300);
+  }
 }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -81,6 +82,20 @@ void check_rejected(const json& doc, const std::string& field, const std::string
   CHECK(e.field() == field);
   CHECK_THAT(e.problem(), Catch::Contains(problem));
   CHECK_THAT(std::string(e.what()), Catch::StartsWith("case.json: " + field + ": "));
+}
+
+/// `value` at `pointer` in the document is rejected with `field` and `problem`.
+struct Case {
+  std::string pointer;
+  json value;
+  std::string field, problem;
+};
+
+void check_cases(const json& doc, const std::vector<Case>& cases) {
+  for (const Case& c : cases) {
+    INFO(c.pointer << " = " << c.value.dump());
+    check_rejected(with(doc, c.pointer, c.value), c.field, c.problem);
+  }
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {
@@ -238,18 +253,13 @@ TEST_CASE("every required key, removed, is an error naming it", "[sandbox]") {
 
 TEST_CASE("wrong JSON types name the field and what was found", "[sandbox]") {
   const json doc = fixture();
-  struct Case {
-    std::string pointer;
-    json value;
-    std::string field, problem;
-  };
   const std::vector<Case> cases = {
       {"/time/dt", "0.01", "time.dt", "must be a number, got string \"0.01\""},
       {"/attackers/u_max", nullptr, "attackers.u_max", "must be a number, got null"},
       {"/world/drag", true, "world.drag", "must be a number, got boolean"},
       {"/name", 3, "name", "must be a string, got number 3"},
       {"/name", "", "name", "must not be empty"},
-      {"/seed", -1, "seed", "must be >= 0, got -1"},
+      {"/seed", -1, "seed", "must be an integer in 0..18446744073709551615, got -1"},
       {"/seed", 2.5, "seed", "must be an integer"},
       {"/time/log_every", 2.5, "time.log_every", "must be an integer, got 2.5"},
       {"/time", json::array(), "time", "must be an object, got array of 0"},
@@ -287,10 +297,7 @@ TEST_CASE("wrong JSON types name the field and what was found", "[sandbox]") {
       {"/render/enabled", 1, "render.enabled", "must be true or false, got number 1"},
       {"/strings/rope_links", 1e10, "strings.rope_links", "must be in [-2147483648, 2147483647]"},
   };
-  for (const Case& c : cases) {
-    INFO(c.pointer << " = " << c.value.dump());
-    check_rejected(with(doc, c.pointer, c.value), c.field, c.problem);
-  }
+  check_cases(doc, cases);
 }
 
 TEST_CASE("numbers must be finite: NaN, Inf and 1e999 are rejected with the field", "[sandbox]") {
@@ -398,11 +405,6 @@ TEST_CASE("the split plan: ids in range, into a partition of swarm, swarm a know
           "[sandbox]") {
   const json doc = fixture();
   const std::string plan = "/attackers/split_plan";
-  struct Case {
-    std::string pointer;
-    json value;
-    std::string field, problem;
-  };
   const std::vector<Case> cases = {
       {plan + "/1/into/0/0", 25, "attackers.split_plan[1].into[0][0]",
        "attacker id 25 out of range 0..2"},
@@ -446,10 +448,7 @@ TEST_CASE("the split plan: ids in range, into a partition of swarm, swarm a know
       {plan + "/0/trigger/nearest_defender_within", -5,
        "attackers.split_plan[0].trigger.nearest_defender_within", "must be >= 0, got -5"},
   };
-  for (const Case& c : cases) {
-    INFO(c.pointer << " = " << c.value.dump());
-    check_rejected(with(doc, c.pointer, c.value), c.field, c.problem);
-  }
+  check_cases(doc, cases);
   // A swarm splits once.
   json twice = doc;
   twice["attackers"]["split_plan"].push_back(doc["attackers"]["split_plan"][0]);
@@ -557,8 +556,9 @@ TEST_CASE("a bad spawn names the field", "[sandbox]") {
                  "must give at least 3 defenders, got 2");
   check_rejected(with(doc, "/defenders/spawn/count", 2.5), "defenders.spawn.count",
                  "must be an integer");
-  check_rejected(with(doc, "/defenders/spawn/count", 5000000), "defenders.spawn.count",
-                 "must be <= 1000000");
+  // A million spawned agents would eat the memory: the count is checked before any site is made.
+  check_rejected(with(doc, "/defenders/spawn/count", 1000000), "defenders.spawn.count",
+                 "must be <= 10000 (agents per team), got 1000000");
   check_rejected(with(doc, "/defenders/spawn/spacing", -1), "defenders.spawn.spacing",
                  "must be > 0, got -1");
   check_rejected(with(doc, "/defenders/spawn/spacing", 0), "defenders.spawn.spacing",
@@ -604,10 +604,10 @@ TEST_CASE("JSON syntax errors give line and column; unreadable files say so", "[
 
   e = file_rejection("/no/such/dir/scenario.json");
   CHECK(e.file() == "/no/such/dir/scenario.json");
-  CHECK(e.problem() == "cannot open file");
-  CHECK(std::string(e.what()) == "/no/such/dir/scenario.json: cannot open file");
+  CHECK(e.problem() == "cannot open file (no such file)");
+  CHECK(std::string(e.what()) == "/no/such/dir/scenario.json: cannot open file (no such file)");
   e = file_rejection(kSource + "/tests/sandbox/fixtures");
-  CHECK_THAT(e.problem(), Catch::StartsWith("cannot open file"));
+  CHECK(e.problem() == "cannot open file (it is a directory)");
 }
 
 TEST_CASE("apply_override sets values by key path and rejects unknown keys", "[sandbox]") {
@@ -656,6 +656,130 @@ TEST_CASE("apply_override sets values by key path and rejects unknown keys", "[s
   rejected("safe_areas[x].radius=1", "safe_areas[x].radius");
   rejected("=1", "");
   rejected("herding.assignment", "herding.assignment");
+
+  // As in a file: the nearest key is suggested, annotations are allowed anywhere.
+  const auto problem = [&](const std::string& assignment) {
+    json d = fixture();
+    try {
+      apply_override(d, assignment, "case.json");
+    } catch (const InputError& e) {
+      return e.problem();
+    }
+    return std::string("accepted");
+  };
+  CHECK(problem("herding.gather_marginn=1") == "unknown key (did you mean \"gather_margin\"?)");
+  CHECK(problem("hearding.assignment=milp") == "unknown key (did you mean \"herding\"?)");
+  CHECK(problem("attackers.spawn.cnt=3") == "unknown key (did you mean \"count\"?)");
+  json annotated = fixture();
+  apply_override(annotated, "_note=a sweep of the drag", "case.json");
+  apply_override(annotated, "attackers._source=ours", "case.json");
+  CHECK(annotated["_note"] == "a sweep of the drag");
+  CHECK(annotated["attackers"]["_source"] == "ours");
+  CHECK_NOTHROW(scenario_from_json(annotated, "case.json"));
+}
+
+TEST_CASE("seeds are exact 64-bit integers", "[sandbox]") {
+  const json doc = fixture();
+  // 2^53 + 1 is not a double: it must not pass through one.
+  CHECK(scenario_from_json(with(doc, "/seed", 9007199254740993ULL), "case.json").seed ==
+        9007199254740993ULL);
+  CHECK(
+      scenario_from_json(with(doc, "/seed", std::int64_t{9223372036854775807}), "case.json").seed ==
+      9223372036854775807ULL);
+  CHECK(scenario_from_json(with(doc, "/seed", 18446744073709551615ULL), "case.json").seed ==
+        18446744073709551615ULL);
+  check_rejected(with(doc, "/seed", -1), "seed", "must be an integer in 0..18446744073709551615");
+  check_rejected(with(doc, "/seed", 1e19), "seed", "written without exponent");
+  check_rejected(with(doc, "/seed", 2.5), "seed", "must be an integer");
+  check_rejected(with(doc, "/seed", "7"), "seed", "got string");
+  json text = json::parse(R"({"seed": 18446744073709551616})");  // beyond: a float in JSON
+  check_rejected(with(doc, "/seed", text["seed"]), "seed", "written without exponent");
+}
+
+TEST_CASE("limits: what validation accepts, the physics can represent", "[sandbox]") {
+  const json doc = fixture();
+  const std::vector<Case> cases = {
+      // Every number within ±1e12.
+      {"/herding/k0", 1e200, "herding.k0", "must be within ±1e12, got 1e+200"},
+      // Ranges of the physical parameters (float, Box2D tuning).
+      {"/world/drag", 1e300, "world.drag", "must be within ±1e12"},
+      {"/world/drag", 1e4, "world.drag", "must be in [1e-06, 1000] (C_D, float range), got 10000"},
+      {"/attackers/mass", 1e9, "attackers.mass", "must be in [1e-06, 1000000]"},
+      {"/defenders/radius", 1000, "defenders.radius", "must be in [0.05, 50]"},
+      {"/attackers/radius", 0.001, "attackers.radius", "must be in [0.05, 50]"},
+      {"/strings/thickness", 1e-4, "strings.thickness", "must be in [0.01, 50]"},
+      {"/strings/rope_links", 100000, "strings.rope_links", "must be in [1, 1000]"},
+      {"/world/velocity_iterations", 1000000, "world.velocity_iterations", "must be in [1, 1000]"},
+      {"/world/substeps", 10000, "world.substeps", "must be in [1, 100]"},
+      {"/defenders/u_max", 1e7, "defenders.u_max", "must be in [0, 1000000]"},
+      // Positions inside the world bound |x|, |y| <= 32768 m.
+      {"/attackers/positions/1/0", 40000.0, "attackers.positions[1]",
+       "reaches beyond the world bound |x|, |y| <= 32768 m"},
+      {"/defenders/positions/0/1", -1e6, "defenders.positions[0]",
+       "reaches beyond the world bound"},
+      {"/protected_area/center/0", 1e5, "protected_area.center[0]",
+       "must be in [-32768, 32768] (the world bound"},
+      {"/safe_areas/0/center/1", -5e4, "safe_areas[0].center[1]", "the world bound"},
+      {"/safe_areas/0/radius", 1e5, "safe_areas[0].radius", "must be in [0, 65536]"},
+      // A step longer than the run.
+      {"/time/dt", 100.0, "time.dt", "must be <= time.t_max (60), got 100"},
+      // Frames.
+      {"/render/width", 10000, "render.width", "must be in [2, 8192]"},
+      {"/render/fps", 1e5, "render.fps", "must be in [0, 1000]"},
+  };
+  check_cases(doc, cases);
+  check_rejected(with(with(doc, "/render/width", 8192), "/render/height", 8192),
+                 "render.width/render.height", "more than the limit 33177600 (8K UHD)");
+  // Jitter counts: a position inside the bound whose jitter reaches out.
+  check_rejected(
+      with(with(doc, "/attackers/positions/0", {32760.0, 0.0}), "/attackers/position_jitter", 10.0),
+      "attackers.positions[0]", "with position_jitter 10 reaches beyond the world bound");
+  CHECK_NOTHROW(scenario_from_json(with(doc, "/attackers/positions/0", {32760.0, 400.0}), "c"));
+}
+
+TEST_CASE("limits: the step against speeds, radii and drag", "[sandbox]") {
+  const json doc = fixture();  // dt 0.02 s, C_D 0.2, ū_d 22.14: v̄_d = 10.52 m/s, ρ 0.5 m
+  // v_max h <= b2_maxTranslation (2 m): an initial speed of 150 m/s moves 3 m per 0.02 s step.
+  check_rejected(with(doc, "/attackers/velocities/0", {150.0, 0.0}), "time.dt",
+                 "moves the fastest agent (v_max = 150 m/s, an attacker's initial speed) 3 m, "
+                 "more than Box2D's b2_maxTranslation");
+  // 2 v_max h <= ρ_min: 20 m/s closes 0.8 m per step, more than the radius 0.5 m...
+  check_rejected(with(doc, "/attackers/velocities/0", {0.0, -20.0}), "time.dt",
+                 "lets two discs close by 2 v_max h = 0.8 m");
+  // ... and with 2 substeps it closes 0.4 m: accepted.
+  CHECK_NOTHROW(scenario_from_json(
+      with(with(doc, "/attackers/velocities/0", {0.0, -20.0}), "/world/substeps", 2), "c"));
+  // Large v̄ = √(ū/C_D): ū_d = 1e4 at C_D = 0.2 gives v̄_d = 223.6 m/s.
+  check_rejected(with(doc, "/defenders/u_max", 1e4), "time.dt",
+                 "v_max = 223.606797749979 m/s, the defenders' v̄ = √(ū_d/C_D)");
+  // 2 C_D v_max h <= 1: C_D = 500 with ū = 1e6 (v̄ = 44.7 m/s) at h = 1e-4 s: 4.47.
+  const json stiff = with(with(with(with(with(doc, "/world/drag", 500.0), "/defenders/u_max", 1e6),
+                                    "/attackers/u_max", 1e6),
+                               "/time/dt", 1e-3),
+                          "/world/substeps", 10);
+  check_rejected(stiff, "time.dt", "integrates the drag with 2 C_D v_max h = 4.47");
+  // The fixture and the shipped scenarios are well inside the bounds.
+  CHECK_NOTHROW(scenario_from_json(doc, "c"));
+}
+
+TEST_CASE("limits: agent counts and the memory estimated up front", "[sandbox]") {
+  json many = fixture();
+  many["attackers"]["positions"] = json::array();
+  for (int i = 0; i < 10001; ++i) many["attackers"]["positions"].push_back({i * 2.0, 1000.0});
+  many["attackers"].erase("velocities");
+  many["attackers"].erase("split_plan");
+  check_rejected(many, "attackers.positions", "has 10001 agents, more than the limit 10000");
+  // 2000 defenders with rope strings of 1000 links: about 1960 MiB.
+  json ropes = fixture();
+  ropes["defenders"].erase("positions");
+  ropes["defenders"]["spawn"] = {{"center", {0.0, -500.0}}, {"count", 2000}, {"spacing", 3.0}};
+  ropes["strings"]["model"] = "rope";
+  ropes["strings"]["rope_links"] = 1000;
+  check_rejected(ropes, "strings.rope_links",
+                 "the run would need about 1960 MiB (2003 agents, 2000000 rope links), more than "
+                 "the limit 1024 MiB");
+  ropes["strings"]["rope_links"] = 20;
+  CHECK(scenario_from_json(ropes, "c").num_defenders() == 2000);
 }
 
 TEST_CASE("no input crashes the loader: every value replaced by every kind of bad value",

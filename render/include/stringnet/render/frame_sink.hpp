@@ -40,8 +40,8 @@ struct FrameStats {
 /// (groups that are done do not count unless all are done); gathering when there are no groups.
 Phase frame_phase(const Snapshot& snapshot);
 
-/// Throws std::invalid_argument unless width and height are even and in [2, 8192]
-/// (H.264 yuv420p needs even sizes).
+/// Throws std::invalid_argument unless width and height are even (H.264 yuv420p needs even
+/// sizes), in [2, limits::kMaxFrameSide] and of at most limits::kMaxFramePixels pixels.
 void check_frame_size(int width, int height);
 
 class FrameSink {

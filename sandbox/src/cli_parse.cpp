@@ -1,0 +1,35 @@
+// Command-line values shared by the subcommands (sandbox/cli_parse.hpp).
+#include "stringnet/sandbox/cli_parse.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "stringnet/sandbox/input_error.hpp"
+
+namespace stringnet::cli {
+
+std::uint64_t parse_seed(const std::string& text, const std::string& option) {
+  std::uint64_t seed = 0;
+  const char* end = text.data() + text.size();
+  // from_chars takes no sign and no blank; it reports a value beyond 2^64−1 as out of range.
+  const auto [at, ec] = std::from_chars(text.data(), end, seed);
+  if (text.empty() || ec != std::errc() || at != end)
+    throw InputError("command line", option,
+                     "must be an integer in 0..18446744073709551615, got \"" + text + "\"");
+  return seed;
+}
+
+CLI::Validator finite_positive() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        const char* end = text.data() + text.size();
+        const auto [at, ec] = std::from_chars(text.data(), end, v);
+        if (ec != std::errc() || at != end || !std::isfinite(v) || !(v > 0.0))
+          return "must be a finite number > 0, got \"" + text + "\"";
+        return {};
+      },
+      "FINITE>0");
+}
+
+}  // namespace stringnet::cli
