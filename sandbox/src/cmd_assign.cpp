@@ -54,10 +54,10 @@ Vec2 read_point(const json& v, const std::string& file, const std::string& field
 void check_assignment_limits(std::int64_t n, std::int64_t k, AssignmentSolverKind solver,
                              const std::string& file) {
   using namespace limits;
-  if (n > kMaxAgents)
+  if (n > kMaxAssignDefenders)
     throw InputError(file, "defenders",
                      "has " + std::to_string(n) + " defenders, more than the limit " +
-                         std::to_string(kMaxAgents));
+                         std::to_string(kMaxAssignDefenders));
   std::int64_t bytes = n * k * kBytesPerCostPair;
   if (solver == AssignmentSolverKind::milp) bytes += n * k * kBytesPerMilpPair;
   if (solver == AssignmentSolverKind::exact) bytes += k * k * kBytesPerExactSwarmPair;

@@ -307,9 +307,12 @@ std::vector<Vec2> read_spawn(const Node& n) {
   const Vec2 center = read_point(n.required("center"));
   const Node count_node = n.required("count");
   const int count = read_int(count_node, positive());
-  if (count > limits::kMaxAgents)  // before any site is made (docs/scenario-format.md "Limits")
-    count_node.fail("must be <= " + std::to_string(limits::kMaxAgents) +
-                    " (agents per team), got " + std::to_string(count));
+  // Before any site is made (docs/scenario-format.md "Limits").
+  const bool defenders = n.path.starts_with("defenders");
+  const int limit = defenders ? limits::kMaxDefenders : limits::kMaxAttackers;
+  if (count > limit)
+    count_node.fail("must be <= " + std::to_string(limit) + " (the limit of " +
+                    (defenders ? "defenders" : "attackers") + "), got " + std::to_string(count));
   const double spacing = read_number(n.required("spacing"), positive());
   return hexagonal_spawn(center, count, spacing);
 }
@@ -707,27 +710,17 @@ void check_stability(const Scenario& s, const std::string& file) {
                          ", more than 1 (the speed would overshoot)" + fix);
 }
 
-/// Agent counts and the memory a run needs, estimated before anything is built.
+/// Agent counts (the memory they need is bounded in model/limits.hpp).
 void check_counts(const Scenario& s, const json& doc, const std::string& file) {
   for (const std::string team : {"attackers", "defenders"}) {
-    const std::size_t count =
-        team == "attackers" ? s.attackers.positions.size() : s.defenders.positions.size();
-    if (count > static_cast<std::size_t>(limits::kMaxAgents))
+    const bool defenders = team == "defenders";
+    const std::size_t count = (defenders ? s.defenders.positions : s.attackers.positions).size();
+    const int limit = defenders ? limits::kMaxDefenders : limits::kMaxAttackers;
+    if (count > static_cast<std::size_t>(limit))
       throw InputError(file, positions_key(doc, team),
-                       "has " + std::to_string(count) + " agents, more than the limit " +
-                           std::to_string(limits::kMaxAgents) + " per team");
+                       "has " + std::to_string(count) + " " + team + ", more than the limit " +
+                           std::to_string(limit));
   }
-  const std::int64_t agents = s.num_attackers() + s.num_defenders();
-  const std::int64_t links = s.strings.model == BarrierModel::rope
-                                 ? std::int64_t{s.num_defenders()} * s.strings.rope_links
-                                 : 0;  // at most one string per defender
-  const std::int64_t bytes = agents * limits::kBytesPerAgent + links * limits::kBytesPerRopeLink;
-  if (bytes > limits::kMaxMemoryBytes)
-    throw InputError(file, s.strings.model == BarrierModel::rope ? "strings.rope_links" : "",
-                     "the run would need about " + std::to_string(bytes >> 20) + " MiB (" +
-                         std::to_string(agents) + " agents, " + std::to_string(links) +
-                         " rope links), more than the limit " +
-                         std::to_string(limits::kMaxMemoryBytes >> 20) + " MiB");
 }
 
 }  // namespace

@@ -56,3 +56,12 @@ stringnet_scenario_test(paper_18v18_rope ${SCENARIOS}/paper_18v18.json
   RUN_ARGS "--set strings.model=rope --set world.substeps=4"
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --nets 5,6,7)
+
+# Mutation test (tests/sandbox/mutation_test.py): 1000 mutated copies of the shipped scenarios
+# and the fixture through `validate` and a 2-second `run`; each exits 0 or 2 within 10 s.
+add_test(NAME mutation.scenarios
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutation_test.py
+          --stringnet $<TARGET_FILE:stringnet> --out ${RUNS}/mutation --cases 1000 --seed 1
+          --jobs 2 ${SCENARIOS}/paper_18v18.json ${SCENARIOS}/reference_8v6.json
+          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/minimal.json)
+set_tests_properties(mutation.scenarios PROPERTIES LABELS "mutation;slow" TIMEOUT 1800)

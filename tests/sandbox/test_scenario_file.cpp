@@ -558,7 +558,7 @@ TEST_CASE("a bad spawn names the field", "[sandbox]") {
                  "must be an integer");
   // A million spawned agents would eat the memory: the count is checked before any site is made.
   check_rejected(with(doc, "/defenders/spawn/count", 1000000), "defenders.spawn.count",
-                 "must be <= 10000 (agents per team), got 1000000");
+                 "must be <= 100 (the limit of defenders), got 1000000");
   check_rejected(with(doc, "/defenders/spawn/spacing", -1), "defenders.spawn.spacing",
                  "must be > 0, got -1");
   check_rejected(with(doc, "/defenders/spawn/spacing", 0), "defenders.spawn.spacing",
@@ -762,24 +762,31 @@ TEST_CASE("limits: the step against speeds, radii and drag", "[sandbox]") {
   CHECK_NOTHROW(scenario_from_json(doc, "c"));
 }
 
-TEST_CASE("limits: agent counts and the memory estimated up front", "[sandbox]") {
+TEST_CASE("limits: agent counts", "[sandbox]") {
   json many = fixture();
   many["attackers"]["positions"] = json::array();
   for (int i = 0; i < 10001; ++i) many["attackers"]["positions"].push_back({i * 2.0, 1000.0});
   many["attackers"].erase("velocities");
   many["attackers"].erase("split_plan");
-  check_rejected(many, "attackers.positions", "has 10001 agents, more than the limit 10000");
-  // 2000 defenders with rope strings of 1000 links: about 1960 MiB.
+  check_rejected(many, "attackers.positions", "has 10001 attackers, more than the limit 10000");
+  json spawned = fixture();
+  spawned["attackers"].erase("positions");
+  spawned["attackers"].erase("velocities");
+  spawned["attackers"].erase("split_plan");
+  spawned["attackers"]["spawn"] = {{"center", {0.0, 1000.0}}, {"count", 10000}, {"spacing", 3.0}};
+  CHECK(scenario_from_json(spawned, "c").num_attackers() == 10000);
+  spawned["attackers"]["spawn"]["count"] = 10001;
+  check_rejected(spawned, "attackers.spawn.count",
+                 "must be <= 10000 (the limit of attackers), got 10001");
   json ropes = fixture();
   ropes["defenders"].erase("positions");
-  ropes["defenders"]["spawn"] = {{"center", {0.0, -500.0}}, {"count", 2000}, {"spacing", 3.0}};
+  ropes["defenders"]["spawn"] = {{"center", {0.0, -500.0}}, {"count", 100}, {"spacing", 3.0}};
   ropes["strings"]["model"] = "rope";
   ropes["strings"]["rope_links"] = 1000;
-  check_rejected(ropes, "strings.rope_links",
-                 "the run would need about 1960 MiB (2003 agents, 2000000 rope links), more than "
-                 "the limit 1024 MiB");
-  ropes["strings"]["rope_links"] = 20;
-  CHECK(scenario_from_json(ropes, "c").num_defenders() == 2000);
+  CHECK(scenario_from_json(ropes, "c").num_defenders() == 100);
+  ropes["defenders"]["spawn"]["count"] = 101;
+  check_rejected(ropes, "defenders.spawn.count",
+                 "must be <= 100 (the limit of defenders), got 101");
 }
 
 TEST_CASE("no input crashes the loader: every value replaced by every kind of bad value",

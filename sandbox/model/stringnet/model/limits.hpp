@@ -53,20 +53,30 @@ inline constexpr double kMaxDragRateStep = 1.0;
 inline constexpr int kMaxSolverIterations = 1000;  // velocity or position iterations
 inline constexpr int kMaxSubsteps = 100;
 
-/// Agents per team, listed or spawned (checked before spawning).
-inline constexpr int kMaxAgents = 10000;
+/// Agents per team, listed or spawned (checked before spawning). Defenders are fewer: the
+/// gathering plan (controllers/gathering.cpp) bisects the gathering time over up to 200 slot
+/// assignments of all defenders to all slots; measured on the paper's layout with N_d
+/// defenders, the first 2 s of a run took 2.5 CPU-s at N_d = 200, the first 0.1 s 8.6 CPU-s at
+/// N_d = 250 and more than 60 CPU-s at N_d = 2000; 100 took 0.01 s.
+inline constexpr int kMaxAttackers = 10000;
+inline constexpr int kMaxDefenders = 100;
 /// Links per rope string.
 inline constexpr int kMaxRopeLinks = 1000;
-/// Memory estimated up front from the counts: every agent a Box2D body with its controller
-/// state, every rope link a body and a joint; the estimate must stay below kMaxMemoryBytes.
+/// Memory, estimated up front: every agent a Box2D body with its fixture, contacts and the
+/// controllers' state, every rope link a body and a joint (at most one string per defender).
+/// Within the counts above a run needs at most about 140 MiB.
 inline constexpr std::int64_t kBytesPerAgent = 4096;
 inline constexpr std::int64_t kBytesPerRopeLink = 1024;
 inline constexpr std::int64_t kMaxMemoryBytes = std::int64_t{1} << 30;  // 1 GiB
+static_assert((kMaxAttackers + kMaxDefenders) * kBytesPerAgent +
+                  std::int64_t{kMaxDefenders} * kMaxRopeLinks * kBytesPerRopeLink <=
+              kMaxMemoryBytes);
 
-/// `stringnet assign`: at most kMaxAgents defenders (so as many swarms); the memory of a solve
-/// is estimated from N defenders and K swarms: every solver keeps the costs ‖r_ac,k − r_dj‖ and
-/// C_k(s) (2 doubles per pair), milp adds GLPK's 2 columns and 5 non-zeros per pair, exact a
+/// `stringnet assign`: at most kMaxAssignDefenders defenders (so as many swarms); the memory of a
+/// solve is estimated from N defenders and K swarms: every solver keeps the costs ‖r_ac,k − r_dj‖
+/// and C_k(s) (2 doubles per pair), milp adds GLPK's 2 columns and 5 non-zeros per pair, exact a
 /// K×K table of children.
+inline constexpr int kMaxAssignDefenders = 10000;
 inline constexpr std::int64_t kBytesPerCostPair = 16;
 inline constexpr std::int64_t kBytesPerMilpPair = 512;
 inline constexpr std::int64_t kBytesPerExactSwarmPair = 8;
