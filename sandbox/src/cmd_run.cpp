@@ -45,6 +45,8 @@ struct RunArgs {
   bool render = false, no_render = false;
   int width = 0, height = 0;
   double fps = 0;
+  double video_speed = 0;
+  std::string view;
   std::string seed;  // exact decimal digits (parse_seed)
   double t_max = -1;
   int log_every = -1;
@@ -59,8 +61,10 @@ int do_run(const RunArgs& a, const std::string& command_line) {
     if (!a.seed.empty()) doc["seed"] = parse_seed(a.seed, "--seed");
     if (a.t_max > 0) doc["time"]["t_max"] = a.t_max;
     if (a.log_every > 0) doc["time"]["log_every"] = a.log_every;
+    apply_video_options(doc, a.video_speed, a.view);
     for (const std::string& kv : a.sets) apply_override(doc, kv, a.scenario);
-    if (!a.seed.empty() || a.t_max > 0 || a.log_every > 0 || !a.sets.empty())
+    if (!a.seed.empty() || a.t_max > 0 || a.log_every > 0 || a.video_speed > 0 || !a.view.empty() ||
+        !a.sets.empty())
       scenario = scenario_from_json(doc, a.scenario);
     RunOptions opt;
     opt.out_dir = a.out.empty() ? "out/" + scenario.name : a.out;
@@ -242,6 +246,7 @@ void register_run(CLI::App& app, int& status) {
   sub->add_option("--width", args->width, "Frame width [px] (even)")->check(CLI::PositiveNumber);
   sub->add_option("--height", args->height, "Frame height [px] (even)")->check(CLI::PositiveNumber);
   sub->add_option("--fps", args->fps, "Frames per simulated second")->check(finite_positive());
+  add_video_options(*sub, args->video_speed, args->view);
   sub->add_option("--seed", args->seed, "Override the scenario seed (0..2^64-1)");
   sub->add_option("--t-max", args->t_max, "Override time.t_max [s]")->check(finite_positive());
   sub->add_option("--log-every", args->log_every, "Override time.log_every [steps]")
