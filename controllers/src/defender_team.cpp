@@ -199,10 +199,12 @@ void DefenderTeam::act(const Observation& obs, Commands& cmd) {
 
 void DefenderTeam::perceive(const Observation& obs) {
   // Swarms held in a closed net are not re-clustered: the net contains them, whatever their
-  // spread inside it.
+  // spread inside it. The single-swarm baseline [T21] never re-clusters: one net for all.
+  const bool single = p_.h.method == HerdingMethod::single;
   std::vector<int> frozen;
   for (const DefenderGroup& g : groups_)
-    if (g.closed || g.phase == Phase::herding || g.phase == Phase::done) frozen.push_back(g.swarm);
+    if (single || g.closed || g.phase == Phase::herding || g.phase == Phase::done)
+      frozen.push_back(g.swarm);
   std::vector<SwarmSplit> splits;
   if (p_.h.sensing_radius < 1e8) {
     // Only attackers inside the central sensing zone Z_d are seen [T21 Assumption 1].

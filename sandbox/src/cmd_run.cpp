@@ -1,14 +1,10 @@
-// `stringnet run`, `stringnet validate` and `stringnet sweep` (SPEC "The command line").
+// `stringnet run` and `stringnet validate` (SPEC "The command line").
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
-#include <mutex>
-#include <sstream>
-#include <thread>
 
 #include "stringnet/sandbox/cli.hpp"
 #include "stringnet/sandbox/input_error.hpp"
@@ -61,6 +57,10 @@ int do_run(const RunArgs& a, const std::string& command_line) {
     for (const std::string& kv : a.sets) apply_override(doc, kv, a.scenario);
     if (a.seed >= 0 || a.t_max > 0 || a.log_every > 0 || !a.sets.empty())
       scenario = scenario_from_json(doc, a.scenario);
+    // Test hook of the sweep's error rows (docs/evaluation.md): abort when the seed matches.
+    if (const char* abort_seed = std::getenv("STRINGNET_ABORT_SEED");
+        abort_seed && std::to_string(scenario.seed) == abort_seed)
+      std::abort();
     RunOptions opt;
     opt.out_dir = a.out.empty() ? "out/" + scenario.name : a.out;
     opt.render = a.render || (scenario.render.enabled && !a.no_render);
@@ -82,146 +82,6 @@ int do_run(const RunArgs& a, const std::string& command_line) {
           scenario.name.c_str(), outcome_name(r.outcome), r.t_end, static_cast<long long>(r.steps),
           r.wall_s, r.t_end / std::max(r.wall_s, 1e-9), opt.out_dir.c_str());
     return 0;
-  } catch (const InputError& e) {
-    return report_input_error(e);
-  }
-}
-
-/// "A..B" → [A, B].
-std::pair<long long, long long> parse_seed_range(const std::string& text) {
-  const auto dots = text.find("..");
-  try {
-    if (dots == std::string::npos) {
-      const long long s = std::stoll(text);
-      return {s, s};
-    }
-    const long long a = std::stoll(text.substr(0, dots)), b = std::stoll(text.substr(dots + 2));
-    if (a < 0 || b < a) throw std::invalid_argument("order");
-    return {a, b};
-  } catch (const std::exception&) {
-    throw InputError("command line", "--seeds",
-                     "must be A..B with 0 <= A <= B, got \"" + text + "\"");
-  }
-}
-
-struct SweepArgs {
-  std::string scenario;
-  std::string seeds;
-  int jobs = 1;
-  std::vector<std::string> sets;
-  std::string out;
-  bool keep_runs = false;
-};
-
-struct SweepRun {
-  long long seed = 0;
-  std::string settings;  // "key=value;key=value"
-  nlohmann::json doc;
-  Scenario scenario;
-  RunResult result;
-  std::string error;
-};
-
-int do_sweep(const SweepArgs& a, const std::string& command_line) {
-  try {
-    auto [base, base_doc] = load_with_document(a.scenario);
-    const auto [s0, s1] = parse_seed_range(a.seeds);
-    // --set: values of the same key are alternatives; the runs cover every combination.
-    std::map<std::string, std::vector<std::string>> alternatives;
-    std::vector<std::string> keys;
-    for (const std::string& s : a.sets) {
-      const auto eq = s.find('=');
-      if (eq == std::string::npos || eq == 0)
-        throw InputError("command line", "--set", "must be key=value, got \"" + s + "\"");
-      const std::string key = s.substr(0, eq);
-      if (!alternatives.count(key)) keys.push_back(key);
-      alternatives[key].push_back(s);
-    }
-    std::vector<std::vector<std::string>> combos{{}};
-    for (const std::string& k : keys) {
-      std::vector<std::vector<std::string>> next;
-      for (const auto& c : combos)
-        for (const std::string& v : alternatives[k]) {
-          auto d = c;
-          d.push_back(v);
-          next.push_back(d);
-        }
-      combos = std::move(next);
-    }
-    std::vector<SweepRun> runs;
-    for (const auto& combo : combos) {
-      nlohmann::json doc = base_doc;
-      std::string settings;
-      for (const std::string& s : combo) {
-        apply_override(doc, s, a.scenario);
-        settings += (settings.empty() ? "" : ";") + s;
-      }
-      for (long long seed = s0; seed <= s1; ++seed) {
-        SweepRun r;
-        r.seed = seed;
-        r.settings = settings;
-        r.doc = doc;
-        r.doc["seed"] = seed;
-        r.scenario = scenario_from_json(r.doc, a.scenario);  // validate before anything runs
-        runs.push_back(std::move(r));
-      }
-    }
-    std::filesystem::create_directories(a.out);
-    std::atomic<std::size_t> next{0}, done{0};
-    std::mutex print;
-    auto worker = [&] {
-      for (std::size_t k = next++; k < runs.size(); k = next++) {
-        SweepRun& r = runs[k];
-        RunOptions opt;
-        opt.quiet = true;
-        if (a.keep_runs)
-          opt.out_dir = a.out + "/runs/" + std::to_string(k) + "_seed" + std::to_string(r.seed);
-        opt.command_line = command_line;
-        try {
-          r.result = run_scenario(r.scenario, r.doc, opt);
-        } catch (const std::exception& e) {
-          r.error = e.what();
-        }
-        std::lock_guard<std::mutex> lock(print);
-        std::fprintf(stderr, "[%zu/%zu] seed %lld%s%s: %s (t = %.1f s, %.2f s wall)\n", ++done,
-                     runs.size(), r.seed, r.settings.empty() ? "" : " ", r.settings.c_str(),
-                     r.error.empty() ? outcome_name(r.result.outcome) : "error", r.result.t_end,
-                     r.result.wall_s);
-      }
-    };
-    const int jobs = std::max(1, std::min<int>(a.jobs, static_cast<int>(runs.size())));
-    std::vector<std::thread> pool;
-    for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-
-    std::ostringstream csv;
-    csv << "seed,outcome,breached,herded,crossings,t_end,wall_s"
-        << (keys.empty() ? "" : ",settings") << "\n";
-    std::map<std::string, int> outcomes;
-    int errors = 0;
-    double t_sum = 0;
-    for (const SweepRun& r : runs) {
-      const std::string oc = r.error.empty() ? outcome_name(r.result.outcome) : "error";
-      ++outcomes[oc];
-      errors += !r.error.empty();
-      t_sum += r.result.t_end;
-      char line[256];
-      std::snprintf(line, sizeof line, "%lld,%s,%d,%d,%d,%.3f,%.3f", r.seed, oc.c_str(),
-                    r.result.figures.breached, r.result.figures.herded,
-                    r.result.figures.string_crossings, r.result.t_end, r.result.wall_s);
-      csv << line << (keys.empty() ? "" : ",\"" + r.settings + "\"") << "\n";
-    }
-    write_file_atomic(a.out + "/results.csv", csv.str());
-    nlohmann::json summary = {{"scenario", base.name},
-                              {"runs", runs.size()},
-                              {"seeds", {s0, s1}},
-                              {"outcomes", outcomes},
-                              {"errors", errors},
-                              {"mean_t_end", runs.empty() ? 0.0 : t_sum / runs.size()},
-                              {"command_line", command_line}};
-    write_file_atomic(a.out + "/summary.json", summary.dump(2) + "\n");
-    std::fprintf(stderr, "sweep: %zu runs -> %s/results.csv\n", runs.size(), a.out.c_str());
-    return errors ? 1 : 0;
   } catch (const InputError& e) {
     return report_input_error(e);
   }
@@ -268,23 +128,6 @@ void register_validate(CLI::App& app, int& status) {
       status = report_input_error(e);
     }
   });
-}
-
-void register_sweep(CLI::App& app, int& status) {
-  auto args = std::make_shared<SweepArgs>();
-  CLI::App* sub =
-      app.add_subcommand("sweep", "Run a scenario over a range of seeds (and settings)");
-  sub->add_option("scenario", args->scenario, "Scenario file (JSON)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  sub->add_option("--seeds", args->seeds, "Seed range A..B")->required();
-  sub->add_option("--jobs", args->jobs, "Parallel runs")->check(CLI::PositiveNumber);
-  sub->add_option("--set", args->sets,
-                  "key=value override; several values of one key are swept as alternatives");
-  sub->add_option("--out", args->out, "Output folder (results.csv, summary.json)")->required();
-  sub->add_flag("--keep-runs", args->keep_runs,
-                "Also keep each run's full outputs under DIR/runs/");
-  sub->callback([args, &status] { status = do_sweep(*args, invocation()); });
 }
 
 }  // namespace stringnet::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   stringnet::cli::register_cluster(app, status);
   stringnet::cli::register_assign(app, status);
   stringnet::cli::register_sweep(app, status);
+  stringnet::cli::register_generate(app, status);
   stringnet::cli::register_render(app, status);
   try {
     app.parse(argc, argv);

@@ -417,6 +417,7 @@ const std::vector<Field>& fields() {
       {"time.dt", required, number(AT(dt), positive())},
       {"time.t_max", required, number(AT(t_max), positive())},
       {"time.log_every", required, integer(AT(log_every), positive())},
+      {"time.stop_on_breach", optional, flag(AT(stop_on_breach))},
 
       {"world.drag", required, number(AT(drag), positive())},
       {"world.velocity_iterations", optional, integer(AT(velocity_iterations), positive())},
@@ -481,6 +482,8 @@ const std::vector<Field>& fields() {
       {"strings.rope_slack", optional, number(AT(strings.rope_slack), positive())},
       {"strings.rope_damping", optional, number(AT(strings.rope_damping), non_negative())},
 
+      {"herding.method", optional, choice(AT(herding.method), Options<HerdingMethod>{
+           {"multi", HerdingMethod::multi}, {"single", HerdingMethod::single}})},
       {"herding.assignment", required, choice(AT(herding.assignment), Options<AssignmentSolverKind>{
            {"exact", AssignmentSolverKind::exact}, {"milp", AssignmentSolverKind::milp},
            {"hierarchical", AssignmentSolverKind::hierarchical}})},

@@ -297,7 +297,10 @@ void Simulation::decide_outcome() {
     herded += h;
   }
   figures_.herded = herded;
-  if (figures_.breached > 0)
+  // With time.stop_on_breach false the run goes on, and ends breached (every attacker counted).
+  const bool ended =
+      herded + figures_.breached == na || world_.time() >= scenario_.t_max - 0.5 * scenario_.dt;
+  if (figures_.breached > 0 && (scenario_.stop_on_breach || ended))
     outcome_ = Outcome::breached;
   else if (herded == na)
     outcome_ = Outcome::herded;

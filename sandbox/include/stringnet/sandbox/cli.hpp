@@ -15,6 +15,7 @@ void register_validate(CLI::App& app, int& status);
 void register_cluster(CLI::App& app, int& status);
 void register_assign(CLI::App& app, int& status);
 void register_sweep(CLI::App& app, int& status);
+void register_generate(CLI::App& app, int& status);
 void register_render(CLI::App& app, int& status);
 
 }  // namespace stringnet::cli

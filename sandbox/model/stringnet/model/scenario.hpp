@@ -118,8 +118,13 @@ struct StringParams {
 
 enum class AssignmentSolverKind { exact, milp, hierarchical };
 
+/// multi: multi-swarm herding [C20]; single: the single-swarm StringNet baseline [T21], one net
+/// for the whole swarm (no re-identification of swarms, no C2GAP).
+enum class HerdingMethod { multi, single };
+
 /// Defender (herding) parameters: the four phases and the multi-swarm layer.
 struct HerdingParams {
+  HerdingMethod method = HerdingMethod::multi;
   AssignmentSolverKind assignment = AssignmentSolverKind::exact;
   int leaf_swarms = 4;               // N̲_ac, leaf size of the hierarchical solver [ours]
   double assignment_budget_s = 1.0;  // time budget per assignment solve [s]
@@ -179,9 +184,10 @@ struct Scenario {
   std::uint64_t seed = 1;
   std::string source_path;  // the file it was loaded from ("" when built in code)
 
-  double dt = 0.01;      // time.dt [s]
-  double t_max = 600.0;  // time.t_max [s]
-  int log_every = 50;    // time.log_every [steps]
+  double dt = 0.01;            // time.dt [s]
+  double t_max = 600.0;        // time.t_max [s]
+  int log_every = 50;          // time.log_every [steps]
+  bool stop_on_breach = true;  // time.stop_on_breach: the run ends at the first breach [ours]
 
   double drag = 0.2;            // world.drag, C_D [1/m] [T21 §V-A]
   int velocity_iterations = 8;  // Box2D solver iterations [Box2D default]

@@ -1,0 +1,606 @@
+// `stringnet generate`, `stringnet sweep` and `stringnet sweep merge` (docs/evaluation.md).
+// Every run is a child process: this executable (/proc/self/exe) `run INPUT --out DIR --quiet`,
+// whose summary.json, events.jsonl and last trajectory rows make its row of results.csv. A child
+// that crashes or aborts becomes an `error` row; SIGINT stops the sweep with the rows done.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include "stringnet/model/phase.hpp"
+#include "stringnet/sandbox/cli.hpp"
+#include "stringnet/sandbox/family.hpp"
+#include "stringnet/sandbox/feasibility.hpp"
+#include "stringnet/sandbox/input_error.hpp"
+#include "stringnet/sandbox/recorder.hpp"
+#include "stringnet/sandbox/scenario_file.hpp"
+#include "stringnet/sandbox/sweep.hpp"
+
+namespace stringnet::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using sweep::Row;
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void on_sigint(int) { g_interrupted = 1; }
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "cannot open file");
+  try {
+    return json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError(path, "", std::string("not valid JSON: ") + e.what());
+  }
+}
+
+/// Where tools/plot_sweep.py lives: $STRINGNET_TOOLS, else the source tree's tools/.
+std::string tools_dir() {
+  const char* env = std::getenv("STRINGNET_TOOLS");
+  return env ? env : STRINGNET_TOOLS_DIR;
+}
+
+// ------------------------------------------------------------------------------ one run's row
+
+/// The first breach (attacker, t) of a run's events.jsonl; attacker −1 when there is none.
+std::pair<int, double> first_breach(const std::string& events_path) {
+  std::ifstream in(events_path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.find("\"breach\"") == std::string::npos) continue;
+    const json e = json::parse(line, nullptr, false);
+    if (!e.is_discarded() && e.value("type", "") == "breach")
+      return {e.value("attacker", -1), e.value("t", 0.0)};
+  }
+  return {-1, 0.0};
+}
+
+/// The phase behind a breach (docs/evaluation.md "Failure causes"): the phase of the group
+/// assigned to the breaching attacker's swarm, from the run's last trajectory rows when the run
+/// ended at the breach (time.stop_on_breach); otherwise, or when no group holds that swarm, the
+/// earliest phase among the defender groups (the whole team's).
+std::string breach_phase(const std::string& run_dir, const json& summary, int attacker,
+                         double t_b) {
+  const double t_end = summary.value("sim_time_s", 0.0);
+  std::string attacker_phase;
+  std::set<std::string> defender_phases;
+  if (std::abs(t_end - t_b) < 1e-3) {
+    std::ifstream in(run_dir + "/trajectory.csv");
+    std::string line, last_t;
+    std::vector<std::string> last;
+    while (std::getline(in, line)) {
+      const std::string t = line.substr(0, line.find(','));
+      if (t != last_t) last.clear(), last_t = t;
+      last.push_back(line);
+    }
+    for (const std::string& l : last) {
+      std::vector<std::string> f{""};
+      for (char c : l) {
+        if (c == ',')
+          f.emplace_back();
+        else
+          f.back().push_back(c);
+      }
+      if (f.size() < 11) continue;
+      if (f[2] == "attacker" && f[1] == std::to_string(attacker)) attacker_phase = f[10];
+      if (f[2] == "defender") defender_phases.insert(f[10]);
+    }
+  }
+  if (!attacker_phase.empty() && defender_phases.count(attacker_phase)) return attacker_phase;
+  // The whole team: the earliest phase any group was in at t_b.
+  Phase earliest = Phase::done;
+  const json timeline = summary.value("phase_timeline", json::object());
+  for (const auto& [group, marks] : timeline.items()) {
+    std::optional<Phase> at;
+    for (const json& m : marks)
+      if (m.value("t", 0.0) <= t_b + 1e-9) at = parse_phase(m.value("phase", ""));
+    if (at && *at < earliest) earliest = *at;
+  }
+  return phase_name(earliest == Phase::done ? Phase::herding : earliest);
+}
+
+/// The row of a finished child (figures from its summary.json).
+Row row_of_run(const std::string& run_dir, const json& s) {
+  Row r;
+  const json& att = s.at("attackers");
+  const std::string outcome = s.value("outcome", "");
+  r["outcome"] = outcome;
+  r["herded"] = std::to_string(att.value("herded", 0));
+  r["breached"] = std::to_string(att.value("breached", 0));
+  r["captured"] = std::to_string(att.value("captured", 0));
+  r["crossings"] = std::to_string(s.value("string_crossings", 0));
+  r["t_end"] = fixed(s.value("sim_time_s", 0.0), 3);
+  const json splits = s.value("splits", json::array());
+  r["t_first_identification"] = splits.empty() ? "" : fixed(splits[0].value("t", 0.0), 3);
+  int nets = 0;  // groups whose net closed (reached herding)
+  const json timeline = s.value("phase_timeline", json::object());
+  for (const auto& [group, marks] : timeline.items())
+    for (const json& m : marks) nets += m.value("phase", "") == "herding";
+  r["nets"] = std::to_string(nets);
+  r["max_string_length"] = fixed(s.value("max_string_length", 0.0), 3);
+  const json cr = s.value("critical_ratios", json::object());
+  r["ratio_dd"] = fixed(cr.value("defender_defender", 0.0), 4);
+  r["ratio_da"] = fixed(cr.value("defender_attacker", 0.0), 4);
+  r["ratio_aa"] = fixed(cr.value("attacker_attacker", 0.0), 4);
+  // Cause: invariant first, then the breach's phase, a crossing, the timeout; empty when herded.
+  std::string cause;
+  if (s.value("nonfinite_states", 0) > 0) {
+    cause = "invariant";
+  } else if (outcome == "breached") {
+    const auto [attacker, t_b] = first_breach(run_dir + "/events.jsonl");
+    cause = "breach_" + breach_phase(run_dir, s, attacker, t_b);
+  } else if (outcome != "herded" && s.value("string_crossings", 0) > 0) {
+    cause = "crossing";
+  } else if (outcome == "timeout") {
+    cause = "timeout";
+  }
+  r["cause"] = cause;
+  return r;
+}
+
+Row error_row(const std::string& message) {
+  Row r;
+  for (const std::string& c : sweep::metric_columns()) r[c] = "";
+  r["outcome"] = "error";
+  r["cause"] = "error: " + message;
+  for (const char* c : {"herded", "breached", "captured", "crossings", "nets"}) r[c] = "0";
+  r["t_end"] = "0";
+  return r;
+}
+
+std::string last_line(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  if (last.size() > 200) last = last.substr(0, 200);
+  return last;
+}
+
+// ------------------------------------------------------------------------------------ the jobs
+
+struct Job {
+  std::size_t index = 0;  // position in the full (unsharded) row order
+  long long seed = 0;
+  std::vector<std::pair<std::string, std::string>> settings;
+  json doc;  // the scenario document of the run
+};
+
+struct Child {
+  pid_t pid = -1;
+  const Job* job = nullptr;
+  std::string dir;
+  std::chrono::steady_clock::time_point start;
+};
+
+pid_t launch(const Job& job, const std::string& dir) {
+  fs::create_directories(dir);
+  const std::string input = dir + "/input.json", out = dir + "/run", err = dir + "/stderr.txt";
+  {
+    std::ofstream f(input);
+    f << job.doc.dump(1) << "\n";
+  }
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  // Child: its own process group (a terminal's Ctrl-C reaches the sweep only), stderr to a file.
+  setpgid(0, 0);
+  const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int null = open("/dev/null", O_WRONLY);
+  if (fd >= 0) dup2(fd, 2);
+  if (null >= 0) dup2(null, 1);
+  execl("/proc/self/exe", "stringnet", "run", input.c_str(), "--out", out.c_str(), "--quiet",
+        "--no-render", "--log-every", "1000000000", static_cast<char*>(nullptr));
+  std::fprintf(stderr, "exec /proc/self/exe failed: %s\n", std::strerror(errno));
+  _exit(127);
+}
+
+Row collect(const Child& c, int status) {
+  const std::string run = c.dir + "/run";
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    const std::string tail = last_line(c.dir + "/stderr.txt");
+    return error_row("killed by signal " + std::to_string(sig) + " (" + strsignal(sig) + ")" +
+                     (tail.empty() ? "" : ": " + tail));
+  }
+  if (WEXITSTATUS(status) != 0)
+    return error_row("exit status " + std::to_string(WEXITSTATUS(status)) + ": " +
+                     last_line(c.dir + "/stderr.txt"));
+  const json s = json::parse(read_text(run + "/summary.json"), nullptr, false);
+  if (s.is_discarded() || !s.contains("attackers")) return error_row("no summary.json");
+  return row_of_run(run, s);
+}
+
+// ---------------------------------------------------------------------------------- progress
+
+class Progress {
+ public:
+  explicit Progress(std::size_t total) : total_(total), tty_(isatty(2)) {}
+  void update(std::size_t done, const std::string& last) {
+    const double min =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count() / 60.0;
+    const double rate = min > 0 ? done / min : 0.0;
+    const double eta_s = rate > 0 ? (total_ - done) / rate * 60.0 : 0.0;
+    const int pct = total_ ? static_cast<int>(100.0 * done / total_) : 100;
+    char eta[32];
+    std::snprintf(eta, sizeof eta, "%dm%02ds", static_cast<int>(eta_s) / 60,
+                  static_cast<int>(eta_s) % 60);
+    if (tty_) {
+      constexpr int kWidth = 30;
+      const int fill = total_ ? static_cast<int>(kWidth * done / total_) : kWidth;
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu %3d%%  %.1f runs/min  ETA %s   ",
+                   std::string(fill, '#').c_str(), std::string(kWidth - fill, '.').c_str(), done,
+                   total_, pct, rate, eta);
+      if (done == total_) std::fprintf(stderr, "\n");
+    } else {
+      std::fprintf(stderr, "sweep: %zu/%zu (%d%%) %.1f runs/min ETA %s  %s\n", done, total_, pct,
+                   rate, eta, last.c_str());
+    }
+  }
+  void end_line() const {
+    if (tty_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  std::size_t total_;
+  bool tty_;
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+// --------------------------------------------------------------------------------- outputs
+
+std::vector<std::string> header_of(const std::vector<std::string>& keys) {
+  std::vector<std::string> h{"seed"};
+  h.insert(h.end(), keys.begin(), keys.end());
+  for (const std::string& c : sweep::metric_columns()) h.push_back(c);
+  return h;
+}
+
+/// summary.json (and summary.png by tools/plot_sweep.py) from DIR/results.csv and DIR/sweep.json.
+void write_summary(const std::string& dir) {
+  const json meta = read_json_file(dir + "/sweep.json");
+  const auto [header, rows] = sweep::read_csv(read_text(dir + "/results.csv"), dir);
+  const std::vector<std::string> keys = meta.at("keys").get<std::vector<std::string>>();
+  const json summary =
+      sweep::summarize(rows, keys, meta.value("compare", ""),
+                       {{"name", meta.at("name")}, {"family", meta.at("family")}, {"keys", keys}});
+  write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+  const std::string cmd = "/usr/bin/python3 '" + tools_dir() + "/plot_sweep.py' '" + dir + "'";
+  if (std::system(cmd.c_str()) != 0)
+    std::fprintf(stderr, "sweep: no summary.png (%s failed)\n", cmd.c_str());
+}
+
+// ------------------------------------------------------------------------------------ commands
+
+struct SweepArgs {
+  std::string scenario, family, seeds, out, shard, compare;
+  int jobs = 1;
+  std::vector<std::string> sets;
+  bool resume = false, keep_runs = false;
+};
+
+int do_sweep(const SweepArgs& a, const std::string& command_line) {
+  if (a.scenario.empty() == a.family.empty())
+    throw InputError("command line", "sweep", "give a SCENARIO or --family FAMILY (one of them)");
+  const std::vector<long long> seeds = sweep::parse_seeds(a.seeds);
+  int shard = 0, shards = 1;
+  if (!a.shard.empty()) {
+    const auto slash = a.shard.find('/');
+    try {
+      if (slash == std::string::npos) throw std::invalid_argument("no /");
+      std::size_t p1 = 0, p2 = 0;
+      shard = std::stoi(a.shard.substr(0, slash), &p1);
+      shards = std::stoi(a.shard.substr(slash + 1), &p2);
+      if (p1 != slash || p2 != a.shard.size() - slash - 1 || shards < 1 || shard < 0 ||
+          shard >= shards)
+        throw std::invalid_argument("range");
+    } catch (const std::exception&) {
+      throw InputError("command line", "--shard",
+                       "must be I/N with 0 <= I < N, got \"" + a.shard + "\"");
+    }
+  }
+  std::vector<std::string> sets = a.sets;
+  if (!a.compare.empty()) {
+    const auto axes = sweep::parse_axes({a.compare});
+    if (axes.front().values.size() != 2)
+      throw InputError("command line", "--compare", "must be key=v1,v2 (two values)");
+    sets.push_back(a.compare);
+  }
+  const std::vector<sweep::Axis> axes = sweep::parse_axes(sets);
+  std::vector<std::string> keys;
+  for (const auto& ax : axes) keys.push_back(ax.key);
+
+  // The documents of every row, validated before anything runs.
+  std::optional<Family> family;
+  json base_doc;
+  std::string name;
+  if (!a.family.empty()) {
+    family = load_family_file(a.family);
+    name = family->name;
+  } else {
+    const Scenario s = load_scenario_file(a.scenario);
+    base_doc = read_json_file(a.scenario);
+    name = s.name;
+    if (s.attackers.position_jitter <= 0 && s.defenders.position_jitter <= 0 && seeds.size() > 1)
+      std::fprintf(stderr,
+                   "sweep: warning: %s has no random input (no position_jitter; its split plan "
+                   "is fixed): every seed gives the same run\n",
+                   a.scenario.c_str());
+  }
+  const std::string source = family ? a.family : a.scenario;
+  std::vector<Job> jobs;
+  std::size_t index = 0;
+  for (const auto& combo : sweep::combinations(axes))
+    for (long long seed : seeds) {
+      Job j;
+      j.index = index++;
+      j.seed = seed;
+      j.settings = combo;
+      j.doc = family ? generate_scenario(*family, static_cast<std::uint64_t>(seed)) : base_doc;
+      j.doc["seed"] = seed;
+      for (const auto& [k, v] : combo) apply_override(j.doc, k + "=" + v, source);
+      scenario_from_json(j.doc, source);
+      if (sweep::in_shard(j.index, shard, shards)) jobs.push_back(std::move(j));
+    }
+
+  // results.csv: the rows done (with --resume) are kept; the others run.
+  fs::create_directories(a.out);
+  const std::string csv_path = a.out + "/results.csv";
+  const std::vector<std::string> header = header_of(keys);
+  std::set<std::string> done_keys;
+  if (a.resume && fs::exists(csv_path)) {
+    const auto [old_header, rows] = sweep::read_csv(read_text(csv_path), csv_path);
+    if (old_header != header)
+      throw InputError(csv_path, "header",
+                       "does not match this sweep's columns (other --set keys?): cannot resume");
+    for (const Row& r : rows) done_keys.insert(sweep::row_key(r, keys));
+    // Rewrite the complete rows only (drops a line cut short by an interrupted write).
+    std::string text = sweep::csv_line(header) + "\n";
+    for (const Row& r : rows) {
+      std::vector<std::string> f;
+      for (const std::string& c : header) f.push_back(r.at(c));
+      text += sweep::csv_line(f) + "\n";
+    }
+    write_file_atomic(csv_path, text);
+  } else {
+    write_file_atomic(csv_path, sweep::csv_line(header) + "\n");
+  }
+  json meta = {{"name", name},
+               {"family", family ? json(family->name) : json(nullptr)},
+               {"source", source},
+               {"keys", keys},
+               {"compare", a.compare},
+               {"seeds", a.seeds},
+               {"rows_total", index},
+               {"shard", a.shard.empty() ? json(nullptr) : json(a.shard)},
+               {"command_line", command_line}};
+  write_file_atomic(a.out + "/sweep.json", meta.dump(2) + "\n");
+
+  std::vector<const Job*> todo;
+  for (const Job& j : jobs) {
+    Row r;
+    r["seed"] = std::to_string(j.seed);
+    for (const auto& [k, v] : j.settings) r[k] = v;
+    if (!done_keys.count(sweep::row_key(r, keys))) todo.push_back(&j);
+  }
+  if (a.resume)
+    std::fprintf(stderr, "sweep: %zu of %zu rows done, %zu to run\n", jobs.size() - todo.size(),
+                 jobs.size(), todo.size());
+
+  std::FILE* csv = std::fopen(csv_path.c_str(), "a");
+  if (!csv) throw InputError(csv_path, "", "cannot open for writing");
+  struct sigaction sa {};
+  sa.sa_handler = on_sigint;
+  sigemptyset(&sa.sa_mask);
+  struct sigaction old_int {
+  }, old_term{};
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+  g_interrupted = 0;
+
+  Progress progress(todo.size());
+  std::map<pid_t, Child> running;
+  std::size_t next = 0, finished = 0;
+  int errors = 0;
+  const std::size_t parallel = static_cast<std::size_t>(std::max(1, a.jobs));
+  const std::string work = a.out + "/runs";
+  while (!g_interrupted && (next < todo.size() || !running.empty())) {
+    while (!g_interrupted && next < todo.size() && running.size() < parallel) {
+      const Job& j = *todo[next++];
+      Child c;
+      c.job = &j;
+      c.dir = work + "/" + std::to_string(j.index) + "_seed" + std::to_string(j.seed);
+      c.start = std::chrono::steady_clock::now();
+      c.pid = launch(j, c.dir);
+      if (c.pid < 0) throw std::runtime_error("fork failed");
+      running[c.pid] = c;
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) continue;  // EINTR: the loop condition sees the interrupt
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const Child c = it->second;
+    running.erase(it);
+    Row r = collect(c, status);
+    r["seed"] = std::to_string(c.job->seed);
+    for (const auto& [k, v] : c.job->settings) r[k] = v;
+    const Scenario sc = scenario_from_json(c.job->doc, source);
+    r["feasible"] = feasibility(sc).feasible ? "1" : "0";
+    r["wall_s"] =
+        fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - c.start).count(), 3);
+    errors += r["outcome"] == "error";
+    std::vector<std::string> f;
+    for (const std::string& col : header) f.push_back(r[col]);
+    std::fputs((sweep::csv_line(f) + "\n").c_str(), csv);
+    std::fflush(csv);
+    if (!a.keep_runs) fs::remove_all(c.dir);
+    std::string what = "seed " + r["seed"];
+    for (const auto& [k, v] : c.job->settings) what += " " + k + "=" + v;
+    progress.update(++finished, what + ": " + r["outcome"] +
+                                    (r["cause"].empty() ? "" : " (" + r["cause"] + ")"));
+  }
+  const bool interrupted = g_interrupted;
+  if (interrupted) {
+    // Stop the children still running; their rows are not written (--resume runs them).
+    for (const auto& [pid, c] : running) kill(-pid, SIGTERM), kill(pid, SIGTERM);
+    for (const auto& [pid, c] : running) {
+      int status = 0;
+      waitpid(pid, &status, 0);
+      fs::remove_all(c.dir);
+    }
+    progress.end_line();
+  }
+  std::fclose(csv);
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  std::error_code ec;
+  if (!a.keep_runs) fs::remove(work, ec);  // only when empty
+  write_summary(a.out);
+  std::fprintf(stderr, "sweep: %s%zu runs (%d errors) -> %s/results.csv, summary.json\n",
+               interrupted ? "interrupted after " : "", finished, errors, a.out.c_str());
+  if (interrupted) return 130;
+  return errors ? 1 : 0;
+}
+
+int do_merge(const std::vector<std::string>& dirs, const std::string& out) {
+  json meta;
+  std::vector<std::string> header;
+  std::vector<Row> rows;
+  std::set<std::string> seen;
+  for (const std::string& d : dirs) {
+    const json m = read_json_file(d + "/sweep.json");
+    const auto [h, r] = sweep::read_csv(read_text(d + "/results.csv"), d + "/results.csv");
+    if (meta.is_null()) {
+      meta = m;
+      header = h;
+    } else if (h != header || m.at("keys") != meta.at("keys") || m.at("name") != meta.at("name") ||
+               m.at("compare") != meta.at("compare")) {
+      throw InputError(d, "sweep.json", "is not a shard of the same sweep as " + dirs.front());
+    }
+    const std::vector<std::string> keys = m.at("keys").get<std::vector<std::string>>();
+    for (const Row& row : r)
+      if (seen.insert(sweep::row_key(row, keys)).second) rows.push_back(row);
+  }
+  fs::create_directories(out);
+  std::string text = sweep::csv_line(header) + "\n";
+  for (const Row& r : rows) {
+    std::vector<std::string> f;
+    for (const std::string& c : header) f.push_back(r.at(c));
+    text += sweep::csv_line(f) + "\n";
+  }
+  write_file_atomic(out + "/results.csv", text);
+  meta["shard"] = nullptr;
+  meta["merged_from"] = dirs;
+  write_file_atomic(out + "/sweep.json", meta.dump(2) + "\n");
+  write_summary(out);
+  std::fprintf(stderr, "sweep merge: %zu rows from %zu folders -> %s\n", rows.size(), dirs.size(),
+               out.c_str());
+  return 0;
+}
+
+int do_generate(const std::string& family_path, const std::string& seeds_text,
+                const std::string& out) {
+  const Family family = load_family_file(family_path);
+  const std::vector<long long> seeds = sweep::parse_seeds(seeds_text);
+  fs::create_directories(out);
+  for (long long seed : seeds) {
+    const json doc = generate_scenario(family, static_cast<std::uint64_t>(seed));
+    const std::string path = out + "/" + doc.at("name").get<std::string>() + ".json";
+    scenario_from_json(doc, path);  // each member valid
+    write_file_atomic(path, doc.dump(2) + "\n");
+  }
+  std::fprintf(stderr, "generate: %zu scenarios of %s -> %s\n", seeds.size(), family.name.c_str(),
+               out.c_str());
+  return 0;
+}
+
+int guarded(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    std::cerr << "stringnet: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace
+
+void register_sweep(CLI::App& app, int& status) {
+  auto a = std::make_shared<SweepArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "sweep", "Run a scenario or a family over seeds (and settings): results.csv, summary.json");
+  sub->add_option("scenario", a->scenario, "Scenario file (JSON)")->check(CLI::ExistingFile);
+  sub->add_option("--family", a->family, "Family file (JSON) instead of a scenario")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--seeds", a->seeds, "Seeds: A..B, A,B,C or a mixture");
+  sub->add_option("--jobs", a->jobs, "Runs at a time")->check(CLI::PositiveNumber);
+  sub->add_option("--set", a->sets, "key=v1[,v2...]: every combination is swept (repeatable)");
+  sub->add_option("--compare", a->compare,
+                  "key=v1,v2: both values on the same seeds, with the paired difference");
+  sub->add_option("--shard", a->shard, "I/N: run only the rows k with k mod N = I");
+  sub->add_flag("--resume", a->resume, "Run only the rows missing from DIR/results.csv");
+  sub->add_flag("--keep-runs", a->keep_runs, "Keep each run's outputs under DIR/runs/");
+  sub->add_option("--out", a->out, "Output folder");
+  sub->require_subcommand(0, 1);
+
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto merged = std::make_shared<std::string>();
+  CLI::App* merge = sub->add_subcommand("merge", "Merge shard folders into one sweep");
+  merge->add_option("dirs", *dirs, "Shard folders")->required()->check(CLI::ExistingDirectory);
+  merge->add_option("--out", *merged, "Output folder")->required();
+  merge->callback(
+      [dirs, merged, &status] { status = guarded([&] { return do_merge(*dirs, *merged); }); });
+  sub->callback([a, merge, &status] {
+    if (merge->parsed()) return;
+    status = guarded([&] {
+      if (a->seeds.empty()) throw InputError("command line", "--seeds", "is required");
+      if (a->out.empty()) throw InputError("command line", "--out", "is required");
+      return do_sweep(*a, invocation());
+    });
+  });
+}
+
+void register_generate(CLI::App& app, int& status) {
+  auto family = std::make_shared<std::string>();
+  auto seeds = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  CLI::App* sub =
+      app.add_subcommand("generate", "Write the scenarios of a family, one file per seed");
+  sub->add_option("family", *family, "Family file (JSON)")->required()->check(CLI::ExistingFile);
+  sub->add_option("--seeds", *seeds, "Seeds: A..B, A,B,C or a mixture")->required();
+  sub->add_option("--out", *out, "Output folder")->required();
+  sub->callback([family, seeds, out, &status] {
+    status = guarded([&] { return do_generate(*family, *seeds, *out); });
+  });
+}
+
+}  // namespace stringnet::cli
