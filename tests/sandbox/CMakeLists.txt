@@ -13,6 +13,7 @@ stringnet_add_test(test_sandbox
 target_compile_definitions(test_sandbox PRIVATE STRINGNET_EXE="$<TARGET_FILE:stringnet>"
                            STRINGNET_TEST_RUNS="${RUNS}")
 add_dependencies(test_sandbox stringnet)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)
 
 # Whole scenarios: run, then the independent check of the logs (shared tools/check_run.py),
 # then the scenario's own expectations (check_scenario.py).

@@ -1,0 +1,192 @@
+// Sweeps: seed lists, combinations, CSV, the interval formulas; families; feasibility.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <set>
+
+#include "stringnet/sandbox/family.hpp"
+#include "stringnet/sandbox/feasibility.hpp"
+#include "stringnet/sandbox/scenario_file.hpp"
+#include "stringnet/sandbox/sweep.hpp"
+
+using namespace stringnet;
+
+namespace {
+const std::string kFamilies = std::string(STRINGNET_SOURCE_DIR) + "/assets/families/";
+}
+
+TEST_CASE("seed lists: ranges, lists and mixtures; anything else is bad input", "[sweep]") {
+  CHECK(sweep::parse_seeds("3") == std::vector<long long>{3});
+  CHECK(sweep::parse_seeds("1..3") == std::vector<long long>{1, 2, 3});
+  CHECK(sweep::parse_seeds("5,2,9") == std::vector<long long>{5, 2, 9});
+  CHECK(sweep::parse_seeds("1..2,7,10..11") == std::vector<long long>{1, 2, 7, 10, 11});
+  for (const char* bad : {"", "1-3", "3..1", "1,,2", "a", "1..", "..2", "-1", "1..2,2", "1.5"})
+    CHECK_THROWS_AS(sweep::parse_seeds(bad), InputError);
+}
+
+TEST_CASE("--set values expand into every combination, one axis per key", "[sweep]") {
+  const auto axes = sweep::parse_axes({"a=1,2", "b=x", "a=3", "c=[1,2],[3,4]"});
+  REQUIRE(axes.size() == 3);
+  CHECK(axes[0].values == std::vector<std::string>{"1", "2", "3"});
+  CHECK(axes[2].values == std::vector<std::string>{"[1,2]", "[3,4]"});
+  const auto combos = sweep::combinations(axes);
+  CHECK(combos.size() == 6);
+  CHECK(combos.front() ==
+        std::vector<std::pair<std::string, std::string>>{{"a", "1"}, {"b", "x"}, {"c", "[1,2]"}});
+  CHECK_THROWS_AS(sweep::parse_axes({"a=1,1"}), InputError);
+  CHECK_THROWS_AS(sweep::parse_axes({"=1"}), InputError);
+}
+
+TEST_CASE("CSV lines round-trip, a line cut short is dropped", "[sweep]") {
+  const std::string text = sweep::csv_line({"seed", "cause"}) + "\n" +
+                           sweep::csv_line({"1", "error: a, \"b\""}) + "\n" + "2,err";
+  const auto [header, rows] = sweep::read_csv(text, "t");
+  CHECK(header == std::vector<std::string>{"seed", "cause"});
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0].at("cause") == "error: a, \"b\"");
+}
+
+TEST_CASE("shards partition the rows", "[sweep]") {
+  for (std::size_t k = 0; k < 20; ++k) {
+    int hits = 0;
+    for (int i = 0; i < 3; ++i) hits += sweep::in_shard(k, i, 3);
+    CHECK(hits == 1);
+  }
+}
+
+TEST_CASE("Wilson interval against its closed form", "[sweep]") {
+  // k = 0 of n: [0, z²/(n + z²)].
+  const double z = 1.959963984540054;
+  const auto [lo0, hi0] = sweep::wilson_interval(0, 10);
+  CHECK(lo0 == Approx(0.0).margin(1e-15));
+  CHECK(hi0 == Approx(z * z / (10 + z * z)).epsilon(1e-12));
+  // 5 of 10: centre 1/2, half-width z·sqrt(1/40 + z²/400)/(1 + z²/10) = 0.2634.
+  const auto [lo, hi] = sweep::wilson_interval(5, 10);
+  CHECK(lo == Approx(0.2366).margin(1e-4));
+  CHECK(hi == Approx(0.7634).margin(1e-4));
+  CHECK(sweep::wilson_interval(0, 0) == std::pair<double, double>{0.0, 1.0});
+}
+
+TEST_CASE("Newcombe's paired interval", "[sweep]") {
+  // Symmetric tables give symmetric intervals about 0.
+  const auto [l0, u0] = sweep::newcombe_paired_interval({6, 2, 2, 10});
+  CHECK(l0 < 0.0);
+  CHECK(u0 > 0.0);
+  CHECK(l0 == Approx(-u0));
+  // No discordant pair and φ = 1: the method's interval degenerates to [0, 0]
+  // (docs/evaluation.md notes it).
+  const auto [ld, ud] = sweep::newcombe_paired_interval({10, 0, 0, 10});
+  CHECK(ld == Approx(0.0).margin(1e-12));
+  CHECK(ud == Approx(0.0).margin(1e-12));
+  // φ = 0 (a·d = b·c): the limits are those of the independent-samples hybrid score interval,
+  // θ ∓ sqrt((p2 − l2)² + (u1 − p1)²), θ ± sqrt((u2 − p2)² + (p1 − l1)²).
+  const sweep::PairedTable t{4, 4, 6, 6};  // n = 20, p1 = 8/20, p2 = 10/20
+  const auto [l1, u1] = sweep::wilson_interval(8, 20);
+  const auto [l2, u2] = sweep::wilson_interval(10, 20);
+  const double p1 = 0.4, p2 = 0.5;
+  const auto [lo, hi] = sweep::newcombe_paired_interval(t);
+  CHECK(lo == Approx(0.1 - std::hypot(p2 - l2, u1 - p1)).epsilon(1e-12));
+  CHECK(hi == Approx(0.1 + std::hypot(u2 - p2, p1 - l1)).epsilon(1e-12));
+  // Positive correlation narrows the interval around the same difference.
+  const auto [lc, hc] = sweep::newcombe_paired_interval({8, 0, 2, 10});
+  CHECK(lc < 0.1);
+  CHECK(hc > 0.1);
+  CHECK(hc - lc < hi - lo);
+  // All pairs discordant one way: the difference is 1, the upper limit 1.
+  CHECK(sweep::newcombe_paired_interval({0, 0, 10, 0}).second == Approx(1.0));
+}
+
+TEST_CASE("percentiles interpolate between order statistics", "[sweep]") {
+  CHECK(sweep::percentile({4, 1, 3, 2}, 0.5) == Approx(2.5));
+  CHECK(sweep::percentile({1, 2, 3, 4, 5}, 0.1) == Approx(1.4));
+  CHECK(sweep::percentile({7}, 0.9) == Approx(7));
+}
+
+TEST_CASE("summary shares match the rows; the compared pairs are counted", "[sweep]") {
+  std::vector<sweep::Row> rows;
+  const char* outcomes[2][4] = {{"herded", "breached", "timeout", "herded"},
+                                {"herded", "herded", "herded", "breached"}};
+  for (int m = 0; m < 2; ++m)
+    for (int s = 0; s < 4; ++s) {
+      sweep::Row r;
+      r["seed"] = std::to_string(s + 1);
+      r["herding.method"] = m ? "multi" : "single";
+      r["outcome"] = outcomes[m][s];
+      r["feasible"] = s < 3 ? "1" : "0";
+      r["cause"] = r["outcome"] == "herded"    ? ""
+                   : r["outcome"] == "timeout" ? "timeout"
+                                               : "breach_seeking";
+      r["t_end"] = std::to_string(100 * (s + 1));
+      rows.push_back(r);
+    }
+  const auto s = sweep::summarize(rows, {"herding.method"}, "herding.method=single,multi", {});
+  REQUIRE(s["combinations"].size() == 2);
+  const auto& multi = s["combinations"][0];
+  CHECK(multi["settings"]["herding.method"] == "multi");
+  CHECK(multi["herded"] == 3);
+  CHECK(multi["herded_share"].get<double>() == Approx(0.75));
+  CHECK(multi["herded_share_feasible"].get<double>() == Approx(1.0));
+  CHECK(multi["causes"]["breach_seeking"] == 1);
+  CHECK(multi["t_end"]["median"].get<double>() == Approx(250));
+  const auto& c = s["comparison"];
+  CHECK(c["pairs"] == 4);
+  CHECK(c["table"]["both_herded"] == 1);
+  CHECK(c["table"]["only_first"] == 1);   // seed 4: single herded, multi breached
+  CHECK(c["table"]["only_second"] == 2);  // seeds 2, 3
+  CHECK(c["difference"].get<double>() == Approx(0.25));
+}
+
+TEST_CASE("families: a seed gives one valid scenario, the same every time", "[family]") {
+  for (const char* name : {"paper_like", "many_swarms", "singles", "large", "rope"}) {
+    INFO(name);
+    const Family f = load_family_file(kFamilies + name + ".json");
+    std::set<std::string> distinct;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      const nlohmann::json doc = generate_scenario(f, seed);
+      CHECK(doc.dump() == generate_scenario(f, seed).dump());
+      distinct.insert(doc.dump());
+      const Scenario s = scenario_from_json(doc, name);
+      CHECK(s.num_attackers() >= f.attackers.lo);
+      CHECK(s.num_attackers() <= f.attackers.hi);
+      if (f.defenders_equal) CHECK(s.num_defenders() == s.num_attackers());
+      CHECK(static_cast<int>(s.safe_areas.size()) >= f.safe_areas.lo);
+      CHECK(static_cast<int>(s.safe_areas.size()) <= f.safe_areas.hi);
+      CHECK(s.strings.max_length >= f.string_length.lo);
+      CHECK(s.strings.max_length <= f.string_length.hi);
+      const int t0 = f.swarms.hi > 1 ? 1 : 0;  // the entry at t = 0 for several swarms
+      CHECK(static_cast<int>(s.attackers.split_plan.size()) <= f.splits.hi + t0);
+    }
+    CHECK(distinct.size() == 10);
+  }
+}
+
+TEST_CASE("the singles family cuts off parts of 1 or 2 attackers", "[family]") {
+  const Family f = load_family_file(kFamilies + "singles.json");
+  int small = 0, entries = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Scenario s = scenario_from_json(generate_scenario(f, seed), "singles");
+    for (const SplitPlanEntry& e : s.attackers.split_plan) {
+      ++entries;
+      for (std::size_t k = 0; k + 1 < e.into.size(); ++k) {
+        CHECK(e.into[k].size() <= 2);
+        small += e.into[k].size() <= 2;
+      }
+    }
+  }
+  CHECK(entries >= 20);
+  CHECK(small >= entries);
+}
+
+TEST_CASE("feasibility: the paper run is feasible, far defenders are not", "[feasibility]") {
+  Scenario s =
+      load_scenario_file(std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/paper_18v18.json");
+  const Feasibility f = feasibility(s);
+  CHECK(f.feasible);
+  CHECK(f.t_gather_min > 0);
+  CHECK(f.t_gather_min <= f.t_attackers);
+  // The same defenders 3 km behind P: the line cannot be formed before the attackers reach it.
+  for (Vec2& p : s.defenders.positions) p.y -= 3000.0;
+  const Feasibility g = feasibility(s);
+  CHECK_FALSE(g.feasible);
+  CHECK(g.t_gather_min > g.t_attackers);
+}
