@@ -2,11 +2,13 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <set>
 
 #include "stringnet/sandbox/family.hpp"
 #include "stringnet/sandbox/feasibility.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
+#include "stringnet/sandbox/simulation.hpp"
 #include "stringnet/sandbox/sweep.hpp"
 
 using namespace stringnet;
@@ -189,4 +191,42 @@ TEST_CASE("feasibility: the paper run is feasible, far defenders are not", "[fea
   const Feasibility g = feasibility(s);
   CHECK_FALSE(g.feasible);
   CHECK(g.t_gather_min > g.t_attackers);
+}
+
+TEST_CASE("time.stop_on_breach false: the run goes on and counts every breach", "[sweep]") {
+  // The tiny family's seed 1: the far defenders let the swarm into P (first breach near 16 s).
+  const Family f = load_family_file(std::string(STRINGNET_SOURCE_DIR) +
+                                    "/tests/sandbox/fixtures/tiny_family.json");
+  nlohmann::json doc = generate_scenario(f, 1);
+  Simulation stop(scenario_from_json(doc, "tiny"));
+  stop.run_to_end();
+  REQUIRE(stop.outcome() == Outcome::breached);
+  CHECK(stop.figures().breached == 1);
+  doc["time"]["stop_on_breach"] = false;
+  Simulation go_on(scenario_from_json(doc, "tiny"));
+  go_on.run_to_end();
+  CHECK(go_on.outcome() == Outcome::breached);
+  CHECK(go_on.time() > stop.time());
+  CHECK(go_on.figures().breached > 1);
+}
+
+TEST_CASE("herding.method single: one group, the swarm never re-identified", "[sweep]") {
+  nlohmann::json doc = nlohmann::json::parse(
+      std::ifstream(std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/paper_18v18.json"));
+  auto splits_until = [](const nlohmann::json& d, double t_end) {
+    Simulation sim(scenario_from_json(d, "paper"));
+    int splits = 0;
+    while (!sim.finished() && sim.time() < t_end) {
+      sim.tick();
+      for (const Event& e : sim.tick_events()) splits += e.type == "swarm_split";
+    }
+    return std::pair<int, std::size_t>{splits, sim.snapshot().groups.size()};
+  };
+  const auto multi = splits_until(doc, 200.0);
+  CHECK(multi.first == 2);  // 5 + 13, then 6 + 7 (the paper run, docs/method.md)
+  CHECK(multi.second == 3);
+  doc["herding"]["method"] = "single";
+  const auto single = splits_until(doc, 200.0);
+  CHECK(single.first == 0);
+  CHECK(single.second == 1);
 }
