@@ -38,8 +38,8 @@ def main(folder):
     ):
         xs = [i + (offset - 0.5) * width for i in range(len(combos))]
         ys = [c[share] for c in combos]
-        lo = [c[share] - c[ci][0] for c in combos]
-        hi = [c[ci][1] - c[share] for c in combos]
+        lo = [max(0.0, c[share] - c[ci][0]) for c in combos]  # rounding: never below 0
+        hi = [max(0.0, c[ci][1] - c[share]) for c in combos]
         ax1.bar(xs, ys, width, yerr=[lo, hi], capsize=4, label=what, alpha=0.85)
     ax1.set_xticks(range(len(combos)))
     ax1.set_xticklabels(names, rotation=20, ha="right")

@@ -241,7 +241,8 @@ std::pair<double, double> wilson_interval(int k, int n) {
   const double p = static_cast<double>(k) / n, z2 = kZ95 * kZ95;
   const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
   const double half = kZ95 * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // The limits are exactly 0 at k = 0 and 1 at k = n (rounding would leave a few ulps).
+  return {k == 0 ? 0.0 : std::max(0.0, centre - half), k == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 std::pair<double, double> newcombe_paired_interval(const PairedTable& t) {

@@ -60,7 +60,8 @@ TEST_CASE("Wilson interval against its closed form", "[sweep]") {
   // k = 0 of n: [0, z²/(n + z²)].
   const double z = 1.959963984540054;
   const auto [lo0, hi0] = sweep::wilson_interval(0, 10);
-  CHECK(lo0 == Approx(0.0).margin(1e-15));
+  CHECK(lo0 == 0.0);
+  CHECK(sweep::wilson_interval(7, 7).second == 1.0);
   CHECK(hi0 == Approx(z * z / (10 + z * z)).epsilon(1e-12));
   // 5 of 10: centre 1/2, half-width z·sqrt(1/40 + z²/400)/(1 + z²/10) = 0.2634.
   const auto [lo, hi] = sweep::wilson_interval(5, 10);
