@@ -202,9 +202,13 @@ struct Child {
   std::chrono::steady_clock::time_point start;
 };
 
-pid_t launch(const Job& job, const std::string& dir) {
+/// Starts the run of `job` in `dir` (its input.json, stderr.txt and the run's outputs). Without
+/// `full_logs` only the first and the last state are logged (all a row needs).
+pid_t launch(const Job& job, const std::string& dir, bool full_logs) {
   fs::create_directories(dir);
-  const std::string input = dir + "/input.json", out = dir + "/run", err = dir + "/stderr.txt";
+  const std::string input = dir + "/input.json", err = dir + "/stderr.txt";
+  const std::string log_every = full_logs ? std::to_string(job.doc["time"]["log_every"].get<int>())
+                                          : std::string("1000000000");
   {
     std::ofstream f(input);
     f << job.doc.dump(1) << "\n";
@@ -217,14 +221,14 @@ pid_t launch(const Job& job, const std::string& dir) {
   const int null = open("/dev/null", O_WRONLY);
   if (fd >= 0) dup2(fd, 2);
   if (null >= 0) dup2(null, 1);
-  execl("/proc/self/exe", "stringnet", "run", input.c_str(), "--out", out.c_str(), "--quiet",
-        "--no-render", "--log-every", "1000000000", static_cast<char*>(nullptr));
+  execl("/proc/self/exe", "stringnet", "run", input.c_str(), "--out", dir.c_str(), "--quiet",
+        "--no-render", "--log-every", log_every.c_str(), static_cast<char*>(nullptr));
   std::fprintf(stderr, "exec /proc/self/exe failed: %s\n", std::strerror(errno));
   _exit(127);
 }
 
 Row collect(const Child& c, int status) {
-  const std::string run = c.dir + "/run";
+  const std::string& run = c.dir;
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
     const std::string tail = last_line(c.dir + "/stderr.txt");
@@ -349,15 +353,11 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
     const Scenario s = load_scenario_file(a.scenario);
     base_doc = read_json_file(a.scenario);
     name = s.name;
-    if (s.attackers.position_jitter <= 0 && s.defenders.position_jitter <= 0 && seeds.size() > 1)
-      std::fprintf(stderr,
-                   "sweep: warning: %s has no random input (no position_jitter; its split plan "
-                   "is fixed): every seed gives the same run\n",
-                   a.scenario.c_str());
   }
   const std::string source = family ? a.family : a.scenario;
   std::vector<Job> jobs;
   std::size_t index = 0;
+  bool random_input = family.has_value();  // a scenario is random only through position_jitter
   for (const auto& combo : sweep::combinations(axes))
     for (long long seed : seeds) {
       Job j;
@@ -367,9 +367,17 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
       j.doc = family ? generate_scenario(*family, static_cast<std::uint64_t>(seed)) : base_doc;
       j.doc["seed"] = seed;
       for (const auto& [k, v] : combo) apply_override(j.doc, k + "=" + v, source);
-      scenario_from_json(j.doc, source);
+      const Scenario sc = scenario_from_json(j.doc, source);
+      random_input =
+          random_input || sc.attackers.position_jitter > 0 || sc.defenders.position_jitter > 0;
       if (sweep::in_shard(j.index, shard, shards)) jobs.push_back(std::move(j));
     }
+
+  if (!random_input && seeds.size() > 1)
+    std::fprintf(stderr,
+                 "sweep: warning: %s has no random input (no position_jitter; its split plan is "
+                 "fixed): every seed gives the same run\n",
+                 source.c_str());
 
   // results.csv: the rows done (with --resume) are kept; the others run.
   fs::create_directories(a.out);
@@ -439,8 +447,9 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
       c.job = &j;
       c.dir = work + "/" + std::to_string(j.index) + "_seed" + std::to_string(j.seed);
       c.start = std::chrono::steady_clock::now();
-      c.pid = launch(j, c.dir);
+      c.pid = launch(j, c.dir, a.keep_runs);
       if (c.pid < 0) throw std::runtime_error("fork failed");
+      setpgid(c.pid, c.pid);  // as the child does: no race with kill(-pid) below
       running[c.pid] = c;
     }
     int status = 0;
@@ -471,7 +480,7 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
   const bool interrupted = g_interrupted;
   if (interrupted) {
     // Stop the children still running; their rows are not written (--resume runs them).
-    for (const auto& [pid, c] : running) kill(-pid, SIGTERM), kill(pid, SIGTERM);
+    for (const auto& [pid, c] : running) kill(-pid, SIGTERM);  // the child's process group
     for (const auto& [pid, c] : running) {
       int status = 0;
       waitpid(pid, &status, 0);

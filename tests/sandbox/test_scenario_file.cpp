@@ -744,6 +744,7 @@ TEST_CASE("every field of the scenario model is a key of the format and is docum
       {"dt", "time.dt"},
       {"t_max", "time.t_max"},
       {"log_every", "time.log_every"},
+      {"stop_on_breach", "time.stop_on_breach"},
       {"drag", "world.drag"},
       {"velocity_iterations", "world.velocity_iterations"},
       {"position_iterations", "world.position_iterations"},

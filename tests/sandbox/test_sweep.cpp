@@ -17,7 +17,7 @@ namespace {
 const std::string kFamilies = std::string(STRINGNET_SOURCE_DIR) + "/assets/families/";
 }
 
-TEST_CASE("seed lists: ranges, lists and mixtures; anything else is bad input", "[sweep]") {
+TEST_CASE("seed lists: ranges, lists and mixtures, anything else is bad input", "[sweep]") {
   CHECK(sweep::parse_seeds("3") == std::vector<long long>{3});
   CHECK(sweep::parse_seeds("1..3") == std::vector<long long>{1, 2, 3});
   CHECK(sweep::parse_seeds("5,2,9") == std::vector<long long>{5, 2, 9});
@@ -26,7 +26,7 @@ TEST_CASE("seed lists: ranges, lists and mixtures; anything else is bad input", 
     CHECK_THROWS_AS(sweep::parse_seeds(bad), InputError);
 }
 
-TEST_CASE("--set values expand into every combination, one axis per key", "[sweep]") {
+TEST_CASE("set values expand into every combination, one axis per key", "[sweep]") {
   const auto axes = sweep::parse_axes({"a=1,2", "b=x", "a=3", "c=[1,2],[3,4]"});
   REQUIRE(axes.size() == 3);
   CHECK(axes[0].values == std::vector<std::string>{"1", "2", "3"});
@@ -105,7 +105,7 @@ TEST_CASE("percentiles interpolate between order statistics", "[sweep]") {
   CHECK(sweep::percentile({7}, 0.9) == Approx(7));
 }
 
-TEST_CASE("summary shares match the rows; the compared pairs are counted", "[sweep]") {
+TEST_CASE("summary shares match the rows and the compared pairs are counted", "[sweep]") {
   std::vector<sweep::Row> rows;
   const char* outcomes[2][4] = {{"herded", "breached", "timeout", "herded"},
                                 {"herded", "herded", "herded", "breached"}};
@@ -115,10 +115,11 @@ TEST_CASE("summary shares match the rows; the compared pairs are counted", "[swe
       r["seed"] = std::to_string(s + 1);
       r["herding.method"] = m ? "multi" : "single";
       r["outcome"] = outcomes[m][s];
-      r["feasible"] = s < 3 ? "1" : "0";
-      r["cause"] = r["outcome"] == "herded"    ? ""
-                   : r["outcome"] == "timeout" ? "timeout"
-                                               : "breach_seeking";
+      const std::string outcome = outcomes[m][s];
+      r["feasible"] = std::to_string(s < 3);
+      r["cause"] = outcome == "herded"    ? std::string()
+                   : outcome == "timeout" ? "timeout"
+                                          : "breach_seeking";
       r["t_end"] = std::to_string(100 * (s + 1));
       rows.push_back(r);
     }
