@@ -482,11 +482,11 @@ const std::vector<Field>& fields() {
       {"strings.rope_slack", optional, number(AT(strings.rope_slack), positive())},
       {"strings.rope_damping", optional, number(AT(strings.rope_damping), non_negative())},
 
-      {"herding.method", optional, choice(AT(herding.method), Options<HerdingMethod>{
-           {"multi", HerdingMethod::multi}, {"single", HerdingMethod::single}})},
       {"herding.assignment", required, choice(AT(herding.assignment), Options<AssignmentSolverKind>{
            {"exact", AssignmentSolverKind::exact}, {"milp", AssignmentSolverKind::milp},
            {"hierarchical", AssignmentSolverKind::hierarchical}})},
+      {"herding.method", optional, choice(AT(herding.method), Options<HerdingMethod>{
+           {"multi", HerdingMethod::multi}, {"single", HerdingMethod::single}})},
       {"herding.leaf_swarms", optional, integer(AT(herding.leaf_swarms), at_least(2))},
       {"herding.assignment_budget_s", optional, number(AT(herding.assignment_budget_s), positive())},
       {"herding.dbscan_phi", required, number(AT(herding.dbscan_phi), non_negative())},
