@@ -115,7 +115,9 @@ std::string breach_phase(const std::string& run_dir, const json& summary, int at
       if (f[2] == "defender") defender_phases.insert(f[10]);
     }
   }
-  if (!attacker_phase.empty() && defender_phases.count(attacker_phase)) return attacker_phase;
+  // A group that is done has herded its swarm: a breach from it is put on herding.
+  if (!attacker_phase.empty() && defender_phases.count(attacker_phase))
+    return attacker_phase == phase_name(Phase::done) ? phase_name(Phase::herding) : attacker_phase;
   // The whole team: the earliest phase any group was in at t_b.
   Phase earliest = Phase::done;
   const json timeline = summary.value("phase_timeline", json::object());
@@ -126,6 +128,13 @@ std::string breach_phase(const std::string& run_dir, const json& summary, int at
     if (at && *at < earliest) earliest = *at;
   }
   return phase_name(earliest == Phase::done ? Phase::herding : earliest);
+}
+
+/// A number of summary.json as text; empty when absent or null (JSON has no inf: a critical ratio
+/// of two discs at the same point is written as null).
+std::string number_text(const json& object, const char* key, int digits) {
+  const auto it = object.find(key);
+  return it != object.end() && it->is_number() ? fixed(it->get<double>(), digits) : "";
 }
 
 /// The row of a finished child (figures from its summary.json).
@@ -146,11 +155,11 @@ Row row_of_run(const std::string& run_dir, const json& s) {
   for (const auto& [group, marks] : timeline.items())
     for (const json& m : marks) nets += m.value("phase", "") == "herding";
   r["nets"] = std::to_string(nets);
-  r["max_string_length"] = fixed(s.value("max_string_length", 0.0), 3);
+  r["max_string_length"] = number_text(s, "max_string_length", 3);
   const json cr = s.value("critical_ratios", json::object());
-  r["ratio_dd"] = fixed(cr.value("defender_defender", 0.0), 4);
-  r["ratio_da"] = fixed(cr.value("defender_attacker", 0.0), 4);
-  r["ratio_aa"] = fixed(cr.value("attacker_attacker", 0.0), 4);
+  r["ratio_dd"] = number_text(cr, "defender_defender", 4);
+  r["ratio_da"] = number_text(cr, "defender_attacker", 4);
+  r["ratio_aa"] = number_text(cr, "attacker_attacker", 4);
   // Cause: invariant first, then the breach's phase, a crossing, the timeout; empty when herded.
   std::string cause;
   if (s.value("nonfinite_states", 0) > 0) {
@@ -240,7 +249,11 @@ Row collect(const Child& c, int status) {
                      last_line(c.dir + "/stderr.txt"));
   const json s = json::parse(read_text(run + "/summary.json"), nullptr, false);
   if (s.is_discarded() || !s.contains("attackers")) return error_row("no summary.json");
-  return row_of_run(run, s);
+  try {
+    return row_of_run(run, s);
+  } catch (const json::exception& e) {  // an unexpected summary never stops the sweep
+    return error_row(std::string("unreadable summary.json: ") + e.what());
+  }
 }
 
 // ---------------------------------------------------------------------------------- progress
