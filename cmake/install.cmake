@@ -43,5 +43,5 @@ install(FILES ${PROJECT_BINARY_DIR}/stringnet.pc DESTINATION ${CMAKE_INSTALL_LIB
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/scenarios ${PROJECT_SOURCE_DIR}/assets/inputs
         DESTINATION ${CMAKE_INSTALL_DATADIR}/stringnet)
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/stringnet)  # found by `stringnet plot` (program.hpp)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py ${PROJECT_SOURCE_DIR}/tools/plot_sweep.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/stringnet)  # found by `stringnet plot` and `sweep` (program.hpp)

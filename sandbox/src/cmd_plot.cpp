@@ -19,7 +19,7 @@ struct PlotArgs {
 };
 
 int do_plot(const PlotArgs& a) {
-  const std::filesystem::path script = plot_script();
+  const std::filesystem::path script = tool_script("plot_run.py");
   if (!std::filesystem::exists(script)) {
     std::cerr << "stringnet plot: internal error: " << script.string() << " is missing\n";
     return 1;

@@ -15,15 +15,14 @@ namespace stringnet::cli {
 
 namespace fs = std::filesystem;
 
-fs::path plot_script() {
+fs::path tool_script(const std::string& name) {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    const fs::path installed =
-        exe.parent_path().parent_path() / "share" / "stringnet" / "plot_run.py";
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "stringnet" / name;
     if (fs::exists(installed)) return installed;
   }
-  return fs::path(STRINGNET_SOURCE_DIR) / "tools" / "plot_run.py";
+  return fs::path(STRINGNET_SOURCE_DIR) / "tools" / name;
 }
 
 ProgramResult run_program(const std::vector<std::string>& args, bool capture) {

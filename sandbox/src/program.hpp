@@ -11,9 +11,10 @@ namespace stringnet::cli {
 /// (pyenv, a virtualenv) may come first and lack matplotlib.
 inline constexpr const char* kDebianPython = "/usr/bin/python3";
 
-/// tools/plot_run.py: the installed copy (<prefix>/share/stringnet/plot_run.py beside
-/// <prefix>/bin/stringnet) when there is one, else the source tree's.
-std::filesystem::path plot_script();
+/// A script of tools/ (plot_run.py, plot_sweep.py): the installed copy
+/// (<prefix>/share/stringnet/NAME beside <prefix>/bin/stringnet) when there is one, else the
+/// source tree's.
+std::filesystem::path tool_script(const std::string& name);
 
 struct ProgramResult {
   bool started = false;  // false: the program could not be started (not found, not executable)

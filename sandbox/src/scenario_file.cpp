@@ -473,6 +473,7 @@ const std::vector<Field>& fields() {
       {"time.dt", required, number(AT(dt), positive())},
       {"time.t_max", required, number(AT(t_max), positive())},
       {"time.log_every", required, integer(AT(log_every), positive())},
+      {"time.stop_on_breach", optional, flag(AT(stop_on_breach))},
 
       {"world.drag", required, number(AT(drag), positive())},
       {"world.velocity_iterations", optional, integer(AT(velocity_iterations), positive())},
@@ -537,6 +538,7 @@ const std::vector<Field>& fields() {
       {"strings.rope_damping", optional, number(AT(strings.rope_damping), non_negative())},
 
       {"herding.assignment", required, registered(AT(herding.assignment), assignment_solver_names)},
+      {"herding.method", optional, choice(AT(herding.method), options_of<HerdingMethod>())},
       {"herding.leaf_swarms", optional, integer(AT(herding.leaf_swarms), at_least(kMinLeafSwarms))},
       {"herding.assignment_budget_s", optional, number(AT(herding.assignment_budget_s), positive())},
       {"herding.dbscan_phi", required, number(AT(herding.dbscan_phi), non_negative())},

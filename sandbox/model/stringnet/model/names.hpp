@@ -32,6 +32,12 @@ struct Names<AssignmentSolverKind> {
        {"hierarchical", AssignmentSolverKind::hierarchical}}};
 };
 
+template <>
+struct Names<HerdingMethod> {
+  static constexpr std::array<NamedValue<HerdingMethod>, 2> table{
+      {{"multi", HerdingMethod::multi}, {"single", HerdingMethod::single}}};
+};
+
 template <class E>
 const char* name_of(E value) {
   for (const auto& row : Names<E>::table)
