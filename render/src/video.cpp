@@ -1,9 +1,11 @@
 // The video of a run: ffmpeg joins the frame folders into video.mp4 (frame_sink.hpp).
 #include <fcntl.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -13,8 +15,6 @@
 
 #include "stringnet/render/frame_sink.hpp"
 
-extern char** environ;
-
 namespace stringnet::render {
 
 namespace {
@@ -23,6 +23,23 @@ std::string frame_name(int i) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "frame_%05d.png", i);
   return buf;
+}
+
+/// Starts ffmpeg with `argv`, stdin from /dev/null, stdout and stderr into `log`. The child is
+/// killed when this process dies (PR_SET_PDEATHSIG), even by kill -9. Returns -1 on failure.
+pid_t start_ffmpeg(std::vector<char*>& argv, const std::filesystem::path& log) {
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid != 0) return pid;
+  // The child: only async-signal-safe calls until exec.
+  if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) ::_exit(127);
+  const int in = ::open("/dev/null", O_RDONLY);
+  const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (in < 0 || out < 0 || ::dup2(in, STDIN_FILENO) < 0 || ::dup2(out, STDOUT_FILENO) < 0 ||
+      ::dup2(out, STDERR_FILENO) < 0)
+    ::_exit(127);
+  ::execvp("ffmpeg", argv.data());
+  ::_exit(127);
 }
 
 /// Frames 0, 1, ... present without a gap in `folder`.
@@ -52,7 +69,7 @@ double video_frame_rate(double frames_per_sim_second, double video_speed) {
 }
 
 VideoResult encode_video(const std::filesystem::path& run_dir, double frames_per_sim_second,
-                         double video_speed) {
+                         double video_speed, const std::function<bool()>& stop) {
   const double fps = video_frame_rate(frames_per_sim_second, video_speed);
   VideoResult r;
   if (!ffmpeg_available()) {
@@ -93,24 +110,30 @@ VideoResult encode_video(const std::filesystem::path& run_dir, double frames_per
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, "ffmpeg", &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
+  const pid_t pid = start_ffmpeg(argv, log);
   std::error_code ec;
-  if (rc != 0) {
+  if (pid < 0) {
     r.message = "cannot start ffmpeg";
     return r;
   }
+  // Polled, so that a stop request (SIGINT/SIGTERM in the caller) ends ffmpeg at once.
   int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  bool stopped = false;
+  pid_t done = 0;
+  while ((done = ::waitpid(pid, &status, WNOHANG)) == 0 || (done < 0 && errno == EINTR)) {
+    if (stop && !stopped && stop()) {
+      ::kill(pid, SIGTERM);
+      stopped = true;
+    }
+    ::usleep(20000);
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (stopped) {
+    std::filesystem::remove(tmp, ec);
+    std::filesystem::remove(log, ec);
+    r.message = "stopped";
+    return r;
+  }
+  if (done < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::filesystem::remove(tmp, ec);
     r.message = "ffmpeg failed (see " + log.string() + ")";
     return r;

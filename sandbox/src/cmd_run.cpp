@@ -1,6 +1,8 @@
 // `stringnet run`, `stringnet validate` and `stringnet sweep` (README.md "Using it").
 #include <algorithm>
 #include <atomic>
+#include <cctype>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,8 +15,11 @@
 #include "stringnet/controllers/registry.hpp"
 #include "stringnet/sandbox/cli.hpp"
 #include "stringnet/sandbox/input_error.hpp"
+#include "stringnet/sandbox/interrupt.hpp"
+#include "stringnet/sandbox/log_file.hpp"
 #include "stringnet/sandbox/recorder.hpp"
 #include "stringnet/sandbox/run.hpp"
+#include "stringnet/sandbox/run_folder.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 
 namespace stringnet::cli {
@@ -78,6 +83,27 @@ bool choose_controllers(const RunArgs& a, nlohmann::json& doc) {
   return !a.controllers.empty() || !a.defenders.empty() || !a.attackers.empty();
 }
 
+/// The default run folder's name: the scenario name with every character other than letters,
+/// digits, '-', '_' and (not leading) '.' replaced by '_', so that it stays inside out/.
+std::string folder_name(const std::string& scenario_name) {
+  std::string name = scenario_name.empty() ? "_" : scenario_name;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(name[i]);
+    if (!std::isalnum(c) && c != '-' && c != '_' && (c != '.' || i == 0)) name[i] = '_';
+  }
+  return name;
+}
+
+/// An output of the run must not replace the scenario file (`--out` its own folder).
+void refuse_overwriting_input(const std::string& scenario_path, const std::string& out) {
+  namespace fs = std::filesystem;
+  const fs::path in = fs::weakly_canonical(scenario_path);
+  if (fs::weakly_canonical(out) == in.parent_path() && is_run_output(in.filename().string()))
+    throw InputError(scenario_path, "--out",
+                     "the run would overwrite this scenario file with its " +
+                         in.filename().string() + "; choose another --out");
+}
+
 int do_run(const RunArgs& a, const std::string& command_line) {
   try {
     auto [scenario, doc] = load_with_document(a.scenario);
@@ -91,7 +117,8 @@ int do_run(const RunArgs& a, const std::string& command_line) {
         !a.sets.empty() || chosen)
       scenario = scenario_from_json(doc, a.scenario);
     RunOptions opt;
-    opt.out_dir = a.out.empty() ? "out/" + scenario.name : a.out;
+    opt.out_dir = a.out.empty() ? "out/" + folder_name(scenario.name) : a.out;
+    refuse_overwriting_input(a.scenario, opt.out_dir);
     opt.render = a.render || (scenario.render.enabled && !a.no_render);
     opt.width = a.width > 0 ? a.width : scenario.render.width;
     opt.height = a.height > 0 ? a.height : scenario.render.height;
@@ -103,7 +130,20 @@ int do_run(const RunArgs& a, const std::string& command_line) {
     opt.profile = a.profile;
     opt.quiet = a.quiet;
     opt.command_line = command_line;
+    install_interrupt_handlers();
     const RunResult r = run_scenario(scenario, doc, opt);
+    if (r.outcome == Outcome::error) {
+      std::fprintf(stderr, "stringnet: %s: %s -> %s (summary outcome error)\n",
+                   scenario.name.c_str(), r.error.c_str(), opt.out_dir.c_str());
+      return 1;
+    }
+    if (r.outcome == Outcome::interrupted) {
+      const int sig = interrupt_signal();
+      std::fprintf(stderr, "stringnet: %s: interrupted by %s at t = %.2f s -> %s\n",
+                   scenario.name.c_str(), sig == SIGTERM ? "SIGTERM" : "SIGINT", r.t_end,
+                   opt.out_dir.c_str());
+      return 128 + sig;
+    }
     if (!a.quiet)
       std::fprintf(
           stderr, "%s: %s at t = %.2f s (%lld steps, %.2f s wall, %.0fx real time) -> %s\n",
@@ -112,6 +152,10 @@ int do_run(const RunArgs& a, const std::string& command_line) {
     return 0;
   } catch (const InputError& e) {
     return report_input_error(e);
+  } catch (const WriteError& e) {
+    std::fprintf(stderr, "stringnet: %s; the run stopped, %s keeps the previous run's files\n",
+                 e.what(), (a.out.empty() ? std::string("its folder") : a.out).c_str());
+    return 1;
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "stringnet/sandbox/interrupt.hpp"
 #include "stringnet/sandbox/simulation.hpp"
 
 namespace stringnet {
@@ -31,7 +32,7 @@ void FrameOutput::begin(const Simulation& sim) { maybe_frame(sim); }
 
 void FrameOutput::tick(const Simulation& sim) { maybe_frame(sim); }
 
-void FrameOutput::end(const Simulation& /*sim*/, RunRecord& record) {
+void FrameOutput::end(const Simulation& sim, RunRecord& record) {
   const render::FrameStats fs = sink_.finish();
   record.manifest["renderer"] = sink_.renderer();
   const double rate = render::video_frame_rate(fps_, video_speed_);
@@ -43,8 +44,14 @@ void FrameOutput::end(const Simulation& /*sim*/, RunRecord& record) {
                               {"video_speed", video_speed_},
                               {"video_frame_rate", rate},
                               {"video_duration_s", fs.frames / rate}};
+  // An interrupted run keeps its frames but starts no ffmpeg; a signal during encoding stops it.
   if (!sink_.enabled()) return;
-  const render::VideoResult v = render::encode_video(dir_, fps_, video_speed_);
+  if (sim.outcome() == Outcome::interrupted) {
+    record.summary["render"]["video"] = "";
+    return;
+  }
+  const render::VideoResult v =
+      render::encode_video(dir_, fps_, video_speed_, [] { return interrupt_signal() != 0; });
   record.summary["render"]["video"] = v.encoded ? "video.mp4" : "";
   if (!v.encoded && !quiet_) std::fprintf(stderr, "stringnet: no video: %s\n", v.message.c_str());
 }

@@ -9,7 +9,9 @@
 #include "stringnet/controllers/versions.hpp"
 #include "stringnet/model/random.hpp"
 #include "stringnet/physics/world.hpp"
+#include "stringnet/sandbox/interrupt.hpp"
 #include "stringnet/sandbox/recorder.hpp"
+#include "stringnet/sandbox/run_folder.hpp"
 
 #include "frame_output.hpp"
 #include "summary_collector.hpp"
@@ -30,6 +32,7 @@ nlohmann::json summary_of(const Simulation& sim, double wall_s) {
   s["steps"] = sim.steps();
   s["wall_time_s"] = wall_s;
   s["outcome"] = outcome_name(sim.outcome());
+  if (sim.outcome() == Outcome::error) s["error"] = sim.error();
   s["attackers"] = {{"total", sc.num_attackers()}, {"breached", f.breached}, {"herded", f.herded}};
   s["defenders"] = sc.num_defenders();
   s["string_crossings"] = f.string_crossings;
@@ -115,26 +118,31 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
   Simulation sim(scenario, std::move(attackers), std::move(defenders));
   sim.set_profiling(options.profile);
 
+  // The files go to a temporary folder, moved into out_dir at the end (run_folder.hpp); declared
+  // first, so that on an exception the outputs close their files before it is removed.
+  const bool files = !options.out_dir.empty();
+  std::optional<RunFolder> folder;
+  if (files) folder.emplace(options.out_dir);
   // The outputs, in the order they end: the recorder last (it writes the summary).
   std::vector<std::unique_ptr<RunObserver>> owned;
   owned.push_back(std::make_unique<SummaryCollector>());
   if (!options.quiet) owned.push_back(std::make_unique<Progress>());
-  const bool files = !options.out_dir.empty();
   if (files && options.render)
-    owned.push_back(std::make_unique<FrameOutput>(options.out_dir, scenario, options.width,
+    owned.push_back(std::make_unique<FrameOutput>(folder->path(), scenario, options.width,
                                                   options.height, options.fps, options.quiet));
   std::vector<RunObserver*> outputs;
   for (auto& o : owned) outputs.push_back(o.get());
   outputs.insert(outputs.end(), options.observers.begin(), options.observers.end());
   std::unique_ptr<Recorder> recorder;
   if (files) {
-    recorder = std::make_unique<Recorder>(options.out_dir, doc, scenario.log_every);
+    recorder = std::make_unique<Recorder>(folder->path(), doc, scenario.log_every);
     outputs.push_back(recorder.get());
   }
 
   for (RunObserver* o : outputs) o->begin(sim);
   while (!sim.finished()) {
     sim.tick();
+    if (interrupt_signal()) sim.interrupt();  // this tick is the last: the outputs see finished()
     for (const Event& e : sim.tick_events())
       for (RunObserver* o : outputs) o->event(e);
     for (RunObserver* o : outputs) o->tick(sim);
@@ -145,10 +153,12 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
   RunRecord record{summary_of(sim, wall_s), manifest_of(sim, doc, options)};
   if (options.profile) record.summary["profile_s"] = profile_json(sim.profile());
   for (RunObserver* o : outputs) o->end(sim, record);
+  if (folder) folder->commit();
   if (options.profile) print_profile(sim.profile(), wall_s);
 
   RunResult result;
   result.outcome = sim.outcome();
+  result.error = sim.error();
   result.figures = sim.figures();
   result.t_end = sim.time();
   result.steps = sim.steps();

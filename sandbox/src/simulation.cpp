@@ -4,6 +4,7 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "stringnet/controllers/net_geometry.hpp"
 #include "stringnet/controllers/potentials.hpp"
@@ -56,6 +57,8 @@ const char* outcome_name(Outcome o) {
     case Outcome::herded: return "herded";
     case Outcome::breached: return "breached";
     case Outcome::timeout: return "timeout";
+    case Outcome::error: return "error";
+    case Outcome::interrupted: return "interrupted";
   }
   return "?";
 }
@@ -165,14 +168,8 @@ bool Simulation::may_attach(int a, int b) const {
 void Simulation::act() {
   const int na = scenario_.num_attackers(), nd = scenario_.num_defenders();
   // Controls: the World clamps ‖u‖ ≤ ū [T21 eq 3].
-  for (int i = 0; i < na; ++i) {
-    const Vec2 u = is_finite(cmd_.u_attackers[i]) ? cmd_.u_attackers[i] : Vec2{};
-    world_.set_control(i, u);
-  }
-  for (int j = 0; j < nd; ++j) {
-    const Vec2 u = is_finite(cmd_.u_defenders[j]) ? cmd_.u_defenders[j] : Vec2{};
-    world_.set_control(first_defender_ + j, u);
-  }
+  for (int i = 0; i < na; ++i) world_.set_control(i, cmd_.u_attackers[i]);
+  for (int j = 0; j < nd; ++j) world_.set_control(first_defender_ + j, cmd_.u_defenders[j]);
   // Cuts first, then attaches (a request to re-attach in the same tick wins).
   for (StringLink l : cmd_.cut) {
     l = make_link(l.a, l.b);
@@ -206,6 +203,39 @@ void Simulation::act() {
 
 void Simulation::step() { world_.step(); }
 
+void Simulation::interrupt() {
+  if (!finished()) outcome_ = Outcome::interrupted;
+}
+
+// A NaN or an infinity stops the run at once with Outcome::error, naming the first agent
+// (attackers first), the time and the stage.
+bool Simulation::stop_if_nonfinite(const char* stage, const char* what,
+                                   const std::vector<Vec2>& attackers,
+                                   const std::vector<Vec2>& defenders) {
+  auto stop = [&](const char* team, std::size_t id) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "non-finite %s of %s %zu at t = %.3f s (stage %s)", what, team,
+                  id, obs_.t, stage);
+    error_ = buf;
+    outcome_ = Outcome::error;
+    return true;
+  };
+  for (std::size_t i = 0; i < attackers.size(); ++i)
+    if (!is_finite(attackers[i])) return stop("attacker", i);
+  for (std::size_t j = 0; j < defenders.size(); ++j)
+    if (!is_finite(defenders[j])) return stop("defender", j);
+  return false;
+}
+
+bool Simulation::nonfinite_state() {
+  std::vector<Vec2> a, d;
+  for (const AgentState& s : obs_.attackers) a.push_back(is_finite(s.r) ? s.v : s.r);
+  for (const AgentState& s : obs_.defenders) d.push_back(is_finite(s.r) ? s.v : s.r);
+  if (!stop_if_nonfinite("step", "position or velocity", a, d)) return false;
+  ++figures_.nonfinite_states;
+  return true;
+}
+
 void Simulation::check_invariants(const Observation& before) {
   const int na = scenario_.num_attackers(), nd = scenario_.num_defenders();
   const double vbar_a = terminal_speed(scenario_.attackers.u_max, scenario_.drag);
@@ -213,14 +243,12 @@ void Simulation::check_invariants(const Observation& before) {
   const double ra = scenario_.attackers.radius, rd = scenario_.defenders.radius;
   for (int i = 0; i < na; ++i) {
     const AgentState& s = obs_.attackers[i];
-    if (!is_finite(s.r) || !is_finite(s.v)) ++figures_.nonfinite_states;
     figures_.max_speed_ratio_attacker =
         std::max(figures_.max_speed_ratio_attacker, norm(s.v) / vbar_a);
     figures_.max_u_attacker = std::max(figures_.max_u_attacker, norm(world_.control(i)));
   }
   for (int j = 0; j < nd; ++j) {
     const AgentState& s = obs_.defenders[j];
-    if (!is_finite(s.r) || !is_finite(s.v)) ++figures_.nonfinite_states;
     figures_.max_speed_ratio_defender =
         std::max(figures_.max_speed_ratio_defender, norm(s.v) / vbar_d);
     figures_.max_u_defender =
@@ -317,6 +345,7 @@ void Simulation::tick() {
   stage(profile_.perceive, [&] { perceive(); });
   stage(profile_.allocate, [&] { allocate(); });
   stage(profile_.control, [&] { control(); });
+  if (stop_if_nonfinite("control", "control", cmd_.u_attackers, cmd_.u_defenders)) return;
   stage(profile_.act, [&] { act(); });
   before_ = obs_;
   stage(profile_.step, [&] {
@@ -324,6 +353,7 @@ void Simulation::tick() {
     ++steps_;
   });
   stage(profile_.observe, [&] { observe(); });
+  if (nonfinite_state()) return;
   stage(profile_.record, [&] {
     check_invariants(before_);
     decide_outcome();

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -102,8 +103,9 @@ double video_frame_rate(double frames_per_sim_second, double video_speed);
 /// into run_dir/video.mp4 (H.264, yuv420p, at video_frame_rate(frames_per_sim_second,
 /// video_speed)). Without ffmpeg on PATH it prints one notice line on stderr and returns
 /// encoded = false; an ffmpeg failure is returned the same way (its log is
-/// run_dir/ffmpeg.log). Never leaves a partial video.mp4.
+/// run_dir/ffmpeg.log). Never leaves a partial video.mp4. When `stop` returns true (polled while
+/// ffmpeg runs) ffmpeg is ended and nothing is kept; ffmpeg dies with this process.
 VideoResult encode_video(const std::filesystem::path& run_dir, double frames_per_sim_second,
-                         double video_speed);
+                         double video_speed, const std::function<bool()>& stop = {});
 
 }  // namespace stringnet::render

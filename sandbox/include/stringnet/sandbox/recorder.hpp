@@ -3,8 +3,9 @@
 // events.jsonl while running; summary.json and manifest.json at the end (summary last, written
 // under a temporary name and renamed, so a killed run never leaves a summary that looks complete).
 // As a RunObserver it logs the state every `log_every` ticks (and at the first and last), each
-// event, and writes the run record at the end.
-#include <cstdio>
+// event, and writes the run record at the end. A write that fails (a full disk) throws
+// WriteError naming the file and the reason (log_file.hpp: the writer seam).
+#include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include "stringnet/model/event.hpp"
 #include "stringnet/model/scenario.hpp"
 #include "stringnet/model/snapshot.hpp"
+#include "stringnet/sandbox/log_file.hpp"
 #include "stringnet/sandbox/observer.hpp"
 
 namespace stringnet {
@@ -20,8 +22,9 @@ class Recorder final : public RunObserver {
  public:
   /// Creates `dir` (and parents) and opens the logs. Writes the resolved scenario document to
   /// DIR/scenario.json (so `stringnet render DIR` can re-render without the original file).
-  Recorder(const std::string& dir, const nlohmann::json& scenario_doc, int log_every = 1);
-  ~Recorder() override;
+  /// The logs are opened through `open` (default: stdio files).
+  Recorder(const std::string& dir, const nlohmann::json& scenario_doc, int log_every = 1,
+           const LogFileFactory& open = open_stdio_log);
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
@@ -42,12 +45,10 @@ class Recorder final : public RunObserver {
  private:
   std::string dir_;
   int log_every_ = 1;  // [ticks]
-  std::FILE* trajectory_ = nullptr;
-  std::FILE* strings_ = nullptr;
-  std::FILE* events_ = nullptr;
+  std::unique_ptr<LogFile> trajectory_, strings_, events_;
 };
 
-/// Writes `text` to `path` atomically (temporary name, then rename).
+/// Writes `text` to `path` atomically (temporary name, then rename); throws WriteError.
 void write_file_atomic(const std::string& path, const std::string& text);
 
 }  // namespace stringnet

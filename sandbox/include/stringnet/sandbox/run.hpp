@@ -16,7 +16,7 @@
 namespace stringnet {
 
 struct RunOptions {
-  std::string out_dir;                  // empty: no files written
+  std::string out_dir;                  // empty: no files written (else run_folder.hpp)
   bool render = false;                  // write frames (and a video when ffmpeg exists)
   int width = 1280, height = 720;       // frame size [px], even
   double fps = 10.0;                    // frames per simulated second
@@ -29,6 +29,7 @@ struct RunOptions {
 
 struct RunResult {
   Outcome outcome = Outcome::running;
+  std::string error;  // with Outcome::error: the agent, the time and the stage
   RunFigures figures;
   double t_end = 0.0;  // [s]
   std::int64_t steps = 0;
@@ -36,7 +37,9 @@ struct RunResult {
   nlohmann::json summary;  // the summary.json document
 };
 
-/// Runs a validated scenario to its end. `doc` is the scenario document as loaded (copied to
+/// Runs a validated scenario to its end, or to the tick in which SIGINT/SIGTERM arrived
+/// (interrupt.hpp: Outcome::interrupted). A write failure throws WriteError, leaving out_dir as it
+/// was; a locked out_dir throws InputError. `doc` is the scenario document as loaded (copied to
 /// DIR/scenario.json). Custom controllers may be passed (nullptr: the scenario's, by name).
 RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
                        const RunOptions& options, std::unique_ptr<Controller> attackers = nullptr,

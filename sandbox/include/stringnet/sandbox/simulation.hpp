@@ -20,7 +20,9 @@
 
 namespace stringnet {
 
-enum class Outcome { running, herded, breached, timeout };
+// error: a non-finite control or state stopped the run (Simulation::error() says which);
+// interrupted: stopped from outside (SIGINT/SIGTERM, Simulation::interrupt()).
+enum class Outcome { running, herded, breached, timeout, error, interrupted };
 const char* outcome_name(Outcome o);
 
 /// Wall time spent in each stage of the tick [s] (printed by `run --profile`).
@@ -44,7 +46,7 @@ struct RunFigures {
   double ratio_dd = 0.0;     // Δ_d^d
   double ratio_da = 0.0;     // Δ_d^a
   double ratio_aa = 0.0;     // Δ_a^a
-  int nonfinite_states = 0;  // NaN/Inf positions or velocities seen (must stay 0)
+  int nonfinite_states = 0;  // NaN/Inf states seen: the first stops the run (Outcome::error)
   int attach_rejected = 0;   // attach requests that failed the attach rule
 };
 
@@ -72,6 +74,10 @@ class Simulation {
   void run_to_end();
   bool finished() const { return outcome_ != Outcome::running; }
   Outcome outcome() const { return outcome_; }
+  /// With Outcome::error: the agent, the time and the stage that stopped the run.
+  const std::string& error() const { return error_; }
+  /// Ends a running simulation with Outcome::interrupted (at the time reached).
+  void interrupt();
 
   double time() const;
   std::int64_t steps() const { return steps_; }
@@ -102,6 +108,9 @@ class Simulation {
   void act();
   void step();
   void record();
+  bool stop_if_nonfinite(const char* stage, const char* what, const std::vector<Vec2>& attackers,
+                         const std::vector<Vec2>& defenders);
+  bool nonfinite_state();
   void check_invariants(const Observation& before);
   void decide_outcome();
   void emit(EventData e);
@@ -125,6 +134,7 @@ class Simulation {
   std::vector<PhaseMark> phase_marks_;
   EventLog tick_events_;
   Outcome outcome_ = Outcome::running;
+  std::string error_;
   std::int64_t steps_ = 0;
 };
 
