@@ -84,12 +84,12 @@ bool choose_controllers(const RunArgs& a, nlohmann::json& doc) {
 }
 
 /// The default run folder's name: the scenario name with every character other than letters,
-/// digits, '-', '_' and (not leading) '.' replaced by '_', so that it stays inside out/.
+/// digits, '-' and '_' replaced by '_', so that it stays inside out/ (no '/', no "..").
 std::string folder_name(const std::string& scenario_name) {
   std::string name = scenario_name.empty() ? "_" : scenario_name;
-  for (std::size_t i = 0; i < name.size(); ++i) {
-    const unsigned char c = static_cast<unsigned char>(name[i]);
-    if (!std::isalnum(c) && c != '-' && c != '_' && (c != '.' || i == 0)) name[i] = '_';
+  for (char& ch : name) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (!std::isalnum(c) && c != '-' && c != '_') ch = '_';
   }
   return name;
 }

@@ -135,7 +135,8 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
   outputs.insert(outputs.end(), options.observers.begin(), options.observers.end());
   std::unique_ptr<Recorder> recorder;
   if (files) {
-    recorder = std::make_unique<Recorder>(folder->path(), doc, scenario.log_every);
+    recorder =
+        std::make_unique<Recorder>(folder->path(), doc, scenario.log_every, options.log_files);
     outputs.push_back(recorder.get());
   }
 

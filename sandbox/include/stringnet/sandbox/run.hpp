@@ -10,21 +10,23 @@
 
 #include "stringnet/controllers/controller.hpp"
 #include "stringnet/model/scenario.hpp"
+#include "stringnet/sandbox/log_file.hpp"
 #include "stringnet/sandbox/observer.hpp"
 #include "stringnet/sandbox/simulation.hpp"
 
 namespace stringnet {
 
 struct RunOptions {
-  std::string out_dir;                  // empty: no files written (else run_folder.hpp)
-  bool render = false;                  // write frames (and a video when ffmpeg exists)
-  int width = 1280, height = 720;       // frame size [px], even
-  double fps = 10.0;                    // frames per simulated second
-  bool profile = false;                 // print the stage profile to stderr
-  bool quiet = false;                   // no progress on stderr
-  std::string command_line;             // for the manifest
-  std::vector<RunObserver*> observers;  // more outputs (not owned), notified after the
-                                        // built-in ones and before the recorder
+  std::string out_dir;                        // empty: no files written (else run_folder.hpp)
+  bool render = false;                        // write frames (and a video when ffmpeg exists)
+  int width = 1280, height = 720;             // frame size [px], even
+  double fps = 10.0;                          // frames per simulated second
+  bool profile = false;                       // print the stage profile to stderr
+  bool quiet = false;                         // no progress on stderr
+  std::string command_line;                   // for the manifest
+  LogFileFactory log_files = open_stdio_log;  // how the recorder opens its logs
+  std::vector<RunObserver*> observers;        // more outputs (not owned), notified after the
+                                              // built-in ones and before the recorder
 };
 
 struct RunResult {
