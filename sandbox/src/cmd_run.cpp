@@ -137,11 +137,12 @@ int do_run(const RunArgs& a, const std::string& command_line) {
                    scenario.name.c_str(), r.error.c_str(), opt.out_dir.c_str());
       return 1;
     }
-    if (r.outcome == Outcome::interrupted) {
-      const int sig = interrupt_signal();
-      std::fprintf(stderr, "stringnet: %s: interrupted by %s at t = %.2f s -> %s\n",
+    // Interrupted in the loop (outcome interrupted) or while the video was encoded (ffmpeg
+    // stopped, the outcome as decided).
+    if (const int sig = interrupt_signal()) {
+      std::fprintf(stderr, "stringnet: %s: interrupted by %s at t = %.2f s (%s) -> %s\n",
                    scenario.name.c_str(), sig == SIGTERM ? "SIGTERM" : "SIGINT", r.t_end,
-                   opt.out_dir.c_str());
+                   outcome_name(r.outcome), opt.out_dir.c_str());
       return 128 + sig;
     }
     if (!a.quiet)

@@ -15,6 +15,18 @@ target_compile_definitions(test_sandbox PRIVATE STRINGNET_EXE="$<TARGET_FILE:str
                            STRINGNET_TEST_RUNS="${RUNS}")
 add_dependencies(test_sandbox stringnet)
 
+# Faults from outside a running `stringnet run`: signals, kill -9 (with its ffmpeg), a full disk
+# (a 64 KiB tmpfs: skipped, exit 77, where the test cannot mount one).
+foreach(case signals kill9 tmpfs)
+  add_test(NAME faults.${case}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_faults_test.py
+            --stringnet $<TARGET_FILE:stringnet>
+            --scenario ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/minimal.json
+            --out ${RUNS}/faults_${case} ${case})
+  set_tests_properties(faults.${case} PROPERTIES LABELS "sandbox;faults" TIMEOUT 300
+                       SKIP_RETURN_CODE 77 RESOURCE_LOCK faults_${case})
+endforeach()
+
 # Whole scenarios: run, then the independent check of the logs (shared tools/check_run.py),
 # then the scenario's own expectations (check_scenario.py).
 function(stringnet_scenario_test name scenario)
