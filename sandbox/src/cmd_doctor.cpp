@@ -1,4 +1,4 @@
-// `stringnet doctor [--out DIR]` (SPEC "The command line"): what this machine has for runs,
+// `stringnet doctor [--out DIR]` (docs/cli.md): what this machine has for runs,
 // frames, videos and plots, and what is missing with the Debian package that brings it. One line
 // per check; exit status 0 when everything is there, 1 otherwise.
 #include <cstdio>

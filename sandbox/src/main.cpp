@@ -1,4 +1,4 @@
-// stringnet: the command line (SPEC "The command line"). Exit status: 0 done, 1 internal error,
+// stringnet: the command line (docs/cli.md). Exit status: 0 done, 1 internal error,
 // 2 bad input (a message naming the file, the field and the problem).
 #include <exception>
 #include <iostream>

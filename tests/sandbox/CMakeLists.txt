@@ -1,5 +1,5 @@
 # Sandbox tests: scenario files, the CLI contract, the loop, whole-scenario outcomes.
-include(${CMAKE_CURRENT_SOURCE_DIR}/scenario_file.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/scenario_file.cmake)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(CHECK_RUN ${PROJECT_SOURCE_DIR}/tools/check_run.py)
@@ -27,8 +27,8 @@ foreach(case signals kill9 tmpfs)
                        SKIP_RETURN_CODE 77 RESOURCE_LOCK faults_${case})
 endforeach()
 
-# Whole scenarios: run, then the independent check of the logs (shared tools/check_run.py),
-# then the scenario's own expectations (check_scenario.py).
+# Whole scenarios (scenario_test.py): run, then the independent check of the logs
+# (tools/check_run.py), then the scenario's own expectations.
 function(stringnet_scenario_test name scenario)
   cmake_parse_arguments(S "" "TIMEOUT" "RUN_ARGS;CHECK_ARGS;EXPECT_ARGS" ${ARGN})
   add_test(NAME scenario.${name}
@@ -69,3 +69,12 @@ stringnet_scenario_test(paper_18v18_rope ${SCENARIOS}/paper_18v18.json
   RUN_ARGS "--set strings.model=rope --set world.substeps=4"
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --nets 5,6,7)
+
+# Mutation test (tests/sandbox/mutation_test.py): 1000 mutated copies of the shipped scenarios
+# and the fixture through `validate` and a 2-second `run`; each exits 0 or 2 within 10 s.
+add_test(NAME mutation.scenarios
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutation_test.py
+          --stringnet $<TARGET_FILE:stringnet> --out ${RUNS}/mutation --cases 1000 --seed 1
+          --jobs 2 ${SCENARIOS}/paper_18v18.json ${SCENARIOS}/reference_8v6.json
+          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/minimal.json)
+set_tests_properties(mutation.scenarios PROPERTIES LABELS "mutation;slow" TIMEOUT 1800)

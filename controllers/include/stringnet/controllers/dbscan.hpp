@@ -41,7 +41,7 @@ struct ClusterResult {
 /// n = 0 gives empty vectors and no cluster; m_pts ≤ 1 makes every point core.
 ClusterResult dbscan(const std::vector<ClusterPoint>& points, const DbscanParams& params);
 
-/// The Clusterer interface (DESIGN "Interfaces").
+/// The Clusterer interface (docs/architecture.md).
 class Clusterer {
  public:
   virtual ~Clusterer() = default;

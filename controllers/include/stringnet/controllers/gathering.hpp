@@ -7,15 +7,15 @@
 //   r_df(γ) = r_ac + γ ê, facing the attackers: φ = θ + π with θ the path heading.
 // - Slots: ξ_l = r_df + R_l ô(φ + π/2), R_l = 0.5(n − 2l + 1)·spacing [C20 §III-1].
 // - Travel time of defender j to slot l: the straight-line bang-bang minimum time under drag
-//   (min_time.hpp), from its current speed along the segment (papers.md fn. 3).
+//   (min_time.hpp), from its current speed along the segment [T21 §III-A, footnote 3].
 // - Assignment: minimise the latest arrival (bottleneck), then the total distance, over the
 //   assignments whose straight paths do not cross (slot_assignment below). This replaces T21's
-//   MIQP with a collision-length penalty and its start-time MILP (papers.md §3.1): crossing-free
+//   MIQP with a collision-length penalty and its start-time MILP [T21 §III-A]: crossing-free
 //   straight paths cannot meet at a crossing point, and the bottleneck is the gathering time.
 // - Bisection on γ over [0, Γ − ρ_p] for T_lead(γ) = γ/v̄_a − T_gather(γ) = ΔT [T21 Alg. 1], with
 // the
 //   update direction of the intent (lead too small → move towards P), not T23 Alg. 1 as printed
-//   (papers.md §3.1, §8.6).
+//   [T21 §III-A; T23 Alg. 1].
 #include <vector>
 
 #include "stringnet/controllers/linear_assignment.hpp"
