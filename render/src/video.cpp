@@ -108,6 +108,7 @@ VideoResult encode_video(const std::filesystem::path& run_dir, double frames_per
                            "+faststart", "-f", "mp4", tmp.string()});
 
   std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   const pid_t pid = start_ffmpeg(argv, log);

@@ -37,7 +37,7 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path fresh(const std::string& name) {
-  const fs::path d = fs::path(STRINGNET_TEST_RUNS) / "faults" / name;
+  fs::path d = fs::path(STRINGNET_TEST_RUNS) / "faults" / name;
   fs::remove_all(d);
   fs::create_directories(d.parent_path());
   return d;
