@@ -10,25 +10,28 @@
 
 #include "stringnet/controllers/controller.hpp"
 #include "stringnet/model/scenario.hpp"
+#include "stringnet/sandbox/log_file.hpp"
 #include "stringnet/sandbox/observer.hpp"
 #include "stringnet/sandbox/simulation.hpp"
 
 namespace stringnet {
 
 struct RunOptions {
-  std::string out_dir;                  // empty: no files written
-  bool render = false;                  // write frames (and a video when ffmpeg exists)
-  int width = 1280, height = 720;       // frame size [px], even
-  double fps = 10.0;                    // frames per simulated second
-  bool profile = false;                 // print the stage profile to stderr
-  bool quiet = false;                   // no progress on stderr
-  std::string command_line;             // for the manifest
-  std::vector<RunObserver*> observers;  // more outputs (not owned), notified after the
-                                        // built-in ones and before the recorder
+  std::string out_dir;                        // empty: no files written (else run_folder.hpp)
+  bool render = false;                        // write frames (and a video when ffmpeg exists)
+  int width = 1280, height = 720;             // frame size [px], even
+  double fps = 10.0;                          // frames per simulated second
+  bool profile = false;                       // print the stage profile to stderr
+  bool quiet = false;                         // no progress on stderr
+  std::string command_line;                   // for the manifest
+  LogFileFactory log_files = open_stdio_log;  // how the recorder opens its logs
+  std::vector<RunObserver*> observers;        // more outputs (not owned), notified after the
+                                              // built-in ones and before the recorder
 };
 
 struct RunResult {
   Outcome outcome = Outcome::running;
+  std::string error;  // with Outcome::error: the agent, the time and the stage
   RunFigures figures;
   double t_end = 0.0;  // [s]
   std::int64_t steps = 0;
@@ -36,7 +39,9 @@ struct RunResult {
   nlohmann::json summary;  // the summary.json document
 };
 
-/// Runs a validated scenario to its end. `doc` is the scenario document as loaded (copied to
+/// Runs a validated scenario to its end, or to the tick in which SIGINT/SIGTERM arrived
+/// (interrupt.hpp: Outcome::interrupted). A write failure throws WriteError, leaving out_dir as it
+/// was; a locked out_dir throws InputError. `doc` is the scenario document as loaded (copied to
 /// DIR/scenario.json). Custom controllers may be passed (nullptr: the scenario's, by name).
 RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
                        const RunOptions& options, std::unique_ptr<Controller> attackers = nullptr,
