@@ -288,6 +288,7 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
   form_flock_groups(obs);
   aim_targets();
   const Terms terms = make_terms();
+  index_neighbours(obs, terms);
   pair_attackers(obs, terms);
   for (std::size_t i = 0; i < n; ++i) cmd.u_attackers[i] = control(i, obs, terms);
 }
@@ -404,6 +405,30 @@ AttackerSwarm::Terms AttackerSwarm::make_terms() const {
   };
 }
 
+// The grids of this tick's candidates; the terms keep their exact culls and visit the candidates
+// in ascending id, as a pass over all of them would.
+void AttackerSwarm::index_neighbours(const Observation& obs, const Terms& t) {
+  attacker_grid_.reset(t.reach);
+  for (std::size_t i = 0; i < obs.attackers.size(); ++i)
+    if (!out_[i]) attacker_grid_.insert(static_cast<int>(i), obs.attackers[i].r);
+  attacker_grid_.finish();
+  defender_grid_.reset(t.cull_def);
+  for (std::size_t j = 0; j < obs.defenders.size(); ++j)
+    defender_grid_.insert(static_cast<int>(j), obs.defenders[j].r);
+  defender_grid_.finish();
+  const int nd = static_cast<int>(obs.defenders.size());
+  string_grid_.reset(t.cull_str);
+  for (std::size_t k = 0; k < obs.strings.size(); ++k) {
+    const StringLink& s = obs.strings[k];
+    if (s.a < 0 || s.b < 0 || s.a >= nd || s.b >= nd) continue;
+    const Vec2 a = obs.defenders[static_cast<std::size_t>(s.a)].r;
+    const Vec2 b = obs.defenders[static_cast<std::size_t>(s.b)].r;
+    string_grid_.insert(static_cast<int>(k), {std::min(a.x, b.x), std::min(a.y, b.y)},
+                        {std::max(a.x, b.x), std::max(a.y, b.y)});
+  }
+  string_grid_.finish();
+}
+
 // Attacker pairs: R, σ(R) and the W′ coefficient are the same seen from either attacker (only ê
 // changes sign), so they are evaluated once per pair i < j within reach; pairs with σ = 0 add
 // nothing and are dropped. Per attacker, its pairs are listed in increasing order of the other.
@@ -418,8 +443,10 @@ void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
   for (std::size_t i = 0; i < n; ++i) {
     if (out[i]) continue;
     const Vec2 r = obs.attackers[i].r;
-    for (std::size_t j = i + 1; j < n; ++j) {
-      if (out[j]) continue;
+    attacker_grid_.query(r - Vec2{reach, reach}, r + Vec2{reach, reach}, candidates_);
+    for (const int c : candidates_) {
+      const std::size_t j = static_cast<std::size_t>(c);
+      if (j <= i || out[j]) continue;
       const Vec2 delta = r - obs.attackers[j].r;
       if (std::abs(delta.x) >= reach || std::abs(delta.y) >= reach) continue;
       AttackerPair pr;
@@ -519,11 +546,12 @@ void AttackerSwarm::add_attackers(std::size_t i, const Observation& obs, Vec2& u
 
 // Sensed defenders [C19 eq (10)]. Beyond min(sensing radius, band range) the term is zero: those
 // are skipped on their coordinates.
-void AttackerSwarm::add_defenders(Vec2 r, Vec2 v, const Observation& obs, const Terms& t,
-                                  Vec2& u) const {
+void AttackerSwarm::add_defenders(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, Vec2& u) {
   const double cull_def = t.cull_def;
   const AvoidanceBand& band_def = t.band_def;
-  for (const AgentState& d : obs.defenders) {
+  defender_grid_.query(r - Vec2{cull_def, cull_def}, r + Vec2{cull_def, cull_def}, candidates_);
+  for (const int j : candidates_) {
+    const AgentState& d = obs.defenders[static_cast<std::size_t>(j)];
     const Vec2 delta = r - d.r;
     if (std::abs(delta.x) > cull_def || std::abs(delta.y) > cull_def) continue;
     if (norm2(delta) > p_.sensing_radius * p_.sensing_radius) continue;
@@ -534,13 +562,12 @@ void AttackerSwarm::add_defenders(Vec2 r, Vec2 v, const Observation& obs, const 
 // Sensed strings, through the attacker's projection on each (a β-agent) [C19 eq (11)]; the
 // projection moves with the string's material point, v_a + λ(v_b − v_a). Strings whose bounding
 // box is beyond min(sensing radius, band range) give zero and are skipped.
-void AttackerSwarm::add_strings(Vec2 r, Vec2 v, const Observation& obs, const Terms& t,
-                                Vec2& u) const {
-  const int nd = static_cast<int>(obs.defenders.size());
+void AttackerSwarm::add_strings(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, Vec2& u) {
   const double cull_str = t.cull_str;
   const AvoidanceBand& band_str = t.band_str;
-  for (const StringLink& s : obs.strings) {
-    if (s.a < 0 || s.b < 0 || s.a >= nd || s.b >= nd) continue;
+  string_grid_.query(r - Vec2{cull_str, cull_str}, r + Vec2{cull_str, cull_str}, candidates_);
+  for (const int k : candidates_) {
+    const StringLink& s = obs.strings[static_cast<std::size_t>(k)];  // both ends valid (indexed)
     const AgentState& da = obs.defenders[static_cast<std::size_t>(s.a)];
     const AgentState& db = obs.defenders[static_cast<std::size_t>(s.b)];
     if (outside_segment_box(r, da.r, db.r, cull_str)) continue;

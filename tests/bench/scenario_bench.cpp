@@ -1,18 +1,63 @@
 // scenario_bench [SCENARIO.json ...]: runs each scenario headless (no logs, no frames) a few
 // times and prints the real-time factor (simulated seconds per wall second) and the stage profile.
 // Targets (docs/benchmarks.md): reference_8v6 >= 1000x, paper_18v18 >= 500x.
+// scenario_bench --scene N [--t-max T]: the scaled paper scene N v N (bench_scenes.hpp), one
+// profiled run: ms per tick per stage, the real-time factor and the peak memory (maxrss) of this
+// process, so run one process per size (docs/benchmarks.md "Scale").
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "bench_scenes.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 #include "stringnet/sandbox/simulation.hpp"
 
+namespace {
+
+int run_scene(int n, double t_max) {
+  const stringnet::Scenario sc = stringnet::bench::scaled_paper_scene(n, t_max);
+  const auto t0 = std::chrono::steady_clock::now();
+  stringnet::Simulation sim(sc);
+  sim.set_profiling(true);
+  sim.run_to_end();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const stringnet::StageProfile& p = sim.profile();
+  const double ticks = static_cast<double>(sim.steps());
+  const double ms = 1e3 / ticks;
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  const double non_step = p.total() - p.step;
+  std::printf(
+      "agents,ticks,perceive,allocate,control,act,step,observe,record,non_step_over_step,rtf,"
+      "maxrss_mb\n");
+  std::printf("%d,%.0f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.1f,%.1f\n", n, ticks,
+              p.perceive * ms, p.allocate * ms, p.control * ms, p.act * ms, p.step * ms,
+              p.observe * ms, p.record * ms, non_step / p.step, sim.time() / wall,
+              static_cast<double>(ru.ru_maxrss) / 1024.0);
+  return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   std::vector<std::string> files;
-  for (int i = 1; i < argc; ++i) files.push_back(argv[i]);
+  int scene = 0;
+  double t_max = 20.0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--scene" && i + 1 < argc)
+      scene = std::atoi(argv[++i]);
+    else if (a == "--t-max" && i + 1 < argc)
+      t_max = std::atof(argv[++i]);
+    else
+      files.push_back(a);
+  }
+  if (scene > 0) return run_scene(scene, t_max);
   if (files.empty())
     for (const char* s : {"reference_8v6", "paper_18v18"})
       files.push_back(std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/" + s + ".json");

@@ -38,6 +38,7 @@
 #include "stringnet/controllers/controller.hpp"
 #include "stringnet/controllers/net_geometry.hpp"
 #include "stringnet/controllers/potentials.hpp"
+#include "stringnet/controllers/spatial_grid.hpp"
 #include "stringnet/model/scenario.hpp"
 
 namespace stringnet {
@@ -110,8 +111,9 @@ class AttackerSwarm final : public Controller {
   Vec2 control(std::size_t i, const Observation& obs, const Terms& t);
   void add_goal(std::size_t i, const Observation& obs, const Terms& t, Vec2& u);
   void add_attackers(std::size_t i, const Observation& obs, Vec2& u) const;
-  void add_defenders(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, Vec2& u) const;
-  void add_strings(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, Vec2& u) const;
+  void index_neighbours(const Observation& obs, const Terms& t);
+  void add_defenders(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, Vec2& u);
+  void add_strings(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, Vec2& u);
   int find_group(std::pair<int, int> key) const;
 
   AttackerParams p_;    // the model's parameters (positions and split plan included)
@@ -153,6 +155,10 @@ class AttackerSwarm final : public Controller {
   std::vector<std::size_t> neighbour_start_;  // per attacker: its first entry in neighbours_
   std::vector<std::size_t> neighbours_;       // pair indices, per attacker by increasing other id
   std::vector<std::size_t> neighbour_fill_;
+  // The candidates of the neighbour terms: attackers (cells of the pair reach), defenders and
+  // strings (cells of their cull ranges; a string by its bounding box), rebuilt every tick.
+  SpatialGrid attacker_grid_, defender_grid_, string_grid_;
+  std::vector<int> candidates_;
 };
 
 }  // namespace stringnet
