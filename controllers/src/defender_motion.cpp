@@ -30,9 +30,7 @@ void DefenderTeam::request_attach(const Observation& obs, Commands& cmd, int a, 
     cmd.attach.push_back(make_link(a, b));
 }
 
-Vec2 DefenderTeam::collision_term(const DefenderGroup& g, int j, const Observation& obs,
-                                  const TrackedSwarm* swarm) const {
-  const AgentState& me = obs.defenders[j];
+DefenderTeam::AvoidBands DefenderTeam::avoid_bands() const {
   const double contact = 2.0 * p_.rho_d + kContactMargin;
   AvoidanceBand dd;  // defender–defender [T21 eq 18: Σ σ^{dj′} u_p]
   dd.R_contact = contact;
@@ -42,10 +40,38 @@ Vec2 DefenderTeam::collision_term(const DefenderGroup& g, int j, const Observati
   AvoidanceBand other = dd;  // other groups' defenders and strings [C20 §III-2]
   other.R_hi = std::max(p_.h.group_avoid_distance, contact + 1.0);
   other.R_lo = 0.5 * (other.R_contact + other.R_hi);
+  return {dd, other};
+}
+
+// Both bands vanish beyond R_hi: the grids list the defenders within the larger R_hi and the
+// strings whose bounding box is within the other groups' band (plus kCullSlack).
+void DefenderTeam::index_neighbours(const Observation& obs) {
+  const AvoidBands b = avoid_bands();
+  defender_grid_.reset(std::max(b.own.R_hi, b.other.R_hi));
+  for (std::size_t k = 0; k < obs.defenders.size(); ++k)
+    defender_grid_.insert(static_cast<int>(k), obs.defenders[k].r);
+  defender_grid_.finish();
+  string_grid_.reset(b.other.R_hi + kCullSlack);
+  for (std::size_t k = 0; k < obs.strings.size(); ++k) {
+    const Vec2 a = obs.defenders[obs.strings[k].a].r, c = obs.defenders[obs.strings[k].b].r;
+    string_grid_.insert(static_cast<int>(k), {std::min(a.x, c.x), std::min(a.y, c.y)},
+                        {std::max(a.x, c.x), std::max(a.y, c.y)});
+  }
+  string_grid_.finish();
+}
+
+Vec2 DefenderTeam::collision_term(const DefenderGroup& g, int j, const Observation& obs,
+                                  const TrackedSwarm* swarm) {
+  const AgentState& me = obs.defenders[j];
+  const AvoidBands bands = avoid_bands();
+  const AvoidanceBand &dd = bands.own, &other = bands.other;
   Vec2 u;
   // Defender k is in g iff owner_[k] == g.id (owner_ is filled by act() for this tick).
   auto mine = [&](int k) { return owner_[static_cast<std::size_t>(k)] == g.id; };
-  for (std::size_t k = 0; k < obs.defenders.size(); ++k) {
+  const double reach = std::max(dd.R_hi, other.R_hi);
+  defender_grid_.query(me.r - Vec2{reach, reach}, me.r + Vec2{reach, reach}, candidates_);
+  for (const int c : candidates_) {
+    const std::size_t k = static_cast<std::size_t>(c);
     if (static_cast<int>(k) == j) continue;
     const Vec2 rel = me.r - obs.defenders[k].r;
     const AvoidanceBand& band = mine(static_cast<int>(k)) ? dd : other;
@@ -54,7 +80,9 @@ Vec2 DefenderTeam::collision_term(const DefenderGroup& g, int j, const Observati
   }
   // Other groups' strings; one whose bounding box is beyond the band gives zero and is skipped.
   const double cull = other.R_hi + kCullSlack;
-  for (const StringLink& l : obs.strings) {
+  string_grid_.query(me.r - Vec2{cull, cull}, me.r + Vec2{cull, cull}, candidates_);
+  for (const int c : candidates_) {
+    const StringLink& l = obs.strings[static_cast<std::size_t>(c)];
     if (mine(l.a) || mine(l.b)) continue;  // own net (and strings being cut from it)
     const Vec2 a = obs.defenders[l.a].r, b = obs.defenders[l.b].r;
     if (outside_segment_box(me.r, a, b, cull)) continue;

@@ -101,6 +101,7 @@ void DefenderTeam::act(const Observation& obs, Commands& cmd) {
       assert(owner_[static_cast<std::size_t>(j)] < 0 && "a defender in two groups");
       owner_[static_cast<std::size_t>(j)] = g.id;
     }
+  index_neighbours(obs);
   for (DefenderGroup& g : groups_) {
     switch (g.phase) {
       case Phase::gathering: control_gathering(g, obs, cmd); break;

@@ -24,6 +24,8 @@
 #include "stringnet/controllers/controller.hpp"
 #include "stringnet/controllers/defender_group.hpp"
 #include "stringnet/controllers/gathering.hpp"
+#include "stringnet/controllers/potentials.hpp"
+#include "stringnet/controllers/spatial_grid.hpp"
 #include "stringnet/controllers/swarm_tracking.hpp"
 #include "stringnet/controllers/tracking.hpp"
 #include "stringnet/model/scenario.hpp"
@@ -92,7 +94,15 @@ class DefenderTeam final : public Controller {
   /// u_col: avoidance of other defenders, other groups' nets and (optionally) the swarm's
   /// connectivity circle, for defender j of group g.
   Vec2 collision_term(const DefenderGroup& g, int j, const Observation& obs,
-                      const TrackedSwarm* swarm) const;
+                      const TrackedSwarm* swarm);
+  /// collision_term's bands: against its own group's defenders, and against other groups'
+  /// defenders and strings.
+  struct AvoidBands {
+    AvoidanceBand own, other;
+  };
+  AvoidBands avoid_bands() const;
+  /// The grids of collision_term's candidates for this tick.
+  void index_neighbours(const Observation& obs);
   TrackingGains gains(double eta_bar, double u_track) const;
   /// ρ_sn for a swarm of radius rho_ac enclosed by n defenders; logs when capped.
   double net_radius(const DefenderGroup& g, double rho_ac, double t, bool log);
@@ -119,8 +129,10 @@ class DefenderTeam final : public Controller {
   EventLog events_;
   // Working memory of act(), rewritten each tick before it is read (kept so that a tick does
   // not allocate; clone() copying it changes nothing).
-  std::vector<int> owner_;           // per defender: the id of its group this tick, or -1
-  std::vector<StringLink> allowed_;  // the strings the groups keep this tick, sorted
+  std::vector<int> owner_;                   // per defender: the id of its group this tick, or -1
+  std::vector<StringLink> allowed_;          // the strings the groups keep this tick, sorted
+  SpatialGrid defender_grid_, string_grid_;  // collision_term's candidates (a string by its box)
+  std::vector<int> candidates_;
 };
 
 }  // namespace stringnet
