@@ -35,6 +35,39 @@ std::vector<Vec2> jittered(const std::vector<Vec2>& p, double r, std::mt19937_64
   return out;
 }
 
+/// The smallest ‖p − q‖² below `below` over p in `a` and q in `b` (pairs i < j when `same`), or
+/// `below` when there is none: only the pairs within √below are candidates. Non-finite positions
+/// are left out (their distances are infinite or NaN, which never lowers a minimum).
+double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>& b, bool same,
+                double below, SpatialGrid& grid, std::vector<int>& candidates) {
+  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+  for (const auto* team : {&a, &b})
+    for (const AgentState& s : *team)
+      if (is_finite(s.r)) {
+        lo = {std::min(lo.x, s.r.x), std::min(lo.y, s.r.y)};
+        hi = {std::max(hi.x, s.r.x), std::max(hi.y, s.r.y)};
+      }
+  if (lo.x > hi.x) return below;
+  // The range (with a margin over the rounding of √), at most the extent of a and b: then every
+  // point of b is a candidate of every query.
+  const double r =
+      std::min(std::sqrt(below) * (1.0 + 1e-9) + 1e-9, std::max(hi.x - lo.x, hi.y - lo.y) + 1.0);
+  grid.reset(r);
+  for (std::size_t j = 0; j < b.size(); ++j)
+    if (is_finite(b[j].r)) grid.insert(static_cast<int>(j), b[j].r);
+  grid.finish();
+  double m = below;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Vec2 p = a[i].r;
+    if (!is_finite(p)) continue;
+    grid.query(p - Vec2{r, r}, p + Vec2{r, r}, candidates);
+    for (const int j : candidates)
+      if (!same || static_cast<std::size_t>(j) > i)
+        m = std::min(m, norm2(p - b[static_cast<std::size_t>(j)].r));
+  }
+  return m;
+}
+
 /// Is the string's chord its barrier line? A rope bends, so its chord is no barrier line: rope
 /// runs are judged by breaches alone.
 bool chord_is_barrier(BarrierModel m) {
@@ -227,18 +260,12 @@ void Simulation::check_invariants(const Observation& before) {
         std::max(figures_.max_u_defender, norm(world_.control(first_defender_ + j)));
   }
   // Critical distance ratios (contact distance / smallest distance), from squared distances.
-  double dd2 = 1e300, da2 = 1e300, aa2 = 1e300;
-  for (int j = 0; j < nd; ++j) {
-    const Vec2 rj = obs_.defenders[j].r;
-    for (int k = j + 1; k < nd; ++k) dd2 = std::min(dd2, norm2(rj - obs_.defenders[k].r));
-    for (int i = 0; i < na; ++i) da2 = std::min(da2, norm2(rj - obs_.attackers[i].r));
-  }
-  for (int i = 0; i < na; ++i)
-    for (int k = i + 1; k < na; ++k)
-      aa2 = std::min(aa2, norm2(obs_.attackers[i].r - obs_.attackers[k].r));
-  figures_.ratio_dd = std::max(figures_.ratio_dd, 2 * rd / std::sqrt(dd2));
-  figures_.ratio_da = std::max(figures_.ratio_da, (ra + rd) / std::sqrt(da2));
-  figures_.ratio_aa = std::max(figures_.ratio_aa, 2 * ra / std::sqrt(aa2));
+  min_dd2_ = closest2(obs_.defenders, obs_.defenders, true, min_dd2_, grid_, candidates_);
+  min_da2_ = closest2(obs_.defenders, obs_.attackers, false, min_da2_, grid_, candidates_);
+  min_aa2_ = closest2(obs_.attackers, obs_.attackers, true, min_aa2_, grid_, candidates_);
+  figures_.ratio_dd = std::max(figures_.ratio_dd, 2 * rd / std::sqrt(min_dd2_));
+  figures_.ratio_da = std::max(figures_.ratio_da, (ra + rd) / std::sqrt(min_da2_));
+  figures_.ratio_aa = std::max(figures_.ratio_aa, 2 * ra / std::sqrt(min_aa2_));
   // Strings: longest chord, and crossings: an attacker that changes side of a string present
   // before and after the step, inside its span at both times (as tools/check_run.py judges).
   const bool chord = chord_is_barrier(scenario_.strings.model);
@@ -280,8 +307,9 @@ void Simulation::decide_outcome() {
     const Vec2 p = obs_.attackers[i].r;
     bool in_safe = false;
     for (const DiscArea& s : scenario_.safe_areas) in_safe = in_safe || s.contains(p);
-    bool in_net = false;
-    for (const auto& poly : polys) in_net = in_net || inside_polygon(p, poly);
+    bool in_net = false;  // tested only where it decides h
+    if (!breached_[i] && in_safe)
+      for (const auto& poly : polys) in_net = in_net || inside_polygon(p, poly);
     const bool h = !breached_[i] && in_safe && in_net;
     if (h && !herded_[i]) emit(HerdedEvent{i});
     herded_[i] = h;

@@ -1,7 +1,8 @@
 // scenario_bench [SCENARIO.json ...]: runs each scenario headless (no logs, no frames) a few
 // times and prints the real-time factor (simulated seconds per wall second) and the stage profile.
 // Targets (docs/benchmarks.md): reference_8v6 >= 1000x, paper_18v18 >= 500x.
-// scenario_bench --scene N [--t-max T]: the scaled paper scene N v N (bench_scenes.hpp), one
+// scenario_bench --scene N [--t-max T] [--defenders NAME]: the scaled paper scene N v N
+// (bench_scenes.hpp; NAME a registered defender controller, default stringnet), one
 // profiled run: ms per tick per stage, the real-time factor and the peak memory (maxrss) of this
 // process, so run one process per size (docs/benchmarks.md "Scale").
 #include <sys/resource.h>
@@ -19,8 +20,9 @@
 
 namespace {
 
-int run_scene(int n, double t_max) {
-  const stringnet::Scenario sc = stringnet::bench::scaled_paper_scene(n, t_max);
+int run_scene(int n, double t_max, const std::string& defenders) {
+  stringnet::Scenario sc = stringnet::bench::scaled_paper_scene(n, t_max);
+  if (!defenders.empty()) sc.controllers.defenders = defenders;
   const auto t0 = std::chrono::steady_clock::now();
   stringnet::Simulation sim(sc);
   sim.set_profiling(true);
@@ -48,16 +50,19 @@ int main(int argc, char** argv) {
   std::vector<std::string> files;
   int scene = 0;
   double t_max = 20.0;
+  std::string defenders;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--scene" && i + 1 < argc)
       scene = std::atoi(argv[++i]);
+    else if (a == "--defenders" && i + 1 < argc)
+      defenders = argv[++i];
     else if (a == "--t-max" && i + 1 < argc)
       t_max = std::atof(argv[++i]);
     else
       files.push_back(a);
   }
-  if (scene > 0) return run_scene(scene, t_max);
+  if (scene > 0) return run_scene(scene, t_max, defenders);
   if (files.empty())
     for (const char* s : {"reference_8v6", "paper_18v18"})
       files.push_back(std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/" + s + ".json");

@@ -13,6 +13,7 @@
 
 #include "stringnet/controllers/controller.hpp"
 #include "stringnet/controllers/net_geometry.hpp"
+#include "stringnet/controllers/spatial_grid.hpp"
 #include "stringnet/model/event.hpp"
 #include "stringnet/model/scenario.hpp"
 #include "stringnet/model/snapshot.hpp"
@@ -120,6 +121,12 @@ class Simulation {
   std::vector<bool> breached_;
   std::vector<bool> herded_;
   std::vector<bool> crossed_;
+  // The smallest squared distances seen so far [m²] (the critical ratios are their images:
+  // max over ticks of c/√d² is c/√(min over ticks of d²)), and the grid that finds pairs below
+  // them.
+  double min_dd2_ = 1e300, min_da2_ = 1e300, min_aa2_ = 1e300;
+  SpatialGrid grid_;
+  std::vector<int> candidates_;
   RunFigures figures_;
   StageProfile profile_;
   std::vector<PhaseMark> phase_marks_;
