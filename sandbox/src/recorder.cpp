@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +22,20 @@ std::FILE* open_log(const std::string& path, const char* header) {
   if (!f) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   if (header) std::fputs(header, f);
   return f;
+}
+
+/// Appends x as printf's "%.*f" would write it (std::to_chars is specified so), without the
+/// format parsing: the logs are the largest part of a logged run's output.
+void put_fixed(std::string& out, double x, int decimals) {
+  char buf[400];  // the longest fixed form of a double (309 digits) with sign, point and decimals
+  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed, decimals);
+  out.append(buf, r.ptr);
+}
+
+void put_int(std::string& out, int v) {
+  char buf[16];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
 }
 
 }  // namespace
@@ -53,12 +68,35 @@ Recorder::~Recorder() {
 }
 
 void Recorder::log_state(const Snapshot& snap) {
-  // Fixed decimals: 0.1 mm, 0.1 mm/s; enough for the checks and bit-identical run to run.
-  for (const AgentSnapshot& a : snap.agents)
-    std::fprintf(trajectory_, "%.3f,%d,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%s\n", snap.t, a.id,
-                 team_name(a.team), a.r.x, a.r.y, a.v.x, a.v.y, a.u.x, a.u.y, a.group,
-                 phase_name(a.phase));
-  for (const StringLink& l : snap.strings) std::fprintf(strings_, "%.3f,%d,%d\n", snap.t, l.a, l.b);
+  // Fixed decimals: 0.1 mm, 0.1 mm/s; enough for the checks and bit-identical run to run. The
+  // rows "%.3f,%d,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%s" and "%.3f,%d,%d" of a snapshot are
+  // formatted into one buffer each and written at once.
+  std::string& out = line_buffer_;
+  out.clear();
+  for (const AgentSnapshot& a : snap.agents) {
+    put_fixed(out, snap.t, 3);
+    out += ',';
+    put_int(out, a.id);
+    (out += ',') += team_name(a.team);
+    for (const double x : {a.r.x, a.r.y, a.v.x, a.v.y, a.u.x, a.u.y}) {
+      out += ',';
+      put_fixed(out, x, 4);
+    }
+    out += ',';
+    put_int(out, a.group);
+    ((out += ',') += phase_name(a.phase)) += '\n';
+  }
+  std::fwrite(out.data(), 1, out.size(), trajectory_);
+  out.clear();
+  for (const StringLink& l : snap.strings) {
+    put_fixed(out, snap.t, 3);
+    out += ',';
+    put_int(out, l.a);
+    out += ',';
+    put_int(out, l.b);
+    out += '\n';
+  }
+  std::fwrite(out.data(), 1, out.size(), strings_);
 }
 
 void Recorder::log_events(const EventLog& events) {

@@ -2,7 +2,8 @@
 // times and prints the real-time factor (simulated seconds per wall second) and the stage profile.
 // Targets (docs/benchmarks.md): reference_8v6 >= 1000x, paper_18v18 >= 500x.
 // scenario_bench --scene N [--t-max T] [--defenders NAME]: the scaled paper scene N v N
-// (bench_scenes.hpp; NAME a registered defender controller, default stringnet), one
+// [--log DIR] (bench_scenes.hpp; NAME a registered defender controller, default stringnet;
+// DIR: also write trajectory.csv and strings.csv there and time it, ms per tick), one
 // profiled run: ms per tick per stage, the real-time factor and the peak memory (maxrss) of this
 // process, so run one process per size (docs/benchmarks.md "Scale").
 #include <sys/resource.h>
@@ -15,18 +16,31 @@
 #include <vector>
 
 #include "bench_scenes.hpp"
+#include "stringnet/sandbox/recorder.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 #include "stringnet/sandbox/simulation.hpp"
 
 namespace {
 
-int run_scene(int n, double t_max, const std::string& defenders) {
+int run_scene(int n, double t_max, const std::string& defenders, const std::string& log_dir) {
   stringnet::Scenario sc = stringnet::bench::scaled_paper_scene(n, t_max);
   if (!defenders.empty()) sc.controllers.defenders = defenders;
   const auto t0 = std::chrono::steady_clock::now();
   stringnet::Simulation sim(sc);
   sim.set_profiling(true);
-  sim.run_to_end();
+  double log_s = 0.0;  // the Recorder's trajectory.csv and strings.csv (with --log DIR)
+  if (log_dir.empty()) {
+    sim.run_to_end();
+  } else {
+    stringnet::Recorder rec(log_dir, nlohmann::json::object(), sc.log_every);
+    rec.begin(sim);
+    while (!sim.finished()) {
+      sim.tick();
+      const auto l0 = std::chrono::steady_clock::now();
+      rec.tick(sim);
+      log_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - l0).count();
+    }
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const stringnet::StageProfile& p = sim.profile();
   const double ticks = static_cast<double>(sim.steps());
@@ -36,11 +50,11 @@ int run_scene(int n, double t_max, const std::string& defenders) {
   const double non_step = p.total() - p.step;
   std::printf(
       "agents,ticks,perceive,allocate,control,act,step,observe,record,non_step_over_step,rtf,"
-      "maxrss_mb\n");
-  std::printf("%d,%.0f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.1f,%.1f\n", n, ticks,
+      "maxrss_mb,log\n");
+  std::printf("%d,%.0f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.1f,%.1f,%.4f\n", n, ticks,
               p.perceive * ms, p.allocate * ms, p.control * ms, p.act * ms, p.step * ms,
               p.observe * ms, p.record * ms, non_step / p.step, sim.time() / wall,
-              static_cast<double>(ru.ru_maxrss) / 1024.0);
+              static_cast<double>(ru.ru_maxrss) / 1024.0, log_s * ms);
   return 0;
 }
 
@@ -50,11 +64,13 @@ int main(int argc, char** argv) {
   std::vector<std::string> files;
   int scene = 0;
   double t_max = 20.0;
-  std::string defenders;
+  std::string defenders, log_dir;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--scene" && i + 1 < argc)
       scene = std::atoi(argv[++i]);
+    else if (a == "--log" && i + 1 < argc)
+      log_dir = argv[++i];
     else if (a == "--defenders" && i + 1 < argc)
       defenders = argv[++i];
     else if (a == "--t-max" && i + 1 < argc)
@@ -62,7 +78,7 @@ int main(int argc, char** argv) {
     else
       files.push_back(a);
   }
-  if (scene > 0) return run_scene(scene, t_max, defenders);
+  if (scene > 0) return run_scene(scene, t_max, defenders, log_dir);
   if (files.empty())
     for (const char* s : {"reference_8v6", "paper_18v18"})
       files.push_back(std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/" + s + ".json");

@@ -45,6 +45,7 @@ class Recorder final : public RunObserver {
   std::FILE* trajectory_ = nullptr;
   std::FILE* strings_ = nullptr;
   std::FILE* events_ = nullptr;
+  std::string line_buffer_;  // one snapshot's rows, formatted before they are written
 };
 
 /// Writes `text` to `path` atomically (temporary name, then rename).
