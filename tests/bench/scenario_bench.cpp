@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench_scenes.hpp"
@@ -28,6 +29,10 @@ int run_scene(int n, double t_max, const std::string& defenders, const std::stri
   const auto t0 = std::chrono::steady_clock::now();
   stringnet::Simulation sim(sc);
   sim.set_profiling(true);
+  // The first tick plans the gathering (the slot assignment of the line, run once):
+  // it is reported apart from the per-tick figures of the other ticks.
+  sim.tick();
+  const stringnet::StageProfile first = sim.profile();
   double log_s = 0.0;  // the Recorder's trajectory.csv and strings.csv (with --log DIR)
   if (log_dir.empty()) {
     sim.run_to_end();
@@ -42,19 +47,27 @@ int run_scene(int n, double t_max, const std::string& defenders, const std::stri
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const stringnet::StageProfile& p = sim.profile();
-  const double ticks = static_cast<double>(sim.steps());
+  stringnet::StageProfile p = sim.profile();
+  for (auto [stage, f] : {std::pair{&p.observe, first.observe},
+                          {&p.perceive, first.perceive},
+                          {&p.allocate, first.allocate},
+                          {&p.control, first.control},
+                          {&p.act, first.act},
+                          {&p.step, first.step},
+                          {&p.record, first.record}})
+    *stage -= f;
+  const double ticks = static_cast<double>(sim.steps() - 1);
   const double ms = 1e3 / ticks;
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   const double non_step = p.total() - p.step;
   std::printf(
       "agents,ticks,perceive,allocate,control,act,step,observe,record,non_step_over_step,rtf,"
-      "maxrss_mb,log\n");
-  std::printf("%d,%.0f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.1f,%.1f,%.4f\n", n, ticks,
+      "maxrss_mb,log,first_tick_s\n");
+  std::printf("%d,%.0f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.1f,%.1f,%.4f,%.3f\n", n, ticks,
               p.perceive * ms, p.allocate * ms, p.control * ms, p.act * ms, p.step * ms,
               p.observe * ms, p.record * ms, non_step / p.step, sim.time() / wall,
-              static_cast<double>(ru.ru_maxrss) / 1024.0, log_s * ms);
+              static_cast<double>(ru.ru_maxrss) / 1024.0, log_s * ms, first.total());
   return 0;
 }
 
