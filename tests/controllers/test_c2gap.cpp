@@ -1,8 +1,8 @@
 // C2GAP solvers [C20 eq (2)]: one conformance suite for `exact`, `milp` and `hierarchical`
-// (DESIGN "Interfaces"), checked against brute force over swarm orders and an independent
-// subset DP written here; the paper's Algorithm 1 (`hierarchical_paper`) against an independent
-// implementation of C20 §IV-C / T23 Algorithm 2 written here, and the refined `hierarchical`
-// (Algorithm 1 + our local search) against both.
+// (the AssignmentSolver interface of c2gap.hpp), checked against brute force over swarm orders and
+// an independent subset DP written here; the paper's Algorithm 1 (`hierarchical_paper`) against an
+// independent implementation of C20 §IV-C / T23 Algorithm 2 written here, and the refined
+// `hierarchical` (Algorithm 1 + our local search) against both.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -58,8 +58,8 @@ double subset_dp_optimum(const AssignmentProblem& p) {
 bool close(double a, double b) { return std::abs(a - b) <= 1e-9 * (1.0 + std::abs(b)); }
 
 /// C20 Algorithm 1 (T23 Algorithm 2, splitClustersEqual + assignHierarchical) written again from
-/// papers.md §4.5: the cost of the swarms `swarms` on the defenders [first, first + Σ n_k), leaves
-/// of ≤ leaf swarms solved by brute force over their orders.
+/// T23 §III-C-2 (Chipade & Panagou, T-RO 2023): the cost of the swarms `swarms` on the defenders
+/// [first, first + Σ n_k), leaves of ≤ leaf swarms solved by brute force over their orders.
 double algorithm1_cost(const AssignmentProblem& p, std::vector<int> swarms, int first, int leaf) {
   int count = 0;
   for (int k : swarms) count += p.swarms[static_cast<std::size_t>(k)].size;
@@ -186,7 +186,7 @@ TEST_CASE(
       if (n < 3 * k_count) continue;
       for (std::uint64_t seed = 1; seed <= 6; ++seed) {
         const AssignmentProblem p =
-            bench::random_instance(n, k_count, 1000 * seed + 37 * k_count + n);
+            bench::random_instance(n, k_count, 1000ULL * seed + 37 * k_count + n);
         const double opt = brute_force_optimum(p);
         INFO("K=" << k_count << " N=" << n << " seed=" << seed);
         for (AssignmentSolverKind kind : kAllKinds) {
@@ -336,7 +336,7 @@ TEST_CASE("hierarchical_paper is C20 Algorithm 1 as is", "[controllers][c2gap]")
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
         for (double spread : {1.2, 0.3}) {
           const AssignmentProblem p =
-              bench::random_instance(n, k_count, 7000 * seed + 31 * k_count + n, 3, spread);
+              bench::random_instance(n, k_count, 7000ULL * seed + 31 * k_count + n, 3, spread);
           for (int leaf : {2, 3, 4}) {
             INFO("K=" << k_count << " N=" << n << " seed=" << seed << " spread=" << spread
                       << " leaf=" << leaf);
@@ -412,7 +412,7 @@ TEST_CASE(
       for (std::uint64_t seed = 1; seed <= 2; ++seed) {
         for (double spread : {1.2, 0.3}) {
           const AssignmentProblem p =
-              bench::random_instance(n, k_count, 90001 * seed + 101 * k_count + n, 3, spread);
+              bench::random_instance(n, k_count, 90001ULL * seed + 101 * k_count + n, 3, spread);
           for (const HierarchicalOptions& o : {HierarchicalOptions{}, small_search, leaf2}) {
             INFO("N=" << n << " K=" << k_count << " seed=" << seed << " spread=" << spread
                       << " leaf=" << o.leaf_swarms << " W=" << o.window_swarms

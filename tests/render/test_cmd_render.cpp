@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "skip.hpp"
 #include "stringnet/render/frame_sink.hpp"
 #include "stringnet/render/png_io.hpp"
 #include "stringnet/render/rasterizer.hpp"
@@ -48,7 +49,7 @@ void write(const fs::path& p, const std::string& text) {
 /// t = 0.5 (so x = 0 at t = 0.25). Defenders: group 0 gathering at t = 0, seeking at 0.5,
 /// enclosing at 1.0; with `groups` false, never in a group (a custom controller's log).
 fs::path make_run(const std::string& name, bool groups = true) {
-  const fs::path dir = fs::path(STRINGNET_BINARY_DIR) / "test-output" / name;
+  fs::path dir = fs::path(STRINGNET_BINARY_DIR) / "test-output" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   write(dir / "scenario.json", kScenario);
@@ -79,7 +80,7 @@ fs::path make_run(const std::string& name, bool groups = true) {
 }
 
 /// Runs `stringnet ARGS...` through the CLI registration and returns (status, stderr text).
-std::pair<int, std::string> run_cli(std::vector<std::string> args) {
+std::pair<int, std::string> run_cli(const std::vector<std::string>& args) {
   CLI::App app{"stringnet"};
   app.require_subcommand(1);
   int status = -1;
@@ -116,10 +117,7 @@ int count_pngs(const fs::path& dir) {
 }  // namespace
 
 TEST_CASE("stringnet render re-renders a recorded run into the phase folders", "[render][cli]") {
-  if (!stringnet::render::Rasterizer::available()) {
-    WARN("built without OSMesa");
-    return;
-  }
+  if (!stringnet::render::Rasterizer::available()) STRINGNET_SKIP("built without OSMesa");
   const fs::path run = make_run("cmd_render_run");
   const fs::path out = run.parent_path() / "cmd_render_out";
   fs::remove_all(out);
@@ -158,10 +156,7 @@ TEST_CASE("stringnet render re-renders a recorded run into the phase folders", "
 
 TEST_CASE("stringnet render: a log without StringNet groups goes to frames/0-run",
           "[render][cli]") {
-  if (!stringnet::render::Rasterizer::available()) {
-    WARN("built without OSMesa");
-    return;
-  }
+  if (!stringnet::render::Rasterizer::available()) STRINGNET_SKIP("built without OSMesa");
   const fs::path run = make_run("cmd_render_custom", false);
   const auto [status, err] = run_cli({"render", run.string(), "--view", "groups"});
   INFO(err);

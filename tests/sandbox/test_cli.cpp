@@ -1,5 +1,5 @@
-// The command-line contract (SPEC "The command line"): exit codes 0/1/2, messages that name the
-// file and the field, no output folder on bad input.
+// The command-line contract (README.md "Using it", docs/outputs.md): exit codes 0/1/2, messages
+// that name the file and the field, no output folder on bad input.
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -28,7 +28,7 @@ nlohmann::json fixture() {
 std::string write_temp(const std::string& name, const nlohmann::json& doc) {
   const fs::path dir = fs::path(STRINGNET_TEST_RUNS) / "cli";
   fs::create_directories(dir);
-  const std::string path = (dir / name).string();
+  std::string path = (dir / name).string();
   std::ofstream(path) << doc.dump(2);
   return path;
 }

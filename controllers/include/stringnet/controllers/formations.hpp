@@ -9,7 +9,7 @@
 // For a slot r + ρ ô(φ + c):  η = v + ρ φ̇ ô(φ + c + π/2),
 //                             η̇ = a + ρ (φ̈ ô(φ + c + π/2) − φ̇² ô(φ + c))   [T21 eq 15-16]
 // (per slot offset ρ: the MATLAB reference used the base spacing R₀ for every slot's
-// rotational feed-forward, matlab-reference.md §3.3 / §9.5; fixed here).
+// rotational feed-forward, the authors' MATLAB code defDesiredOpenForm.m; fixed here).
 #include <vector>
 
 #include "stringnet/model/vec2.hpp"
