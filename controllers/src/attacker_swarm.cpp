@@ -443,8 +443,7 @@ void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
   for (std::size_t i = 0; i < n; ++i) {
     if (out[i]) continue;
     const Vec2 r = obs.attackers[i].r;
-    attacker_grid_.query(r - Vec2{reach, reach}, r + Vec2{reach, reach}, candidates_);
-    for (const int c : candidates_) {
+    for (const int c : attacker_grid_.query(r - Vec2{reach, reach}, r + Vec2{reach, reach})) {
       const std::size_t j = static_cast<std::size_t>(c);
       if (j <= i || out[j]) continue;
       const Vec2 delta = r - obs.attackers[j].r;
@@ -549,8 +548,8 @@ void AttackerSwarm::add_attackers(std::size_t i, const Observation& obs, Vec2& u
 void AttackerSwarm::add_defenders(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, Vec2& u) {
   const double cull_def = t.cull_def;
   const AvoidanceBand& band_def = t.band_def;
-  defender_grid_.query(r - Vec2{cull_def, cull_def}, r + Vec2{cull_def, cull_def}, candidates_);
-  for (const int j : candidates_) {
+  for (const int j :
+       defender_grid_.query(r - Vec2{cull_def, cull_def}, r + Vec2{cull_def, cull_def})) {
     const AgentState& d = obs.defenders[static_cast<std::size_t>(j)];
     const Vec2 delta = r - d.r;
     if (std::abs(delta.x) > cull_def || std::abs(delta.y) > cull_def) continue;
@@ -565,8 +564,8 @@ void AttackerSwarm::add_defenders(Vec2 r, Vec2 v, const Observation& obs, const 
 void AttackerSwarm::add_strings(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, Vec2& u) {
   const double cull_str = t.cull_str;
   const AvoidanceBand& band_str = t.band_str;
-  string_grid_.query(r - Vec2{cull_str, cull_str}, r + Vec2{cull_str, cull_str}, candidates_);
-  for (const int k : candidates_) {
+  for (const int k :
+       string_grid_.query(r - Vec2{cull_str, cull_str}, r + Vec2{cull_str, cull_str})) {
     const StringLink& s = obs.strings[static_cast<std::size_t>(k)];  // both ends valid (indexed)
     const AgentState& da = obs.defenders[static_cast<std::size_t>(s.a)];
     const AgentState& db = obs.defenders[static_cast<std::size_t>(s.b)];

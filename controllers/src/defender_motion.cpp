@@ -69,8 +69,7 @@ Vec2 DefenderTeam::collision_term(const DefenderGroup& g, int j, const Observati
   // Defender k is in g iff owner_[k] == g.id (owner_ is filled by act() for this tick).
   auto mine = [&](int k) { return owner_[static_cast<std::size_t>(k)] == g.id; };
   const double reach = std::max(dd.R_hi, other.R_hi);
-  defender_grid_.query(me.r - Vec2{reach, reach}, me.r + Vec2{reach, reach}, candidates_);
-  for (const int c : candidates_) {
+  for (const int c : defender_grid_.query(me.r - Vec2{reach, reach}, me.r + Vec2{reach, reach})) {
     const std::size_t k = static_cast<std::size_t>(c);
     if (static_cast<int>(k) == j) continue;
     const Vec2 rel = me.r - obs.defenders[k].r;
@@ -80,8 +79,7 @@ Vec2 DefenderTeam::collision_term(const DefenderGroup& g, int j, const Observati
   }
   // Other groups' strings; one whose bounding box is beyond the band gives zero and is skipped.
   const double cull = other.R_hi + kCullSlack;
-  string_grid_.query(me.r - Vec2{cull, cull}, me.r + Vec2{cull, cull}, candidates_);
-  for (const int c : candidates_) {
+  for (const int c : string_grid_.query(me.r - Vec2{cull, cull}, me.r + Vec2{cull, cull})) {
     const StringLink& l = obs.strings[static_cast<std::size_t>(c)];
     if (mine(l.a) || mine(l.b)) continue;  // own net (and strings being cut from it)
     const Vec2 a = obs.defenders[l.a].r, b = obs.defenders[l.b].r;

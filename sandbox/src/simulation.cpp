@@ -39,7 +39,7 @@ std::vector<Vec2> jittered(const std::vector<Vec2>& p, double r, std::mt19937_64
 /// `below` when there is none: only the pairs within √below are candidates. Non-finite positions
 /// are left out (their distances are infinite or NaN, which never lowers a minimum).
 double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>& b, bool same,
-                double below, SpatialGrid& grid, std::vector<int>& candidates) {
+                double below, SpatialGrid& grid) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
   for (const auto* team : {&a, &b})
     for (const AgentState& s : *team)
@@ -60,8 +60,7 @@ double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>&
   for (std::size_t i = 0; i < a.size(); ++i) {
     const Vec2 p = a[i].r;
     if (!is_finite(p)) continue;
-    grid.query(p - Vec2{r, r}, p + Vec2{r, r}, candidates);
-    for (const int j : candidates)
+    for (const int j : grid.query(p - Vec2{r, r}, p + Vec2{r, r}))
       if (!same || static_cast<std::size_t>(j) > i)
         m = std::min(m, norm2(p - b[static_cast<std::size_t>(j)].r));
   }
@@ -260,9 +259,9 @@ void Simulation::check_invariants(const Observation& before) {
         std::max(figures_.max_u_defender, norm(world_.control(first_defender_ + j)));
   }
   // Critical distance ratios (contact distance / smallest distance), from squared distances.
-  min_dd2_ = closest2(obs_.defenders, obs_.defenders, true, min_dd2_, grid_, candidates_);
-  min_da2_ = closest2(obs_.defenders, obs_.attackers, false, min_da2_, grid_, candidates_);
-  min_aa2_ = closest2(obs_.attackers, obs_.attackers, true, min_aa2_, grid_, candidates_);
+  min_dd2_ = closest2(obs_.defenders, obs_.defenders, true, min_dd2_, grid_);
+  min_da2_ = closest2(obs_.defenders, obs_.attackers, false, min_da2_, grid_);
+  min_aa2_ = closest2(obs_.attackers, obs_.attackers, true, min_aa2_, grid_);
   figures_.ratio_dd = std::max(figures_.ratio_dd, 2 * rd / std::sqrt(min_dd2_));
   figures_.ratio_da = std::max(figures_.ratio_da, (ra + rd) / std::sqrt(min_da2_));
   figures_.ratio_aa = std::max(figures_.ratio_aa, 2 * ra / std::sqrt(min_aa2_));

@@ -158,7 +158,6 @@ class AttackerSwarm final : public Controller {
   // The candidates of the neighbour terms: attackers (cells of the pair reach), defenders and
   // strings (cells of their cull ranges; a string by its bounding box), rebuilt every tick.
   SpatialGrid attacker_grid_, defender_grid_, string_grid_;
-  std::vector<int> candidates_;
 };
 
 }  // namespace stringnet

@@ -132,7 +132,6 @@ class DefenderTeam final : public Controller {
   std::vector<int> owner_;                   // per defender: the id of its group this tick, or -1
   std::vector<StringLink> allowed_;          // the strings the groups keep this tick, sorted
   SpatialGrid defender_grid_, string_grid_;  // collision_term's candidates (a string by its box)
-  std::vector<int> candidates_;
 };
 
 }  // namespace stringnet

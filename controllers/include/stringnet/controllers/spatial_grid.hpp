@@ -16,14 +16,20 @@ namespace stringnet {
 /// overlaps: a superset of the items whose boxes overlap it (the cell of a coordinate is
 /// floor(x / cell), monotone in x), so a caller that keeps its own exact cull and walks the
 /// candidates in ascending id sums the same terms in the same order as a pass over all items.
+/// With few items (kAllItems or fewer) every query lists them all: below that a pass over all is
+/// cheaper than the cells.
 class SpatialGrid {
  public:
+  static constexpr std::size_t kAllItems = 48;
   /// Starts a grid of square cells of side `cell` [m] (> 0).
   void reset(double cell) {
     cell_ = cell;
     entries_.clear();
+    ids_.clear();
   }
+  /// Inserts item `id`; the ids must be inserted in ascending order.
   void insert(int id, Vec2 lo, Vec2 hi) {
+    ids_.push_back(id);
     const std::int64_t x0 = index(lo.x), x1 = index(hi.x);
     const std::int64_t y0 = index(lo.y), y1 = index(hi.y);
     for (std::int64_t cx = x0; cx <= x1; ++cx)
@@ -32,12 +38,15 @@ class SpatialGrid {
   void insert(int id, Vec2 p) { insert(id, p, p); }
   /// Sorts the cells; call after the inserts and before the queries.
   void finish() {
+    if (ids_.size() <= kAllItems) return;
     std::sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) {
       return a.cx != b.cx ? a.cx < b.cx : (a.cy != b.cy ? a.cy < b.cy : a.id < b.id);
     });
   }
-  /// The candidates for the box [lo, hi], ascending, into `out` (cleared first).
-  void query(Vec2 lo, Vec2 hi, std::vector<int>& out) const {
+  /// The candidates for the box [lo, hi], ascending (valid until the next query or reset).
+  const std::vector<int>& query(Vec2 lo, Vec2 hi) {
+    if (ids_.size() <= kAllItems) return ids_;
+    std::vector<int>& out = found_;
     out.clear();
     const std::int64_t x0 = index(lo.x), x1 = index(hi.x);
     const std::int64_t y0 = index(lo.y), y1 = index(hi.y);
@@ -50,6 +59,7 @@ class SpatialGrid {
     }
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
   }
 
  private:
@@ -66,6 +76,8 @@ class SpatialGrid {
   }
   double cell_ = 1.0;
   std::vector<Entry> entries_;
+  std::vector<int> ids_;    // the items, ascending
+  std::vector<int> found_;  // the last query's candidates
 };
 
 }  // namespace stringnet

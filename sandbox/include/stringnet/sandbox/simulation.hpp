@@ -126,7 +126,6 @@ class Simulation {
   // them.
   double min_dd2_ = 1e300, min_da2_ = 1e300, min_aa2_ = 1e300;
   SpatialGrid grid_;
-  std::vector<int> candidates_;
   RunFigures figures_;
   StageProfile profile_;
   std::vector<PhaseMark> phase_marks_;
