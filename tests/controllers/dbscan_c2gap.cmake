@@ -9,3 +9,8 @@ stringnet_add_test(test_c2gap
   LABELS controllers)
 # The random instances are shared with the assignment benchmark.
 target_include_directories(test_c2gap PRIVATE ${PROJECT_SOURCE_DIR}/tests/bench)
+# The cell list of the neighbour terms (controllers/include/stringnet/controllers/spatial_grid.hpp).
+stringnet_add_test(test_spatial_grid
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_spatial_grid.cpp
+  LIBS stringnet::controllers
+  LABELS controllers)
