@@ -51,8 +51,8 @@ inline constexpr std::array<const char*, 5> kFrameFolders = {"0-run", "1-gatheri
 /// frame_phase (done frames go to 4-herding).
 const char* frame_folder(const Snapshot& snapshot);
 
-/// Throws std::invalid_argument unless width and height are even and in [2, 8192]
-/// (H.264 yuv420p needs even sizes).
+/// Throws std::invalid_argument unless width and height are even (H.264 yuv420p needs even
+/// sizes), in [2, limits::kMaxFrameSide] and of at most limits::kMaxFramePixels pixels.
 void check_frame_size(int width, int height);
 
 class FrameSink {
