@@ -1,6 +1,7 @@
 #include "stringnet/sandbox/recorder.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 
@@ -20,20 +21,18 @@ std::unique_ptr<LogFile> open_log(const LogFileFactory& open, const std::string&
   return f;
 }
 
-/// Appends printf-formatted text to `out`.
-template <class... Args>
-void append(std::string& out, const char* format, Args... args) {
-  char buf[256];
-  const int n = std::snprintf(buf, sizeof buf, format, args...);
-  if (n < 0) return;
-  if (static_cast<std::size_t>(n) < sizeof buf) {
-    out.append(buf, static_cast<std::size_t>(n));
-    return;
-  }
-  const std::size_t at = out.size();  // a long row (huge coordinates): format in place
-  out.resize(at + static_cast<std::size_t>(n) + 1);
-  std::snprintf(&out[at], static_cast<std::size_t>(n) + 1, format, args...);
-  out.resize(at + static_cast<std::size_t>(n));
+/// Appends x as printf's "%.*f" would write it (std::to_chars is specified so), without the
+/// format parsing: the logs are the largest part of a logged run's output.
+void put_fixed(std::string& out, double x, int decimals) {
+  char buf[400];  // the longest fixed form of a double (309 digits) with sign, point and decimals
+  const auto r = std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed, decimals);
+  out.append(buf, r.ptr);
+}
+
+void put_int(std::string& out, int v) {
+  char buf[16];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
 }
 
 }  // namespace
@@ -66,16 +65,35 @@ Recorder::Recorder(const std::string& dir, const nlohmann::json& scenario_doc, i
 }
 
 void Recorder::log_state(const Snapshot& snap) {
-  // Fixed decimals: 0.1 mm, 0.1 mm/s; enough for the checks and bit-identical run to run.
-  std::string rows;
-  for (const AgentSnapshot& a : snap.agents)
-    append(rows, "%.3f,%d,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%s\n", snap.t, a.id,
-           team_name(a.team), a.r.x, a.r.y, a.v.x, a.v.y, a.u.x, a.u.y, a.group,
-           phase_name(a.phase));
-  trajectory_->write(rows);
-  rows.clear();
-  for (const StringLink& l : snap.strings) append(rows, "%.3f,%d,%d\n", snap.t, l.a, l.b);
-  if (!rows.empty()) strings_->write(rows);
+  // Fixed decimals: 0.1 mm, 0.1 mm/s; enough for the checks and bit-identical run to run. The
+  // rows "%.3f,%d,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%s" and "%.3f,%d,%d" of a snapshot are
+  // formatted into one buffer each and written at once.
+  std::string& out = line_buffer_;
+  out.clear();
+  for (const AgentSnapshot& a : snap.agents) {
+    put_fixed(out, snap.t, 3);
+    out += ',';
+    put_int(out, a.id);
+    (out += ',') += team_name(a.team);
+    for (const double x : {a.r.x, a.r.y, a.v.x, a.v.y, a.u.x, a.u.y}) {
+      out += ',';
+      put_fixed(out, x, 4);
+    }
+    out += ',';
+    put_int(out, a.group);
+    ((out += ',') += phase_name(a.phase)) += '\n';
+  }
+  trajectory_->write(out);
+  out.clear();
+  for (const StringLink& l : snap.strings) {
+    put_fixed(out, snap.t, 3);
+    out += ',';
+    put_int(out, l.a);
+    out += ',';
+    put_int(out, l.b);
+    out += '\n';
+  }
+  if (!out.empty()) strings_->write(out);
 }
 
 void Recorder::log_events(const EventLog& events) {

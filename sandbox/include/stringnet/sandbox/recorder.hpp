@@ -46,6 +46,7 @@ class Recorder final : public RunObserver {
   std::string dir_;
   int log_every_ = 1;  // [ticks]
   std::unique_ptr<LogFile> trajectory_, strings_, events_;
+  std::string line_buffer_;  // one snapshot's rows, formatted before they are written
 };
 
 /// Writes `text` to `path` atomically (temporary name, then rename); throws WriteError.
