@@ -1,7 +1,9 @@
-// String barriers between two defenders: the `ideal` segment and the `rope` chain.
+// String barriers between two defenders: the `ideal` and `elastic` strings (a collision rod along
+// the chord) and the `rope` chain.
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <numbers>
 
 #include "world_impl.hpp"
 
@@ -23,75 +25,165 @@ b2FixtureDef barrier_fixture(const b2Shape* shape, int string_id) {
   return fd;
 }
 
-// The velocity an end disc will have after the coming substep if no constraint acts:
-// v + h·F/m (Box2D integrates velocities first, then positions, with this same force).
-Vec2 predicted_velocity(const Impl& w, int agent) {
-  const Agent& a = w.agent(agent);
-  return from_b2(a.body->GetLinearVelocity()) + (w.h / a.mass) * a.force;
-}
-
 }  // namespace
 
-// `ideal`: R̄_s is a unilateral limit, ‖r_a − r_b‖ ≤ R̄_s (a b2DistanceJoint with min length 0 —
-// Box2D clamps it to b2_linearSlop —, max length R̄_s and zero stiffness, i.e. limits only;
-// performance-notes §1.6). The barrier itself is a two-sided edge of radius `thickness` on a
-// kinematic body laid along the chord. A kinematic body has infinite mass for the contact
-// solver: the attackers cannot push it, and the defenders feel no reaction from it (the ideal
-// string is massless and its reaction on the defenders is neglected; the `rope` model is the
-// one with reactions, mass and stretch).
-void build_ideal(Impl& w, String& s) {
-  b2Body* a = end_body(w, s.def.a);
-  b2Body* b = end_body(w, s.def.b);
+namespace {
 
+// Mass of the collision rod of an ideal or elastic string [kg]. The string itself is massless;
+// the rod needs a mass to be a dynamic body, whose contacts the solver resolves together with
+// its joints to the defenders (the push of an attacker reaches them, and they hold it back).
+// The rod's inertia rides on the defenders, so it is kept light against the discs (1 kg):
+// measured on the paper run, the defenders' largest speed is 1.0018 v̄_d at 0.05 kg and
+// 1.0151 v̄_d at 0.2 kg. A lighter rod is stopped less firmly by the iterative solver: an
+// attacker hitting it head-on at v̄_a (tests/physics/test_barrier.cpp, dt = 0.01 s) penetrates
+// 12.4 cm at 0.05 kg, 6.7 cm at 0.2 kg (0.6 m of radii: no tunnelling).
+constexpr double rod_mass = 0.05;
+
+// The distance joint between the two defenders: the limit ‖r_a − r_b‖ ≤ R̄_s (min length 0 —
+// Box2D clamps it to b2_linearSlop —, max length R̄_s). Without stiffness it is limits only
+// (performance-notes §1.6); with stiffness, a spring–damper towards `rest` between the limits.
+b2DistanceJoint* make_limit(Impl& w, const String& s, double rest) {
   b2DistanceJointDef jd;
-  jd.bodyA = a;
-  jd.bodyB = b;
+  jd.bodyA = end_body(w, s.def.a);
+  jd.bodyB = end_body(w, s.def.b);
   jd.localAnchorA.SetZero();
   jd.localAnchorB.SetZero();
   jd.minLength = 0.0f;
   jd.maxLength = static_cast<float>(s.def.max_length);
-  jd.length = jd.maxLength;
+  jd.length = static_cast<float>(rest);
   jd.stiffness = 0.0f;
   jd.damping = 0.0f;
   jd.collideConnected = true;  // the two defender discs still collide with each other
-  s.limit = w.world.CreateJoint(&jd);
+  return static_cast<b2DistanceJoint*>(w.world.CreateJoint(&jd));
+}
 
+// The collision rod: a dynamic body of mass `rod_mass` whose origin is pinned to defender a's
+// centre (a revolute joint) and whose x axis passes through defender b's centre (a wheel joint
+// without spring: b slides freely along the axis, the string's length is free). It carries a
+// two-sided edge of radius `thickness` from a to b, laid onto the chord before every substep.
+// An attacker pushing the rod pushes both defenders through these joints, in the same solve,
+// with their finite masses and thrusts: a moving string shoves an attacker only as hard as its
+// defenders can (a kinematic rod, of infinite mass, shoved attackers up to 10 v̄_a when two of
+// them pinched it; docs/method.md "Speed bounds in contact").
+void build_rod(Impl& w, String& s) {
+  b2Body* a = end_body(w, s.def.a);
+  b2Body* b = end_body(w, s.def.b);
+  const Vec2 d = from_b2(b->GetPosition()) - from_b2(a->GetPosition());
   b2BodyDef bd;
-  bd.type = b2_kinematicBody;
+  bd.type = b2_dynamicBody;
   bd.allowSleep = false;
+  // Continuous collision against the (non-bullet) attacker discs: the penetration stays at the
+  // solver's target depth instead of one tick of relative travel.
+  bd.bullet = true;
+  bd.position = a->GetPosition();
+  bd.angle = static_cast<float>(std::atan2(d.y, d.x));
   s.segment = w.world.CreateBody(&bd);
   b2EdgeShape edge;
-  edge.SetTwoSided(b2Vec2(-0.5f, 0.0f), b2Vec2(0.5f, 0.0f));
+  edge.SetTwoSided(b2Vec2(0.0f, 0.0f), b2Vec2(1.0f, 0.0f));
   edge.m_radius = static_cast<float>(s.def.thickness);
   const b2FixtureDef fd = barrier_fixture(&edge, s.id);
   b2Fixture* f = s.segment->CreateFixture(&fd);
   // b2Fixture::GetShape: "You can modify the child shape, however you should not change the
-  // number of vertices": the edge's end points follow the chord length in place.
+  // number of vertices": the edge's end point follows the chord length in place.
   s.edge = static_cast<b2EdgeShape*>(f->GetShape());
-  update_ideal(w, s);
+
+  b2RevoluteJointDef pin;
+  pin.bodyA = a;
+  pin.bodyB = s.segment;
+  pin.localAnchorA.SetZero();
+  pin.localAnchorB.SetZero();
+  pin.collideConnected = false;
+  w.world.CreateJoint(&pin);
+  b2WheelJointDef slide;
+  slide.bodyA = s.segment;
+  slide.bodyB = b;
+  slide.localAnchorA.SetZero();
+  slide.localAnchorB.SetZero();
+  slide.localAxisA.Set(1.0f, 0.0f);
+  slide.collideConnected = false;
+  w.world.CreateJoint(&slide);
+  update_capsule(w, s);
+  // It starts with the chord's rigid motion: its origin moves with a, it turns at the chord's
+  // rate ω = (d × Δv)/‖d‖² (b slides along it), so its centre moves at v_a + ω × d/2. From then
+  // on its velocity is the solver's (resetting it every substep would feed it momentum that
+  // the joints pass on to the defenders).
+  const Vec2 va = from_b2(a->GetLinearVelocity());
+  const Vec2 vb = from_b2(b->GetLinearVelocity());
+  const double d2 = norm2(d);
+  const double omega = d2 > 1e-18 ? cross(d, vb - va) / d2 : 0.0;
+  s.segment->SetLinearVelocity(to_b2(va + (0.5 * omega) * perp(d)));
+  s.segment->SetAngularVelocity(static_cast<float>(omega));
 }
 
-void update_ideal(Impl& w, String& s) {
+}  // namespace
+
+// `ideal`: R̄_s is a unilateral limit, ‖r_a − r_b‖ ≤ R̄_s, with no spring; the barrier is the
+// collision rod along the chord. The string is massless and does not stretch.
+void build_ideal(Impl& w, String& s) {
+  s.limit = make_limit(w, s, s.def.max_length);
+  build_rod(w, s);
+}
+
+// `elastic`: a spring–damper string. Its rest length L_0 is the chord at attach time (a string
+// tied taut between the two defenders); below L_0 it is slack, beyond it pulls with
+// k (ℓ − L_0) + c ℓ', up to the hard limit R̄_s. c = 2 ζ sqrt(k m_ab), m_ab = m_a m_b/(m_a + m_b)
+// the pair's reduced mass (b2LinearStiffness at the frequency sqrt(k/m_ab)/2π).
+void build_elastic(Impl& w, String& s) {
+  const double chord = distance(from_b2(end_body(w, s.def.a)->GetPosition()),
+                                from_b2(end_body(w, s.def.b)->GetPosition()));
+  s.rest_length = std::min(chord, s.def.max_length);
+  s.limit = make_limit(w, s, s.rest_length);
+  const double ma = w.agent(s.def.a).mass, mb = w.agent(s.def.b).mass;
+  const double hz = std::sqrt(s.def.stiffness * (ma + mb) / (ma * mb)) / (2.0 * std::numbers::pi);
+  b2LinearStiffness(s.spring_stiffness, s.spring_damping, static_cast<float>(hz),
+                    static_cast<float>(s.def.damping_ratio), end_body(w, s.def.a),
+                    end_body(w, s.def.b));
+  build_rod(w, s);
+}
+
+void update_capsule(Impl& w, String& s) {
   const Vec2 ra = from_b2(end_body(w, s.def.a)->GetPosition());
   const Vec2 rb = from_b2(end_body(w, s.def.b)->GetPosition());
   const Vec2 d = rb - ra;
   const double length = norm(d);
   const double angle =
       length > 1e-9 ? std::atan2(d.y, d.x) : static_cast<double>(s.segment->GetAngle());
-  const float half = static_cast<float>(0.5 * length);
-  s.edge->m_vertex1.Set(-half, 0.0f);
-  s.edge->m_vertex2.Set(half, 0.0f);
-  s.edge->m_vertex0 = s.edge->m_vertex1;
+  s.edge->m_vertex2.Set(static_cast<float>(length), 0.0f);
   s.edge->m_vertex3 = s.edge->m_vertex2;
-  // SetTransform also refreshes the fixture's broad-phase box from the new end points.
-  s.segment->SetTransform(to_b2(0.5 * (ra + rb)), static_cast<float>(angle));
-  // Rigid motion of the chord over the substep: the midpoint's velocity and the chord's turn
-  // rate ω = (d × Δv)/‖d‖². Its stretching is along the edge, where contacts have no friction.
-  const Vec2 va = predicted_velocity(w, s.def.a);
-  const Vec2 vb = predicted_velocity(w, s.def.b);
-  const double omega = length > 1e-9 ? cross(d, vb - va) / (length * length) : 0.0;
-  s.segment->SetLinearVelocity(to_b2(0.5 * (va + vb)));
-  s.segment->SetAngularVelocity(static_cast<float>(omega));
+  // A uniform rod from a to b; b2MassData::I is about the body origin (a): m l²/12 about the
+  // centre plus m (ℓ/2)² (a floor on l keeps the inertia about the centre positive).
+  const double l = std::max(length, 2.0 * s.def.thickness);
+  b2MassData md;
+  md.mass = static_cast<float>(rod_mass);
+  md.center.Set(static_cast<float>(0.5 * length), 0.0f);
+  md.I = static_cast<float>(rod_mass * (l * l / 12.0 + 0.25 * length * length));
+  s.segment->SetMassData(&md);
+  // SetTransform also refreshes the fixture's broad-phase box from the new end point.
+  s.segment->SetTransform(to_b2(ra), static_cast<float>(angle));
+  if (s.def.model != BarrierModel::elastic) return;
+  // A string pulls, it never pushes: the spring acts beyond L_0 only. Switching it off also
+  // drops its accumulated impulse (SetLength), which Box2D would otherwise warm-start with.
+  const bool on = length > s.rest_length;
+  if (on == s.spring_on) return;
+  s.spring_on = on;
+  s.limit->SetStiffness(on ? s.spring_stiffness : 0.0f);
+  s.limit->SetDamping(on ? s.spring_damping : 0.0f);
+  if (!on) s.limit->SetLength(static_cast<float>(s.rest_length));
+}
+
+double string_tension(const Impl& w, const String& s) {
+  const float inv_h = static_cast<float>(1.0 / w.h);
+  if (s.def.model == BarrierModel::rope) {
+    double t = 0.0;
+    for (const b2Joint* j : s.joints)
+      t = std::max(t, static_cast<double>(j->GetReactionForce(inv_h).Length()));
+    return t;
+  }
+  // F = (impulse + lower − upper)/h along u = (r_b − r_a)/‖r_b − r_a‖, applied to b: a pull
+  // on b towards a is a tension.
+  const Vec2 u = unit(from_b2(end_body(w, s.def.b)->GetPosition()) -
+                      from_b2(end_body(w, s.def.a)->GetPosition()));
+  return std::max(0.0, -dot(from_b2(s.limit->GetReactionForce(inv_h)), u));
 }
 
 namespace {
@@ -178,7 +270,7 @@ void build_rope(Impl& w, String& s) {
     jd.localAnchorA = anchor_x;
     jd.localAnchorB = anchor_y;
     jd.referenceAngle = y->GetAngle() - x->GetAngle();
-    w.world.CreateJoint(&jd);
+    s.joints.push_back(w.world.CreateJoint(&jd));
   };
   pin(a, b2Vec2(0.0f, 0.0f), s.links.front(), b2Vec2(-half, 0.0f));
   for (int k = 0; k + 1 < n; ++k)
@@ -190,9 +282,11 @@ void build_rope(Impl& w, String& s) {
 void destroy_string(Impl& w, String& s) {
   if (s.limit != nullptr) w.world.DestroyJoint(s.limit);
   if (s.segment != nullptr) w.world.DestroyBody(s.segment);
-  // Destroying a link destroys the revolute joints attached to it, the end pins included.
+  // Destroying a body destroys the joints attached to it: the rod's pin and slide, the rope's
+  // revolute joints, the end pins included.
   for (b2Body* link : s.links) w.world.DestroyBody(link);
   s.limit = nullptr;
+  s.joints.clear();
   s.segment = nullptr;
   s.edge = nullptr;
   s.links.clear();

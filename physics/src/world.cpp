@@ -64,24 +64,32 @@ void Impl::gather_contacts() {
       c->GetWorldManifold(&m);
       const int string_id = tag_id(ka == Kind::barrier ? ta : tb);
       const int agent_id = tag_id(ka == Kind::agent ? ta : tb);
-      barrier_contacts.push_back({string_id, agent_id, from_b2(m.points[0])});
+      const b2Manifold* manifold = c->GetManifold();
+      double impulse = 0.0;  // the normal impulses the solver applied in this substep [N·s]
+      for (int k = 0; k < manifold->pointCount; ++k) impulse += manifold->points[k].normalImpulse;
+      barrier_contacts.push_back({string_id, agent_id, from_b2(m.points[0]), impulse});
     }
   }
 }
 
 // One entry per (string, attacker) and per pair of agents, in increasing order: the first one
-// met (earliest substep, then Box2D's contact order, which is deterministic) is kept.
+// met (earliest substep, then Box2D's contact order, which is deterministic) gives the point,
+// the normal impulses of all substeps are summed.
 void Impl::finish_contacts() {
   std::stable_sort(barrier_contacts.begin(), barrier_contacts.end(),
                    [](const BarrierContact& x, const BarrierContact& y) {
                      return x.string_id != y.string_id ? x.string_id < y.string_id
                                                        : x.agent < y.agent;
                    });
-  barrier_contacts.erase(std::unique(barrier_contacts.begin(), barrier_contacts.end(),
-                                     [](const BarrierContact& x, const BarrierContact& y) {
-                                       return x.string_id == y.string_id && x.agent == y.agent;
-                                     }),
-                         barrier_contacts.end());
+  std::size_t n = 0;
+  for (const BarrierContact& c : barrier_contacts) {
+    if (n > 0 && barrier_contacts[n - 1].string_id == c.string_id &&
+        barrier_contacts[n - 1].agent == c.agent)
+      barrier_contacts[n - 1].normal_impulse += c.normal_impulse;
+    else
+      barrier_contacts[n++] = c;
+  }
+  barrier_contacts.resize(n);
   std::sort(agent_contacts.begin(), agent_contacts.end(),
             [](const AgentContact& x, const AgentContact& y) {
               return x.a != y.a ? x.a < y.a : x.b < y.b;
@@ -91,6 +99,24 @@ void Impl::finish_contacts() {
                                      return x.a == y.a && x.b == y.b;
                                    }),
                        agent_contacts.end());
+}
+
+// Tension after the substep; a string above its break tension for its break duration breaks
+// (is destroyed) and is listed in `broken`.
+void Impl::load_strings() {
+  for (auto it = strings.begin(); it != strings.end();) {
+    String& s = it->second;
+    s.tension = string_tension(*this, s);
+    s.overload = s.tension > s.def.break_tension ? s.overload + h : 0.0;
+    // "for break_duration": the substeps above it add up to the duration (up to rounding)
+    if (s.overload > 0.0 && s.overload >= s.def.break_duration - 1e-9 * h) {
+      destroy_string(*this, s);
+      broken.push_back(it->first);
+      it = strings.erase(it);
+    } else {
+      ++it;
+    }
+  }
 }
 
 }  // namespace detail
@@ -158,16 +184,22 @@ int World::attach_string(const StringDef& def) {
   assert(def.a != def.b && "a string joins two different defenders");
   assert(w.agent(def.a).team == Team::defender && w.agent(def.b).team == Team::defender);
   assert(def.max_length > 0.0 && def.thickness > 0.0);
-  assert(def.model == BarrierModel::ideal ||
-         (def.rope_links >= 1 && def.rope_link_mass > 0.0 && def.rope_slack > 0.0));
+  assert(def.break_tension > 0.0 && def.break_duration >= 0.0);
   const int id = w.next_string_id++;
   detail::String s;
   s.id = id;
   s.def = def;
-  if (def.model == BarrierModel::ideal)
-    detail::build_ideal(w, s);
-  else
-    detail::build_rope(w, s);
+  switch (def.model) {
+    case BarrierModel::ideal: detail::build_ideal(w, s); break;
+    case BarrierModel::elastic:
+      assert(def.stiffness > 0.0 && def.damping_ratio >= 0.0);
+      detail::build_elastic(w, s);
+      break;
+    case BarrierModel::rope:
+      assert(def.rope_links >= 1 && def.rope_link_mass > 0.0 && def.rope_slack > 0.0);
+      detail::build_rope(w, s);
+      break;
+  }
   w.strings.emplace(id, std::move(s));
   return id;
 }
@@ -199,9 +231,24 @@ double World::string_chord(int string_id) const {
 
 std::vector<Vec2> World::string_polyline(int string_id) const {
   const detail::String& s = impl_->string(string_id);
-  if (s.def.model == BarrierModel::ideal) return {position(s.def.a), position(s.def.b)};
-  return detail::rope_polyline(s);
+  switch (s.def.model) {
+    case BarrierModel::ideal:
+    case BarrierModel::elastic: return {position(s.def.a), position(s.def.b)};
+    case BarrierModel::rope: return detail::rope_polyline(s);
+  }
+  return {};
 }
+
+double World::string_length(int string_id) const {
+  const std::vector<Vec2> p = string_polyline(string_id);
+  double length = 0.0;
+  for (std::size_t k = 0; k + 1 < p.size(); ++k) length += distance(p[k], p[k + 1]);
+  return length;
+}
+
+double World::string_tension(int string_id) const { return impl_->string(string_id).tension; }
+
+const std::vector<int>& World::broken_strings() const { return impl_->broken; }
 
 void World::set_control(int agent, Vec2 u) {
   assert(is_finite(u) && "control must be finite");
@@ -226,13 +273,15 @@ void World::step() {
   detail::Impl& w = *impl_;
   w.barrier_contacts.clear();
   w.agent_contacts.clear();
+  w.broken.clear();
   const float h = static_cast<float>(w.h);
   for (int k = 0; k < w.def.substeps; ++k) {
     w.apply_forces();
     for (auto& [id, s] : w.strings)
-      if (s.def.model == BarrierModel::ideal) detail::update_ideal(w, s);
+      if (s.segment != nullptr) detail::update_capsule(w, s);
     w.world.Step(h, w.def.velocity_iterations, w.def.position_iterations);
     w.gather_contacts();
+    w.load_strings();
   }
   w.finish_contacts();
   ++w.steps;

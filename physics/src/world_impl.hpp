@@ -40,13 +40,23 @@ struct Agent {
 struct String {
   int id = -1;
   StringDef def;
-  b2Joint* limit = nullptr;  // distance joint, max length R̄_s (ideal; rope backstop if any)
-  // ideal: a kinematic body carrying a two-sided edge of radius `thickness` along the chord
+  // ideal: the limit ‖r_a − r_b‖ ≤ R̄_s; elastic: also the spring beyond the rest length
+  b2DistanceJoint* limit = nullptr;
+  // ideal, elastic: the collision capsule, a light dynamic rod carrying a two-sided edge of
+  // radius `thickness` from end a to end b, pinned at a and sliding through b
   b2Body* segment = nullptr;
   b2EdgeShape* edge = nullptr;  // the segment's shape, owned by its fixture (updated in place)
-  // rope: the links (dynamic bodies, each an edge capsule) from end a to end b
+  // rope: the links (dynamic bodies, each an edge capsule) from end a to end b, and the
+  // revolute joints from the pin at a through the link joints to the pin at b
   std::vector<b2Body*> links;
-  double link_length = 0.0;  // ℓ [m]
+  std::vector<b2Joint*> joints;
+  double link_length = 0.0;       // ℓ [m]
+  double rest_length = 0.0;       // elastic: L_0, the chord at attach time [m]
+  float spring_stiffness = 0.0f;  // elastic: k [N/m] and c [N·s/m] of the distance joint
+  float spring_damping = 0.0f;
+  bool spring_on = false;  // elastic: the spring acts (chord beyond L_0)
+  double tension = 0.0;    // after the last substep [N]
+  double overload = 0.0;   // how long the tension has stayed above break_tension [s]
 };
 
 struct Impl {
@@ -61,6 +71,7 @@ struct Impl {
   std::int64_t steps = 0;
   std::vector<BarrierContact> barrier_contacts;
   std::vector<AgentContact> agent_contacts;
+  std::vector<int> broken;  // strings broken during the last step
 
   const Agent& agent(int id) const;
   String& string(int id);
@@ -69,15 +80,22 @@ struct Impl {
   void apply_forces();
   void gather_contacts();
   void finish_contacts();
+  /// Reads every string's tension after a substep and breaks the overloaded ones.
+  void load_strings();
 };
 
 // String barriers (string_barrier.cpp).
+void build_elastic(Impl& w, String& s);
 void build_ideal(Impl& w, String& s);
 void build_rope(Impl& w, String& s);
 void destroy_string(Impl& w, String& s);
-/// Moves an ideal barrier's segment onto the chord between its defenders, with the velocity
-/// the chord will have over the coming substep (so contacts are solved against a moving wall).
-void update_ideal(Impl& w, String& s);
+/// Lays an ideal or elastic barrier's rod onto the chord between its defenders (its pose, length
+/// and mass distribution; its velocity is the solver's); switches an elastic string's spring on
+/// beyond its rest length only (a string pulls, it never pushes).
+void update_capsule(Impl& w, String& s);
+/// The tension of a string after the last substep [N]: the distance joint's reaction (ideal,
+/// elastic), the largest joint force along the chain (rope).
+double string_tension(const Impl& w, const String& s);
 std::vector<Vec2> rope_polyline(const String& s);
 
 }  // namespace stringnet::physics::detail

@@ -470,7 +470,8 @@ const std::vector<Field>& fields() {
 
       {"strings.max_length", required, number(AT(strings.max_length), positive())},
       {"strings.model", required, choice(AT(strings.model), Options<BarrierModel>{
-           {"ideal", BarrierModel::ideal}, {"rope", BarrierModel::rope}})},
+           {"ideal", BarrierModel::ideal}, {"elastic", BarrierModel::elastic},
+           {"rope", BarrierModel::rope}})},
       {"strings.attach_distance", optional, number(AT(strings.attach_distance), any_value())},  // ≤ R̄_s: check_strings
       {"strings.strict_attach", optional, flag(AT(strings.strict_attach))},
       {"strings.strict_attach_distance", optional, number(AT(strings.strict_attach_distance), non_negative())},
@@ -480,6 +481,10 @@ const std::vector<Field>& fields() {
       {"strings.rope_link_mass", optional, number(AT(strings.rope_link_mass), positive())},
       {"strings.rope_slack", optional, number(AT(strings.rope_slack), positive())},
       {"strings.rope_damping", optional, number(AT(strings.rope_damping), non_negative())},
+      {"strings.stiffness", optional, number(AT(strings.stiffness), positive())},  // elastic: check_strings
+      {"strings.damping_ratio", optional, number(AT(strings.damping_ratio), non_negative())},
+      {"strings.break_tension", optional, number(AT(strings.break_tension), positive())},
+      {"strings.break_duration", optional, number(AT(strings.break_duration), non_negative())},
 
       {"herding.assignment", required, choice(AT(herding.assignment), Options<AssignmentSolverKind>{
            {"exact", AssignmentSolverKind::exact}, {"milp", AssignmentSolverKind::milp},
@@ -642,6 +647,8 @@ void check_strings(const Scenario& s, const std::string& file) {
     throw InputError(file, "strings.attach_distance",
                      "must be <= strings.max_length (" + format_number(st.max_length) + "), got " +
                          format_number(st.attach_distance));
+  if (st.model == BarrierModel::elastic && st.stiffness <= 0.0)
+    throw InputError(file, "strings.stiffness", "required (> 0) with strings.model \"elastic\"");
   if (st.strict_attach_distance > st.max_length)
     throw InputError(file, "strings.strict_attach_distance",
                      "must be <= strings.max_length (" + format_number(st.max_length) + "), got " +

@@ -125,6 +125,8 @@ void Simulation::observe() {
   obs_.defenders.resize(nd);
   for (int i = 0; i < na; ++i) obs_.attackers[i] = world_.state(i);
   for (int j = 0; j < nd; ++j) obs_.defenders[j] = world_.state(first_defender_ + j);
+  // A string the World broke is gone (its event and the defenders' reaction: next round).
+  std::erase_if(string_ids_, [this](const auto& e) { return !world_.has_string(e.second); });
   obs_.strings.clear();
   for (const auto& [link, id] : string_ids_) obs_.strings.push_back(link);  // map: sorted
   obs_.attacker_active.resize(na);
@@ -204,6 +206,10 @@ void Simulation::act() {
     s.rope_link_mass = scenario_.strings.rope_link_mass;
     s.rope_slack = scenario_.strings.rope_slack;
     s.rope_damping = scenario_.strings.rope_damping;
+    s.stiffness = scenario_.strings.stiffness;
+    s.damping_ratio = scenario_.strings.damping_ratio;
+    s.break_tension = scenario_.strings.break_tension.value_or(s.break_tension);
+    s.break_duration = scenario_.strings.break_duration;
     string_ids_[l] = world_.attach_string(s);
     emit("string_attach", {{"a", l.a}, {"b", l.b}});
   }

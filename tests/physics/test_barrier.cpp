@@ -25,7 +25,14 @@ StringDef string_def(int a, int b, BarrierModel model) {
   return s;
 }
 
-const char* model_name(BarrierModel m) { return m == BarrierModel::ideal ? "ideal" : "rope"; }
+const char* model_name(BarrierModel m) {
+  switch (m) {
+    case BarrierModel::ideal: return "ideal";
+    case BarrierModel::elastic: return "elastic";
+    case BarrierModel::rope: return "rope";
+  }
+  return "?";
+}
 
 struct Charge {
   int crossings = 0;           // side flips within the span, or ending on the far side
@@ -94,11 +101,11 @@ TEST_CASE("no attacker crosses a string at maximum length", "[physics][barrier]"
       INFO("smallest clearance " << clearance << " m");
       CHECK(crossings == 0);
       CHECK(hits >= 190);  // the charges do hit the string (some slide off past an end)
-      // Penetration (radii − clearance) stays within centimetres. Ideal: the kinematic segment
-      // gets continuous collision, whose target depth is 3·b2_linearSlop = 1.5 cm (measured
-      // 1.6 cm). Rope: links are dynamic, without continuous collision against discs, so one
-      // tick of travel at v̄_a, 6 cm (measured 5.6 cm).
-      CHECK(clearance > radii - (model == BarrierModel::ideal ? 0.02 : 0.08));
+      // Penetration (radii − clearance) stays within centimetres. Ideal: the light dynamic rod
+      // (0.05 kg) is stopped by the solver within two ticks of travel at v̄_a, 12 cm (measured
+      // 12.4 cm). Rope: links are dynamic, without continuous collision against discs, so one
+      // tick of travel, 6 cm (measured 5.6 cm).
+      CHECK(clearance > radii - (model == BarrierModel::ideal ? 0.13 : 0.08));
     }
   }
   SECTION("control: without the string, the same charges cross") {
@@ -164,17 +171,19 @@ TEST_CASE("a string never stretches beyond R̄_s", "[physics][barrier]") {
 
 TEST_CASE("a string is slack below R̄_s", "[physics][barrier]") {
   // Min length ≈ 0 and no stiffness: two defenders drifting towards each other are not
-  // pushed apart, and the ideal string does not push or pull them (massless, no reaction).
+  // pushed apart. The ideal string is massless; its collision rod (0.05 kg) is the only load,
+  // its inertia carried by the defenders: free drift under drag, v = v0/(1 + C_D v0 t), within
+  // the rod's share of the mass.
   World w(world_def());
   const int a = w.add_disc(defender({0, 0}, {3, 0}));
   const int b = w.add_disc(defender({30, 0}, {-3, 0}));
   const int s = w.attach_string(string_def(a, b, BarrierModel::ideal));
   for (int k = 0; k < 100; ++k) w.step();
-  // free drift under drag alone: v = v0/(1 + C_D v0 t)
   const double v = 3.0 / (1.0 + drag * 3.0 * 1.0);
-  CHECK(w.velocity(a).x == Approx(v).epsilon(0.01));
-  CHECK(w.velocity(b).x == Approx(-v).epsilon(0.01));
+  CHECK(w.velocity(a).x == Approx(v).epsilon(0.02));
+  CHECK(w.velocity(b).x == Approx(-v).epsilon(0.02));
   CHECK(w.string_chord(s) < 30.0 - 2 * 2.0);
+  CHECK(w.string_tension(s) == 0.0);
 }
 
 TEST_CASE("barrier geometry: polylines and the folded rope", "[physics][barrier]") {

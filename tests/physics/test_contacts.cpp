@@ -41,16 +41,13 @@ TEST_CASE("an attacker pushed into a barrier is reported, and passes once the st
         }
         CHECK(w.agent_contacts().empty());  // the attacker touches only the string
       }
-      CHECK(touching > 200);  // pushed against it, touching nearly all the time
+      CHECK(touching > 150);  // pushed against it, touching most of the time
       CHECK(barrier_side(w.string_polyline(s), w.position(i)).side == -1);  // still on its side
       const double y_cut = w.position(i).y;
-      if (model == BarrierModel::ideal) {
-        // the ideal string is massless: no reaction reaches the defenders
-        CHECK(w.position(a).y == 0.0);
-        CHECK(w.position(b).y == 0.0);
-      } else {
-        CHECK(w.position(a).y > 0.1);  // the rope drags its ends along
-      }
+      // the push reaches the defenders (they thrust along the string, not against the push):
+      // the string drags its ends along
+      CHECK(w.position(a).y > 0.1);
+      CHECK(w.position(b).y > 0.1);
 
       w.cut_string(s);
       CHECK_FALSE(w.has_string(s));

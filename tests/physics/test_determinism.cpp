@@ -72,7 +72,7 @@ TEST_CASE("the state hash sees every body", "[physics][determinism]") {
 // Box2D's practice: compare the hash after N steps with a committed value. The value was taken
 // with Debian 12's libbox2d 2.4.1 and GCC 12 on x86-64 (Release and Debug+sanitizers agree, the
 // build has -ffp-contract=off); a change of Box2D, compiler or architecture may change it, any
-// change of the physics layer's arithmetic will.
+// change of the physics layer's arithmetic will (last: the ideal string's dynamic collision rod).
 TEST_CASE("golden state hash", "[physics][determinism][golden]") {
   World w(world_def(2));
   for (int j = 0; j < 6; ++j) w.add_disc(defender({j * 9.0, 0.0}));
@@ -91,5 +91,5 @@ TEST_CASE("golden state hash", "[physics][determinism][golden]") {
       w.set_control(i, i < 6 ? Vec2{0.0, i % 2 == 1 ? 5.0 : -5.0} : Vec2{0.3 * (i - 8), 7.2});
     w.step();
   }
-  CHECK(w.state_hash() == 0x700e241c5491111full);
+  CHECK(w.state_hash() == 0x7fa4fda8e6b46bbcull);
 }

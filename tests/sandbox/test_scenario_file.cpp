@@ -186,6 +186,37 @@ TEST_CASE("optional keys are read into the model", "[sandbox]") {
   CHECK(s.render.height == Scenario{}.render.height);
 }
 
+TEST_CASE("the elastic model and breaking are read into the model", "[sandbox]") {
+  json doc = fixture();
+  const Scenario plain = scenario_from_json(doc, "case.json");
+  CHECK_FALSE(plain.strings.break_tension.has_value());  // absent: strings never break
+  CHECK(plain.strings.break_duration == 0.0);
+  doc["strings"]["model"] = "elastic";
+  doc["strings"]["stiffness"] = 80.0;
+  doc["strings"]["damping_ratio"] = 0.7;
+  doc["strings"]["break_tension"] = 120.0;
+  doc["strings"]["break_duration"] = 0.25;
+  const Scenario s = scenario_from_json(doc, "case.json");
+  CHECK(s.strings.model == BarrierModel::elastic);
+  CHECK(s.strings.stiffness == 80.0);
+  CHECK(s.strings.damping_ratio == 0.7);
+  CHECK(s.strings.break_tension == 120.0);
+  CHECK(s.strings.break_duration == 0.25);
+  // bad values name the field (the CLI exits 2 on an InputError)
+  check_rejected(with(doc, "/strings/stiffness", 0), "strings.stiffness", "must be > 0, got 0");
+  check_rejected(with(doc, "/strings/damping_ratio", -0.5), "strings.damping_ratio",
+                 "must be >= 0, got -0.5");
+  check_rejected(with(doc, "/strings/break_tension", -3), "strings.break_tension",
+                 "must be > 0, got -3");
+  check_rejected(with(doc, "/strings/break_duration", -1), "strings.break_duration",
+                 "must be >= 0, got -1");
+  check_rejected(with(doc, "/strings/break_tension", "strong"), "strings.break_tension",
+                 "must be a number");
+  json no_k = doc;
+  no_k["strings"].erase("stiffness");
+  check_rejected(no_k, "strings.stiffness", "required (> 0) with strings.model \"elastic\"");
+}
+
 TEST_CASE("every required key, removed, is an error naming it", "[sandbox]") {
   const std::vector<std::string> required = {"/name",
                                              "/seed",
@@ -278,8 +309,8 @@ TEST_CASE("wrong JSON types name the field and what was found", "[sandbox]") {
       {"/attackers/split_plan/0/into/1", 1, "attackers.split_plan[0].into[1]", "must be an array"},
       {"/attackers/split_plan/0/trigger", 80, "attackers.split_plan[0].trigger",
        "must be an object"},
-      {"/strings/model", "elastic", "strings.model",
-       "unknown value \"elastic\" (expected ideal | rope)"},
+      {"/strings/model", "chain", "strings.model",
+       "unknown value \"chain\" (expected ideal | elastic | rope)"},
       {"/strings/model", 1, "strings.model", "must be a string"},
       {"/herding/assignment", "greedy", "herding.assignment",
        "unknown value \"greedy\" (expected exact | milp | hierarchical)"},

@@ -8,17 +8,22 @@
 //
 // String barriers join two defenders:
 //  - `ideal`: a Box2D distance joint (min length 0, max length R̄_s, no spring) plus a thin
-//    collision segment along the chord between the two defenders, which attackers cannot pass.
-//    The segment is a kinematic body moved onto the chord every substep: it is massless and
-//    infinitely stiff for the attackers, and its reaction on the defenders is neglected;
+//    collision rod along the chord between the two defenders, which attackers cannot pass. The
+//    rod is a light dynamic body pinned to one defender and sliding through the other, laid onto
+//    the chord every substep: an attacker pushing it pushes the defenders, which hold it back
+//    with their own mass and thrust (the string itself is massless and does not stretch);
+//  - `elastic`: the same rod, and a spring–damper beyond the rest length (the chord at attach
+//    time) with stiffness k and damping ratio ζ, up to the hard limit R̄_s;
 //  - `rope`:  a chain of small links joined by revolute joints (mass and stretch), pinned to the
 //    two defenders; attackers collide with the links and pull on the defenders through them. The
 //    rope alone limits the distance (no distance joint); its stretch falls as 1/substeps², use
 //    WorldDef::substeps = 4 for ≤ 1% under heavy loads (docs/benchmarks.md "Physics").
+// Every string may break: when its tension stays above a break tension for a duration.
 // Collision filtering: discs collide with discs; barriers collide with attackers only.
 // Nothing outside physics/ sees a Box2D pointer: agents and strings are integer ids.
 // Contacts are collected after each step (never state changes inside a Box2D callback).
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -56,14 +61,21 @@ struct StringDef {
   double rope_link_mass = 0.05;  // [kg], rope only
   double rope_slack = 1.0;       // rope length / max_length, rope only
   double rope_damping = 0.0;     // linear and angular damping of the links [1/s], rope only
+  double stiffness = 0.0;        // k [N/m], elastic only (> 0)
+  double damping_ratio = 0.0;    // ζ of the spring–damper, elastic only
+  // The string breaks when its tension stays above break_tension [N] for break_duration [s]
+  // (0: the first substep above it).
+  double break_tension = std::numeric_limits<double>::infinity();
+  double break_duration = 0.0;
 };
 
 /// An attacker touching a string barrier during the last step (in any of its substeps); one per
 /// (string, attacker), sorted by string id then agent id.
 struct BarrierContact {
   int string_id = -1;
-  int agent = -1;  // World agent id of the attacker
-  Vec2 point;      // contact point [m]
+  int agent = -1;               // World agent id of the attacker
+  Vec2 point;                   // contact point [m] (the first substep's)
+  double normal_impulse = 0.0;  // normal impulse on the attacker over the step [N·s]
 };
 
 /// Two agents touching during the last step (any substep); a < b, sorted, one per pair.
@@ -99,6 +111,16 @@ class World {
   /// Polyline of the barrier (2 points for `ideal`: the two defender centres; links + 1 for
   /// `rope`: the joint points, from end a to end b) [m].
   std::vector<Vec2> string_polyline(int string_id) const;
+  /// Length of the string [m]: the chord (ideal, elastic), the polyline's length (rope, its
+  /// stretch included).
+  double string_length(int string_id) const;
+  /// Tension after the last step [N], from Box2D's joint reaction forces at its last substep:
+  /// the distance joint's pull (ideal: the limit at R̄_s; elastic: the spring and the limit),
+  /// the largest joint force along the chain (rope).
+  double string_tension(int string_id) const;
+  /// Strings broken during the last step (their tension stayed above break_tension for
+  /// break_duration), in the order they broke: already destroyed (has_string is false).
+  const std::vector<int>& broken_strings() const;
 
   /// Sets the control acceleration of an agent for the next step; clamped to ‖u‖ ≤ ū.
   void set_control(int agent, Vec2 u);
@@ -106,7 +128,7 @@ class World {
   Vec2 control(int agent) const;
 
   /// Advances the world by dt (in `substeps` Box2D steps), applying drag and control forces,
-  /// then gathers contacts.
+  /// then gathers contacts, reads the strings' tensions and breaks the overloaded ones.
   void step();
 
   double time() const;

@@ -96,7 +96,7 @@ struct DefenderParams {
   double position_jitter = 0.0;  // as AttackerParams::position_jitter [m] [ours]
 };
 
-enum class BarrierModel { ideal, rope };
+enum class BarrierModel { ideal, elastic, rope };
 
 /// String-barrier parameters (SPEC "The physical model").
 struct StringParams {
@@ -114,6 +114,13 @@ struct StringParams {
   double rope_damping = 0.5;     // linear and angular damping of the links [1/s] [ours: the
                                  // paper run keeps ‖v‖ ≤ v̄ with 0.5; undamped links whip
                                  // agents to 1.22 v̄, 2 and more drag the nets (docs/method.md)]
+  // elastic model only: a spring–damper beyond the rest length (the chord at attach time)
+  double stiffness = 0.0;      // k [N/m]; required (> 0) with model "elastic"
+  double damping_ratio = 0.0;  // ζ (0: undamped; 1: critically damped pair)
+  // Breaking (every model): a string breaks when its tension stays above break_tension [N]
+  // for break_duration [s]. Absent: the string never breaks.
+  std::optional<double> break_tension;
+  double break_duration = 0.0;  // 0: it breaks at the first substep above break_tension
 };
 
 enum class AssignmentSolverKind { exact, milp, hierarchical };
