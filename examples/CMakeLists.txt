@@ -9,7 +9,7 @@ function(stringnet_add_example name)
   set_tests_properties(example.${name} PROPERTIES LABELS "example;smoke")
 endfunction()
 
-foreach(ex barrier_physics single_swarm custom_controller multi_swarm)
+foreach(ex barrier_lab single_swarm custom_controller multi_swarm)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${ex}.cpp)
     stringnet_add_example(${ex} LIBS stringnet::sandbox)
   endif()
