@@ -12,7 +12,7 @@ function(stringnet_add_example name)
   set_tests_properties(example.${name} PROPERTIES LABELS "example;smoke")
 endfunction()
 
-stringnet_add_example(barrier_physics LIBS stringnet::sandbox)
+stringnet_add_example(barrier_lab LIBS stringnet::sandbox)
 stringnet_add_example(single_swarm LIBS stringnet::sandbox)
 stringnet_add_example(custom_controller LIBS stringnet::sandbox)
 stringnet_add_example(custom_solver LIBS stringnet::sandbox)

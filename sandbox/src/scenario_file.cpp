@@ -536,6 +536,10 @@ const std::vector<Field>& fields() {
       {"strings.rope_link_mass", optional, number(AT(strings.rope_link_mass), positive())},
       {"strings.rope_slack", optional, number(AT(strings.rope_slack), positive())},
       {"strings.rope_damping", optional, number(AT(strings.rope_damping), non_negative())},
+      {"strings.stiffness", optional, number(AT(strings.stiffness), positive())},  // elastic: check_strings
+      {"strings.damping_ratio", optional, number(AT(strings.damping_ratio), non_negative())},
+      {"strings.break_tension", optional, number(AT(strings.break_tension), positive())},
+      {"strings.break_duration", optional, number(AT(strings.break_duration), non_negative())},
 
       {"herding.assignment", required, registered(AT(herding.assignment), assignment_solver_names)},
       {"herding.method", optional, choice(AT(herding.method), options_of<HerdingMethod>())},
@@ -848,6 +852,8 @@ void check_strings(const Scenario& s, const std::string& file) {
     throw InputError(file, "strings.attach_distance",
                      "must be <= strings.max_length (" + format_number(st.max_length) + "), got " +
                          format_number(*st.attach_distance));
+  if (st.model == BarrierModel::elastic && st.stiffness <= 0.0)
+    throw InputError(file, "strings.stiffness", "required (> 0) with strings.model \"elastic\"");
   if (st.strict_attach_distance > st.max_length)
     throw InputError(file, "strings.strict_attach_distance",
                      "must be <= strings.max_length (" + format_number(st.max_length) + "), got " +

@@ -69,10 +69,12 @@ double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>&
 }
 
 /// Is the string's chord its barrier line? A rope bends, so its chord is no barrier line: rope
-/// runs are judged by breaches alone.
+/// runs are judged by breaches alone. An elastic string is straight (its collision rod lies on
+/// the chord, as the ideal string's).
 bool chord_is_barrier(BarrierModel m) {
   switch (m) {
-    case BarrierModel::ideal: return true;
+    case BarrierModel::ideal:
+    case BarrierModel::elastic: return true;
     case BarrierModel::rope: return false;
   }
   return false;
@@ -166,6 +168,8 @@ void Simulation::observe() {
   obs_.defenders.resize(nd);
   for (int i = 0; i < na; ++i) obs_.attackers[i] = world_.state(i);
   for (int j = 0; j < nd; ++j) obs_.defenders[j] = world_.state(first_defender_ + j);
+  // A string the World broke is gone (its event and the defenders' reaction: next round).
+  std::erase_if(string_ids_, [this](const auto& e) { return !world_.has_string(e.second); });
   obs_.strings.clear();
   for (const auto& [link, id] : string_ids_) obs_.strings.push_back(link);  // map: sorted
   obs_.attacker_active.resize(na);
@@ -228,6 +232,10 @@ void Simulation::act() {
     s.rope_link_mass = scenario_.strings.rope_link_mass;
     s.rope_slack = scenario_.strings.rope_slack;
     s.rope_damping = scenario_.strings.rope_damping;
+    s.stiffness = scenario_.strings.stiffness;
+    s.damping_ratio = scenario_.strings.damping_ratio;
+    s.break_tension = scenario_.strings.break_tension.value_or(s.break_tension);
+    s.break_duration = scenario_.strings.break_duration;
     string_ids_[l] = world_.attach_string(s);
     emit(StringAttachEvent{l.a, l.b});
   }

@@ -20,8 +20,10 @@ struct Names;
 
 template <>
 struct Names<BarrierModel> {
-  static constexpr std::array<NamedValue<BarrierModel>, 2> table{
-      {{"ideal", BarrierModel::ideal}, {"rope", BarrierModel::rope}}};
+  static constexpr std::array<NamedValue<BarrierModel>, 3> table{
+      {{"ideal", BarrierModel::ideal},
+       {"elastic", BarrierModel::elastic},
+       {"rope", BarrierModel::rope}}};
 };
 
 template <>
