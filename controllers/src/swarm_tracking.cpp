@@ -95,6 +95,7 @@ void SwarmTracker::measure(TrackedSwarm& s, const Observation& obs) const {
   s.center = hull_centroid(pts);
   s.radius = 0.0;
   for (Vec2 p : pts) s.radius = std::max(s.radius, distance(p, s.center));
+  if (s.compact_radius < 0 || s.radius < s.compact_radius) s.compact_radius = s.radius;
 }
 
 std::vector<std::vector<int>> SwarmTracker::cluster(const TrackedSwarm& s,
@@ -147,6 +148,21 @@ std::vector<std::vector<int>> SwarmTracker::cluster(const TrackedSwarm& s,
   return groups;
 }
 
+bool SwarmTracker::disjoint(const std::vector<std::vector<int>>& parts,
+                            const Observation& obs) const {
+  std::vector<TrackedSwarm> p(parts.size());
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    p[k].members = parts[k];
+    measure(p[k], obs);
+  }
+  const double gap = dbscan_eps(params_.max_string_length, params_.num_defenders,
+                                params_.num_attackers, params_.min_pts);
+  for (std::size_t a = 0; a < p.size(); ++a)
+    for (std::size_t b = a + 1; b < p.size(); ++b)
+      if (distance(p[a].center, p[b].center) <= p[a].radius + p[b].radius + gap) return false;
+  return true;
+}
+
 std::vector<SwarmSplit> SwarmTracker::update(const Observation& obs,
                                              const std::vector<int>& frozen) {
   std::vector<SwarmSplit> splits;
@@ -176,11 +192,17 @@ std::vector<SwarmSplit> SwarmTracker::update(const Observation& obs,
   for (TrackedSwarm& s : swarms_) {
     measure(s, obs);
     const bool is_frozen = std::find(frozen.begin(), frozen.end(), s.id) != frozen.end();
-    if (is_frozen || s.size() < 2 * params_.min_pts || s.radius <= radius_bound(s.size())) {
+    const bool over_bound = s.radius > radius_bound(s.size());
+    const bool diverged = s.radius > params_.divergence_factor * s.compact_radius;
+    if (is_frozen || s.size() < 2 * params_.min_pts || (!over_bound && !diverged)) {
       next.push_back(std::move(s));
       continue;
     }
     std::vector<std::vector<int>> parts = cluster(s, obs);
+    // Below the radius bound a split must also be geometric: the parts' discs (centre, radius)
+    // are more than ε_nb apart. Parts that have only begun to move apart still interleave, and
+    // DBSCAN would cut them along the wrong line.
+    if (parts.size() >= 2 && !over_bound && !disjoint(parts, obs)) parts.resize(1);
     if (parts.size() < 2) {
       next.push_back(std::move(s));
       continue;

@@ -6,7 +6,9 @@
 // C20 §III-3 uses for the net centre; the mean when the hull is degenerate), its radius
 // ρ_ac,k = max_i ‖r_ai − r̂_ac,k‖ and its mean velocity. DBSCAN runs on a swarm only when its radius
 // exceeds ρ̄_ac,k = (R̄_s/2)·cot(π/N_d)·(|A_k| − 1)/(N_a − 1) [C20 §IV-A], on x = [r; v] with
-// M = diag(1, 1, φ, φ), m_pts and ε_nb = ρ̄_ac (m_pts − 1)/(N_a − 1).
+// M = diag(1, 1, φ, φ), m_pts and ε_nb = ρ̄_ac (m_pts − 1)/(N_a − 1), or when it has diverged:
+// ρ_ac,k above `divergence_factor` times its compact radius (ours); a split found below the
+// radius bound is kept only when the parts' discs are more than ε_nb apart.
 // - Noise points and clusters smaller than m_pts (C20 assumes none; T23 intercepts them) join the
 //   cluster of their nearest clustered attacker (by position), so every attacker has a swarm.
 // - Ids: the child with the most members keeps the parent's id (ties: the child holding the
@@ -23,11 +25,12 @@ namespace stringnet {
 
 struct TrackedSwarm {
   int id = 0;
-  int parent = -1;           // the swarm it split from (-1 for the initial swarm)
-  std::vector<int> members;  // attacker ids, ascending
-  Vec2 center;               // r̂_ac,k: centroid of the convex hull of the members [m]
-  Vec2 velocity;             // v_ac,k: mean velocity of the members [m/s]
-  double radius = 0.0;       // ρ_ac,k = max ‖r_ai − r̂_ac,k‖ [m]
+  int parent = -1;               // the swarm it split from (-1 for the initial swarm)
+  std::vector<int> members;      // attacker ids, ascending
+  Vec2 center;                   // r̂_ac,k: centroid of the convex hull of the members [m]
+  Vec2 velocity;                 // v_ac,k: mean velocity of the members [m/s]
+  double radius = 0.0;           // ρ_ac,k = max ‖r_ai − r̂_ac,k‖ [m]
+  double compact_radius = -1.0;  // the smallest ρ_ac,k measured since the swarm was formed [m]
   int size() const { return static_cast<int>(members.size()); }
 };
 
@@ -44,6 +47,10 @@ struct SwarmTrackingParams {
   int num_attackers = 2;            // N_a (all attackers of the scenario)
   int min_pts = 3;                  // m_pts
   double phi = 0.1;                 // φ, velocity weight of the DBSCAN metric
+  // Divergence trigger (ours): DBSCAN also runs when ρ_ac,k exceeds this factor times the swarm's
+  // compact radius (its smallest radius since it was formed), so parts that move apart are seen
+  // long before the whole group's radius bound ρ̄_ac,k (hundreds of metres for long strings).
+  double divergence_factor = 1.5;
 };
 
 class SwarmTracker {
@@ -68,6 +75,8 @@ class SwarmTracker {
  private:
   void measure(TrackedSwarm& s, const Observation& obs) const;
   std::vector<std::vector<int>> cluster(const TrackedSwarm& s, const Observation& obs) const;
+  /// True when the parts' discs (hull centroid, radius) are pairwise more than ε_nb apart.
+  bool disjoint(const std::vector<std::vector<int>>& parts, const Observation& obs) const;
 
   SwarmTrackingParams params_;
   std::vector<TrackedSwarm> swarms_;
