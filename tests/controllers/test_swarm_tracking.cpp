@@ -1,5 +1,6 @@
 // Swarm identification and tracking [C20 §IV-A; T23 §III-B-1].
 #include <catch2/catch.hpp>
+#include <limits>
 
 #include "stringnet/controllers/dbscan.hpp"
 #include "stringnet/controllers/swarm_tracking.hpp"
@@ -100,4 +101,41 @@ TEST_CASE("noise joins the nearest cluster, inactive attackers are dropped, froz
   o.attacker_active[11] = false;
   tr.update(o);
   CHECK(tr.find(0)->size() == 6);
+}
+
+TEST_CASE("the divergence trigger splits parts that separate inside the radius bound",
+          "[controllers]") {
+  // Long strings make the C20 bound of the whole swarm (R̄_s/2)·cot(π/N_d) large: 12 defenders
+  // with 100 m strings give 187 m, so parts 60 m apart are not split by the bound.
+  const int na = 12;
+  SwarmTrackingParams p{100.0, na, na, 3, 0.1};
+  SwarmTracker tr(p);
+  auto a = patch(na, {0, 0}, {0, 0});
+  tr.update(obs_of(a));
+  const double compact = tr.swarms()[0].radius;
+  const double eps = dbscan_eps(p.max_string_length, na, na, p.min_pts);
+  // Attackers 0..5 move left, 6..11 right, d metres each (they start interleaved on the patch).
+  auto moved = [&](double d) {
+    auto b = a;
+    for (int i = 0; i < na; ++i) b[i].r += Vec2{i < 6 ? -d : d, 0};
+    return b;
+  };
+  // Just past the divergence factor the parts still overlap: no split.
+  const double d_early = compact;
+  REQUIRE(tr.update(obs_of(moved(d_early))).empty());
+  CHECK(tr.swarms()[0].radius > p.divergence_factor * compact);
+  // Well separated (more than ε_nb between the parts' discs) but inside the bound: split.
+  const double d_far = 30.0 + eps;
+  const auto splits = tr.update(obs_of(moved(d_far)));
+  CHECK(tr.find(0)->radius < tr.radius_bound(na));
+  REQUIRE(splits.size() == 1);
+  CHECK(splits[0].sizes == std::vector<int>{6, 6});
+  CHECK(tr.find(0)->members == std::vector<int>{0, 1, 2, 3, 4, 5});
+  CHECK(tr.find(1)->members == std::vector<int>{6, 7, 8, 9, 10, 11});
+  // Without the trigger (factor ∞) the same layout is kept whole.
+  SwarmTrackingParams off = p;
+  off.divergence_factor = std::numeric_limits<double>::infinity();
+  SwarmTracker tr_off(off);
+  tr_off.update(obs_of(a));
+  CHECK(tr_off.update(obs_of(moved(d_far))).empty());
 }
