@@ -646,6 +646,26 @@ double DefenderTeam::net_radius(const DefenderGroup& g, double rho_ac, double t,
   return rho_max;
 }
 
+// Enclosure re-plan (ours, issue 10 item 4): while the net is open, ρ_sn follows the swarm's
+// current radius. C20 fixes ρ_sn at the start of enclosing; the semicircle then pushes the swarm,
+// attackers slip round its ends and the measured radius grows past ρ_sn: the slots lie inside the
+// swarm's connectivity circle (which the defenders avoid), the net never closes, or closes with
+// attackers outside. The net is re-planned when the swarm needs b_d more than it has (the margin
+// net_margin is then down to net_margin − b_d); it only grows (a shrinking net would squeeze the
+// swarm). One `net_replanned` event per re-plan.
+void DefenderTeam::regrow_net(DefenderGroup& g, const TrackedSwarm& s, double t) {
+  const double needed = net_radius(g, s.radius, t, false);
+  if (needed <= g.rho_sn + p_.h.b_d) return;
+  event(t, "net_replanned",
+        {{"group", g.id},
+         {"swarm", g.swarm},
+         {"stage", g.enclose_stage},
+         {"swarm_radius", s.radius},
+         {"from", g.rho_sn},
+         {"to", needed}});
+  g.rho_sn = needed;
+}
+
 // Seeking [T21 §III-B; C20 §III-2]: the line on a virtual centre with bounded dynamics
 // [T21 eq 13-14] and a bounded heading loop towards the swarm, tracked with T21 eq 17-18.
 void DefenderTeam::control_seeking(DefenderGroup& g, const Observation& obs, Commands& cmd) {
@@ -718,6 +738,7 @@ void DefenderTeam::control_enclosing(DefenderGroup& g, const Observation& obs, C
   }
   const int n = static_cast<int>(g.members.size());
   const int first = g.members.front(), last = g.members.back();
+  regrow_net(g, *s, obs.t);
   FormationFrame f;
   f.r = s->center;
   f.v = s->velocity;

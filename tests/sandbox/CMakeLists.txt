@@ -49,6 +49,11 @@ stringnet_scenario_test(paper_18v18 ${SCENARIOS}/paper_18v18.json
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --ratios-below-one --splits 5+13,6+7 --nets 5,6,7 --closest-safe
               --safe-by-size 5:2,6:1,7:1)
+# Enclosure re-plan (docs/method.md, Enclosing): attackers slip round the semicircle's ends and
+# the swarm's radius outgrows the planned net; the net is re-planned and closes.
+stringnet_scenario_test(enclose_recover_24v24 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/enclose_recover_24v24.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --nets 24)
 # The paper run with the rope barrier model (chains of links, 4 substeps, the default link
 # damping): herded, speeds within v̄, nobody in P (a rope bends, so check_run judges crossings of
 # rope runs by breaches).

@@ -155,6 +155,8 @@ class DefenderTeam final : public Controller {
   TrackingGains gains(double eta_bar, double u_track) const;
   /// ρ_sn for a swarm of radius rho_ac enclosed by n defenders; logs when capped.
   double net_radius(const DefenderGroup& g, double rho_ac, double t, bool log);
+  /// Re-plans an open net's ρ_sn for the swarm's current radius (enclosure recovery).
+  void regrow_net(DefenderGroup& g, const TrackedSwarm& s, double t);
   /// Centre-level avoidance of P and of other groups' footprints (herding).
   Vec2 centre_avoidance(const DefenderGroup& g, Vec2 goal) const;
   double footprint(const DefenderGroup& g) const;
