@@ -10,6 +10,20 @@ namespace stringnet {
 // Enclosing [C20 §III-3]: stage 1 the semicircle ξ = r̂_ac + ρ_sn ô(φ_e + π/2 + π(l−1)/(n−1)),
 // stage 2 the circle ξ = r̂_ac + ρ_sn ô(φ_e + π(2l−1)/n), both moving with the swarm (η = v_ac);
 // tracked with T21 eq 17-18 (C20 keeps the finite-time law here).
+// Enclosure re-plan (ours, issue 10 item 4): while the net is open, ρ_sn follows the swarm's
+// current radius. C20 fixes ρ_sn at the start of enclosing; the semicircle then pushes the swarm,
+// attackers slip round its ends and the measured radius grows past ρ_sn: the slots lie inside the
+// swarm's connectivity circle (which the defenders avoid), the net never closes, or closes with
+// attackers outside. The net is re-planned when the swarm needs b_d more than it has (the margin
+// net_margin is then down to net_margin − b_d); it only grows (a shrinking net would squeeze the
+// swarm). One `net_replanned` event per re-plan.
+void DefenderTeam::regrow_net(DefenderGroup& g, const TrackedSwarm& s, double t) {
+  const double needed = net_radius(g, s.radius, t, false);
+  if (needed <= g.rho_sn + p_.h.b_d) return;
+  event(t, NetReplannedEvent{g.id, g.swarm, g.enclose_stage, s.radius, g.rho_sn, needed});
+  g.rho_sn = needed;
+}
+
 void DefenderTeam::control_enclosing(DefenderGroup& g, const Observation& obs, Commands& cmd) {
   const TrackedSwarm* s = tracker_.find(g.swarm);
   if (!s) {
@@ -18,6 +32,7 @@ void DefenderTeam::control_enclosing(DefenderGroup& g, const Observation& obs, C
   }
   const int n = static_cast<int>(g.members.size());
   const int first = g.members.front(), last = g.members.back();
+  regrow_net(g, *s, obs.t);
   FormationFrame f;
   f.r = s->center;
   f.v = s->velocity;

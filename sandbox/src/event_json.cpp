@@ -86,6 +86,12 @@ json fields(const NetRadiusLimitedEvent& e) {
           {"swarm_radius", e.swarm_radius}};
 }
 
+json fields(const NetReplannedEvent& e) {
+  return {{"group", e.group}, {"swarm", e.swarm},
+          {"stage", e.stage}, {"swarm_radius", e.swarm_radius},
+          {"from", e.from},   {"to", e.to}};
+}
+
 json fields(const AttackerSplitEvent& e) {
   json sizes = json::array(), waypoints = json::array();
   for (const auto& part : e.into) sizes.push_back(part.size());

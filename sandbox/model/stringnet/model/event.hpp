@@ -123,6 +123,17 @@ struct NetRadiusLimitedEvent {
   double swarm_radius = 0.0;  // [m]
 };
 
+/// An open net re-planned for its swarm's current radius (enclosure recovery, docs/method.md).
+struct NetReplannedEvent {
+  static constexpr const char* type = "net_replanned";
+  int group = 0;
+  int swarm = -1;
+  int stage = 1;              // the enclosing stage (1 semicircle, 2 circle)
+  double swarm_radius = 0.0;  // ρ_ac [m]
+  double from = 0.0;          // ρ_sn before [m]
+  double to = 0.0;            // ρ_sn after [m]
+};
+
 // --- attackers -------------------------------------------------------------------------------
 
 /// A split-plan entry fired (ground truth of the attackers' plan; the defenders never read it).
@@ -171,8 +182,9 @@ struct HerdedEvent {
 using EventData =
     std::variant<PhaseEvent, GatheringPlanEvent, GatheringTimeoutEvent, SwarmSplitEvent,
                  SwarmLostEvent, SwarmUnassignedEvent, SolverFallbackEvent, AssignmentEvent,
-                 GroupSplitEvent, EnclosingStageEvent, NetRadiusLimitedEvent, AttackerSplitEvent,
-                 StringAttachEvent, StringCutEvent, StringCrossedEvent, BreachEvent, HerdedEvent>;
+                 GroupSplitEvent, EnclosingStageEvent, NetRadiusLimitedEvent, NetReplannedEvent,
+                 AttackerSplitEvent, StringAttachEvent, StringCutEvent, StringCrossedEvent,
+                 BreachEvent, HerdedEvent>;
 
 struct Event {
   double t = 0.0;  // [s]
