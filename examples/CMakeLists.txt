@@ -18,3 +18,14 @@ stringnet_add_example(custom_solver LIBS stringnet::sandbox)
 stringnet_add_example(custom_output LIBS stringnet::sandbox
   ARGS ${PROJECT_SOURCE_DIR}/assets/scenarios/reference_8v6.json 30
        ${PROJECT_BINARY_DIR}/test-runs/custom_output)
+
+# The Python examples (docs/python.md), short runs, under the interpreter the module is built for.
+if(STRINGNET_PYTHON)
+  add_test(NAME example.python_paper_plot
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/paper_plot.py 20
+                   ${PROJECT_BINARY_DIR}/test-runs/python_paper_plot)
+  add_test(NAME example.python_random_attackers
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/random_attackers.py 1 20)
+  set_tests_properties(example.python_paper_plot example.python_random_attackers PROPERTIES
+    LABELS "example;smoke;python" ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()

@@ -23,7 +23,7 @@ function(stringnet_add_test name)
 endfunction()
 
 if(STRINGNET_TESTS)
-  foreach(area physics controllers render sandbox install)
+  foreach(area physics controllers render sandbox install python)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
       add_subdirectory(${area})
     endif()

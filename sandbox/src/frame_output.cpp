@@ -19,9 +19,8 @@ FrameOutput::FrameOutput(const std::string& dir, const Scenario& scenario, int w
     std::fprintf(stderr, "stringnet: built without OSMesa (STRINGNET_RENDER=OFF): no frames\n");
 }
 
-// Ticks are counted, not accumulated, so the frame times do not drift.
 void FrameOutput::maybe_frame(const Simulation& sim) {
-  if (sim.time() + 0.5 * dt_ >= frames_ * frame_dt_ || sim.finished()) {
+  if (render::frame_due(sim.time(), dt_, frames_, frame_dt_, sim.finished())) {
     sink_.add(sim.snapshot());
     ++frames_;
   }

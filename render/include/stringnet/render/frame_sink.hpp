@@ -51,6 +51,13 @@ inline constexpr std::array<const char*, 5> kFrameFolders = {"0-run", "1-gatheri
 /// frame_phase (done frames go to 4-herding).
 const char* frame_folder(const Snapshot& snapshot);
 
+/// Whether a run takes a frame of the state at time t [s] after `taken` frames, one every
+/// frame_dt [s], with ticks of dt [s]: frame times are counted, not accumulated, so they do not
+/// drift; the final state (finished) always gets a frame.
+inline bool frame_due(double t, double dt, int taken, double frame_dt, bool finished) {
+  return t + 0.5 * dt >= taken * frame_dt || finished;
+}
+
 /// Throws std::invalid_argument unless width and height are even and in [2, 8192]
 /// (H.264 yuv420p needs even sizes).
 void check_frame_size(int width, int height);
