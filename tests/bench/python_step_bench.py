@@ -5,7 +5,8 @@ step(K) (one Python call per K ticks: the C++ tick cost), the other by K calls o
 (one Python call per tick), and a third with one step() plus one state() per tick (what an env
 loop does). CPU time of this thread (the machine is shared), minimum over the rounds.
 
-    PYTHONPATH=build/python /usr/bin/python3 tests/bench/python_step_bench.py [TICKS] [ROUNDS]
+    PYTHONPATH=build/python /usr/bin/python3 tests/bench/python_step_bench.py \
+        [TICKS] [ROUNDS] [START_TICK]
 """
 import os
 import sys
@@ -23,11 +24,13 @@ def timed(fn):
     return time.thread_time() - t0
 
 
-def main(ticks=3000, rounds=5, chunk=500):
+def main(ticks=3000, rounds=5, start=0, chunk=500):
     sc = stringnet.load_scenario(PAPER)
     best = {"cpp": [], "py": [], "py+state": []}
     for _ in range(rounds):
         sims = {k: stringnet.Simulation(sc) for k in best}
+        for sim in sims.values():
+            sim.step(start)
         spent = {k: 0.0 for k in best}
         for _ in range(ticks // chunk):  # interleaved, so load changes hit all three alike
             spent["cpp"] += timed(lambda: sims["cpp"].step(chunk))
@@ -39,7 +42,7 @@ def main(ticks=3000, rounds=5, chunk=500):
         for k in best:
             best[k].append(spent[k] / ticks)
     cpp = min(best["cpp"])
-    print(f"paper scenario, {ticks} ticks from t = 0, min of {rounds} rounds (thread CPU time)")
+    print(f"paper scenario, {ticks} ticks from t = {start * sc.dt:g} s, min of {rounds} rounds (thread CPU time)")
     print(f"  C++ tick (step({chunk})):       {cpp * 1e6:8.1f} us")
     for k, label in (("py", "step() per tick"), ("py+state", "step() + state() per tick")):
         t = min(best[k])
@@ -49,4 +52,4 @@ def main(ticks=3000, rounds=5, chunk=500):
 
 if __name__ == "__main__":
     args = sys.argv[1:]
-    main(int(args[0]) if args else 3000, int(args[1]) if len(args) > 1 else 5)
+    main(*[int(a) for a in args[:3]])
