@@ -249,7 +249,6 @@ PYBIND11_MODULE(_stringnet, m) {
             Snapshot snap;
             {
               py::gil_scoped_release release;
-              std::lock_guard lock(s.mutex());
               snap = s.snapshot();
             }
             return state_dict(snap);

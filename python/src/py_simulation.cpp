@@ -86,6 +86,21 @@ void PySimulation::step(int n) {
   }
 }
 
+double PySimulation::time() const {
+  std::lock_guard lock(mutex_);
+  return sim_->time();
+}
+
+Outcome PySimulation::outcome() const {
+  std::lock_guard lock(mutex_);
+  return sim_->outcome();
+}
+
+Snapshot PySimulation::snapshot() const {
+  std::lock_guard lock(mutex_);
+  return sim_->snapshot();
+}
+
 EventLog PySimulation::take_events() {
   std::lock_guard lock(mutex_);
   EventLog out;

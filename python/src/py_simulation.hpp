@@ -56,14 +56,13 @@ class PySimulation {
   PySimulation(const LoadedScenario& s, std::optional<long long> seed, const std::string& defenders,
                const std::string& attackers);
 
-  /// Every public method locks mutex(); the bindings release the GIL before.
-  std::mutex& mutex() { return mutex_; }
-
+  // Every method but scenario() and team_size() (which read what never changes) locks the
+  // simulation; the bindings release the GIL before the long ones (step, snapshot, render).
   void step(int n);
-  double time() const { return sim_->time(); }
-  Outcome outcome() const { return sim_->outcome(); }
+  double time() const;
+  Outcome outcome() const;
   const Scenario& scenario() const { return sim_->scenario(); }
-  Snapshot snapshot() const { return sim_->snapshot(); }
+  Snapshot snapshot() const;
   /// The events raised since the last call, oldest first.
   EventLog take_events();
   /// Drives `team` with `u` (one entry per agent of the team) on the next tick.
@@ -83,7 +82,7 @@ class PySimulation {
   View& view(int width, int height);
   void take_frame();
 
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   SteerableController* attackers_ = nullptr;  // owned by sim_
   SteerableController* defenders_ = nullptr;
   std::unique_ptr<Simulation> sim_;

@@ -5,8 +5,9 @@ importable); ParallelHerdingEnv follows the PettingZoo parallel API. Neither pac
 
 Observation (float32, the same layout for both sides): for every agent, attackers first (by id)
 then defenders (by id), (x − x_P, y − y_P) / L and (vx, vy) / v̄ of its team; then one flag per
-attacker, 1 while it is in play, 0 once it breached P or was herded. L is the scenario's length
-scale: the largest distance from P's centre to an agent at t = 0 or to a safe area's far edge.
+attacker, 1 while it is in play, 0 once it breached P or was first herded. L is the scenario's
+length scale: the largest distance from P's centre to an agent at t = 0 (of the first episode)
+or to a safe area's far edge.
 
 Action: (n_side, 2) in [−1, 1], times ū of the side [m/s²] (the loop clamps ‖u‖ to ū).
 

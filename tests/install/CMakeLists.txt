@@ -7,3 +7,13 @@ add_test(NAME install.consumer
           -DCXX=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS "install;slow" TIMEOUT 600)
+
+# The Python package: `cmake --install` puts it in PREFIX/STRINGNET_PYTHON_INSTALL_DIR.
+if(STRINGNET_PYTHON)
+  add_test(NAME install.python
+    COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work-py
+            -DPYTHON=${Python3_EXECUTABLE} -DSITE=${STRINGNET_PYTHON_INSTALL_DIR}
+            -DSCENARIO=${PROJECT_SOURCE_DIR}/assets/scenarios/reference_8v6.json
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/python_install_test.cmake)
+  set_tests_properties(install.python PROPERTIES LABELS "install;python" TIMEOUT 300)
+endif()

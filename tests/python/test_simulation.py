@@ -71,4 +71,26 @@ def test_run_and_load_run(paper, tmp_path):
     traj = logs["trajectory"]
     n = 36  # 18 attackers + 18 defenders, at t = 0, 0.5, ..., 5
     assert len(traj) == n * 11
-    assert logs["manifest"]["seed"] == 1 and logs["scenario"]["name"] == r["summary"]["scenario"]
+    assert logs["manifest"]["seed"] == 1 and logs["scenario"]["name"] == "paper_18v18"
+    assert len(logs["events"]) > 0 and np.all(traj["t"][:36] == 0)
+
+
+def test_threads(paper):
+    """step() releases the GIL: simulations in threads give the sequential result; calls on one
+    simulation from two threads are serialised (every tick counted once)."""
+    import threading
+    sc = stringnet.load_scenario(paper)
+    ref = stringnet.Simulation(sc)
+    ref.step(400)
+    sims = [stringnet.Simulation(sc) for _ in range(2)]
+    threads = [threading.Thread(target=s.step, args=(400,)) for s in sims]
+    shared = stringnet.Simulation(sc)
+    threads += [threading.Thread(target=lambda: [shared.step(10) for _ in range(20)])
+                for _ in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for s in sims + [shared]:
+        assert np.array_equal(s.state()["positions"], ref.state()["positions"])
+    assert shared.time == ref.time
