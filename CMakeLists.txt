@@ -17,6 +17,7 @@ option(STRINGNET_BENCHMARKS "Build the benchmarks under tests/bench" ON)
 option(STRINGNET_RENDER "Render frames with OSMesa (else a null renderer)" ON)
 option(STRINGNET_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(STRINGNET_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(STRINGNET_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; scripts/fuzz)" OFF)
 # The Python module (python/CMakeLists.txt) is for Debian's own python3, the interpreter that
 # python3-numpy and python3-pybind11 install into, not whichever python3 comes first on PATH.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -41,7 +42,14 @@ if(STRINGNET_WERROR)
   list(APPEND STRINGNET_WARNINGS -Werror)
 endif()
 if(STRINGNET_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # A report must fail the test that triggers it: UBSan aborts instead of printing and going on.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(STRINGNET_FUZZ)
+  # Coverage for libFuzzer everywhere, ASan and UBSan with every report fatal.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -97,6 +105,9 @@ include(cmake/install.cmake)
 if(STRINGNET_TESTS OR STRINGNET_BENCHMARKS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(STRINGNET_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(STRINGNET_EXAMPLES)
   enable_testing()

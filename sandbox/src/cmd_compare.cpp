@@ -1,5 +1,5 @@
 // `stringnet compare A B [--channel-tolerance N] [--pixel-tolerance P] [--report DIR] [--jobs J]`
-// (SPEC "The command line"): visual regression of two run folders (their frames/ trees) or two
+// (docs/cli.md): visual regression of two run folders (their frames/ trees) or two
 // folders of PNG frames, frame by frame by relative path (render/frame_compare.hpp). A is the
 // expected side, B the actual one. Prints one line per frame that is not the same and a summary;
 // with --report, DIR/index.html shows expected, actual and diff side by side.

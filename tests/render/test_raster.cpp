@@ -1,4 +1,5 @@
-// The OSMesa rasteriser and the frame sink (skipped, with a note, in a build without OSMesa).
+// The OSMesa rasteriser and the frame sink (skipped in a build without OSMesa, the video without
+// ffmpeg on PATH: skip.hpp).
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -6,6 +7,7 @@
 #include <set>
 
 #include "scenes.hpp"
+#include "skip.hpp"
 #include "stringnet/render/frame_sink.hpp"
 #include "stringnet/render/png_io.hpp"
 #include "stringnet/render/rasterizer.hpp"
@@ -18,7 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::path(STRINGNET_BINARY_DIR) / "test-output" / name;
+  fs::path d = fs::path(STRINGNET_BINARY_DIR) / "test-output" / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -37,10 +39,7 @@ Image render_scene(Rasterizer& r, const scenes::Scene& sc) {
 
 TEST_CASE("the rasteriser draws discs where the view puts them, top row first",
           "[render][raster]") {
-  if (!Rasterizer::available()) {
-    WARN("built without OSMesa: the null renderer has nothing to draw");
-    return;
-  }
+  if (!Rasterizer::available()) STRINGNET_SKIP("built without OSMesa");
   Rasterizer r(200, 100);
   CHECK(r.samples() == 4);
   CHECK(r.renderer().find("OpenGL") != std::string::npos);
@@ -74,7 +73,7 @@ TEST_CASE("the rasteriser draws discs where the view puts them, top row first",
 }
 
 TEST_CASE("text is rasterised from the font atlas", "[render][raster]") {
-  if (!Rasterizer::available()) return;
+  if (!Rasterizer::available()) STRINGNET_SKIP("built without OSMesa");
   Rasterizer r(160, 40);
   DrawList dl;
   dl.view = View{{0.0, 0.0}, 160.0, 160, 40, {}};
@@ -99,7 +98,7 @@ TEST_CASE("text is rasterised from the font atlas", "[render][raster]") {
 }
 
 TEST_CASE("two renders of the same scene are byte-identical PNGs", "[render][raster]") {
-  if (!Rasterizer::available()) return;
+  if (!Rasterizer::available()) STRINGNET_SKIP("built without OSMesa");
   const scenes::Scene sc = scenes::two_groups();
   Rasterizer a(320, 180);
   Rasterizer b(320, 180);
@@ -111,10 +110,7 @@ TEST_CASE("two renders of the same scene are byte-identical PNGs", "[render][ras
 }
 
 TEST_CASE("the frame sink writes numbered frames into the phase folders", "[render][frames]") {
-  if (!Rasterizer::available()) {
-    WARN("built without OSMesa: FrameSink writes nothing");
-    return;
-  }
+  if (!Rasterizer::available()) STRINGNET_SKIP("built without OSMesa");
   const fs::path dir = fresh_dir("frame_sink");
   // A stale frame from an earlier render is removed.
   fs::create_directories(dir / "frames" / "3-enclosing");
@@ -160,18 +156,22 @@ TEST_CASE("the frame sink writes numbered frames into the phase folders", "[rend
   const Image f = read_png(dir / "frames" / "2-seeking" / "frame_00001.png");
   CHECK(f.width == 320);
   CHECK(f.height == 180);
+}
 
-  // The video: H.264 from the folders in order, when ffmpeg is on PATH.
+TEST_CASE("the video is H.264 from the frame folders in order", "[render][frames]") {
+  if (!Rasterizer::available()) STRINGNET_SKIP("built without OSMesa");
+  if (!ffmpeg_available()) STRINGNET_SKIP("no ffmpeg on PATH");
+  const fs::path dir = fresh_dir("video");
+  scenes::Scene sc = scenes::two_groups();
+  FrameSink sink(dir, sc.scenario, 320, 180);
+  Snapshot s = sc.snapshot;
+  for (int i = 0; i < 5; ++i, s.t += 0.1) sink.add(s);
+  CHECK(sink.finish().frames == 5);
   const VideoResult v = encode_video(dir, 10.0, 1.0);
-  if (ffmpeg_available()) {
-    CHECK(v.encoded);
-    CHECK(fs::exists(dir / "video.mp4"));
-    CHECK(fs::file_size(dir / "video.mp4") > 1000);
-    CHECK_FALSE(fs::exists(dir / "video.mp4.tmp"));
-  } else {
-    CHECK_FALSE(v.encoded);
-    CHECK_FALSE(v.message.empty());
-  }
+  CHECK(v.encoded);
+  CHECK(fs::exists(dir / "video.mp4"));
+  CHECK(fs::file_size(dir / "video.mp4") > 1000);
+  CHECK_FALSE(fs::exists(dir / "video.mp4.tmp"));
 }
 
 TEST_CASE("without ffmpeg on PATH the video is skipped with a notice, not an error",

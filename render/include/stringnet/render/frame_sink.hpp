@@ -58,8 +58,8 @@ inline bool frame_due(double t, double dt, int taken, double frame_dt, bool fini
   return t + 0.5 * dt >= taken * frame_dt || finished;
 }
 
-/// Throws std::invalid_argument unless width and height are even and in [2, 8192]
-/// (H.264 yuv420p needs even sizes).
+/// Throws std::invalid_argument unless width and height are even (H.264 yuv420p needs even
+/// sizes), in [2, limits::kMaxFrameSide] and of at most limits::kMaxFramePixels pixels.
 void check_frame_size(int width, int height);
 
 class FrameSink {

@@ -1,5 +1,5 @@
 #pragma once
-// The `stringnet` command line (SPEC "The command line"). Each subcommand registers itself on
+// The `stringnet` command line (docs/cli.md). Each subcommand registers itself on
 // the CLI11 app; its callback stores the exit status (0 ok, 1 internal error, 2 bad input).
 #include <CLI/CLI.hpp>
 

@@ -1,6 +1,6 @@
 #pragma once
 // Bad input: a message that names the file, the field and the problem. The CLI turns it into
-// exit status 2 (SPEC "What a run produces").
+// exit status 2 (docs/outputs.md).
 #include <stdexcept>
 #include <string>
 
