@@ -150,6 +150,7 @@ PYBIND11_MODULE(_stringnet, m) {
   m.doc() = "stringnet: a Box2D sandbox for multi-swarm StringNet herding (docs/python.md)";
 
   static py::exception<InputError> scenario_error(m, "ScenarioError", PyExc_ValueError);
+  // NOLINTNEXTLINE(performance-unnecessary-value-param): pybind11's translator signature
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -222,7 +223,8 @@ PYBIND11_MODULE(_stringnet, m) {
 
   py::class_<PySimulation>(m, "Simulation", kSimulationDoc)
       .def(py::init([](const LoadedScenario& s, std::optional<long long> seed,
-                       std::optional<std::string> defenders, std::optional<std::string> attackers) {
+                       const std::optional<std::string>& defenders,
+                       const std::optional<std::string>& attackers) {
              return std::make_unique<PySimulation>(s, seed, defenders.value_or(""),
                                                    attackers.value_or(""));
            }),
@@ -293,7 +295,7 @@ PYBIND11_MODULE(_stringnet, m) {
 
   m.def(
       "run",
-      [](const py::object& path, std::optional<std::string> out, bool render, bool quiet,
+      [](const py::object& path, const std::optional<std::string>& out, bool render, bool quiet,
          const py::dict& overrides) {
         const LoadedScenario s = load(path, overrides);
         RunOptions opt;
@@ -304,11 +306,10 @@ PYBIND11_MODULE(_stringnet, m) {
         opt.fps = s.scenario.render.fps;
         opt.quiet = quiet;
         opt.command_line = "stringnet.run(" + s.file + ")";
-        RunResult r;
-        {
+        const RunResult r = [&] {
           py::gil_scoped_release release;
-          r = run_scenario(s.scenario, s.doc, opt);
-        }
+          return run_scenario(s.scenario, s.doc, opt);
+        }();
         py::dict d;
         d["outcome"] = outcome_name(r.outcome);
         d["t_end"] = r.t_end;
