@@ -41,6 +41,11 @@ set(STRINGNET_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 if(STRINGNET_WERROR)
   list(APPEND STRINGNET_WARNINGS -Werror)
 endif()
+if(STRINGNET_SANITIZE OR STRINGNET_FUZZ)
+  # GCC's -Wmaybe-uninitialized is unreliable under -fsanitize=address (false reports inside
+  # libstdc++'s <regex> and <functional> at -O1); the Release build keeps the warning.
+  list(APPEND STRINGNET_WARNINGS -Wno-maybe-uninitialized)
+endif()
 if(STRINGNET_SANITIZE)
   # A report must fail the test that triggers it: UBSan aborts instead of printing and going on.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -139,8 +139,8 @@ TEST_CASE("stringnet render re-renders a recorded run into the phase folders", "
   const std::uint8_t* c = f.at(160, 90);
   CHECK(int(c[0]) > 150);
   CHECK(int(c[1]) < 100);
-  const std::uint8_t* first =
-      read_png(out / "frames" / "1-gathering" / "frame_00000.png").at(160, 90);
+  const Image f0 = read_png(out / "frames" / "1-gathering" / "frame_00000.png");
+  const std::uint8_t* first = f0.at(160, 90);
   CHECK(int(first[1]) > 200);  // at t = 0 it was 100 m to the left: background there
 
   // --width/--height/--fps override the scenario's render block.

@@ -550,8 +550,9 @@ TEST_CASE("a net under 40 px across gets an inset, a bigger one does not", "[ren
     return build_draw_list(sc.scenario, sc.snapshot, style, cam, Trails());
   };
   CHECK(tiny(23.0).insets.empty());
-  REQUIRE(tiny(10.0).insets.size() == 1);
-  const View& t10 = tiny(10.0).insets[0];
+  const DrawList at10 = tiny(10.0);  // kept: its insets are read below
+  REQUIRE(at10.insets.size() == 1);
+  const View& t10 = at10.insets[0];
   CHECK(t10.width_px / t10.width_m >= style.inset_min_zoom * 10.0 / across);
 
   Style off = style;
