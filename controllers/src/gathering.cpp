@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 
@@ -34,7 +35,9 @@ struct Problem {
   int n;
 };
 
-void score(const Problem& P, SlotAssignment& a) {
+/// Latest arrival and total distance of `a`; crossing_free from a test of every pair unless
+/// `known_crossing_free` (uncross_slots ended without a crossing).
+void score(const Problem& P, SlotAssignment& a, bool known_crossing_free = false) {
   a.latest = 0.0;
   a.total_distance = 0.0;
   for (int j = 0; j < P.n; ++j) {
@@ -42,6 +45,7 @@ void score(const Problem& P, SlotAssignment& a) {
     a.total_distance += P.dist[j][a.slot_of_defender[j]];
   }
   a.crossing_free = true;
+  if (known_crossing_free) return;
   for (int j = 0; j < P.n && a.crossing_free; ++j)
     for (int k = j + 1; k < P.n; ++k)
       if (segments_cross(P.starts[j], P.goals[a.slot_of_defender[j]], P.starts[k],
@@ -51,52 +55,66 @@ void score(const Problem& P, SlotAssignment& a) {
       }
 }
 
-/// Swaps the goals of crossing pairs until no pair crosses. Each swap strictly shortens the total
-/// distance (for a proper crossing at X: |aB| + |bA| < |aX| + |XB| + |bX| + |XA| = |aA| + |bB|),
-/// so the loop ends.
-void uncross(const Problem& P, std::vector<int>& slot) {
-  bool changed = true;
-  int guard = 0;
-  const int max_swaps = 4 * P.n * P.n * P.n + 16;
-  while (changed && guard < max_swaps) {
-    changed = false;
-    for (int j = 0; j < P.n; ++j)
-      for (int k = j + 1; k < P.n; ++k)
-        if (segments_cross(P.starts[j], P.goals[slot[j]], P.starts[k], P.goals[slot[k]])) {
-          std::swap(slot[j], slot[k]);
-          changed = true;
-          ++guard;
-        }
-  }
-}
-
 /// Smallest τ among the time entries such that a perfect assignment exists on {T ≤ τ}
-/// (the unconstrained bottleneck), by bisection over the sorted entries with Kuhn's matching.
+/// (the unconstrained bottleneck), by bisection over the sorted entries with a maximum bipartite
+/// matching on {T ≤ τ} (Hopcroft–Karp, O(n^2.5)) as the feasibility test.
 double bottleneck_value(const Problem& P, const std::vector<double>& sorted) {
-  auto feasible = [&](double tau) {
-    std::vector<int> match(P.n, -1);  // goal → defender
-    for (int j = 0; j < P.n; ++j) {
-      std::vector<bool> seen(P.n, false);
-      // Iterative-free recursive augmenting path (n is small).
-      auto augment = [&](auto&& self, int u) -> bool {
-        for (int l = 0; l < P.n; ++l) {
-          if (seen[l] || P.time[u][l] > tau) continue;
-          seen[l] = true;
-          if (match[l] < 0 || self(self, match[l])) {
-            match[l] = u;
-            return true;
+  const int n = P.n;
+  std::vector<std::vector<int>> adj(n);
+  std::vector<int> goal_of(n), defender_of(n), level(n), next_edge(n);
+  std::vector<int> queue(n);
+  auto perfect = [&](double tau) {
+    for (int j = 0; j < n; ++j) {
+      adj[j].clear();
+      for (int l = 0; l < n; ++l)
+        if (P.time[j][l] <= tau) adj[j].push_back(l);
+    }
+    std::fill(goal_of.begin(), goal_of.end(), -1);
+    std::fill(defender_of.begin(), defender_of.end(), -1);
+    // Phases: BFS levels from the free defenders, then vertex-disjoint shortest augmenting paths.
+    auto augment = [&](auto&& self, int j) -> bool {
+      for (; next_edge[j] < static_cast<int>(adj[j].size()); ++next_edge[j]) {
+        const int l = adj[j][next_edge[j]], k = defender_of[l];
+        if (k < 0 || (level[k] == level[j] + 1 && self(self, k))) {
+          goal_of[j] = l;
+          defender_of[l] = j;
+          ++next_edge[j];
+          return true;
+        }
+      }
+      level[j] = -1;  // dead end in this phase
+      return false;
+    };
+    int matched = 0;
+    for (;;) {
+      int head = 0, tail = 0;
+      for (int j = 0; j < n; ++j) {
+        level[j] = goal_of[j] < 0 ? 0 : -1;
+        if (goal_of[j] < 0) queue[tail++] = j;
+      }
+      bool found = false;
+      while (head < tail) {
+        const int j = queue[head++];
+        for (int l : adj[j]) {
+          const int k = defender_of[l];
+          if (k < 0)
+            found = true;
+          else if (level[k] < 0) {
+            level[k] = level[j] + 1;
+            queue[tail++] = k;
           }
         }
-        return false;
-      };
-      if (!augment(augment, j)) return false;
+      }
+      if (!found) return matched == n;
+      std::fill(next_edge.begin(), next_edge.end(), 0);
+      for (int j = 0; j < n; ++j)
+        if (goal_of[j] < 0 && augment(augment, j)) ++matched;
     }
-    return true;
   };
   std::size_t lo = 0, hi = sorted.size() - 1;
   while (lo < hi) {
     const std::size_t mid = (lo + hi) / 2;
-    if (feasible(sorted[mid]))
+    if (perfect(sorted[mid]))
       hi = mid;
     else
       lo = mid + 1;
@@ -104,7 +122,17 @@ double bottleneck_value(const Problem& P, const std::vector<double>& sorted) {
   return sorted[lo];
 }
 
+/// The threshold search: for each distinct time τ ascending from the unconstrained bottleneck, the
+/// minimum-total-distance assignment on {T ≤ τ}, uncrossed and scored; the best crossing-free one
+/// is kept. Raising τ only lowers the costs of the pairs whose time enters (from the forbidden cost
+/// to their distance), so the minimum is kept by one warm-started HungarianState: a pair entering
+/// with a non-negative reduced cost leaves the optimum as it is (complementary slackness), and only
+/// the rows with a negative one are released and assigned again (O(n²) each). When the minimum is
+/// unchanged the candidate is the previous one: it is compared with the best again, not rebuilt.
+/// Over all τ this is O(n² log n + (rows re-assigned)·n² + (distinct minima)·(uncrossing)), where
+/// a Hungarian solve per τ was O(n³) per candidate.
 SlotAssignment threshold_heuristic(const Problem& P) {
+  const int n = P.n;
   std::vector<double> sorted;
   sorted.reserve(P.n * P.n);
   for (const auto& row : P.time) sorted.insert(sorted.end(), row.begin(), row.end());
@@ -112,21 +140,58 @@ SlotAssignment threshold_heuristic(const Problem& P) {
   sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
   const double tau0 = bottleneck_value(P, sorted);
 
-  SlotAssignment best;
-  bool have = false;
   std::vector<std::vector<double>> cost(P.n, std::vector<double>(P.n));
+  for (int j = 0; j < n; ++j)
+    for (int l = 0; l < n; ++l) cost[j][l] = P.time[j][l] <= tau0 ? P.dist[j][l] : inf;
+  std::vector<double> flat = finite_costs(cost);
+  HungarianState state(n);
+  for (int j = 0; j < n; ++j) state.add_row(flat, j);
+  // The pairs not yet allowed, by ascending time.
+  std::vector<int> entering;
+  for (int e = 0; e < n * n; ++e)
+    if (!(P.time[e / n][e % n] <= tau0)) entering.push_back(e);
+  std::stable_sort(entering.begin(), entering.end(),
+                   [&](int a, int b) { return P.time[a / n][a % n] < P.time[b / n][b % n]; });
+  std::size_t next = 0;
+  std::vector<char> release(n, 0);
+
+  SlotAssignment best, candidate;
+  bool have = false, have_candidate = false;
+  std::vector<int> minimum;
   for (auto it = std::lower_bound(sorted.begin(), sorted.end(), tau0); it != sorted.end(); ++it) {
     const double tau = *it;
     if (have && !less_than(tau, best.latest)) break;  // no candidate left below the best
-    for (int j = 0; j < P.n; ++j)
-      for (int l = 0; l < P.n; ++l) cost[j][l] = P.time[j][l] <= tau ? P.dist[j][l] : inf;
-    SlotAssignment a;
-    a.slot_of_defender = hungarian(cost);
-    uncross(P, a.slot_of_defender);
-    score(P, a);
-    if (a.crossing_free &&
-        (!have || better(a.latest, a.total_distance, best.latest, best.total_distance))) {
-      best = a;
+    bool reassigned = false;
+    for (; next < entering.size() && P.time[entering[next] / n][entering[next] % n] <= tau;
+         ++next) {
+      const int j = entering[next] / n, l = entering[next] % n;
+      flat[entering[next]] = P.dist[j][l];
+      if (state.reduced_cost(flat, j, l) < 0.0) {
+        release[j] = 1;
+        reassigned = true;
+      }
+    }
+    if (reassigned) {
+      for (int j = 0; j < n; ++j)
+        if (release[j]) state.release_row(j);
+      for (int j = 0; j < n; ++j)
+        if (release[j]) {
+          state.add_row(flat, j);
+          release[j] = 0;
+        }
+    }
+    if (!have_candidate || (reassigned && state.col_of_row() != minimum)) {
+      minimum = state.col_of_row();
+      // The previous candidate, when crossing-free, is the base of the uncrossing.
+      if (!(have_candidate && candidate.crossing_free)) candidate.slot_of_defender.clear();
+      const std::vector<int> base = std::move(candidate.slot_of_defender);
+      candidate.slot_of_defender = minimum;
+      score(P, candidate, uncross_slots(P.starts, P.goals, candidate.slot_of_defender, base));
+      have_candidate = true;
+    }
+    if (candidate.crossing_free && (!have || better(candidate.latest, candidate.total_distance,
+                                                    best.latest, best.total_distance))) {
+      best = candidate;
       have = true;
     }
   }
@@ -136,8 +201,7 @@ SlotAssignment threshold_heuristic(const Problem& P) {
     for (int j = 0; j < P.n; ++j)
       for (int l = 0; l < P.n; ++l) cost[j][l] = P.dist[j][l];
     best.slot_of_defender = hungarian(cost);
-    uncross(P, best.slot_of_defender);
-    score(P, best);
+    score(P, best, uncross_slots(P.starts, P.goals, best.slot_of_defender));
   }
   return best;
 }
@@ -201,6 +265,55 @@ bool segments_cross(Vec2 a1, Vec2 a2, Vec2 b1, Vec2 b2) {
   const double o1 = orientation(a1, a2, b1), o2 = orientation(a1, a2, b2);
   const double o3 = orientation(b1, b2, a1), o4 = orientation(b1, b2, a2);
   return ((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0));
+}
+
+bool uncross_slots(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                   std::vector<int>& slot, const std::vector<int>& crossing_free_base) {
+  // Each swap strictly shortens the total distance (for a proper crossing at X:
+  // |aB| + |bA| < |aX| + |XB| + |bX| + |XA| = |aA| + |bB|), so the loop ends.
+  const int n = static_cast<int>(slot.size());
+  // moved[j]: row j's path is not its path in the base. Two rows that keep their base paths do
+  // not cross, so a pair is tested only when one of its rows moved; the pairs are visited in the
+  // same order as a test of all of them, so the swaps are the same.
+  std::vector<char> moved(n, 1);
+  std::vector<int> moved_rows;  // ascending
+  for (int j = 0; j < n; ++j) {
+    if (!crossing_free_base.empty()) moved[j] = slot[j] != crossing_free_base[j];
+    if (moved[j]) moved_rows.push_back(j);
+  }
+  auto mark = [&](int j) {
+    if (moved[j]) return;
+    moved[j] = 1;
+    moved_rows.insert(std::lower_bound(moved_rows.begin(), moved_rows.end(), j), j);
+  };
+  bool changed = true;
+  std::int64_t guard = 0;
+  const std::int64_t max_swaps = 4 * std::int64_t{n} * n * n + 16;
+  auto test = [&](int j, int k) {
+    if (!segments_cross(starts[j], goals[slot[j]], starts[k], goals[slot[k]])) return;
+    std::swap(slot[j], slot[k]);
+    changed = true;
+    ++guard;
+    mark(j);
+    mark(k);
+  };
+  while (changed && guard < max_swaps) {
+    changed = false;
+    for (int j = 0; j < n; ++j) {
+      int k = j + 1;
+      if (!moved[j]) {  // only the moved rows after j, until row j itself moves
+        auto m = std::upper_bound(moved_rows.begin(), moved_rows.end(), j);
+        for (; m != moved_rows.end() && !moved[j]; ++m) {
+          k = *m;
+          test(j, k);
+        }
+        if (!moved[j]) continue;
+        ++k;  // row j moved at the pair (j, k): every later row is tested
+      }
+      for (; k < n; ++k) test(j, k);
+    }
+  }
+  return !changed;
 }
 
 SlotAssignment assign_slots(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,

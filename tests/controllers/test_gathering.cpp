@@ -69,6 +69,47 @@ TEST_CASE("Hungarian method returns the minimum-cost assignment (brute force)", 
   }
 }
 
+TEST_CASE("warm-started Hungarian: lowered costs, released rows re-assigned, the optimum again",
+          "[controllers]") {
+  std::mt19937_64 g(31);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 2 + trial % 12;
+    std::vector<std::vector<double>> C(n, std::vector<double>(n));
+    for (auto& row : C)
+      for (double& c : row) c = uniform(g, 10, 100);
+    std::vector<double> flat = finite_costs(C);
+    HungarianState state(n);
+    for (int i = 0; i < n; ++i) state.add_row(flat, i);
+    for (int round = 0; round < 5; ++round) {
+      std::vector<char> release(n, 0);
+      for (int k = 0; k < n; ++k) {  // lower n random entries
+        const int i = static_cast<int>(g() % n), j = static_cast<int>(g() % n);
+        C[i][j] = uniform(g, 0, C[i][j]);
+        flat[i * n + j] = C[i][j];
+        if (state.reduced_cost(flat, i, j) < 0.0) release[i] = 1;
+      }
+      for (int i = 0; i < n; ++i)
+        if (release[i]) state.release_row(i);
+      for (int i = 0; i < n; ++i)
+        if (release[i]) state.add_row(flat, i);
+      const std::vector<int> warm = state.col_of_row(), cold = hungarian(C);
+      double warm_cost = 0, cold_cost = 0;
+      for (int i = 0; i < n; ++i) {
+        warm_cost += C[i][warm[i]];
+        cold_cost += C[i][cold[i]];
+      }
+      std::vector<int> cols = warm;
+      std::sort(cols.begin(), cols.end());
+      for (int i = 0; i < n; ++i) REQUIRE(cols[i] == i);
+      INFO("trial " << trial << " round " << round);
+      CHECK(warm_cost == Approx(cold_cost).epsilon(1e-12));
+      // Dual feasibility: no reduced cost below zero (up to rounding).
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) CHECK(state.reduced_cost(flat, i, j) >= -1e-9);
+    }
+  }
+}
+
 TEST_CASE("segment crossing test", "[controllers]") {
   CHECK(segments_cross({0, 0}, {2, 2}, {0, 2}, {2, 0}));
   CHECK_FALSE(segments_cross({0, 0}, {1, 0}, {0, 1}, {1, 1}));
@@ -119,6 +160,76 @@ TEST_CASE("slot assignment: crossing-free and the smallest latest arrival (brute
   }
   // Measured: the heuristic finds the optimum in all of these instances; require most of them.
   CHECK(heuristic_optimal >= 0.9 * total);
+}
+
+namespace {
+
+/// The threshold search as first written, the oracle of the one in gathering.cpp: a Hungarian
+/// solve from scratch for every distinct time τ, the τ below the bottleneck recognised by their
+/// minimum using a forbidden pair.
+SlotAssignment threshold_oracle(const Instance& I) {
+  const int n = static_cast<int>(I.starts.size());
+  std::vector<double> taus;
+  for (const auto& row : I.T) taus.insert(taus.end(), row.begin(), row.end());
+  std::sort(taus.begin(), taus.end());
+  taus.erase(std::unique(taus.begin(), taus.end()), taus.end());
+  auto tie = [](double a, double b) { return std::abs(a - b) <= 1e-9 * (1.0 + std::abs(b)); };
+  SlotAssignment best;
+  bool have = false;
+  std::vector<std::vector<double>> cost(n, std::vector<double>(n));
+  for (double tau : taus) {
+    if (have && !(tau < best.latest - 1e-9 * (1.0 + std::abs(best.latest)))) break;
+    for (int j = 0; j < n; ++j)
+      for (int l = 0; l < n; ++l)
+        cost[j][l] = I.T[j][l] <= tau ? distance(I.starts[j], I.goals[l]) : HUGE_VAL;
+    std::vector<int> slot = hungarian(cost);
+    bool perfect = true;
+    for (int j = 0; j < n; ++j) perfect = perfect && I.T[j][slot[j]] <= tau;
+    if (!perfect) continue;  // τ below the bottleneck
+    uncross_slots(I.starts, I.goals, slot);
+    SlotAssignment a;
+    a.slot_of_defender = slot;
+    for (int j = 0; j < n; ++j) {
+      a.latest = std::max(a.latest, I.T[j][slot[j]]);
+      a.total_distance += distance(I.starts[j], I.goals[slot[j]]);
+    }
+    if (!crossing_free(I, slot)) continue;
+    const bool lower = a.latest < best.latest - 1e-9 * (1.0 + std::abs(best.latest));
+    if (!have || lower ||
+        (tie(a.latest, best.latest) &&
+         a.total_distance < best.total_distance - 1e-9 * (1.0 + best.total_distance))) {
+      best = a;
+      have = true;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("threshold search equals a Hungarian solve per threshold (random instances)",
+          "[controllers]") {
+  std::mt19937_64 g(4711);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 9 + trial;  // 9..48, above the exhaustive limit
+    Instance I = make_instance(n, g);
+    if (trial % 2 == 1) {  // a jittered grid around P, as the benchmark scene
+      const int side = static_cast<int>(std::ceil(std::sqrt(n)));
+      for (int j = 0; j < n; ++j)
+        I.starts[j] = {(j % side) * 60.0 - 30.0 * side + uniform(g, -15, 15),
+                       (j / side) * 60.0 - 30.0 * side + uniform(g, -15, 15)};
+      for (int j = 0; j < n; ++j)
+        for (int l = 0; l < n; ++l)
+          I.T[j][l] = min_time_straight(distance(I.starts[j], I.goals[l]), 21.03, 0.2);
+    }
+    const SlotAssignment oracle = threshold_oracle(I);
+    const SlotAssignment a = assign_slots(I.starts, I.goals, I.T, 0);
+    INFO("trial " << trial << " n " << n);
+    CHECK(a.slot_of_defender == oracle.slot_of_defender);
+    CHECK(a.latest == oracle.latest);
+    CHECK(a.total_distance == oracle.total_distance);
+    CHECK(a.crossing_free);
+  }
 }
 
 TEST_CASE("slot assignment for 18 defenders is a crossing-free permutation", "[controllers]") {

@@ -28,6 +28,15 @@ namespace stringnet {
 /// count as crossing).
 bool segments_cross(Vec2 a1, Vec2 a2, Vec2 b1, Vec2 b2);
 
+/// Swaps the slots of pairs whose straight paths starts[j] → goals[slot[j]] cross properly, in
+/// passes over the pairs (j < k) in order, until a pass finds none; each swap strictly shortens the
+/// total distance, so it ends. `crossing_free_base` (optional): an assignment known to be
+/// crossing-free; pairs of rows that both have their slots of it are not tested (they cannot
+/// cross), which gives the same swaps at O(moved rows · n) per pass. Returns true when the last
+/// pass found no crossing.
+bool uncross_slots(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+                   std::vector<int>& slot, const std::vector<int>& crossing_free_base = {});
+
 /// A defender-to-slot assignment and its figures.
 struct SlotAssignment {
   std::vector<int> slot_of_defender;  // β₀⁻¹: slot index per defender
@@ -43,11 +52,12 @@ struct SlotAssignment {
 /// - n ≤ exact_limit: exhaustive branch and bound (exact).
 /// - larger n: threshold search. For each candidate bottleneck τ (ascending from the
 ///   unconstrained bottleneck), the minimum-total-distance assignment on the pairs with T ≤ τ
-///   (Hungarian), then crossing pairs are swapped until none is left. A swap never increases the
-///   total distance (triangle inequality through the crossing point), so this terminates with a
-///   crossing-free assignment; it can raise the latest arrival, so every candidate is re-scored
-///   and the best kept. With τ = max T it is the global minimum-distance matching, which is
-///   crossing-free, so a crossing-free result always exists.
+///   (one Hungarian method kept optimal as τ rises, warm-started: O(n²) per row whose optimum
+///   changes instead of O(n³) per τ), then crossing pairs are swapped until none is left. A swap
+///   never increases the total distance (triangle inequality through the crossing point), so this
+///   terminates with a crossing-free assignment; it can raise the latest arrival, so every
+///   candidate is re-scored and the best kept. With τ = max T it is the global minimum-distance
+///   matching, which is crossing-free, so a crossing-free result always exists.
 SlotAssignment assign_slots(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
                             const std::vector<std::vector<double>>& time, int exact_limit = 8);
 
