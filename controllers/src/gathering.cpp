@@ -289,9 +289,21 @@ bool uncross_slots(const std::vector<Vec2>& starts, const std::vector<Vec2>& goa
   bool changed = true;
   std::int64_t guard = 0;
   const std::int64_t max_swaps = 4 * std::int64_t{n} * n * n + 16;
+  // Bounding boxes of the paths: a proper crossing lies inside both, so disjoint boxes do not
+  // cross (the test below is the same as the one of segments_cross, in fewer operations).
+  std::vector<Vec2> lo(n), hi(n);
+  auto bound = [&](int j) {
+    const Vec2 a = starts[j], b = goals[slot[j]];
+    lo[j] = {std::min(a.x, b.x), std::min(a.y, b.y)};
+    hi[j] = {std::max(a.x, b.x), std::max(a.y, b.y)};
+  };
+  for (int j = 0; j < n; ++j) bound(j);
   auto test = [&](int j, int k) {
+    if (hi[j].x < lo[k].x || hi[k].x < lo[j].x || hi[j].y < lo[k].y || hi[k].y < lo[j].y) return;
     if (!segments_cross(starts[j], goals[slot[j]], starts[k], goals[slot[k]])) return;
     std::swap(slot[j], slot[k]);
+    bound(j);
+    bound(k);
     changed = true;
     ++guard;
     mark(j);

@@ -603,7 +603,7 @@ TEST_CASE("a bad spawn names the field", "[sandbox]") {
                  "must be an integer");
   // A million spawned agents would eat the memory: the count is checked before any site is made.
   check_rejected(with(doc, "/defenders/spawn/count", 1000000), "defenders.spawn.count",
-                 "must be <= 100 (the limit of defenders), got 1000000");
+                 "must be <= 500 (the limit of defenders), got 1000000");
   check_rejected(with(doc, "/defenders/spawn/spacing", -1), "defenders.spawn.spacing",
                  "must be > 0, got -1");
   check_rejected(with(doc, "/defenders/spawn/spacing", 0), "defenders.spawn.spacing",
@@ -825,13 +825,13 @@ TEST_CASE("limits: agent counts", "[sandbox]") {
                  "must be <= 10000 (the limit of attackers), got 10001");
   json ropes = fixture();
   ropes["defenders"].erase("positions");
-  ropes["defenders"]["spawn"] = {{"center", {0.0, -500.0}}, {"count", 100}, {"spacing", 3.0}};
+  ropes["defenders"]["spawn"] = {{"center", {0.0, -500.0}}, {"count", 500}, {"spacing", 3.0}};
   ropes["strings"]["model"] = "rope";
   ropes["strings"]["rope_links"] = 1000;
-  CHECK(scenario_from_json(ropes, "c").num_defenders() == 100);
-  ropes["defenders"]["spawn"]["count"] = 101;
+  CHECK(scenario_from_json(ropes, "c").num_defenders() == 500);
+  ropes["defenders"]["spawn"]["count"] = 501;
   check_rejected(ropes, "defenders.spawn.count",
-                 "must be <= 100 (the limit of defenders), got 101");
+                 "must be <= 500 (the limit of defenders), got 501");
 }
 
 TEST_CASE("no input crashes the loader: every value replaced by every kind of bad value",

@@ -142,9 +142,7 @@ TEST_CASE("summary shares match the rows and the compared pairs are counted", "[
 }
 
 TEST_CASE("families: a seed gives one valid scenario, the same every time", "[family]") {
-  // `large` (100..500 a side) is beyond the defender limit (limits::kMaxDefenders, set by the
-  // gathering plan's cost): its own test case below.
-  for (const char* name : {"paper_like", "many_swarms", "singles", "rope"}) {
+  for (const char* name : {"paper_like", "many_swarms", "singles", "rope", "large"}) {
     INFO(name);
     const Family f = load_family_file(kFamilies + name + ".json");
     std::set<std::string> distinct;
@@ -165,14 +163,6 @@ TEST_CASE("families: a seed gives one valid scenario, the same every time", "[fa
     }
     CHECK(distinct.size() == 10);
   }
-}
-
-TEST_CASE("families: large members beyond the defender limit are refused, naming it", "[family]") {
-  // Known limit (docs/evaluation.md "The large family"): the gathering plan's slot assignment does
-  // not scale past kMaxDefenders, so validation refuses these members instead of hanging in run.
-  // Loading checks a member (seed 0), so the file itself is refused.
-  CHECK_THROWS_WITH(load_family_file(kFamilies + std::string("large.json")),
-                    Catch::Contains("defenders, more than the limit 100"));
 }
 
 TEST_CASE("the singles family cuts off parts of 1 or 2 attackers", "[family]") {

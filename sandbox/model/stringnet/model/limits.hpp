@@ -54,17 +54,18 @@ inline constexpr int kMaxSolverIterations = 1000;  // velocity or position itera
 inline constexpr int kMaxSubsteps = 100;
 
 /// Agents per team, listed or spawned (checked before spawning). Defenders are fewer: the
-/// gathering plan (controllers/gathering.cpp) bisects the gathering time over up to 200 slot
-/// assignments of all defenders to all slots; measured on the paper's layout with N_d
-/// defenders, the first 2 s of a run took 2.5 CPU-s at N_d = 200, the first 0.1 s 8.6 CPU-s at
-/// N_d = 250 and more than 60 CPU-s at N_d = 2000; 100 took 0.01 s.
+/// gathering plan (controllers/gathering.cpp) bisects the gathering point over up to about 20
+/// slot assignments of all defenders to all slots, each a threshold search that grows about as n³
+/// (its uncrossing). Measured (2026-12-15, CPU time): one assignment of 437 defenders 1.6 s, of
+/// 1000 2.3 s; a whole plan of 158 defenders (12 assignments) 1.5 s. 500, the `large` family's top,
+/// keeps a plan within about 40 CPU-s.
 inline constexpr int kMaxAttackers = 10000;
-inline constexpr int kMaxDefenders = 100;
+inline constexpr int kMaxDefenders = 500;
 /// Links per rope string.
 inline constexpr int kMaxRopeLinks = 1000;
 /// Memory, estimated up front: every agent a Box2D body with its fixture, contacts and the
 /// controllers' state, every rope link a body and a joint (at most one string per defender).
-/// Within the counts above a run needs at most about 140 MiB.
+/// Within the counts above a run needs at most about 530 MiB.
 inline constexpr std::int64_t kBytesPerAgent = 4096;
 inline constexpr std::int64_t kBytesPerRopeLink = 1024;
 inline constexpr std::int64_t kMaxMemoryBytes = std::int64_t{1} << 30;  // 1 GiB
