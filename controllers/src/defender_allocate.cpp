@@ -124,6 +124,7 @@ void DefenderTeam::allocate(const Observation& obs) {
     }
     split_group(gi, desc, obs);
   }
+  allocate_interceptors(obs);
 }
 
 namespace {

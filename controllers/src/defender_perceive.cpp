@@ -12,13 +12,16 @@ void DefenderTeam::perceive(const Observation& obs) {
   for (const DefenderGroup& g : groups_)
     if (single || net_closed(g)) frozen.push_back(g.swarm);
   std::vector<SwarmSplit> splits;
-  if (p_.h.sensing_radius) {
-    // Only attackers inside the central sensing zone Z_d are seen [T21 Assumption 1].
+  if (p_.h.sensing_radius || !interceptors_.empty()) {
     Observation sensed = obs;
     sensed.attacker_active.resize(obs.attackers.size(), true);
-    for (std::size_t i = 0; i < obs.attackers.size(); ++i)
-      if (distance(obs.attackers[i].r, p_.protected_area.center) > *p_.h.sensing_radius)
-        sensed.attacker_active[i] = false;
+    // Only attackers inside the central sensing zone Z_d are seen [T21 Assumption 1].
+    if (p_.h.sensing_radius)
+      for (std::size_t i = 0; i < obs.attackers.size(); ++i)
+        if (distance(obs.attackers[i].r, p_.protected_area.center) > *p_.h.sensing_radius)
+          sensed.attacker_active[i] = false;
+    // A stray with an interceptor leaves its swarm for good (interception.cpp).
+    for (const Interceptor& c : interceptors_) sensed.attacker_active[c.attacker] = false;
     splits = tracker_.update(sensed, frozen);
   } else {
     splits = tracker_.update(obs, frozen);

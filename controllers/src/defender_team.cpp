@@ -111,6 +111,7 @@ void DefenderTeam::act(const Observation& obs, Commands& cmd) {
       case Phase::done: control_herding(g, obs, cmd); break;
     }
   }
+  control_interceptors(obs, cmd);
   // Strings: a group keeps the strings between its line neighbours and, once closing, the one
   // between its two ends. Anything else (strings between runs after a split) is cut.
   std::vector<StringLink>& allowed = allowed_;

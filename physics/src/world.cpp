@@ -262,6 +262,7 @@ void World::set_control(int agent, Vec2 u) {
   detail::Impl& w = *impl_;
   assert(agent >= 0 && agent < static_cast<int>(w.agents.size()) && "unknown agent id");
   detail::Agent& a = w.agents[static_cast<std::size_t>(agent)];
+  if (a.inert) return;
   // ‖u‖ ≤ ū [T21 eq (3)] (the square root only when clamping: this runs for every agent)
   const double n2 = norm2(u);
   if (n2 <= a.u_max * a.u_max) {
@@ -275,6 +276,18 @@ void World::set_control(int agent, Vec2 u) {
 }
 
 Vec2 World::control(int agent) const { return impl_->agent(agent).u; }
+
+void World::make_inert(int agent) {
+  detail::Impl& w = *impl_;
+  assert(agent >= 0 && agent < static_cast<int>(w.agents.size()) && "unknown agent id");
+  detail::Agent& a = w.agents[static_cast<std::size_t>(agent)];
+  a.inert = true;
+  a.u = {};
+  a.body->SetLinearVelocity(b2Vec2_zero);
+  a.body->SetEnabled(false);
+}
+
+bool World::inert(int agent) const { return impl_->agent(agent).inert; }
 
 void World::step() {
   detail::Impl& w = *impl_;

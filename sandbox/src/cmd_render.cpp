@@ -139,7 +139,8 @@ std::vector<LoggedState> read_trajectory(const fs::path& path) {
     a.v = {csv.number(f[5], "vx"), csv.number(f[6], "vy")};
     a.u = {csv.number(f[7], "ux"), csv.number(f[8], "uy")};
     a.group = csv.integer(f[9], "group");
-    const auto phase = parse_phase(f[10]);
+    a.captured = f[10] == std::string_view(kCapturedPhase);
+    const auto phase = a.captured ? Phase::gathering : parse_phase(f[10]);
     if (!phase) csv.fail("column phase: unknown phase \"" + std::string(f[10]) + "\"");
     a.phase = *phase;
     std::vector<AgentSnapshot>& agents = states.back().agents;

@@ -92,6 +92,13 @@ json fields(const NetReplannedEvent& e) {
           {"from", e.from},   {"to", e.to}};
 }
 
+json fields(const InterceptEvent& e) {
+  return {{"attacker", e.attacker},
+          {"defender", e.defender},
+          {"group", e.group},
+          {"t_intercept", e.t_intercept}};
+}
+
 json fields(const AttackerSplitEvent& e) {
   json sizes = json::array(), waypoints = json::array();
   for (const auto& part : e.into) sizes.push_back(part.size());
@@ -112,6 +119,7 @@ json fields(const StringCrossedEvent& e) {
   return {{"attacker", e.attacker}, {"a", e.a}, {"b", e.b}};
 }
 json fields(const BreachEvent& e) { return {{"attacker", e.attacker}}; }
+json fields(const CaptureEvent& e) { return {{"attacker", e.attacker}, {"defender", e.defender}}; }
 json fields(const HerdedEvent& e) { return {{"attacker", e.attacker}}; }
 
 }  // namespace

@@ -81,7 +81,7 @@ void Recorder::log_state(const Snapshot& snap) {
     }
     out += ',';
     put_int(out, a.group);
-    ((out += ',') += phase_name(a.phase)) += '\n';
+    ((out += ',') += logged_phase(a)) += '\n';
   }
   trajectory_->write(out);
   out.clear();

@@ -33,7 +33,10 @@ nlohmann::json summary_of(const Simulation& sim, double wall_s) {
   s["wall_time_s"] = wall_s;
   s["outcome"] = outcome_name(sim.outcome());
   if (sim.outcome() == Outcome::error) s["error"] = sim.error();
-  s["attackers"] = {{"total", sc.num_attackers()}, {"breached", f.breached}, {"herded", f.herded}};
+  s["attackers"] = {{"total", sc.num_attackers()},
+                    {"breached", f.breached},
+                    {"herded", f.herded},
+                    {"captured", f.captured}};
   s["defenders"] = sc.num_defenders();
   s["string_crossings"] = f.string_crossings;
   s["max_string_length"] = f.max_string_length;

@@ -575,6 +575,8 @@ const std::vector<Field>& fields() {
       {"herding.pd_k2", optional, number(AT(herding.pd_k2), positive())},
       {"herding.ft_radius", optional, number(AT(herding.ft_radius), positive())},
 
+      {"capture.distance", optional, number(AT(capture.distance), positive())},
+
       {"render.enabled", optional, flag(AT(render.enabled))},
       {"render.width", optional, even_size(AT(render.width))},
       {"render.height", optional, even_size(AT(render.height))},

@@ -146,6 +146,7 @@ Simulation::Simulation(const Scenario& scenario, std::unique_ptr<Controller> att
   add_team(Team::defender, rd, D.velocities, D.radius, D.mass, D.u_max);
   breached_.assign(na, false);
   herded_.assign(na, false);
+  captured_.assign(na, false);
   crossed_.assign(na, false);
   cmd_.u_attackers.assign(na, {});
   cmd_.u_defenders.assign(nd, {});
@@ -173,7 +174,7 @@ void Simulation::observe() {
   obs_.strings.clear();
   for (const auto& [link, id] : string_ids_) obs_.strings.push_back(link);  // map: sorted
   obs_.attacker_active.resize(na);
-  for (int i = 0; i < na; ++i) obs_.attacker_active[i] = !breached_[i];
+  for (int i = 0; i < na; ++i) obs_.attacker_active[i] = !breached_[i] && !captured_[i];
 }
 
 void Simulation::perceive() {
@@ -201,8 +202,25 @@ bool Simulation::may_attach(int a, int b) const {
   return stringnet::may_attach(scenario_.strings, obs_.defenders[a], obs_.defenders[b]);
 }
 
+void Simulation::capture() {
+  const int na = scenario_.num_attackers(), nd = scenario_.num_defenders();
+  const double reach = scenario_.capture_distance();
+  for (const CaptureRequest& c : cmd_.capture) {
+    if (c.attacker < 0 || c.attacker >= na || c.defender < 0 || c.defender >= nd) continue;
+    if (!obs_.attacker_active[c.attacker]) continue;  // breached or captured already
+    if (distance(obs_.defenders[c.defender].r, obs_.attackers[c.attacker].r) > reach) continue;
+    captured_[c.attacker] = true;
+    ++figures_.captured;
+    world_.make_inert(c.attacker);
+    obs_.attacker_active[c.attacker] = false;
+    emit(CaptureEvent{c.attacker, c.defender});
+  }
+}
+
 void Simulation::act() {
   const int na = scenario_.num_attackers(), nd = scenario_.num_defenders();
+  // Captures first: a captured attacker's control is not applied (its body is inert).
+  capture();
   // Controls: the World clamps ‖u‖ ≤ ū [T21 eq 3].
   for (int i = 0; i < na; ++i) world_.set_control(i, cmd_.u_attackers[i]);
   for (int j = 0; j < nd; ++j) world_.set_control(first_defender_ + j, cmd_.u_defenders[j]);
@@ -295,9 +313,18 @@ void Simulation::check_invariants(const Observation& before) {
         std::max(figures_.max_u_defender, norm(world_.control(first_defender_ + j)));
   }
   // Critical distance ratios (contact distance / smallest distance), from squared distances.
+  // Captured attackers are inert and out of play (no contacts): closest2 skips them as
+  // non-finite positions.
+  std::vector<AgentState> in_play;
+  if (figures_.captured > 0) {
+    in_play = obs_.attackers;
+    for (int i = 0; i < na; ++i)
+      if (captured_[i]) in_play[i].r = {std::nan(""), std::nan("")};
+  }
+  const std::vector<AgentState>& att = figures_.captured > 0 ? in_play : obs_.attackers;
   min_dd2_ = closest2(obs_.defenders, obs_.defenders, true, min_dd2_, grid_);
-  min_da2_ = closest2(obs_.defenders, obs_.attackers, false, min_da2_, grid_);
-  min_aa2_ = closest2(obs_.attackers, obs_.attackers, true, min_aa2_, grid_);
+  min_da2_ = closest2(obs_.defenders, att, false, min_da2_, grid_);
+  min_aa2_ = closest2(att, att, true, min_aa2_, grid_);
   figures_.ratio_dd = std::max(figures_.ratio_dd, 2 * rd / std::sqrt(min_dd2_));
   figures_.ratio_da = std::max(figures_.ratio_da, (ra + rd) / std::sqrt(min_da2_));
   figures_.ratio_aa = std::max(figures_.ratio_aa, 2 * ra / std::sqrt(min_aa2_));
@@ -310,7 +337,8 @@ void Simulation::check_invariants(const Observation& before) {
     if (!chord || !std::binary_search(before.strings.begin(), before.strings.end(), l)) continue;
     const Vec2 a0 = before.defenders[l.a].r, b0 = before.defenders[l.b].r;
     for (int i = 0; i < na; ++i) {
-      if (crossed_[i]) continue;
+      // A captured attacker is inert and out of play: strings pass over it.
+      if (crossed_[i] || captured_[i]) continue;
       const Vec2 p0 = before.attackers[i].r, p1 = obs_.attackers[i].r;
       if ((side(a0, b0, p0) >= 0) == (side(a1, b1, p1) >= 0)) continue;
       if (norm2(b0 - a0) == 0.0 || norm2(b1 - a1) == 0.0) continue;  // a chord of no length
@@ -327,7 +355,7 @@ void Simulation::decide_outcome() {
   const int na = scenario_.num_attackers();
   // Breach: an attacker's centre inside P [T21 §II].
   for (int i = 0; i < na; ++i) {
-    if (!breached_[i] && scenario_.protected_area.contains(obs_.attackers[i].r)) {
+    if (!breached_[i] && !captured_[i] && scenario_.protected_area.contains(obs_.attackers[i].r)) {
       breached_[i] = true;
       ++figures_.breached;
       emit(BreachEvent{i});
@@ -343,20 +371,23 @@ void Simulation::decide_outcome() {
     bool in_safe = false;
     for (const DiscArea& s : scenario_.safe_areas) in_safe = in_safe || s.contains(p);
     bool in_net = false;  // tested only where it decides h
-    if (!breached_[i] && in_safe)
+    const bool in_play = !breached_[i] && !captured_[i];
+    if (in_play && in_safe)
       for (const auto& poly : polys) in_net = in_net || inside_polygon(p, poly);
-    const bool h = !breached_[i] && in_safe && in_net;
+    const bool h = in_play && in_safe && in_net;
     if (h && !herded_[i]) emit(HerdedEvent{i});
     herded_[i] = h;
     herded += h;
   }
   figures_.herded = herded;
   // With time.stop_on_breach false the run goes on, and ends breached (every attacker counted).
+  // A captured attacker counts as herded for the outcome (it is out of play for good).
+  const int settled = herded + figures_.captured;
   const bool ended =
-      herded + figures_.breached == na || world_.time() >= scenario_.t_max - 0.5 * scenario_.dt;
+      settled + figures_.breached == na || world_.time() >= scenario_.t_max - 0.5 * scenario_.dt;
   if (figures_.breached > 0 && (scenario_.stop_on_breach || ended))
     outcome_ = Outcome::breached;
-  else if (herded == na)
+  else if (settled == na)
     outcome_ = Outcome::herded;
   else if (world_.time() >= scenario_.t_max - 0.5 * scenario_.dt)
     outcome_ = Outcome::timeout;
@@ -417,6 +448,7 @@ Snapshot Simulation::snapshot() const {
   s.strings = obs_.strings;
   attackers_->fill_snapshot(s);
   defenders_->fill_snapshot(s);
+  for (int i = 0; i < na; ++i) s.agents[i].captured = captured_[i];
   return s;
 }
 

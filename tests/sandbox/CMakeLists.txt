@@ -8,7 +8,7 @@ set(RUNS ${PROJECT_BINARY_DIR}/test-runs)
 
 stringnet_add_test(test_sandbox
   SOURCES test_cli.cpp test_cli_tools.cpp test_simulation.cpp test_min_time_box2d.cpp
-          test_faults.cpp
+          test_faults.cpp test_capture.cpp
   LIBS stringnet::sandbox
   LABELS sandbox)
 target_compile_definitions(test_sandbox PRIVATE STRINGNET_EXE="$<TARGET_FILE:stringnet>"
@@ -68,6 +68,12 @@ stringnet_scenario_test(paper_18v18 ${SCENARIOS}/paper_18v18.json
 stringnet_scenario_test(enclose_recover_24v24 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/enclose_recover_24v24.json
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --ratios-below-one --nets 24)
+# Strays (docs/method.md, Interception): one attacker and a pair break away from the paper's
+# swarm while the defenders gather; three defenders leave the line's ends and capture them, the
+# other 15 attackers are herded by the net of the remaining 15 defenders.
+stringnet_scenario_test(strays_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/strays_18v18.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --captured 3 --nets 15)
 # The paper run with the rope barrier model (chains of links, 4 substeps, the default link
 # damping): herded, speeds within v̄, nobody in P (a rope bends, so check_run judges crossings of
 # rope runs by breaches).

@@ -4,6 +4,7 @@
 usage: scenario_test.py --stringnet EXE --check-run check_run.py --scenario S.json --out DIR
                         [--run-args "..."] [--check-args "..."] [--outcome herded|breached|timeout]
                         [--splits "5+13,6+7"] [--nets "5,6,7"] [--closest-safe] [--ratios-below-one]
+                        [--captured N]
                         [--seeds A..B --jitter M]   (a sweep of jittered runs instead of one run)
 Exits 0 when every expectation holds; prints what failed otherwise.
 """
@@ -63,6 +64,9 @@ def check_single(args, scenario, out_dir, failures):
     summary = load(os.path.join(out_dir, "summary.json"))
     if args.outcome and summary["outcome"] != args.outcome:
         failures.append(f"outcome {summary['outcome']}, expected {args.outcome}")
+    captured = summary["attackers"].get("captured", 0)
+    if args.captured is not None and captured != args.captured:
+        failures.append(f"{captured} attackers captured, expected {args.captured}")
     if summary.get("string_crossings", 0) != 0:
         failures.append(f"{summary['string_crossings']} string crossings")
     if summary.get("nonfinite_states", 0) != 0:
@@ -156,6 +160,7 @@ def main():
     ap.add_argument("--outcome")
     ap.add_argument("--splits")
     ap.add_argument("--nets")
+    ap.add_argument("--captured", type=int, help="attackers captured (summary attackers.captured)")
     ap.add_argument("--closest-safe", action="store_true")
     ap.add_argument("--ratios-below-one", action="store_true")
     ap.add_argument("--safe-by-size", help='e.g. "5:2,6:1,7:1": the net of 5 ends in S2, ...')

@@ -237,6 +237,18 @@ TEST_CASE("the elastic model and breaking are read into the model", "[sandbox]")
   check_rejected(no_k, "strings.stiffness", "required (> 0) with strings.model \"elastic\"");
 }
 
+TEST_CASE("capture.distance is read, defaults to 5 (rho_a + rho_d), and is validated",
+          "[sandbox]") {
+  json doc = fixture();
+  const Scenario plain = scenario_from_json(doc, "case.json");
+  CHECK_FALSE(plain.capture.distance.has_value());
+  CHECK(plain.capture_distance() == 5.0 * (plain.attackers.radius + plain.defenders.radius));
+  doc["capture"] = {{"distance", 2.5}};
+  CHECK(scenario_from_json(doc, "case.json").capture_distance() == 2.5);
+  check_rejected(with(doc, "/capture/distance", 0), "capture.distance", "must be > 0, got 0");
+  check_rejected(with(doc, "/capture/distance", "near"), "capture.distance", "must be a number");
+}
+
 TEST_CASE("every required key, removed, is an error naming it", "[sandbox]") {
   const std::vector<std::string> required = {"/name",
                                              "/seed",

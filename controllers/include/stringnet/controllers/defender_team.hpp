@@ -78,6 +78,14 @@ class DefenderTeam final : public Controller {
   bool gathering_planned() const { return planned_; }
   const std::vector<DefenderGroup>& group_states() const { return groups_; }
   const SwarmTracker& tracker() const { return tracker_; }
+  /// A defender out of the groups intercepting a stray attacker (interception.cpp).
+  struct Interceptor {
+    int defender = -1;
+    int attacker = -1;
+  };
+  const std::vector<Interceptor>& interceptors() const { return interceptors_; }
+  /// Defenders out of every group with no stray to intercept (they brake).
+  const std::vector<int>& free_defenders() const { return free_; }
 
  private:
   void start_gathering(const Observation& obs);
@@ -89,6 +97,14 @@ class DefenderTeam final : public Controller {
   void control_seeking(DefenderGroup& g, const Observation& obs, Commands& cmd);
   void control_enclosing(DefenderGroup& g, const Observation& obs, Commands& cmd);
   void control_herding(DefenderGroup& g, const Observation& obs, Commands& cmd);
+  // Interception (interception.cpp, docs/method.md "Interception").
+  /// The strays: attackers of a swarm held in a closed net that are outside it; members of a
+  /// swarm's single-link components at ε_nb with fewer than m_pts attackers.
+  std::vector<int> stray_attackers(const Observation& obs) const;
+  /// Frees the interceptors whose stray is out of play; assigns the strays that have none.
+  void allocate_interceptors(const Observation& obs);
+  /// Interceptors pursue and request the capture; free defenders brake.
+  void control_interceptors(const Observation& obs, Commands& cmd);
   void hold(DefenderGroup& g, const Observation& obs, Commands& cmd);
 
   /// u_col: avoidance of other defenders, other groups' nets and (optionally) the swarm's
@@ -127,6 +143,8 @@ class DefenderTeam final : public Controller {
   GatheringPlan plan_;
   bool planned_ = false;
   std::vector<int> unassigned_;  // swarms no group could take (fewer than 3 defenders each)
+  std::vector<Interceptor> interceptors_;  // in the order they were assigned
+  std::vector<int> free_;                  // defenders out of the groups, with no stray
   int next_group_id_ = 1;
   EventLog events_;
   // Working memory of act(), rewritten each tick before it is read (kept so that a tick does

@@ -126,6 +126,11 @@ class World {
   void set_control(int agent, Vec2 u);
   /// The clamped control that will be (was) applied.
   Vec2 control(int agent) const;
+  /// Takes an agent out of play for good: its velocity and control become zero and its body is
+  /// disabled (no contacts with agents or strings; it stays where it is, and set_control has no
+  /// effect on it any more).
+  void make_inert(int agent);
+  bool inert(int agent) const;
 
   /// Advances the world by dt (in `substeps` Box2D steps), applying drag and control forces,
   /// then gathers contacts, reads the strings' tensions and breaks the overloaded ones.

@@ -36,6 +36,7 @@ struct StageProfile {
 struct RunFigures {
   int breached = 0;                       // attackers that entered P
   int herded = 0;                         // attackers inside a closed net inside a safe area (now)
+  int captured = 0;                       // attackers captured by a defender (capture events)
   int string_crossings = 0;               // attackers that crossed a string
   double max_string_length = 0.0;         // longest string chord seen [m]
   double max_speed_ratio_attacker = 0.0;  // max ‖v‖/v̄_a
@@ -106,6 +107,9 @@ class Simulation {
   void perceive();
   void allocate();
   void control();
+  /// Grants the defenders' capture requests: a defender within capture_distance() of an attacker
+  /// in play captures it (out of play, body inert, `capture` event).
+  void capture();
   void act();
   void step();
   void record();
@@ -129,6 +133,7 @@ class Simulation {
   bool profiling_ = false;
   std::vector<bool> breached_;
   std::vector<bool> herded_;
+  std::vector<bool> captured_;
   std::vector<bool> crossed_;
   // The smallest squared distances seen so far [m²] (the critical ratios are their images:
   // max over ticks of c/√d² is c/√(min over ticks of d²)), and the grid that finds pairs below

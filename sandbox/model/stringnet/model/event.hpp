@@ -134,6 +134,15 @@ struct NetReplannedEvent {
   double to = 0.0;            // ρ_sn after [m]
 };
 
+/// A defender was assigned to intercept a stray attacker (docs/method.md "Interception").
+struct InterceptEvent {
+  static constexpr const char* type = "intercept";
+  int attacker = 0;
+  int defender = 0;
+  int group = -1;            // the group it left (-1: it was free)
+  double t_intercept = 0.0;  // its time to intercept when assigned [s]
+};
+
 // --- attackers -------------------------------------------------------------------------------
 
 /// A split-plan entry fired (ground truth of the attackers' plan; the defenders never read it).
@@ -173,6 +182,14 @@ struct BreachEvent {
   int attacker = 0;
 };
 
+/// A defender captured an attacker (it requested it and was within the capture distance): the
+/// attacker is out of play, its body inert.
+struct CaptureEvent {
+  static constexpr const char* type = "capture";
+  int attacker = 0;
+  int defender = 0;
+};
+
 /// An attacker is now inside a closed net inside a safe area.
 struct HerdedEvent {
   static constexpr const char* type = "herded";
@@ -183,8 +200,8 @@ using EventData =
     std::variant<PhaseEvent, GatheringPlanEvent, GatheringTimeoutEvent, SwarmSplitEvent,
                  SwarmLostEvent, SwarmUnassignedEvent, SolverFallbackEvent, AssignmentEvent,
                  GroupSplitEvent, EnclosingStageEvent, NetRadiusLimitedEvent, NetReplannedEvent,
-                 AttackerSplitEvent, StringAttachEvent, StringCutEvent, StringCrossedEvent,
-                 BreachEvent, HerdedEvent>;
+                 InterceptEvent, AttackerSplitEvent, StringAttachEvent, StringCutEvent,
+                 StringCrossedEvent, BreachEvent, CaptureEvent, HerdedEvent>;
 
 struct Event {
   double t = 0.0;  // [s]

@@ -34,19 +34,29 @@ struct Observation {
   std::vector<AgentState> attackers;  // by attacker id
   std::vector<AgentState> defenders;  // by defender id
   std::vector<StringLink> strings;    // attached strings, sorted
-  std::vector<bool> attacker_active;  // false once an attacker is out of play (breached or herded)
+  std::vector<bool> attacker_active;  // false once an attacker is out of play (breached or
+                                      // captured)
+};
+
+/// A defender's request to capture an attacker: the loop grants it when the defender is within
+/// the capture distance (capture_distance(), scenario.hpp) of an attacker in play.
+struct CaptureRequest {
+  int attacker = -1;
+  int defender = -1;
 };
 
 /// What the controllers write: accelerations (clamped to ū by the loop) and string requests.
 struct Commands {
-  std::vector<Vec2> u_attackers;   // [m/s²] by attacker id
-  std::vector<Vec2> u_defenders;   // [m/s²] by defender id
-  std::vector<StringLink> attach;  // strings the defenders want attached (the loop applies
-                                   // the attach rule; a request that fails it waits)
-  std::vector<StringLink> cut;     // strings to cut
+  std::vector<Vec2> u_attackers;        // [m/s²] by attacker id
+  std::vector<Vec2> u_defenders;        // [m/s²] by defender id
+  std::vector<StringLink> attach;       // strings the defenders want attached (the loop applies
+                                        // the attach rule; a request that fails it waits)
+  std::vector<StringLink> cut;          // strings to cut
+  std::vector<CaptureRequest> capture;  // captures the defenders request (the loop decides)
   void clear_requests() {
     attach.clear();
     cut.clear();
+    capture.clear();
   }
 };
 

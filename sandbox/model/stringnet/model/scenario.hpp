@@ -207,6 +207,13 @@ struct RenderParams {
   double view_width = 3400.0;  // fixed view width [m]
 };
 
+/// The capture rule of the loop: a defender that requests the capture of an attacker captures it
+/// when their centres are within `distance` (docs/method.md "Interception").
+struct CaptureParams {
+  std::optional<double> distance;  // [m]; unset: 5 (ρ_a + ρ_d) (T23's capture radius
+                                   // ρ^int_d = 5 m with ρ_a = ρ_d = 0.5 m [T23 §IV])
+};
+
 /// The teams' controllers by registered name (controllers/registry.hpp).
 struct ControllerNames {
   std::string defenders = "stringnet";  // StringNet herding [C20]
@@ -236,11 +243,16 @@ struct Scenario {
   DefenderParams defenders;
   StringParams strings;
   HerdingParams herding;
+  CaptureParams capture;
   RenderParams render;
   ControllerNames controllers;
 
   int num_attackers() const { return static_cast<int>(attackers.positions.size()); }
   int num_defenders() const { return static_cast<int>(defenders.positions.size()); }
+  /// The capture distance in force [m]: capture.distance, or 5 (ρ_a + ρ_d) when unset.
+  double capture_distance() const {
+    return capture.distance.value_or(5.0 * (attackers.radius + defenders.radius));
+  }
 };
 
 }  // namespace stringnet

@@ -16,7 +16,15 @@ struct AgentSnapshot {
   int group = -1;                  // defenders: group id; attackers: identified swarm id (-1: none)
   Phase phase = Phase::gathering;  // defenders: own group's phase; attackers: phase of the
                                    // group assigned to their swarm (gathering when none)
+  bool captured = false;           // attackers: captured (trajectory.csv phase "captured")
 };
+
+/// The `phase` column of trajectory.csv for a captured attacker (docs/outputs.md).
+inline constexpr const char* kCapturedPhase = "captured";
+/// The `phase` column of trajectory.csv for an agent: its phase, or kCapturedPhase.
+inline const char* logged_phase(const AgentSnapshot& a) {
+  return a.captured ? kCapturedPhase : phase_name(a.phase);
+}
 
 /// An identified swarm of attackers (drawn as a red dashed circle).
 struct SwarmSnapshot {

@@ -1,0 +1,225 @@
+// Interception of stray attackers (docs/method.md "Interception"): which attackers are strays,
+// who intercepts them [after T23 §III-B, §III-C], the pursuit, and the capture request the loop
+// grants within the capture distance.
+#include "stringnet/controllers/interception.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "defender_common.hpp"
+#include "stringnet/controllers/dbscan.hpp"
+#include "stringnet/controllers/net_geometry.hpp"
+
+namespace stringnet {
+
+double time_to_intercept(Vec2 r_d, Vec2 r_a, Vec2 v_a, double v_d) {
+  // ‖d + v_a τ‖² = v_d² τ² with d = r_a − r_d: (‖v_a‖² − v_d²) τ² + 2 (d·v_a) τ + ‖d‖² = 0.
+  const Vec2 d = r_a - r_d;
+  const double a = norm2(v_a) - v_d * v_d, b = 2.0 * dot(d, v_a), c = norm2(d);
+  if (c == 0.0) return 0.0;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (std::abs(a) < 1e-12) return b < 0.0 ? -c / b : inf;  // equal speeds: only head-on
+  const double disc = b * b - 4.0 * a * c;
+  if (disc < 0.0) return inf;
+  const double s = std::sqrt(disc);
+  // a < 0 (the defender is faster): one positive root. a > 0: the smaller positive root, if any.
+  const double t1 = (-b - s) / (2.0 * a), t2 = (-b + s) / (2.0 * a);
+  const double lo = std::min(t1, t2), hi = std::max(t1, t2);
+  if (lo >= 0.0) return lo;
+  return hi >= 0.0 ? hi : inf;
+}
+
+Vec2 intercept_point(Vec2 r_d, Vec2 r_a, Vec2 v_a, double v_d) {
+  const double tau = time_to_intercept(r_d, r_a, v_a, v_d);
+  return std::isfinite(tau) ? r_a + tau * v_a : r_a;
+}
+
+int defenders_for_net(double rho, double chord_max) {
+  // 2ρ sin(π/m) ≤ chord_max ⇔ m ≥ π / asin(chord_max / 2ρ) (m ≥ 2 on the branch of asin)
+  if (!(chord_max < 2.0 * rho)) return 3;
+  const double m = std::ceil(std::numbers::pi / std::asin(chord_max / (2.0 * rho)) - 1e-9);
+  return std::max(3, static_cast<int>(std::min(m, 1e9)));
+}
+
+std::vector<InterceptorAssignment> assign_interceptors(std::vector<StrayAttacker> strays,
+                                                       std::vector<InterceptorSource> sources,
+                                                       const std::vector<AgentState>& defenders,
+                                                       const std::vector<AgentState>& attackers,
+                                                       double v_d) {
+  std::sort(strays.begin(), strays.end(), [](const StrayAttacker& a, const StrayAttacker& b) {
+    return a.distance_to_p < b.distance_to_p ||
+           (a.distance_to_p == b.distance_to_p && a.attacker < b.attacker);
+  });
+  std::vector<InterceptorAssignment> out;
+  for (const StrayAttacker& s : strays) {
+    const AgentState& a = attackers[s.attacker];
+    InterceptorAssignment best;
+    int best_rank = 0;
+    std::size_t best_source = 0, best_index = 0;
+    for (std::size_t k = 0; k < sources.size(); ++k) {
+      const InterceptorSource& src = sources[k];
+      if (src.spare <= 0 || src.members.empty()) continue;
+      std::vector<std::size_t> offered;
+      if (src.ends_only) {
+        offered.push_back(0);
+        if (src.members.size() > 1) offered.push_back(src.members.size() - 1);
+      } else {
+        offered.resize(src.members.size());
+        std::iota(offered.begin(), offered.end(), std::size_t{0});
+      }
+      for (std::size_t idx : offered) {
+        const int j = src.members[idx];
+        const double tau = time_to_intercept(defenders[j].r, a.r, a.v, v_d);
+        if (!std::isfinite(tau)) continue;
+        const bool better =
+            best.defender < 0 || src.rank < best_rank ||
+            (src.rank == best_rank &&
+             (tau < best.t_intercept || (tau == best.t_intercept && j < best.defender)));
+        if (!better) continue;
+        best = {s.attacker, j, src.group, tau};
+        best_rank = src.rank;
+        best_source = k;
+        best_index = idx;
+      }
+    }
+    if (best.defender < 0) continue;
+    InterceptorSource& src = sources[best_source];
+    src.members.erase(src.members.begin() + static_cast<std::ptrdiff_t>(best_index));
+    --src.spare;
+    out.push_back(best);
+  }
+  return out;
+}
+
+// --- the defender team's interception ------------------------------------------------------
+
+std::vector<int> DefenderTeam::stray_attackers(const Observation& obs) const {
+  std::vector<int> strays;
+  const int min_pts = p_.h.dbscan_min_pts;
+  const double linkage =
+      p_.num_attackers >= 2 ? dbscan_eps(p_.R_s, p_.num_defenders, p_.num_attackers, min_pts) : 0.0;
+  std::vector<Vec2> poly;
+  for (const TrackedSwarm& s : tracker_.swarms()) {
+    const DefenderGroup* holder = nullptr;
+    for (const DefenderGroup& g : groups_)
+      if (g.swarm == s.id && net_closed(g) && g.members.size() >= 3) holder = &g;
+    if (holder) {
+      // Held in a closed net: the members outside it are strays (the net cannot take them in).
+      net_polygon(holder->members, obs.defenders, poly);
+      for (int i : s.members)
+        if (!inside_polygon(obs.attackers[i].r, poly)) strays.push_back(i);
+      continue;
+    }
+    // Not held: single-link components of the members at ε_nb (positions); the members of a
+    // component of fewer than m_pts are DBSCAN noise whatever their velocities (the velocity
+    // term of DBSCAN's metric only lengthens distances) [C20 §IV-A; T23's unclustered attackers].
+    const int n = s.size();
+    if (n < min_pts + 1) continue;
+    std::vector<int> comp(n, -1);
+    std::vector<int> sizes;
+    for (int k = 0; k < n; ++k) {
+      if (comp[k] >= 0) continue;
+      const int c = static_cast<int>(sizes.size());
+      sizes.push_back(0);
+      std::vector<int> stack{k};
+      comp[k] = c;
+      while (!stack.empty()) {
+        const int q = stack.back();
+        stack.pop_back();
+        ++sizes[c];
+        for (int m = 0; m < n; ++m)
+          if (comp[m] < 0 &&
+              distance(obs.attackers[s.members[q]].r, obs.attackers[s.members[m]].r) <= linkage) {
+            comp[m] = c;
+            stack.push_back(m);
+          }
+      }
+    }
+    if (std::none_of(sizes.begin(), sizes.end(), [&](int z) { return z >= min_pts; })) continue;
+    for (int k = 0; k < n; ++k)
+      if (sizes[comp[k]] < min_pts) strays.push_back(s.members[k]);
+  }
+  std::sort(strays.begin(), strays.end());
+  return strays;
+}
+
+void DefenderTeam::allocate_interceptors(const Observation& obs) {
+  auto in_play = [&](int i) { return obs.attacker_active.empty() || obs.attacker_active[i]; };
+  // An interceptor whose stray is out of play (captured or breached) is free again: it stays
+  // out of the groups (rejoining would re-plan a net that is being formed or held).
+  for (const Interceptor& c : interceptors_)
+    if (!in_play(c.attacker)) free_.push_back(c.defender);
+  std::erase_if(interceptors_, [&](const Interceptor& c) { return !in_play(c.attacker); });
+  if (!planned_) return;
+  std::vector<StrayAttacker> strays;
+  const std::vector<int> found = stray_attackers(obs);
+  for (int i : found) {
+    if (std::any_of(interceptors_.begin(), interceptors_.end(),
+                    [&](const Interceptor& c) { return c.attacker == i; }))
+      continue;
+    strays.push_back(
+        {i, distance(obs.attackers[i].r, p_.protected_area.center) - p_.protected_area.radius});
+  }
+  if (strays.empty()) return;
+  // Sources, in rank order: free defenders (and the members of a group whose swarm is gone);
+  // the ends of an open line or net beyond the members its net needs; a closed net's members
+  // beyond what its circle needs with one to spare (it re-closes after the gap).
+  std::vector<InterceptorSource> sources;
+  sources.push_back({-1, free_, static_cast<int>(free_.size()), false, 0});
+  for (const DefenderGroup& g : groups_) {
+    const int n = static_cast<int>(g.members.size());
+    if (g.swarm < 0) {
+      sources.push_back({g.id, g.members, n, false, 0});
+      continue;
+    }
+    const TrackedSwarm* s = tracker_.find(g.swarm);
+    if (g.phase == Phase::gathering || !s) continue;
+    // The net its swarm needs without the strays (ρ_sn = ρ_ac + b_d + margin, as net_radius).
+    std::vector<Vec2> core;
+    for (int i : s->members)
+      if (!std::binary_search(found.begin(), found.end(), i)) core.push_back(obs.attackers[i].r);
+    const Vec2 c = hull_centroid(core);
+    double rho_ac = 0.0;
+    for (Vec2 r : core) rho_ac = std::max(rho_ac, distance(r, c));
+    const int needed = defenders_for_net(rho_ac + p_.h.b_d + p_.h.net_margin, p_.spacing);
+    if (!net_closed(g))
+      sources.push_back({g.id, g.members, n - needed, true, 1});
+    else
+      sources.push_back({g.id, g.members, n - needed - 1, false, 2});
+  }
+  for (const InterceptorAssignment& a :
+       assign_interceptors(strays, sources, obs.defenders, obs.attackers, p_.v_d)) {
+    if (a.group < 0) {
+      std::erase(free_, a.defender);
+    } else {
+      for (DefenderGroup& g : groups_) {
+        if (g.id != a.group) continue;
+        std::erase(g.members, a.defender);
+        // The net's radius within what its remaining chords allow (as net_radius).
+        const int n = static_cast<int>(g.members.size());
+        if (n >= 3) g.rho_sn = std::min(g.rho_sn, p_.spacing / (2.0 * std::sin(pi / n)));
+      }
+    }
+    interceptors_.push_back({a.defender, a.attacker});
+    event(obs.t, InterceptEvent{a.attacker, a.defender, a.group, a.t_intercept});
+  }
+}
+
+void DefenderTeam::control_interceptors(const Observation& obs, Commands& cmd) {
+  for (int j : free_) cmd.u_defenders[j] = brake(obs.defenders[j], p_.drag, p_.u_d);
+  for (const Interceptor& c : interceptors_) {
+    const AgentState& d = obs.defenders[c.defender];
+    const AgentState& a = obs.attackers[c.attacker];
+    // Pursuit of the bounded-speed intercept point at v̄_d: u = C_D‖v‖v + k (v* − v), within ū_d
+    // (the drag term holds v* at v̄_d; ‖v‖ ≤ v̄_d as for any agent driven by ū_d and drag).
+    const Vec2 aim = intercept_point(d.r, a.r, a.v, p_.v_d) - d.r;
+    const double dist = norm(aim);
+    const Vec2 v_star = dist > 1e-9 ? (p_.v_d / dist) * aim : Vec2{};
+    cmd.u_defenders[c.defender] =
+        saturate(p_.drag * norm(d.v) * d.v + kBrakeGain * (v_star - d.v), p_.u_d);
+    cmd.capture.push_back({c.attacker, c.defender});
+  }
+}
+
+}  // namespace stringnet

@@ -1,0 +1,117 @@
+// Interception of strays (controllers/interception.hpp): the bounded-speed intercept time, the
+// net size a swarm needs, and the allocation (priority nearest to P, fewer defenders than strays,
+// terminal defenders of a line, spares, source ranks).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "stringnet/controllers/interception.hpp"
+
+using namespace stringnet;
+
+namespace {
+
+std::vector<AgentState> at(std::vector<Vec2> r) {
+  std::vector<AgentState> s;
+  for (Vec2 p : r) s.push_back({p, {}});
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("time to intercept solves |r_a + v_a t - r_d| = v_d t", "[controllers][interception]") {
+  // At rest: the distance over the speed.
+  CHECK(time_to_intercept({0, 0}, {30, 40}, {0, 0}, 10.0) == Approx(5.0));
+  // Flying away along the line of sight: the closing speed is v_d − v_a.
+  CHECK(time_to_intercept({0, 0}, {100, 0}, {6, 0}, 10.0) == Approx(25.0));
+  // Head-on: v_d + v_a.
+  CHECK(time_to_intercept({0, 0}, {160, 0}, {-6, 0}, 10.0) == Approx(10.0));
+  // Crossing: the meeting point is on the attacker's path and both arrive together.
+  const Vec2 rd{0, 0}, ra{0, 100}, va{6, 0};
+  const double t = time_to_intercept(rd, ra, va, 10.0);
+  const Vec2 p = intercept_point(rd, ra, va, 10.0);
+  CHECK(norm(p - rd) == Approx(10.0 * t));
+  CHECK(p.x == Approx(6.0 * t));
+  CHECK(p.y == Approx(100.0));
+  CHECK(t == Approx(100.0 / 8.0));  // √(10² − 6²) = 8 across the path
+  // Outrun: a faster attacker flying away is never caught (and pure pursuit aims at it).
+  CHECK(std::isinf(time_to_intercept({0, 0}, {100, 0}, {12, 0}, 10.0)));
+  CHECK(intercept_point({0, 0}, {100, 0}, {12, 0}, 10.0) == Vec2{100, 0});
+}
+
+TEST_CASE("a net of radius rho needs the fewest defenders whose chords fit",
+          "[controllers][interception]") {
+  CHECK(defenders_for_net(10.0, 40.0) == 3);  // at least 3 for a closed net
+  for (double rho : {25.0, 60.0, 100.0, 333.0}) {
+    const int m = defenders_for_net(rho, 38.0);
+    CHECK(2.0 * rho * std::sin(M_PI / m) <= 38.0 + 1e-9);
+    if (m > 3) CHECK(2.0 * rho * std::sin(M_PI / (m - 1)) > 38.0);
+  }
+  CHECK(defenders_for_net(100.0, 38.0) == 17);  // 2·100·sin(π/17) = 36.7, sin(π/16)·200 = 39.0
+}
+
+TEST_CASE("the stray nearest to P is intercepted first", "[controllers][interception]") {
+  // One free defender; stray 0 is next to it but far from P, stray 1 far from it but near P.
+  const auto attackers = at({{10, 0}, {400, 0}});
+  const auto defenders = at({{0, 0}});
+  const std::vector<StrayAttacker> strays{{0, 900.0}, {1, 50.0}};
+  const auto a = assign_interceptors(strays, {{-1, {0}, 1, false, 0}}, defenders, attackers, 10.0);
+  REQUIRE(a.size() == 1);
+  CHECK(a[0].attacker == 1);
+  CHECK(a[0].defender == 0);
+  CHECK(a[0].group == -1);
+  CHECK(a[0].t_intercept == Approx(40.0));
+}
+
+TEST_CASE("with fewer defenders than strays the farthest from P wait",
+          "[controllers][interception]") {
+  const auto attackers = at({{0, 100}, {0, 200}, {0, 300}});
+  const auto defenders = at({{0, 0}, {50, 0}});
+  // Distances to P: 2 nearest, then 0, then 1.
+  const std::vector<StrayAttacker> strays{{0, 200.0}, {1, 300.0}, {2, 100.0}};
+  const auto a =
+      assign_interceptors(strays, {{-1, {0, 1}, 2, false, 0}}, defenders, attackers, 10.0);
+  REQUIRE(a.size() == 2);
+  CHECK(a[0].attacker == 2);
+  CHECK(a[1].attacker == 0);
+  CHECK(a[0].defender != a[1].defender);
+  // Each stray got the remaining defender with the least time to intercept.
+  CHECK(a[0].defender == 0);  // (0,0) is 300 m from stray 2, (50,0) is 304 m
+}
+
+TEST_CASE("a line gives only its terminal defenders, and at most its spares",
+          "[controllers][interception]") {
+  // A line of 5 along x; the stray sits above the middle defender.
+  const auto defenders = at({{0, 0}, {40, 0}, {80, 0}, {120, 0}, {160, 0}});
+  const auto attackers = at({{80, 30}, {85, 30}});
+  const std::vector<StrayAttacker> strays{{0, 10.0}, {1, 20.0}};
+  const auto a =
+      assign_interceptors(strays, {{7, {0, 1, 2, 3, 4}, 1, true, 1}}, defenders, attackers, 10.0);
+  REQUIRE(a.size() == 1);  // one spare: the second stray gets none from this group
+  CHECK(a[0].attacker == 0);
+  CHECK((a[0].defender == 0 || a[0].defender == 4));  // an end, not the nearer middle one
+  CHECK(a[0].group == 7);
+  // Two spares: the next stray takes an end of what is left (1 is the line's new end).
+  const auto b =
+      assign_interceptors(strays, {{7, {0, 1, 2, 3, 4}, 2, true, 1}}, defenders, attackers, 10.0);
+  REQUIRE(b.size() == 2);
+  CHECK(b[0].defender == 0);  // ties on time go to the smaller id
+  CHECK(b[1].defender == 1);  // (40,0) is 54 m from (85,30), (160,0) 81 m; 2 and 3 are inner
+}
+
+TEST_CASE("free defenders are used before a group's spares", "[controllers][interception]") {
+  const auto defenders = at({{0, 0}, {500, 0}});
+  const auto attackers = at({{10, 10}});
+  const std::vector<InterceptorSource> sources{{3, {0}, 1, true, 1}, {-1, {1}, 1, false, 0}};
+  const auto a = assign_interceptors({{0, 5.0}}, sources, defenders, attackers, 10.0);
+  REQUIRE(a.size() == 1);
+  CHECK(a[0].defender == 1);  // the free one, though the group's end is much nearer
+  // A source with no spare gives nobody; an attacker nobody can catch gets nobody.
+  CHECK(
+      assign_interceptors({{0, 5.0}}, {{3, {0}, 0, true, 1}}, defenders, attackers, 10.0).empty());
+  const std::vector<AgentState> fast{{{10, 10}, {50, 0}}};
+  CHECK(assign_interceptors({{0, 5.0}}, sources, defenders, fast, 10.0).size() == 1);  // (500,0)
+  const std::vector<AgentState> away{{{600, 0}, {50, 0}}};
+  CHECK(assign_interceptors({{0, 5.0}}, sources, defenders, away, 10.0).empty());
+}
