@@ -113,9 +113,9 @@ class _Episode:
                 self.sim.set_controls(side, np.asarray(u, dtype=np.float64) * self.u_max[side])
             self.sim.step()
             for e in self.sim.events():
-                if e["type"] in ("herded", "breach") and self.in_play[e["attacker"]]:
+                if e["type"] in ("herded", "capture", "breach") and self.in_play[e["attacker"]]:
                     self.in_play[e["attacker"]] = False
-                    herded += e["type"] == "herded"
+                    herded += e["type"] in ("herded", "capture")
                     breached += e["type"] == "breach"
             if self.sim.finished:
                 break

@@ -292,12 +292,20 @@ TEST_CASE("DefenderTeam splits into groups of the swarms' sizes along contiguous
   REQUIRE(split_seen);
   const auto& groups = team.group_states();
   REQUIRE(groups.size() == 2);
+  // The runs as split (the run of the right swarm may give its ends to intercept the two
+  // attackers left behind the others: interception.cpp).
+  EventLog ev;
+  team.drain_events(ev);
+  std::map<int, int> run_size;
+  for (const Event& e : ev)
+    if (const auto* gs = std::get_if<GroupSplitEvent>(&e.data))
+      for (const auto& c : gs->children) run_size[c.group] = c.size;
   std::vector<int> sizes;
   for (const DefenderGroup& g : groups) {
     const TrackedSwarm* s = team.tracker().find(g.swarm);
     REQUIRE(s);
-    CHECK(static_cast<int>(g.members.size()) == s->size());  // R_d(|A_k|) = |A_k| (N_d = N_a)
-    sizes.push_back(static_cast<int>(g.members.size()));
+    CHECK(run_size[g.id] == s->size());  // R_d(|A_k|) = |A_k| (N_d = N_a)
+    sizes.push_back(run_size[g.id]);
     CHECK(g.phase == Phase::seeking);
     // A contiguous run of the gathering line, in line order.
     auto it = std::find(line_order.begin(), line_order.end(), g.members.front());
@@ -316,8 +324,6 @@ TEST_CASE("DefenderTeam splits into groups of the swarms' sizes along contiguous
     const bool is_left = left.count(s->members.front()) > 0;
     CHECK((g.members.front() == line_order.front()) == is_left);
   }
-  EventLog ev;
-  team.drain_events(ev);
   bool assignment = false, group_split = false, swarm_split = false;
   for (const Event& e : ev) {
     if (const auto* a = std::get_if<AssignmentEvent>(&e.data)) {

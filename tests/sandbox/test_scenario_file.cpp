@@ -919,10 +919,15 @@ std::vector<std::pair<std::string, std::string>> model_fields() {
 TEST_CASE("every field of the scenario model is a key of the format and is documented",
           "[sandbox]") {
   const std::map<std::string, std::string> sections = {
-      {"AttackerParams", "attackers"}, {"DefenderParams", "defenders"},
-      {"StringParams", "strings"},     {"HerdingParams", "herding"},
-      {"RenderParams", "render"},      {"ControllerNames", "controllers"},
-      {"DiscArea", "protected_area"},  {"SplitPlanEntry", "attackers.split_plan[0]"}};
+      {"AttackerParams", "attackers"},
+      {"DefenderParams", "defenders"},
+      {"StringParams", "strings"},
+      {"HerdingParams", "herding"},
+      {"RenderParams", "render"},
+      {"ControllerNames", "controllers"},
+      {"CaptureParams", "capture"},
+      {"DiscArea", "protected_area"},
+      {"SplitPlanEntry", "attackers.split_plan[0]"}};
   const std::map<std::string, std::string> scenario_keys = {
       {"name", "name"},
       {"seed", "seed"},
@@ -940,6 +945,7 @@ TEST_CASE("every field of the scenario model is a key of the format and is docum
       {"defenders", "defenders"},
       {"strings", "strings"},
       {"herding", "herding"},
+      {"capture", "capture"},
       {"render", "render"},
       {"controllers", "controllers"}};
   const std::string docs = slurp(kSource + "/docs/scenario-format.md");
