@@ -6,6 +6,10 @@
 
 namespace stringnet {
 
+Vec2 cruise_control(Vec2 v_des, Vec2 v, double drag, double u_max) {
+  return saturate(2.0 * (v_des - v) + drag * norm(v) * v, u_max);
+}
+
 PlainAttackers::PlainAttackers(const Scenario& s)
     : goal_(s.protected_area.center),
       u_max_(s.attackers.u_max),
@@ -19,8 +23,7 @@ void PlainAttackers::act(const Observation& obs, Commands& cmd) {
       cmd.u_attackers[i] = {};
       continue;
     }
-    const Vec2 v_des = v_bar_ * unit(goal_ - a.r);
-    cmd.u_attackers[i] = saturate(2.0 * (v_des - a.v) + drag_ * norm(a.v) * a.v, u_max_);
+    cmd.u_attackers[i] = cruise_control(v_bar_ * unit(goal_ - a.r), a.v, drag_, u_max_);
   }
 }
 

@@ -4,7 +4,9 @@
 #include "named_registry.hpp"
 #include "stringnet/controllers/attacker_swarm.hpp"
 #include "stringnet/controllers/defender_team.hpp"
+#include "stringnet/controllers/held_line.hpp"
 #include "stringnet/controllers/plain.hpp"
+#include "stringnet/controllers/pushing_attackers.hpp"
 
 namespace stringnet {
 namespace {
@@ -18,9 +20,11 @@ using Registry = NamedRegistry<ControllerFactory>;
 
 Registry& registry(Team team) {
   static Registry defenders({{"stringnet", factory<DefenderTeam>()},  // StringNet herding [C20]
-                             {"plain", factory<HoldDefenders>()}});
-  static Registry attackers(
-      {{"swarm", factory<AttackerSwarm>()}, {"plain", factory<PlainAttackers>()}});
+                             {"plain", factory<HoldDefenders>()},
+                             {"held_line", factory<HeldLine>()}});  // barrier experiments
+  static Registry attackers({{"swarm", factory<AttackerSwarm>()},
+                             {"plain", factory<PlainAttackers>()},
+                             {"pushing", factory<PushingAttackers>()}});  // barrier stress test
   return team == Team::defender ? defenders : attackers;
 }
 

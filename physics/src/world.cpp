@@ -118,7 +118,7 @@ void Impl::load_strings() {
     // "for break_duration": the substeps above it add up to the duration (up to rounding)
     if (s.overload > 0.0 && s.overload >= s.def.break_duration - 1e-9 * h) {
       destroy_string(*this, s);
-      broken.push_back(it->first);
+      broken.push_back({it->first, s.tension});
       it = strings.erase(it);
     } else {
       ++it;
@@ -255,7 +255,7 @@ double World::string_length(int string_id) const {
 
 double World::string_tension(int string_id) const { return impl_->string(string_id).tension; }
 
-const std::vector<int>& World::broken_strings() const { return impl_->broken; }
+const std::vector<BrokenString>& World::broken_strings() const { return impl_->broken; }
 
 void World::set_control(int agent, Vec2 u) {
   assert(is_finite(u) && "control must be finite");

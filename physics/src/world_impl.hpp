@@ -71,7 +71,7 @@ struct Impl {
   std::int64_t steps = 0;
   std::vector<BarrierContact> barrier_contacts;
   std::vector<AgentContact> agent_contacts;
-  std::vector<int> broken;  // strings broken during the last step
+  std::vector<BrokenString> broken;  // strings broken during the last step
 
   const Agent& agent(int id) const;
   String& string(int id);

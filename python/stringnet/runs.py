@@ -10,7 +10,9 @@ _COLUMNS = {
     "trajectory.csv": [("t", "f8"), ("id", "i4"), ("team", "U8"), ("x", "f8"), ("y", "f8"),
                        ("vx", "f8"), ("vy", "f8"), ("ux", "f8"), ("uy", "f8"), ("group", "i4"),
                        ("phase", "U10")],
-    "strings.csv": [("t", "f8"), ("a", "i4"), ("b", "i4")],
+    "strings.csv": [("t", "f8"), ("a", "i4"), ("b", "i4"), ("length", "f8"), ("tension", "f8")],
+    "contacts.csv": [("t", "f8"), ("attacker", "i4"), ("a", "i4"), ("b", "i4"), ("x", "f8"),
+                     ("y", "f8"), ("normal_impulse", "f8")],
 }
 
 
@@ -34,9 +36,10 @@ def _pandas():
 
 
 def load_run(run_dir):
-    """The logs of a run folder: a dict with "trajectory" and "strings" (numpy structured arrays
-    with the CSV columns, or pandas DataFrames when pandas is importable), "events" (a list of
-    dicts, events.jsonl), "summary", "manifest" and "scenario" (dicts, None when absent)."""
+    """The logs of a run folder: a dict with "trajectory", "strings" and "contacts" (numpy
+    structured arrays with the CSV columns, or pandas DataFrames when pandas is importable),
+    "events" (a list of dicts, events.jsonl), "summary", "manifest" and "scenario" (dicts, None
+    when absent)."""
     pandas = _pandas()
     out = {}
     for name, columns in _COLUMNS.items():

@@ -34,6 +34,7 @@ struct LoggedState {
   double t = 0.0;
   std::vector<AgentSnapshot> agents;  // attackers (by id), then defenders (by id)
   std::vector<StringLink> strings;
+  std::vector<StringLoad> string_loads;  // per strings[k]
 };
 
 std::vector<std::string_view> split(std::string_view line) {
@@ -122,7 +123,7 @@ std::vector<LoggedState> read_trajectory(const fs::path& path) {
   while (csv.next(f, 11)) {
     const double t = csv.number(f[0], "t");
     if (states.empty() || t > states.back().t) {
-      states.push_back({t, {}, {}});
+      states.push_back({t, {}, {}, {}});
     } else if (t < states.back().t) {
       csv.fail("time " + std::string(f[0]) + " goes back (rows must be in time order)");
     }
@@ -154,12 +155,12 @@ std::vector<LoggedState> read_trajectory(const fs::path& path) {
   return states;
 }
 
-/// strings.csv: t,a,b; each row belongs to the logged time with the same t.
+/// strings.csv: t,a,b,length,tension; each row belongs to the logged time with the same t.
 void read_strings(const fs::path& path, std::vector<LoggedState>& states) {
-  CsvReader csv(path, "t,a,b");
+  CsvReader csv(path, "t,a,b,length,tension");
   std::vector<std::string_view> f;
   std::size_t k = 0;
-  while (csv.next(f, 3)) {
+  while (csv.next(f, 5)) {
     const double t = csv.number(f[0], "t");
     while (k < states.size() && states[k].t < t - 1e-9) ++k;
     if (k == states.size() || std::abs(states[k].t - t) > 1e-9)
@@ -169,9 +170,13 @@ void read_strings(const fs::path& path, std::vector<LoggedState>& states) {
     if (a < 0 || b < 0 || a == b)
       csv.fail("a string needs two different defender ids, got " + std::to_string(a) + "," +
                std::to_string(b));
-    states[k].strings.push_back(make_link(a, b));
+    const StringLink l = make_link(a, b);
+    if (!states[k].strings.empty() && !(states[k].strings.back() < l))
+      csv.fail("string " + std::to_string(l.a) + "," + std::to_string(l.b) +
+               " is out of order or repeated (rows of a time are sorted by a, then b)");
+    states[k].strings.push_back(l);
+    states[k].string_loads.push_back({csv.number(f[3], "length"), csv.number(f[4], "tension")});
   }
-  for (LoggedState& s : states) std::sort(s.strings.begin(), s.strings.end());
 }
 
 /// The snapshot at time t: positions and velocities interpolated linearly between the logged
@@ -185,6 +190,7 @@ Snapshot snapshot_at(const std::vector<LoggedState>& states, double t) {
   snap.t = t;
   snap.agents = s0.agents;
   snap.strings = s0.strings;
+  snap.string_loads = s0.string_loads;
   if (k1 > 0 && k1 < states.size()) {
     const LoggedState& s1 = states[k1];
     const double alpha = (t - s0.t) / (s1.t - s0.t);

@@ -108,6 +108,7 @@ json fields(const AttackerSplitEvent& e) {
 
 json fields(const StringAttachEvent& e) { return {{"a", e.a}, {"b", e.b}}; }
 json fields(const StringCutEvent& e) { return {{"a", e.a}, {"b", e.b}}; }
+json fields(const StringBreakEvent& e) { return {{"a", e.a}, {"b", e.b}, {"tension", e.tension}}; }
 json fields(const StringCrossedEvent& e) {
   return {{"attacker", e.attacker}, {"a", e.a}, {"b", e.b}};
 }

@@ -60,14 +60,15 @@ Recorder::Recorder(const std::string& dir, const nlohmann::json& scenario_doc, i
   fs::remove(dir_ + "/summary.json");
   write_file_atomic(dir_ + "/scenario.json", scenario_doc.dump(2) + "\n");
   trajectory_ = open_log(open, dir_ + "/trajectory.csv", "t,id,team,x,y,vx,vy,ux,uy,group,phase\n");
-  strings_ = open_log(open, dir_ + "/strings.csv", "t,a,b\n");
+  strings_ = open_log(open, dir_ + "/strings.csv", "t,a,b,length,tension\n");
+  contacts_ = open_log(open, dir_ + "/contacts.csv", "t,attacker,a,b,x,y,normal_impulse\n");
   events_ = open_log(open, dir_ + "/events.jsonl", nullptr);
 }
 
 void Recorder::log_state(const Snapshot& snap) {
   // Fixed decimals: 0.1 mm, 0.1 mm/s; enough for the checks and bit-identical run to run. The
-  // rows "%.3f,%d,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%s" and "%.3f,%d,%d" of a snapshot are
-  // formatted into one buffer each and written at once.
+  // rows "%.3f,%d,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%s" and "%.3f,%d,%d,%.4f,%.3f" of a
+  // snapshot are formatted into one buffer each and written at once.
   std::string& out = line_buffer_;
   out.clear();
   for (const AgentSnapshot& a : snap.agents) {
@@ -85,15 +86,42 @@ void Recorder::log_state(const Snapshot& snap) {
   }
   trajectory_->write(out);
   out.clear();
-  for (const StringLink& l : snap.strings) {
+  for (std::size_t k = 0; k < snap.strings.size(); ++k) {
+    const StringLink& l = snap.strings[k];
+    const StringLoad load = k < snap.string_loads.size() ? snap.string_loads[k] : StringLoad{};
     put_fixed(out, snap.t, 3);
     out += ',';
     put_int(out, l.a);
     out += ',';
     put_int(out, l.b);
+    out += ',';
+    put_fixed(out, load.length, 4);  // 0.1 mm
+    out += ',';
+    put_fixed(out, load.tension, 3);  // 1 mN
     out += '\n';
   }
   if (!out.empty()) strings_->write(out);
+}
+
+void Recorder::log_contacts(double t, const std::vector<StringContact>& contacts) {
+  // "%.3f,%d,%d,%d,%.4f,%.4f,%.6f": the normal impulse to 1 µN·s (a tick's impulse is small).
+  std::string& out = line_buffer_;
+  out.clear();
+  for (const StringContact& c : contacts) {
+    put_fixed(out, t, 3);
+    for (const int id : {c.attacker, c.string.a, c.string.b}) {
+      out += ',';
+      put_int(out, id);
+    }
+    for (const double x : {c.point.x, c.point.y}) {
+      out += ',';
+      put_fixed(out, x, 4);
+    }
+    out += ',';
+    put_fixed(out, c.normal_impulse, 6);
+    out += '\n';
+  }
+  if (!out.empty()) contacts_->write(out);
 }
 
 void Recorder::log_events(const EventLog& events) {
@@ -101,7 +129,7 @@ void Recorder::log_events(const EventLog& events) {
 }
 
 void Recorder::finish(const nlohmann::json& summary, const nlohmann::json& manifest) {
-  for (LogFile* f : {trajectory_.get(), strings_.get(), events_.get()}) f->close();
+  for (LogFile* f : {trajectory_.get(), strings_.get(), contacts_.get(), events_.get()}) f->close();
   write_file_atomic(dir_ + "/manifest.json", manifest.dump(2) + "\n");
   write_file_atomic(dir_ + "/summary.json", summary.dump(2) + "\n");
 }
@@ -111,6 +139,7 @@ void Recorder::begin(const Simulation& sim) { log_state(sim.snapshot()); }
 void Recorder::event(const Event& e) { log_events({e}); }
 
 void Recorder::tick(const Simulation& sim) {
+  log_contacts(sim.time(), sim.string_contacts());
   if (sim.steps() % log_every_ == 0 || sim.finished()) log_state(sim.snapshot());
 }
 

@@ -46,6 +46,11 @@ nlohmann::json summary_of(const Simulation& sim, double wall_s) {
   s["max_control"] = {{"attacker", f.max_u_attacker}, {"defender", f.max_u_defender}};
   s["nonfinite_states"] = f.nonfinite_states;
   s["attach_rejected"] = f.attach_rejected;
+  s["string_breaks"] = f.string_breaks;
+  s["peak_tension"] = nlohmann::json::array();
+  for (const auto& [l, p] : sim.tension_peaks())
+    s["peak_tension"].push_back(
+        {{"a", l.a}, {"b", l.b}, {"tension", p.tension}, {"t", round_to(p.t, 1e-3)}});
   // Per group: the phases it went through, in order, with the time each started.
   nlohmann::json groups = nlohmann::json::object();
   for (const PhaseMark& m : sim.phase_marks())

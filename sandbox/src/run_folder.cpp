@@ -18,10 +18,10 @@ namespace fs = std::filesystem;
 namespace {
 
 // summary.json first: a folder without it holds no complete run (docs/outputs.md).
-constexpr std::array<const char*, 12> kOutputs = {
-    "summary.json",  "manifest.json", "trajectory.csv",   "strings.csv",
-    "events.jsonl",  "scenario.json", "frames",           "video.mp4",
-    "video.mp4.tmp", "ffmpeg.log",    "summary.json.tmp", "manifest.json.tmp"};
+constexpr std::array<const char*, 13> kOutputs = {
+    "summary.json", "manifest.json",    "trajectory.csv",   "strings.csv", "contacts.csv",
+    "events.jsonl", "scenario.json",    "frames",           "video.mp4",   "video.mp4.tmp",
+    "ffmpeg.log",   "summary.json.tmp", "manifest.json.tmp"};
 constexpr const char* kLock = ".stringnet.lock";
 constexpr const char* kTmpPrefix = ".run-";
 

@@ -168,10 +168,29 @@ void Simulation::observe() {
   obs_.defenders.resize(nd);
   for (int i = 0; i < na; ++i) obs_.attackers[i] = world_.state(i);
   for (int j = 0; j < nd; ++j) obs_.defenders[j] = world_.state(first_defender_ + j);
-  // A string the World broke is gone (its event and the defenders' reaction: next round).
-  std::erase_if(string_ids_, [this](const auto& e) { return !world_.has_string(e.second); });
+  // Contacts first: a string broken in the step may have touched an attacker before it broke.
+  auto link_of = [this](int id) {
+    return std::find_if(string_ids_.begin(), string_ids_.end(),
+                        [id](const auto& e) { return e.second == id; });
+  };
+  contacts_.clear();
+  for (const physics::BarrierContact& c : world_.barrier_contacts())
+    if (const auto it = link_of(c.string_id); it != string_ids_.end())
+      contacts_.push_back({c.agent, it->first, c.point, c.normal_impulse});
+  // A string the World broke is gone; the defenders ask for it again (docs/method.md "Broken
+  // strings").
+  for (const physics::BrokenString& b : world_.broken_strings()) {
+    const auto it = link_of(b.string_id);
+    emit(StringBreakEvent{it->first.a, it->first.b, b.tension});
+    ++figures_.string_breaks;
+    string_ids_.erase(it);
+  }
   obs_.strings.clear();
-  for (const auto& [link, id] : string_ids_) obs_.strings.push_back(link);  // map: sorted
+  loads_.clear();
+  for (const auto& [link, id] : string_ids_) {  // map: sorted
+    obs_.strings.push_back(link);
+    loads_.push_back({world_.string_length(id), world_.string_tension(id)});
+  }
   obs_.attacker_active.resize(na);
   for (int i = 0; i < na; ++i) obs_.attacker_active[i] = !breached_[i];
 }
@@ -303,6 +322,10 @@ void Simulation::check_invariants(const Observation& before) {
   figures_.ratio_aa = std::max(figures_.ratio_aa, 2 * ra / std::sqrt(min_aa2_));
   // Strings: longest chord, and crossings: an attacker that changes side of a string present
   // before and after the step, inside its span at both times (as tools/check_run.py judges).
+  for (std::size_t k = 0; k < obs_.strings.size(); ++k) {
+    TensionPeak& p = peaks_[obs_.strings[k]];
+    if (loads_[k].tension > p.tension) p = {loads_[k].tension, obs_.t};
+  }
   const bool chord = chord_is_barrier(scenario_.strings.model);
   for (const StringLink& l : obs_.strings) {
     const Vec2 a1 = obs_.defenders[l.a].r, b1 = obs_.defenders[l.b].r;
@@ -415,6 +438,7 @@ Snapshot Simulation::snapshot() const {
     s.agents.push_back({j, Team::defender, obs_.defenders[j].r, obs_.defenders[j].v,
                         world_.control(first_defender_ + j), -1, Phase::gathering});
   s.strings = obs_.strings;
+  s.string_loads = loads_;
   attackers_->fill_snapshot(s);
   defenders_->fill_snapshot(s);
   return s;

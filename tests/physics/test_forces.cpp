@@ -112,7 +112,11 @@ TEST_CASE("a string breaks at its break tension", "[physics][forces]") {
         pull(w, a, b, f);
         w.step();
         breaks += static_cast<int>(w.broken_strings().size());
-        if (!w.broken_strings().empty()) CHECK(w.broken_strings() == std::vector<int>{s});
+        if (!w.broken_strings().empty()) {
+          REQUIRE(w.broken_strings().size() == 1);
+          CHECK(w.broken_strings()[0].string_id == s);
+          CHECK(w.broken_strings()[0].tension > limit);  // the tension it broke at
+        }
       }
       CHECK(breaks == 1);
       CHECK_FALSE(w.has_string(s));

@@ -75,7 +75,9 @@ fs::path make_run(const std::string& name, bool groups = true) {
     }
   }
   write(dir / "trajectory.csv", tr.str());
-  write(dir / "strings.csv", "t,a,b\n0.500,0,1\n0.500,1,2\n1.000,0,1\n1.000,1,2\n1.000,2,3\n");
+  write(dir / "strings.csv",
+        "t,a,b,length,tension\n0.500,0,1,30.0000,0.000\n0.500,1,2,30.0000,0.000\n"
+        "1.000,0,1,30.0000,0.000\n1.000,1,2,30.0000,12.500\n1.000,2,3,30.0000,0.000\n");
   return dir;
 }
 
@@ -204,10 +206,26 @@ TEST_CASE("stringnet render: bad input is status 2 with the file and line", "[re
   }
   {
     make_run("cmd_render_bad");
-    write(run / "strings.csv", "t,a,b\n0.700,0,1\n");
+    write(run / "strings.csv", "t,a,b,length,tension\n0.700,0,1,30.0000,0.000\n");
     const auto [status, err] = run_cli({"render", run.string()});
     CHECK(status == 2);
     CHECK(err.find("strings.csv: line 2: time 0.700 is not a logged time") != std::string::npos);
+  }
+  {
+    make_run("cmd_render_bad");
+    write(run / "strings.csv", "t,a,b\n0.500,0,1\n");  // a log of before the tension columns
+    const auto [status, err] = run_cli({"render", run.string()});
+    CHECK(status == 2);
+    CHECK(err.find("strings.csv: line 1: header is \"t,a,b\", expected "
+                   "\"t,a,b,length,tension\"") != std::string::npos);
+  }
+  {
+    make_run("cmd_render_bad");
+    write(run / "strings.csv", "t,a,b,length,tension\n0.500,0,1,30.0000,strong\n");
+    const auto [status, err] = run_cli({"render", run.string()});
+    CHECK(status == 2);
+    CHECK(err.find("line 2: column tension: \"strong\" is not a finite number") !=
+          std::string::npos);
   }
   {
     make_run("cmd_render_bad");

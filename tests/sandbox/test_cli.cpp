@@ -59,10 +59,10 @@ TEST_CASE("usage errors are bad input (exit 2)", "[cli]") {
   const Result defenders = run_cli("run " + kFixture + " --defenders nonesuch --quiet");
   CHECK(defenders.status == 2);
   CHECK(defenders.output.find("--defenders") != std::string::npos);
-  CHECK(defenders.output.find("stringnet | plain") != std::string::npos);
+  CHECK(defenders.output.find("stringnet | plain | held_line") != std::string::npos);
   const Result attackers = run_cli("run " + kFixture + " --attackers stringnet --quiet");
   CHECK(attackers.status == 2);
-  CHECK(attackers.output.find("swarm | plain") != std::string::npos);
+  CHECK(attackers.output.find("swarm | plain | pushing") != std::string::npos);
   CHECK(run_cli("run " + kFixture + " --controllers nonesuch --quiet").status == 2);
   CHECK(run_cli("sweep " + kFixture + " --seeds 5..2 --out " + STRINGNET_TEST_RUNS + "/cli/sw")
             .status == 2);

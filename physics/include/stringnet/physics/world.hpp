@@ -78,6 +78,12 @@ struct BarrierContact {
   double normal_impulse = 0.0;  // normal impulse on the attacker over the step [N·s]
 };
 
+/// A string the World broke during the last step.
+struct BrokenString {
+  int string_id = -1;
+  double tension = 0.0;  // its tension at the substep it broke [N]
+};
+
 /// Two agents touching during the last step (any substep); a < b, sorted, one per pair.
 struct AgentContact {
   int a = -1;
@@ -120,7 +126,7 @@ class World {
   double string_tension(int string_id) const;
   /// Strings broken during the last step (their tension stayed above break_tension for
   /// break_duration), in the order they broke: already destroyed (has_string is false).
-  const std::vector<int>& broken_strings() const;
+  const std::vector<BrokenString>& broken_strings() const;
 
   /// Sets the control acceleration of an agent for the next step; clamped to ‖u‖ ≤ ū.
   void set_control(int agent, Vec2 u);

@@ -1,10 +1,11 @@
 #pragma once
 // The recorder: one folder per run (docs/outputs.md): trajectory.csv, strings.csv,
-// events.jsonl while running; summary.json and manifest.json at the end (summary last, written
-// under a temporary name and renamed, so a killed run never leaves a summary that looks complete).
-// As a RunObserver it logs the state every `log_every` ticks (and at the first and last), each
-// event, and writes the run record at the end. A write that fails (a full disk) throws
-// WriteError naming the file and the reason (log_file.hpp: the writer seam).
+// contacts.csv, events.jsonl while running; summary.json and manifest.json at the end (summary
+// last, written under a temporary name and renamed, so a killed run never leaves a summary that
+// looks complete). As a RunObserver it logs the state every `log_every` ticks (and at the first and
+// last), the attacker–string contacts of every tick, each event, and writes the run record at the
+// end. A write that fails (a full disk) throws WriteError naming the file and the reason
+// (log_file.hpp: the writer seam).
 #include <memory>
 #include <string>
 
@@ -15,6 +16,7 @@
 #include "stringnet/model/snapshot.hpp"
 #include "stringnet/sandbox/log_file.hpp"
 #include "stringnet/sandbox/observer.hpp"
+#include "stringnet/sandbox/simulation.hpp"
 
 namespace stringnet {
 
@@ -30,6 +32,8 @@ class Recorder final : public RunObserver {
 
   /// Appends one logged time: a trajectory row per agent and a strings row per string.
   void log_state(const Snapshot& snap);
+  /// Appends one tick's attacker–string contacts (contacts.csv), one row each.
+  void log_contacts(double t, const std::vector<StringContact>& contacts);
   /// Appends events, one JSON object per line.
   void log_events(const EventLog& events);
   /// Closes the logs and writes manifest.json, then summary.json (last).
@@ -45,7 +49,7 @@ class Recorder final : public RunObserver {
  private:
   std::string dir_;
   int log_every_ = 1;  // [ticks]
-  std::unique_ptr<LogFile> trajectory_, strings_, events_;
+  std::unique_ptr<LogFile> trajectory_, strings_, contacts_, events_;
   std::string line_buffer_;  // one snapshot's rows, formatted before they are written
 };
 

@@ -49,6 +49,21 @@ struct RunFigures {
   double ratio_aa = 0.0;     // Δ_a^a
   int nonfinite_states = 0;  // NaN/Inf states seen: the first stops the run (Outcome::error)
   int attach_rejected = 0;   // attach requests that failed the attach rule
+  int string_breaks = 0;     // strings the World broke (strings.break_tension)
+};
+
+/// The largest tension a string (a defender pair) carried, over every tick it was attached.
+struct TensionPeak {
+  double tension = 0.0;  // [N]
+  double t = 0.0;        // when [s]
+};
+
+/// An attacker touching a string during the last tick (physics::BarrierContact in loop ids).
+struct StringContact {
+  int attacker = 0;
+  StringLink string;            // its two defenders
+  Vec2 point;                   // contact point [m]
+  double normal_impulse = 0.0;  // on the attacker over the tick [N·s]
 };
 
 /// A phase change of a defender group, for the summary's phase timeline.
@@ -92,6 +107,12 @@ class Simulation {
   const std::vector<PhaseMark>& phase_marks() const { return phase_marks_; }
   /// Events raised during the last tick (phase, split, assignment, strings, breach, herded).
   const EventLog& tick_events() const { return tick_events_; }
+  /// Length and tension of each string of observation().strings, after the last step.
+  const std::vector<StringLoad>& string_loads() const { return loads_; }
+  /// Attacker–string contacts of the last tick, sorted by string, then attacker.
+  const std::vector<StringContact>& string_contacts() const { return contacts_; }
+  /// Peak tension per defender pair that has had a string.
+  const std::map<StringLink, TensionPeak>& tension_peaks() const { return peaks_; }
   /// The state as plain data (agents with group/phase, strings, swarms, groups).
   Snapshot snapshot() const;
   /// Hash of the physics state (bodies' bits): equal for equal runs.
@@ -124,7 +145,10 @@ class Simulation {
   std::map<StringLink, int> string_ids_;  // attached strings → World string id
   StringCycleCache nets_;                 // the closed nets of the attached strings
   Observation obs_;
-  Observation before_;  // the observation before the step (for the crossing check)
+  Observation before_;                   // the observation before the step (for the crossing check)
+  std::vector<StringLoad> loads_;        // per obs_.strings[k]
+  std::vector<StringContact> contacts_;  // of the last tick
+  std::map<StringLink, TensionPeak> peaks_;  // per defender pair
   Commands cmd_;
   bool profiling_ = false;
   std::vector<bool> breached_;

@@ -160,6 +160,13 @@ struct StringCutEvent {
   int a = 0, b = 0;
 };
 
+/// String a–b broke: its tension stayed above strings.break_tension for strings.break_duration.
+struct StringBreakEvent {
+  static constexpr const char* type = "string_break";
+  int a = 0, b = 0;      // defender ids
+  double tension = 0.0;  // at the substep it broke [N]
+};
+
 /// An attacker crossed the chord of string a–b (ideal strings).
 struct StringCrossedEvent {
   static constexpr const char* type = "string_crossed";
@@ -183,8 +190,8 @@ using EventData =
     std::variant<PhaseEvent, GatheringPlanEvent, GatheringTimeoutEvent, SwarmSplitEvent,
                  SwarmLostEvent, SwarmUnassignedEvent, SolverFallbackEvent, AssignmentEvent,
                  GroupSplitEvent, EnclosingStageEvent, NetRadiusLimitedEvent, NetReplannedEvent,
-                 AttackerSplitEvent, StringAttachEvent, StringCutEvent, StringCrossedEvent,
-                 BreachEvent, HerdedEvent>;
+                 AttackerSplitEvent, StringAttachEvent, StringCutEvent, StringBreakEvent,
+                 StringCrossedEvent, BreachEvent, HerdedEvent>;
 
 struct Event {
   double t = 0.0;  // [s]

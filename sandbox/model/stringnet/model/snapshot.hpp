@@ -36,10 +36,17 @@ struct GroupSnapshot {
   Vec2 formation_center;       // r_df [m]
 };
 
+/// The load on a string at the snapshot's time (World::string_length, World::string_tension).
+struct StringLoad {
+  double length = 0.0;   // [m]
+  double tension = 0.0;  // [N]
+};
+
 struct Snapshot {
   double t = 0.0;
   std::vector<AgentSnapshot> agents;  // attackers first (by id), then defenders (by id)
   std::vector<StringLink> strings;
+  std::vector<StringLoad> string_loads;  // per strings[k] (empty when not known)
   std::vector<SwarmSnapshot> swarms;
   std::vector<GroupSnapshot> groups;
 };
