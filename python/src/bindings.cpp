@@ -95,9 +95,14 @@ py::dict state_dict(const Snapshot& snap) {
   const auto m = static_cast<py::ssize_t>(snap.strings.size());
   auto strings = array<std::int32_t>({m, 2});
   auto S = strings.mutable_unchecked<2>();
+  auto length = array<double>({m}), tension = array<double>({m});
+  auto L = length.mutable_unchecked<1>(), N = tension.mutable_unchecked<1>();
   for (py::ssize_t k = 0; k < m; ++k) {  // defender ids -> rows of positions
-    S(k, 0) = n_attackers + snap.strings[static_cast<std::size_t>(k)].a;
-    S(k, 1) = n_attackers + snap.strings[static_cast<std::size_t>(k)].b;
+    const auto s = static_cast<std::size_t>(k);
+    S(k, 0) = n_attackers + snap.strings[s].a;
+    S(k, 1) = n_attackers + snap.strings[s].b;
+    L(k) = snap.string_loads[s].length;
+    N(k) = snap.string_loads[s].tension;
   }
   py::dict d;
   d["t"] = snap.t;
@@ -108,6 +113,8 @@ py::dict state_dict(const Snapshot& snap) {
   d["group"] = group;
   d["phase"] = phase;
   d["strings"] = strings;
+  d["string_lengths"] = length;
+  d["string_tensions"] = tension;
   return d;
 }
 
@@ -257,7 +264,8 @@ PYBIND11_MODULE(_stringnet, m) {
           },
           "The state as numpy arrays: t; positions, velocities, controls (N, 2) [m, m/s, m/s²] "
           "with attackers first (by id) then defenders; team (0 attacker, 1 defender); group; "
-          "phase (0 gathering .. 4 done); strings (M, 2) as rows of positions.")
+          "phase (0 gathering .. 4 done); strings (M, 2) as rows of positions; "
+          "string_lengths [m] and string_tensions [N] (M,).")
       .def(
           "events",
           [](PySimulation& s) {

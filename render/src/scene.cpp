@@ -133,14 +133,14 @@ void add_swarms(Ctx& c) {
   }
 }
 
-/// A string barrier from a to b, as C20 Fig. 3 draws it: a wide solid blue stroke with a thinner
-/// white dashed stroke on top.
-void add_string(Ctx& c, Vec2 a, Vec2 b, Space space, int z_body, int z_dash) {
+/// A string barrier from a to b, as C20 Fig. 3 draws it: a wide solid stroke (blue, or `body`)
+/// with a thinner white dashed stroke on top.
+void add_string(Ctx& c, Vec2 a, Vec2 b, Space space, int z_body, int z_dash, Rgba body_color) {
   Segment body;
   body.a = a;
   body.b = b;
   body.space = space;
-  body.color = c.style.string_body;
+  body.color = body_color;
   body.width_px = c.style.string_width_px * c.s;
   c.add(z_body, body);
   Segment dash = body;
@@ -154,11 +154,19 @@ void add_strings(Ctx& c) {
   std::map<int, Vec2> defender_at;
   for (const AgentSnapshot& a : c.snapshot.agents)
     if (a.team == Team::defender) defender_at[a.id] = a.r;
-  for (const StringLink& link : c.snapshot.strings) {
+  const RenderParams& r = c.scenario.render;
+  const bool by_tension = r.string_color == StringColor::tension &&
+                          c.snapshot.string_loads.size() == c.snapshot.strings.size();
+  for (std::size_t k = 0; k < c.snapshot.strings.size(); ++k) {
+    const StringLink& link = c.snapshot.strings[k];
     const auto ia = defender_at.find(link.a);
     const auto ib = defender_at.find(link.b);
     if (ia == defender_at.end() || ib == defender_at.end()) continue;
-    add_string(c, ia->second, ib->second, Space::world, layer::strings, layer::string_dashes);
+    const Rgba color =
+        by_tension ? c.style.tension_color(c.snapshot.string_loads[k].tension / r.tension_max)
+                   : c.style.string_body;
+    add_string(c, ia->second, ib->second, Space::world, layer::strings, layer::string_dashes,
+               color);
   }
 }
 
@@ -335,7 +343,7 @@ void add_legend(Ctx& c) {
       c.add(layer::overlay_items, d);
     } else if (i == 2) {
       add_string(c, sc - Vec2{0.5 * sym, 0}, sc + Vec2{0.5 * sym, 0}, Space::pixel,
-                 layer::overlay_items, layer::overlay_items);
+                 layer::overlay_items, layer::overlay_items, c.style.string_body);
     } else {
       Circle circle;
       circle.space = Space::pixel;
@@ -348,6 +356,40 @@ void add_legend(Ctx& c) {
       c.add(layer::overlay_items, circle);
     }
     Text t = label({lo.x + pad + sym + 0.4 * f, cy}, names[i], c.style.text, f);
+    t.valign = VAlign::middle;
+    c.add(layer::overlay_text, t);
+  }
+}
+
+/// Right edge, above the legend (render.string_color "tension"): the colour bar of the strings'
+/// tension, 0 N at the bottom to render.tension_max at the top, in 24 bands.
+void add_tension_bar(Ctx& c) {
+  const double f = c.style.font_px * c.s;
+  const double pad = 7.0 * c.s, bar_w = 12.0 * c.s, bar_h = 160.0 * c.s;
+  const double w = pad + bar_w + 0.4 * f + estimated_width("000 N", f) + pad;
+  const double h = pad + 2.0 * f + bar_h + 0.5 * f + pad;
+  // Above the legend at the bottom right (add_legend: 4 rows of 1.5 em and 1.5 pads high).
+  const double legend_h = c.style.legend ? 1.5 * pad + 6.0 * f + 8.0 * c.s : 0.0;
+  const Vec2 hi{c.view.width_px - 8.0 * c.s, c.view.height_px - legend_h - 8.0 * c.s};
+  const Vec2 lo = hi - Vec2{w, h};
+  add_panel(c, lo, hi, true);
+  Text title = label({lo.x + pad, lo.y + pad}, "tension", c.style.text, f);
+  title.valign = VAlign::top;
+  c.add(layer::overlay_text, title);
+  const double x0 = lo.x + pad, y_top = lo.y + pad + 2.0 * f, y_bottom = y_top + bar_h;
+  const int bands = 24;
+  for (int k = 0; k < bands; ++k) {
+    const double y1 = y_bottom - bar_h * k / bands, y0 = y_bottom - bar_h * (k + 1) / bands;
+    Polygon band;
+    band.space = Space::pixel;
+    band.points = {{x0, y0}, {x0 + bar_w, y0}, {x0 + bar_w, y1}, {x0, y1}};
+    band.fill = c.style.tension_color((k + 0.5) / bands);
+    c.add(layer::overlay_items, band);
+  }
+  char top[32];
+  std::snprintf(top, sizeof top, "%g N", c.scenario.render.tension_max);
+  for (const auto& [y, text] : {std::pair<double, std::string>{y_top, top}, {y_bottom, "0 N"}}) {
+    Text t = label({x0 + bar_w + 0.4 * f, y}, text, c.style.text, f);
     t.valign = VAlign::middle;
     c.add(layer::overlay_text, t);
   }
@@ -415,6 +457,7 @@ DrawList build_draw_list(const Scenario& scenario, const Snapshot& snapshot, con
   const double hud_right = style.hud ? add_hud(c) : 0.0;
   if (style.scale_bar) add_scale_bar(c, style.font_px);
   if (style.legend) add_legend(c);
+  if (scenario.render.string_color == StringColor::tension) add_tension_bar(c);
   const std::vector<Inset> insets =
       plan_insets(scenario, snapshot, out.view, style, c.s, camera.params().inset_band, hud_right);
   add_insets(c, trails, insets);

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -151,6 +152,11 @@ Row row_of_run(const std::string& run_dir, const json& s) {
     for (const json& m : marks) nets += m.value("phase", "") == "herding";
   r["nets"] = std::to_string(nets);
   r["max_string_length"] = number_text(s, "max_string_length", 3);
+  r["string_breaks"] = std::to_string(s.value("string_breaks", 0));
+  double peak = 0.0;  // the largest over the strings [N]
+  for (const json& p : s.value("peak_tension", json::array()))
+    peak = std::max(peak, p.value("tension", 0.0));
+  r["peak_tension"] = fixed(peak, 3);
   const json cr = s.value("critical_ratios", json::object());
   r["ratio_dd"] = number_text(cr, "defender_defender", 4);
   r["ratio_da"] = number_text(cr, "defender_attacker", 4);

@@ -584,6 +584,9 @@ const std::vector<Field>& fields() {
            {"follow", ViewMode::follow}, {"fixed", ViewMode::fixed}, {"groups", ViewMode::groups}})},
       {"render.view_center", optional, point(AT(render.view_center))},
       {"render.view_width", optional, number(AT(render.view_width), positive())},
+      {"render.string_color", optional, choice(AT(render.string_color), Options<StringColor>{
+           {"plain", StringColor::plain}, {"tension", StringColor::tension}})},
+      {"render.tension_max", optional, number(AT(render.tension_max), positive())},
 
       {"controllers.defenders", optional, registered(AT(controllers.defenders), [] { return controller_names(Team::defender); })},
       {"controllers.attackers", optional, registered(AT(controllers.attackers), [] { return controller_names(Team::attacker); })},

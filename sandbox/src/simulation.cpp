@@ -183,6 +183,7 @@ void Simulation::observe() {
     const auto it = link_of(b.string_id);
     emit(StringBreakEvent{it->first.a, it->first.b, b.tension});
     ++figures_.string_breaks;
+    note_tension(it->first, b.tension, world_.time());
     string_ids_.erase(it);
   }
   obs_.strings.clear();
@@ -295,6 +296,11 @@ bool Simulation::nonfinite_state() {
   return true;
 }
 
+void Simulation::note_tension(StringLink l, double tension, double t) {
+  TensionPeak& p = peaks_[l];
+  if (tension > p.tension) p = {tension, t};
+}
+
 void Simulation::check_invariants(const Observation& before) {
   const int na = scenario_.num_attackers(), nd = scenario_.num_defenders();
   const double vbar_a = terminal_speed(scenario_.attackers.u_max, scenario_.drag);
@@ -322,10 +328,8 @@ void Simulation::check_invariants(const Observation& before) {
   figures_.ratio_aa = std::max(figures_.ratio_aa, 2 * ra / std::sqrt(min_aa2_));
   // Strings: longest chord, and crossings: an attacker that changes side of a string present
   // before and after the step, inside its span at both times (as tools/check_run.py judges).
-  for (std::size_t k = 0; k < obs_.strings.size(); ++k) {
-    TensionPeak& p = peaks_[obs_.strings[k]];
-    if (loads_[k].tension > p.tension) p = {loads_[k].tension, obs_.t};
-  }
+  for (std::size_t k = 0; k < obs_.strings.size(); ++k)
+    note_tension(obs_.strings[k], loads_[k].tension, obs_.t);
   const bool chord = chord_is_barrier(scenario_.strings.model);
   for (const StringLink& l : obs_.strings) {
     const Vec2 a1 = obs_.defenders[l.a].r, b1 = obs_.defenders[l.b].r;

@@ -156,6 +156,8 @@ const std::vector<std::string>& metric_columns() {
                                                    "t_first_identification",
                                                    "nets",
                                                    "max_string_length",
+                                                   "string_breaks",
+                                                   "peak_tension",
                                                    "ratio_dd",
                                                    "ratio_da",
                                                    "ratio_aa",

@@ -1,8 +1,12 @@
 """Python simulation state against the C++ run's trajectory.csv (same scenario and seed)."""
+import os
+import subprocess
+
 import numpy as np
+import pytest
 
 import stringnet
-from conftest import cli_run
+from conftest import BIN, SOURCE, cli_run
 
 T_MAX = 20.0  # [s] 1000 ticks of the paper scenario
 
@@ -49,6 +53,35 @@ def test_strings_are_rows_of_defenders(paper):
     s = sim.state()
     assert s["strings"].shape[1] == 2 and len(s["strings"]) > 0
     assert np.all(s["team"][s["strings"]] == 1)
+
+
+def test_string_tensions_equal_strings_csv(tmp_path):
+    """state()'s string lengths and tensions are those strings.csv logs: the held line charged
+    by pushing attackers (assets/scenarios/barrier_ideal.json), whose strings carry a load."""
+    lab = os.path.join(SOURCE, "assets", "scenarios", "barrier_ideal.json")
+    if not os.path.exists(BIN):
+        pytest.skip(f"the CLI {BIN} is not built")
+    out = tmp_path / "lab"
+    subprocess.run([BIN, "run", lab, "--out", str(out), "--quiet", "--t-max", "8"], check=True)
+    logged = {}
+    for line in (out / "strings.csv").read_text().splitlines()[1:]:
+        t, a, b, length, tension = line.split(",")
+        logged.setdefault(t, []).append((int(a), int(b), float(length), float(tension)))
+    sc = stringnet.load_scenario(lab)
+    sim = stringnet.Simulation(sc)
+    na = sc.n_attackers
+    loaded = 0
+    while sim.time < 8 - 1e-9:
+        sim.step(10)  # log_every
+        s = sim.state()
+        ours = [(int(a) - na, int(b) - na, length, tension) for (a, b), length, tension
+                in zip(s["strings"], s["string_lengths"], s["string_tensions"])]
+        rows = logged["%.3f" % s["t"]]
+        assert [r[:2] for r in ours] == [r[:2] for r in rows]
+        for (_, _, length, tension), (_, _, l_csv, t_csv) in zip(ours, rows):
+            assert abs(length - l_csv) <= 0.5e-4 + 1e-9 and abs(tension - t_csv) <= 0.5e-3 + 1e-9
+        loaded += np.count_nonzero(s["string_tensions"] > 1.0)
+    assert loaded > 0  # the pushing attackers load the strings
 
 
 def test_events_are_those_of_events_jsonl(paper, tmp_path):

@@ -165,6 +165,56 @@ TEST_CASE("closed nets, two groups and the phase text", "[render][draw_list]") {
   CHECK(with_color<Polygon>(dl, paper_style().phase_color(Phase::seeking)).size() == 1);
 }
 
+TEST_CASE("strings coloured by tension, with a colour bar", "[render][draw_list]") {
+  scenes::Scene sc = scenes::open_line();  // 9 strings
+  const Style style = paper_style();
+  const Camera cam = Camera::fixed(1280, 720, {0.0, 200.0}, 800.0);
+  // Tensions 0, 25, 50, ... 200 N against a bar topped at 100 N: blue, mixed, amber, ..., red.
+  for (std::size_t k = 0; k < sc.snapshot.strings.size(); ++k)
+    sc.snapshot.string_loads.push_back({30.0, 25.0 * static_cast<double>(k)});
+  auto bodies = [&](const DrawList& dl) {
+    std::vector<Rgba> out;  // the world-space solid strokes, in draw order
+    for (const Segment* g : dl.all<Segment>())
+      if (g->space == Space::world && g->dash.on_px == 0.0) out.push_back(g->color);
+    return out;
+  };
+  SECTION("by default the strings keep the paper's blue and there is no bar") {
+    const DrawList dl = build_draw_list(sc.scenario, sc.snapshot, style, cam, Trails());
+    const auto b = bodies(dl);
+    CHECK(b == std::vector<Rgba>(9, style.string_body));
+    CHECK_FALSE(has_text(dl, "tension"));
+  }
+  SECTION("render.string_color tension") {
+    sc.scenario.render.string_color = StringColor::tension;
+    sc.scenario.render.tension_max = 100.0;
+    const DrawList dl = build_draw_list(sc.scenario, sc.snapshot, style, cam, Trails());
+    const auto b = bodies(dl);
+    REQUIRE(b.size() == 9);
+    CHECK(b[0] == style.tension_colors[0]);  // 0 N
+    CHECK(b[2] == style.tension_colors[1]);  // 50 N: half the bar
+    CHECK(b[4] == style.tension_colors[2]);  // 100 N
+    CHECK(b[8] == style.tension_colors[2]);  // 200 N: clamped at the top
+    CHECK(b[1] == mixed(style.tension_colors[0], style.tension_colors[1], 0.5));
+    CHECK(has_text(dl, "tension"));
+    CHECK(has_text(dl, "100 N"));
+    CHECK(has_text(dl, "0 N"));
+    // 24 bands from blue at the bottom to red at the top.
+    std::vector<const Polygon*> bands;
+    for (const Polygon* p : dl.all<Polygon>())
+      if (p->points.size() == 4 && p->fill.a == 255 &&
+          (p->fill == style.tension_color(0.5 / 24) || p->fill == style.tension_color(23.5 / 24)))
+        bands.push_back(p);
+    REQUIRE(bands.size() == 2);
+    CHECK(bands[0]->points[0].y > bands[1]->points[0].y);  // low tension below
+  }
+  SECTION("a snapshot without loads (e.g. a custom loop) draws plain strings") {
+    sc.scenario.render.string_color = StringColor::tension;
+    sc.snapshot.string_loads.clear();
+    const DrawList dl = build_draw_list(sc.scenario, sc.snapshot, style, cam, Trails());
+    CHECK(bodies(dl) == std::vector<Rgba>(9, style.string_body));
+  }
+}
+
 TEST_CASE("style switches remove the overlay", "[render][draw_list]") {
   const scenes::Scene sc = scenes::closed_herding();
   Style style = paper_style();

@@ -24,8 +24,8 @@ from pathlib import Path
 
 COLUMNS = [
     "seed", "feasible", "outcome", "cause", "herded", "breached", "captured", "crossings",
-    "t_end", "t_first_identification", "nets", "max_string_length", "ratio_dd", "ratio_da",
-    "ratio_aa", "wall_s",
+    "t_end", "t_first_identification", "nets", "max_string_length", "string_breaks",
+    "peak_tension", "ratio_dd", "ratio_da", "ratio_aa", "wall_s",
 ]
 Z = 1.959963984540054
 

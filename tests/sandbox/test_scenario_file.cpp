@@ -237,6 +237,21 @@ TEST_CASE("the elastic model and breaking are read into the model", "[sandbox]")
   check_rejected(no_k, "strings.stiffness", "required (> 0) with strings.model \"elastic\"");
 }
 
+TEST_CASE("the tension colouring keys are read and validated", "[sandbox]") {
+  json doc = fixture();
+  const Scenario plain = scenario_from_json(doc, "case.json");
+  CHECK(plain.render.string_color == StringColor::plain);  // default: the golden frames' look
+  CHECK(plain.render.tension_max == 100.0);
+  doc["render"]["string_color"] = "tension";
+  doc["render"]["tension_max"] = 40.0;
+  const Scenario s = scenario_from_json(doc, "case.json");
+  CHECK(s.render.string_color == StringColor::tension);
+  CHECK(s.render.tension_max == 40.0);
+  check_rejected(with(doc, "/render/string_color", "stress"), "render.string_color",
+                 "unknown value \"stress\" (expected plain | tension)");
+  check_rejected(with(doc, "/render/tension_max", 0), "render.tension_max", "must be > 0, got 0");
+}
+
 TEST_CASE("every required key, removed, is an error naming it", "[sandbox]") {
   const std::vector<std::string> required = {"/name",
                                              "/seed",

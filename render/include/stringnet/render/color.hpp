@@ -25,4 +25,14 @@ constexpr Rgba faded(Rgba c, double factor) {
   return c;
 }
 
+/// The colour a share `f` in [0, 1] of the way from `a` to `b` (each channel rounded).
+constexpr Rgba mixed(Rgba a, Rgba b, double f) {
+  const double t = std::clamp(f, 0.0, 1.0);
+  auto ch = [t](std::uint8_t x, std::uint8_t y) {
+    return static_cast<std::uint8_t>(x + (y - x) * t +
+                                     0.5);  // NOLINT(bugprone-incorrect-roundings)
+  };
+  return {ch(a.r, b.r), ch(a.g, b.g), ch(a.b, b.b), ch(a.a, b.a)};
+}
+
 }  // namespace stringnet::render

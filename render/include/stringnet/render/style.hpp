@@ -35,6 +35,9 @@ struct Style {
   Rgba inset_fill = rgb(0xFFFFFF);       // an inset hides the map behind it
   Rgba panel_outline = rgb(0x9A9A9A);
   Rgba scale_bar_color = rgb(0x1A1A1A);
+  /// String colours by tension (render.string_color "tension"): the paper's blue at 0 N, amber
+  /// at half of render.tension_max, red at it and above.
+  Rgba tension_colors[3] = {rgb(0x2E63D9), rgb(0xF2A516), rgb(0xC4122F)};
   /// Phase colours of T21 Fig. 7's phase bar: gathering cyan, seeking black, enclosing
   /// magenta, herding green (done: grey).
   Rgba phase_colors[5] = {rgb(0x17BECF), rgb(0x222222), rgb(0xC2188B), rgb(0x2CA02C),
@@ -72,6 +75,12 @@ struct Style {
   bool insets = true;        // zoomed views of the nets too small to see (insets.hpp)
 
   Rgba phase_color(Phase p) const { return phase_colors[static_cast<int>(p)]; }
+  /// The colour of a string carrying `share` of the colour bar's top (clamped to [0, 1]).
+  Rgba tension_color(double share) const {
+    const double f = share < 0 ? 0 : share > 1 ? 1 : share;
+    return f < 0.5 ? mixed(tension_colors[0], tension_colors[1], 2 * f)
+                   : mixed(tension_colors[1], tension_colors[2], 2 * f - 1);
+  }
 };
 
 /// The default, paper-like style.

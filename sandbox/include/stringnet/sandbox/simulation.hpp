@@ -111,7 +111,7 @@ class Simulation {
   const std::vector<StringLoad>& string_loads() const { return loads_; }
   /// Attacker–string contacts of the last tick, sorted by string, then attacker.
   const std::vector<StringContact>& string_contacts() const { return contacts_; }
-  /// Peak tension per defender pair that has had a string.
+  /// Peak tension per defender pair that has had a string (a break's tension included).
   const std::map<StringLink, TensionPeak>& tension_peaks() const { return peaks_; }
   /// The state as plain data (agents with group/phase, strings, swarms, groups).
   Snapshot snapshot() const;
@@ -134,6 +134,8 @@ class Simulation {
                          const std::vector<Vec2>& defenders);
   bool nonfinite_state();
   void check_invariants(const Observation& before);
+  /// Raises the pair's peak tension to `tension` [N] at time t [s] when it is larger.
+  void note_tension(StringLink l, double tension, double t);
   void decide_outcome();
   void emit(EventData e);
 

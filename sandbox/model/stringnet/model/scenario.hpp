@@ -195,6 +195,12 @@ enum class ViewMode {
 };
 
 /// Rendering defaults (overridable on the command line).
+/// How strings are coloured (docs/rendering.md "String tension").
+enum class StringColor {
+  plain,    // the paper's blue
+  tension,  // by tension, from blue (0 N) to red (tension_max and above), with a colour bar
+};
+
 struct RenderParams {
   bool enabled = false;
   int width = 1280;
@@ -205,6 +211,8 @@ struct RenderParams {
   ViewMode view = ViewMode::follow;
   Vec2 view_center;            // fixed view centre [m]
   double view_width = 3400.0;  // fixed view width [m]
+  StringColor string_color = StringColor::plain;
+  double tension_max = 100.0;  // the colour bar's top [N] (string_color tension)
 };
 
 /// The teams' controllers by registered name (controllers/registry.hpp).
