@@ -1,8 +1,9 @@
-// Barrier lab: for each barrier model, assets/scenarios/barrier_<model>.json: 8 defenders hold a
-// line of 7 strings at 0.95 R̄_s (the "held_line" defenders) while 20 "pushing" attackers drive
-// into it at full thrust ū_a for 30 s. Prints a Markdown table: peak tension, largest stretch,
-// deepest penetration, energy absorbed, crossings; exits 1 if any attacker crosses an unbroken
-// string or a string stretches beyond R̄_s by more than 1%.
+// Barrier lab: for each barrier model (assets/scenarios/barrier_ideal.json, barrier_elastic.json,
+// barrier_rope.json) 8 defenders hold a line of 7 strings at 0.95 R̄_s (the "held_line"
+// defenders) while 20 "pushing" attackers drive into it at full thrust ū_a for 30 s. Prints a
+// Markdown table: peak tension, largest stretch, deepest penetration, energy absorbed,
+// crossings; exits 1 if any attacker crosses an unbroken string or a string stretches beyond
+// R̄_s by more than 1%.
 //
 // Runs the scenarios through the loop (stringnet/sandbox) and reads the strings' loads, the
 // contacts and the barriers' polylines after every tick.
