@@ -249,6 +249,21 @@ TEST_CASE("capture.distance is read, defaults to 5 (rho_a + rho_d), and is valid
   check_rejected(with(doc, "/capture/distance", "near"), "capture.distance", "must be a number");
 }
 
+TEST_CASE("the tension colouring keys are read and validated", "[sandbox]") {
+  json doc = fixture();
+  const Scenario plain = scenario_from_json(doc, "case.json");
+  CHECK(plain.render.string_color == StringColor::plain);  // default: the golden frames' look
+  CHECK(plain.render.tension_max == 100.0);
+  doc["render"]["string_color"] = "tension";
+  doc["render"]["tension_max"] = 40.0;
+  const Scenario s = scenario_from_json(doc, "case.json");
+  CHECK(s.render.string_color == StringColor::tension);
+  CHECK(s.render.tension_max == 40.0);
+  check_rejected(with(doc, "/render/string_color", "stress"), "render.string_color",
+                 "unknown value \"stress\" (expected plain | tension)");
+  check_rejected(with(doc, "/render/tension_max", 0), "render.tension_max", "must be > 0, got 0");
+}
+
 TEST_CASE("every required key, removed, is an error naming it", "[sandbox]") {
   const std::vector<std::string> required = {"/name",
                                              "/seed",
@@ -342,9 +357,9 @@ TEST_CASE("wrong JSON types name the field and what was found", "[sandbox]") {
       {"/herding/assignment", "greedy", "herding.assignment",
        "unknown value \"greedy\" (expected exact | milp | hierarchical)"},
       {"/controllers/defenders", "swarm", "controllers.defenders",
-       "unknown value \"swarm\" (expected stringnet | plain)"},
+       "unknown value \"swarm\" (expected stringnet | plain | held_line)"},
       {"/controllers/attackers", "stringnet", "controllers.attackers",
-       "unknown value \"stringnet\" (expected swarm | plain)"},
+       "unknown value \"stringnet\" (expected swarm | plain | pushing)"},
       {"/render", 5, "render", "must be an object, got number 5"},
       {"/render/enabled", 1, "render.enabled", "must be true or false, got number 1"},
       {"/render/view", "wide", "render.view",
