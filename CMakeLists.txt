@@ -41,9 +41,10 @@ set(STRINGNET_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 if(STRINGNET_WERROR)
   list(APPEND STRINGNET_WARNINGS -Werror)
 endif()
-if(STRINGNET_SANITIZE OR STRINGNET_FUZZ)
+if(STRINGNET_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC's -Wmaybe-uninitialized is unreliable under -fsanitize=address (false reports inside
-  # libstdc++'s <regex> and <functional> at -O1); the Release build keeps the warning.
+  # libstdc++'s <regex> and <functional> at -O1); the Release build keeps the warning. (GCC
+  # only: clang, which builds the fuzz targets, has no such warning.)
   list(APPEND STRINGNET_WARNINGS -Wno-maybe-uninitialized)
 endif()
 if(STRINGNET_SANITIZE)
