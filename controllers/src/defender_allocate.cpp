@@ -96,9 +96,8 @@ AssignmentChain solve_with_fallback(const AssignmentProblem& problem, const std:
 void DefenderTeam::allocate(const Observation& obs) {
   for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
     DefenderGroup& g = groups_[gi];
-    // Not while gathering (the line is not formed yet; the split is handled when it is), and
-    // not once the net is closed.
-    if (g.phase == Phase::gathering || net_closed(g) || g.swarm < 0) continue;
+    // In every phase (a group that gathers re-plans its line per swarm) until its net is closed.
+    if (net_closed(g) || g.swarm < 0) continue;
     // The swarms that came out of this group's swarm and no other group has taken (nor was
     // given up for lack of defenders).
     std::vector<int> desc = tracker_.descendants(g.swarm);
@@ -124,6 +123,7 @@ void DefenderTeam::allocate(const Observation& obs) {
     }
     split_group(gi, desc, obs);
   }
+  for (DefenderGroup& g : groups_) check_stall(g, obs);
 }
 
 namespace {
@@ -218,11 +218,14 @@ void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarms,
   AssignmentEvent assigned{solver, status, result.cost, result.solve_ms, parent.id, {}};
   GroupSplitEvent divided{parent.id, {}};
   std::vector<DefenderGroup> fresh;
+  // A group that gathers re-plans one line per swarm; otherwise each run seeks its swarm.
+  const Phase start = parent.phase == Phase::gathering ? Phase::gathering : Phase::seeking;
+  const int first_fresh = next_group_id_;
   for (std::size_t r = 0; r < made.size(); ++r) {
     DefenderGroup& g = made[r];
     g.id = r == keep ? parent.id : next_group_id_++;
-    g.phase = r == keep ? parent.phase : Phase::seeking;
-    g.timeline = r == keep ? parent.timeline : std::vector<PhaseStart>{{Phase::seeking, obs.t}};
+    g.phase = r == keep ? parent.phase : start;
+    g.timeline = r == keep ? parent.timeline : std::vector<PhaseStart>{{start, obs.t}};
     // Own formation centre at the midpoint of the run, moving with it; the parent's heading
     // (the run's defenders are on the parent's line, so its slots start where they are).
     const Vec2 a = obs.defenders[g.members.front()].r, b = obs.defenders[g.members.back()].r;
@@ -235,16 +238,20 @@ void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarms,
     assigned.groups.push_back({g.id, g.swarm, g.members});
     divided.children.push_back({g.id, static_cast<int>(g.members.size())});
     if (r == keep) {
-      set_phase(g, Phase::seeking, obs.t);
+      set_phase(g, start, obs.t);
       groups_[gi] = g;
     } else {
-      event(obs.t, PhaseEvent{g.id, parent.phase, Phase::seeking});
+      event(obs.t, PhaseEvent{g.id, parent.phase, start});
       fresh.push_back(g);
     }
   }
   for (DefenderGroup& g : fresh) groups_.push_back(std::move(g));
   event(obs.t, std::move(assigned));
   event(obs.t, std::move(divided));
+  if (start != Phase::gathering) return;
+  for (DefenderGroup& g : groups_)
+    if (g.id == parent.id || g.id >= first_fresh)
+      regather(g, *tracker_.find(g.swarm), obs, "split");
 }
 
 }  // namespace stringnet

@@ -2,10 +2,23 @@
 // path, reached by bang-bang moves, its strings attached on arrival.
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <vector>
 #include "defender_common.hpp"
 #include "stringnet/controllers/min_time.hpp"
 
 namespace stringnet {
+
+GatheringParams DefenderTeam::gathering_params() const {
+  GatheringParams gp;
+  gp.spacing = p_.spacing;
+  gp.u_max = p_.u_gather;
+  gp.drag = p_.drag;
+  gp.attacker_speed = p_.v_a;
+  gp.margin = p_.h.gather_margin;
+  gp.protected_radius = p_.protected_area.radius;
+  return gp;
+}
 
 void DefenderTeam::start_gathering(const Observation& obs) {
   Vec2 acom;
@@ -16,34 +29,51 @@ void DefenderTeam::start_gathering(const Observation& obs) {
       ++n;
     }
   if (n > 0) acom = acom / static_cast<double>(n);  // r_ac(0) [T21 Alg. 1 step 1]
-  GatheringParams gp;
-  gp.spacing = p_.spacing;
-  gp.u_max = p_.u_gather;
-  gp.drag = p_.drag;
-  gp.attacker_speed = p_.v_a;
-  gp.margin = p_.h.gather_margin;
-  gp.protected_radius = p_.protected_area.radius;
-  plan_ = plan_gathering(obs.defenders, acom, p_.protected_area.center, gp);
+  plan_ = plan_gathering(obs.defenders, acom, p_.protected_area.center, gathering_params());
   planned_ = true;
 
   DefenderGroup& g = groups_.front();
-  const int nd = p_.num_defenders;
-  g.members.assign(nd, -1);
-  for (int j = 0; j < nd; ++j) g.members[plan_.assignment.slot_of_defender[j]] = j;
-  g.gather_slots = plan_.slots;
-  g.gather_handoff.assign(nd, false);
-  g.r_df = plan_.center;
-  g.v_df = {};
-  g.phi = plan_.phi;
-  g.phi_dot = 0.0;
-  g.gather_start = obs.t;
+  g.members.assign(p_.num_defenders, -1);
+  std::iota(g.members.begin(), g.members.end(), 0);
+  take_gathering_plan(g, plan_, obs.t);
   event(obs.t, PhaseEvent{g.id, std::nullopt, Phase::gathering});
   g.timeline.front().t = obs.t;
-  // Past this time the attackers are at the line: gathering stops waiting for stragglers.
-  g.gather_deadline = obs.t + plan_.t_gather + p_.h.gather_margin;
   event(obs.t, GatheringPlanEvent{plan_.center, plan_.phi, plan_.gamma, plan_.path_length,
                                   plan_.t_gather, plan_.lead, plan_.feasible, plan_.iterations,
                                   plan_.assignment.exact, g.members, plan_.slots});
+}
+
+void DefenderTeam::take_gathering_plan(DefenderGroup& g, const GatheringPlan& plan, double t) {
+  const std::vector<int> by_index = g.members;  // plan index k is defender by_index[k]
+  for (std::size_t k = 0; k < by_index.size(); ++k)
+    g.members[plan.assignment.slot_of_defender[k]] = by_index[k];
+  g.gather_slots = plan.slots;
+  g.gather_handoff.assign(g.members.size(), false);
+  g.gather_center = plan.center;
+  g.gather_phi = plan.phi;
+  g.r_df = plan.center;
+  g.v_df = {};
+  g.phi = plan.phi;
+  g.phi_dot = 0.0;
+  g.gather_start = t;
+  // Past this time the attackers are at the line: gathering stops waiting for stragglers.
+  g.gather_deadline = t + plan.t_gather + p_.h.gather_margin;
+}
+
+// Re-planned gathering (ours; issue 10 items 1 and 4): the group's own line across its swarm's
+// path to P, planned as the first one [T21 Alg. 1] from the swarm's centre and the group's
+// defenders, one formation per swarm as in the multi-cluster gathering of Chipade & Panagou
+// (T-RO 2023, §III-C).
+void DefenderTeam::regather(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
+                            const char* reason) {
+  std::vector<AgentState> team;
+  for (int j : g.members) team.push_back(obs.defenders[j]);
+  const GatheringPlan plan =
+      plan_gathering(team, s.center, p_.protected_area.center, gathering_params());
+  take_gathering_plan(g, plan, obs.t);
+  set_phase(g, Phase::gathering, obs.t);
+  event(obs.t, GatheringReplannedEvent{g.id, g.swarm, reason, plan.center, plan.phi, plan.t_gather,
+                                       plan.lead, plan.feasible, g.members});
 }
 
 // Gathering [T21 §III-A; C20 §III-1]: each defender runs the straight-line bang-bang towards its
@@ -64,9 +94,9 @@ void DefenderTeam::control_gathering(DefenderGroup& g, const Observation& obs, C
     if (timeout && !(all_in && all_strings))
       event(obs.t, GatheringTimeoutEvent{g.id, all_in, all_strings});
     // Seeking starts from the gathering formation at rest [T21 Alg. 2 step 2].
-    g.r_df = plan_.center;
+    g.r_df = g.gather_center;
     g.v_df = {};
-    g.phi = plan_.phi;
+    g.phi = g.gather_phi;
     g.phi_dot = 0.0;
     set_phase(g, Phase::seeking, obs.t);
     control_seeking(g, obs, cmd);

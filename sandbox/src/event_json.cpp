@@ -92,6 +92,20 @@ json fields(const NetReplannedEvent& e) {
           {"from", e.from},   {"to", e.to}};
 }
 
+json fields(const GatheringReplannedEvent& e) {
+  return {{"group", e.group},        {"swarm", e.swarm},       {"reason", e.reason},
+          {"center", vec(e.center)}, {"phi", e.phi},           {"t_gather", e.t_gather},
+          {"lead", e.lead},          {"feasible", e.feasible}, {"members", e.members}};
+}
+
+json fields(const StallEvent& e) {
+  return {{"group", e.group},
+          {"swarm", e.swarm},
+          {"phase", phase_name(e.phase)},
+          {"progress", e.progress},
+          {"since", e.since}};
+}
+
 json fields(const AttackerSplitEvent& e) {
   json sizes = json::array(), waypoints = json::array();
   for (const auto& part : e.into) sizes.push_back(part.size());

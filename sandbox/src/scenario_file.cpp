@@ -562,6 +562,7 @@ const std::vector<Field>& fields() {
       {"herding.net_margin", optional, number(AT(herding.net_margin), non_negative())},
       {"herding.avoid_distance", optional, number(AT(herding.avoid_distance), non_negative())},
       {"herding.group_avoid_distance", optional, number(AT(herding.group_avoid_distance), non_negative())},
+      {"herding.stall_window", optional, number(AT(herding.stall_window), positive())},
       {"herding.gather_tolerance", optional, number(AT(herding.gather_tolerance), positive())},
       {"herding.gather_u_share", optional, number(AT(herding.gather_u_share), upper_unit())},
       {"herding.centre_k1", optional, unless(AT(herding.centre_k1), any_value(), not_positive)},

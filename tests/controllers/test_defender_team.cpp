@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "stringnet/controllers/defender_team.hpp"
@@ -275,70 +276,79 @@ TEST_CASE("DefenderTeam splits into groups of the swarms' sizes along contiguous
   PlainWorld w(sc);
   const double v_a = std::sqrt(sc.attackers.u_max / sc.drag);
   const std::set<int> left{0, 2, 4, 6};
+  // The parts move apart from t = 5 s while the defenders gather, then head for P again.
   w.attacker_velocity = [&](double t, int i, const PlainWorld& pw) {
     Vec2 cruise = v_a * Vec2{0, -1};
     if (t > 5.0) cruise = v_a * unit(left.count(i) ? Vec2{-1, -1.2} : Vec2{1, -1.2});
+    if (t > 30.0) cruise = v_a * unit(sc.protected_area.center - pw.obs.attackers[i].r);
     return scripted(t, i, pw, cruise, 80.0);
   };
   DefenderTeam team(sc);
   std::vector<int> line_order;
   bool split_seen = false;
+  EventLog ev;
   for (int k = 0; k < 20000 && !split_seen; ++k) {
     w.step(team);
     if (team.gathering_planned() && line_order.empty())
       line_order = team.group_states().front().members;
     split_seen = team.group_states().size() >= 2;
+    team.drain_events(ev);
   }
   REQUIRE(split_seen);
   const auto& groups = team.group_states();
   REQUIRE(groups.size() == 2);
-  std::vector<int> sizes;
-  for (const DefenderGroup& g : groups) {
-    const TrackedSwarm* s = team.tracker().find(g.swarm);
-    REQUIRE(s);
-    CHECK(static_cast<int>(g.members.size()) == s->size());  // R_d(|A_k|) = |A_k| (N_d = N_a)
-    sizes.push_back(static_cast<int>(g.members.size()));
-    CHECK(g.phase == Phase::seeking);
-    // A contiguous run of the gathering line, in line order.
-    auto it = std::find(line_order.begin(), line_order.end(), g.members.front());
-    REQUIRE(it != line_order.end());
-    for (std::size_t l = 0; l < g.members.size(); ++l, ++it) {
-      REQUIRE(it != line_order.end());
-      CHECK(*it == g.members[l]);
-    }
-  }
-  std::sort(sizes.begin(), sizes.end());
-  CHECK(sizes == std::vector<int>{4, 6});
-  // The left swarm went to the run on the left end of the line (slot 1 is on the left of φ,
-  // and φ points up towards the attackers, so slot 1 is on the −x side).
-  for (const DefenderGroup& g : groups) {
-    const TrackedSwarm* s = team.tracker().find(g.swarm);
-    const bool is_left = left.count(s->members.front()) > 0;
-    CHECK((g.members.front() == line_order.front()) == is_left);
-  }
-  EventLog ev;
-  team.drain_events(ev);
-  bool assignment = false, group_split = false, swarm_split = false;
+  const AssignmentEvent* assigned = nullptr;
+  std::map<int, std::string> replanned;  // group → reason
+  bool group_split = false, swarm_split = false;
   for (const Event& e : ev) {
-    if (const auto* a = std::get_if<AssignmentEvent>(&e.data)) {
-      assignment = true;
-      CHECK(a->status == "optimal");
-      CHECK(a->groups.size() == 2);
-    }
+    if (const auto* a = std::get_if<AssignmentEvent>(&e.data)) assigned = a;
+    if (const auto* r = std::get_if<GatheringReplannedEvent>(&e.data))
+      replanned[r->group] = r->reason;
     group_split = group_split || std::holds_alternative<GroupSplitEvent>(e.data);
     swarm_split = swarm_split || std::holds_alternative<SwarmSplitEvent>(e.data);
   }
-  CHECK(assignment);
+  REQUIRE(assigned);
+  CHECK(assigned->status == "optimal");
+  REQUIRE(assigned->groups.size() == 2);
   CHECK(group_split);
   CHECK(swarm_split);
-  // The string between the two runs is cut on the next tick.
+  std::vector<int> sizes;
+  for (const auto& run : assigned->groups) {
+    const DefenderGroup* g = nullptr;
+    for (const DefenderGroup& x : groups)
+      if (x.id == run.group) g = &x;
+    REQUIRE(g);
+    const TrackedSwarm* s = team.tracker().find(g->swarm);
+    REQUIRE(s);
+    CHECK(run.swarm == g->swarm);
+    CHECK(static_cast<int>(run.members.size()) == s->size());  // R_d(|A_k|) = |A_k| (N_d = N_a)
+    sizes.push_back(static_cast<int>(run.members.size()));
+    // The C2GAP run is a contiguous run of the gathering line, in line order.
+    auto it = std::find(line_order.begin(), line_order.end(), run.members.front());
+    REQUIRE(it != line_order.end());
+    for (std::size_t l = 0; l < run.members.size(); ++l, ++it) {
+      REQUIRE(it != line_order.end());
+      CHECK(*it == run.members[l]);
+    }
+    // The left swarm went to the run on the left end of the line (slot 1 is on the left of φ,
+    // and φ points up towards the attackers, so slot 1 is on the −x side).
+    CHECK((run.members.front() == line_order.front()) == (left.count(s->members.front()) > 0));
+    // Split while gathering: the run re-plans its own line for its swarm, with the same defenders.
+    CHECK(g->phase == Phase::gathering);
+    CHECK(replanned[g->id] == "split");
+    CHECK(std::set<int>(g->members.begin(), g->members.end()) ==
+          std::set<int>(run.members.begin(), run.members.end()));
+  }
+  std::sort(sizes.begin(), sizes.end());
+  CHECK(sizes == std::vector<int>{4, 6});
+  // The strings between the two groups are cut on the next tick.
   w.step(team);
   const DefenderGroup& a = groups[0];
   const DefenderGroup& b = groups[1];
   for (int x : a.members)
     for (int y : b.members) CHECK(w.strings.count(make_link(x, y)) == 0);
   // Each group then encloses its own swarm.
-  for (int k = 0; k < 20000; ++k) {
+  for (int k = 0; k < 30000; ++k) {
     w.step(team);
     bool both = true;
     for (const DefenderGroup& g : team.group_states()) both = both && g.closed;
@@ -412,4 +422,65 @@ TEST_CASE("assignment falls back down the solver chain to contiguous runs in ang
   CHECK(is_feasible(p, fb.result.swarm_of_defender));
   // Starting lower in the chain skips the solvers above.
   CHECK(solve_with_fallback(p, "hierarchical", 4, Budget{1.0}, Vec2{-1, 0}).failures.size() == 1);
+}
+
+TEST_CASE("stall rule: a group that cannot gain on its swarm re-gathers in front of it",
+          "[controllers]") {
+  Scenario sc = base_scenario(6, 6, {0, 1000});
+  sc.herding.stall_window = 20.0;
+  PlainWorld w(sc);
+  const double v_a = std::sqrt(sc.attackers.u_max / sc.drag);
+  const double v_d = std::sqrt(sc.defenders.u_max / sc.drag);
+  const Vec2 to_p = unit(sc.protected_area.center - sc.attackers.positions[0]);
+  // The attackers fly at P until a defender is within 150 m, then flee from the defenders'
+  // centre at v̄_d: no group can gain on them.
+  w.attacker_velocity = [&](double, int i, const PlainWorld& pw) {
+    const Vec2 r = pw.obs.attackers[i].r;
+    if (pw.nearest_defender(r) > 150.0) return v_a * to_p;
+    Vec2 c;
+    for (const AgentState& d : pw.obs.defenders) c += d.r;
+    c = c / static_cast<double>(pw.obs.defenders.size());
+    Vec2 a;
+    for (const AgentState& s : pw.obs.attackers) a += s.r;
+    return v_d * unit(a / static_cast<double>(pw.obs.attackers.size()) - c);
+  };
+  DefenderTeam team(sc);
+  std::optional<StallEvent> stall;
+  std::optional<GatheringReplannedEvent> replan;
+  double stall_t = -1.0, seek_t = -1.0;
+  for (int k = 0; k < 40000 && !replan; ++k) {
+    w.step(team);
+    const DefenderGroup& g = team.group_states().front();
+    if (g.phase == Phase::seeking && seek_t < 0) seek_t = w.obs.t;
+    EventLog ev;
+    team.drain_events(ev);
+    for (const Event& e : ev) {
+      if (const auto* s = std::get_if<StallEvent>(&e.data)) {
+        stall = *s;
+        stall_t = e.t;
+      }
+      if (const auto* r = std::get_if<GatheringReplannedEvent>(&e.data)) replan = *r;
+    }
+  }
+  REQUIRE(stall);
+  REQUIRE(replan);
+  CHECK(replan->reason == "stall");
+  CHECK(replan->group == stall->group);
+  // No progress of more than b_d for a whole window, and not before the group sought.
+  CHECK(stall_t - stall->since >= sc.herding.stall_window - 1e-9);
+  CHECK(stall->since >= seek_t);
+  const DefenderGroup& g = team.group_states().front();
+  CHECK(g.phase == Phase::gathering);
+  CHECK(g.members == replan->members);
+  // The new line lies on the swarm's path to P, across it: its centre on the segment from the
+  // swarm's centre to P, its heading facing the swarm.
+  const TrackedSwarm* s = team.tracker().find(g.swarm);
+  REQUIRE(s);
+  const Vec2 path = sc.protected_area.center - s->center;
+  const Vec2 off = g.gather_center - s->center;
+  CHECK(std::abs(cross(unit(path), off)) < 1e-6 * norm(path));
+  CHECK(dot(off, path) >= 0.0);
+  CHECK(dot(off, path) <= dot(path, path));
+  CHECK(std::abs(wrap_angle(g.gather_phi - std::atan2(-path.y, -path.x))) < 1e-9);
+  CHECK(w.max_u <= sc.defenders.u_max + 1e-9);
 }

@@ -29,6 +29,12 @@ struct DefenderGroup {
   std::vector<Vec2> gather_slots;    // ξ^g per member
   std::vector<bool> gather_handoff;  // member switched from bang-bang to the tracking law
   double gather_start = 0.0, gather_deadline = 0.0;  // [s]
+  Vec2 gather_center;                                // r_df of the line the group gathers on [m]
+  double gather_phi = 0.0;                           // its heading φ [rad]
+  // Stall rule (phase_stall.cpp): the smallest progress measure since the phase (or enclosing
+  // stage) began, and when it was last improved.
+  double progress_best = -1.0;  // [m] (-1: not measured yet)
+  double progress_t = 0.0;      // [s]
   // Enclosing / herding.
   int enclose_stage = 1;    // 1: semicircle (Open-StringNet), 2: circle (Closed-StringNet)
   double rho_sn = 0.0;      // ρ_sn,k [m]

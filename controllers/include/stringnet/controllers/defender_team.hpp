@@ -81,6 +81,19 @@ class DefenderTeam final : public Controller {
 
  private:
   void start_gathering(const Observation& obs);
+  GatheringParams gathering_params() const;
+  /// Sets the group's line order (members by the plan's slot assignment; `members` holds the
+  /// plan's defenders in its index order on entry), slots, centre and deadline from `plan`.
+  void take_gathering_plan(DefenderGroup& g, const GatheringPlan& plan, double t);
+  /// Re-plans the group's gathering line for its swarm `s` (a split while gathering, a stall).
+  void regather(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
+                const char* reason);
+  /// Stall rule: a seeking or enclosing group whose progress measure has not improved by b_d
+  /// over herding.stall_window re-gathers in front of its swarm (phase_stall.cpp).
+  void check_stall(DefenderGroup& g, const Observation& obs);
+  /// The stall rule's progress measure [m]: seeking, the distance from the defenders' mean
+  /// position to the swarm's centre; enclosing, the end defenders' distances to their slots.
+  double progress(const DefenderGroup& g, const TrackedSwarm& s, const Observation& obs) const;
   void set_phase(DefenderGroup& g, Phase to, double t);
   void event(double t, EventData e);
 

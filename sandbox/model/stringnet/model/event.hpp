@@ -134,6 +134,32 @@ struct NetReplannedEvent {
   double to = 0.0;            // ρ_sn after [m]
 };
 
+/// A group's gathering line re-planned for its swarm (docs/method.md "Splits at any time",
+/// "Stall rule"): reason "split" (its swarm split while it gathered) or "stall".
+struct GatheringReplannedEvent {
+  static constexpr const char* type = "gathering_replanned";
+  int group = 0;
+  int swarm = -1;
+  std::string reason;
+  Vec2 center;            // r_df of the new line [m]
+  double phi = 0.0;       // its heading [rad]
+  double t_gather = 0.0;  // [s]
+  double lead = 0.0;      // [s]
+  bool feasible = false;
+  std::vector<int> members;  // defender per slot
+};
+
+/// A seeking or enclosing group made no progress over the stall window (docs/method.md "Stall
+/// rule"); it re-gathers (a gathering_replanned event follows).
+struct StallEvent {
+  static constexpr const char* type = "stall";
+  int group = 0;
+  int swarm = -1;
+  Phase phase = Phase::seeking;
+  double progress = 0.0;  // the best progress measure over the window [m]
+  double since = 0.0;     // when it was reached [s]
+};
+
 // --- attackers -------------------------------------------------------------------------------
 
 /// A split-plan entry fired (ground truth of the attackers' plan; the defenders never read it).
@@ -183,8 +209,8 @@ using EventData =
     std::variant<PhaseEvent, GatheringPlanEvent, GatheringTimeoutEvent, SwarmSplitEvent,
                  SwarmLostEvent, SwarmUnassignedEvent, SolverFallbackEvent, AssignmentEvent,
                  GroupSplitEvent, EnclosingStageEvent, NetRadiusLimitedEvent, NetReplannedEvent,
-                 AttackerSplitEvent, StringAttachEvent, StringCutEvent, StringCrossedEvent,
-                 BreachEvent, HerdedEvent>;
+                 GatheringReplannedEvent, StallEvent, AttackerSplitEvent, StringAttachEvent,
+                 StringCutEvent, StringCrossedEvent, BreachEvent, HerdedEvent>;
 
 struct Event {
   double t = 0.0;  // [s]

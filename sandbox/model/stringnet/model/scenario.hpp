@@ -166,6 +166,8 @@ struct HerdingParams {
   double net_margin = 6.0;              // ρ_sn = swarm radius + b_d + margin [m] [ours]
   double avoid_distance = 6.0;          // defender–defender avoidance starts below this [m]
   double group_avoid_distance = 25.0;   // other groups' nets are avoided below this [m]
+  double stall_window = 30.0;  // a seeking/enclosing group that makes no progress (b_d) over
+                               // this re-gathers in front of its swarm [s] [ours]
   // Herding controller details (controllers/defender_team.hpp; docs/method.md "Parameters").
   double gather_tolerance =
       1.0;  // gathering ends when every defender is this close to its slot [m] [ours; code 1e-3 m]
