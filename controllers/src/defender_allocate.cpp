@@ -93,7 +93,38 @@ AssignmentChain solve_with_fallback(const AssignmentProblem& problem, const std:
   return out;
 }
 
+void DefenderTeam::merge_groups(const Observation& obs) {
+  for (std::size_t gi = 0; gi < groups_.size();) {
+    DefenderGroup& g = groups_[gi];
+    const int into = g.swarm >= 0 ? tracker_.merged_into(g.swarm) : g.swarm;
+    if (into == g.swarm) {
+      ++gi;
+      continue;
+    }
+    g.swarm = into;  // its swarm joined `into`
+    auto owner = std::find_if(groups_.begin(), groups_.end(), [&](const DefenderGroup& o) {
+      return o.id != g.id && o.swarm == into;
+    });
+    if (owner == groups_.end()) {  // nobody herds `into` yet: this group takes it on
+      ++gi;
+      continue;
+    }
+    // Both groups' defenders form one line for the merged swarm (merged swarms are never held in
+    // a closed net, tracker_ freezes those).
+    DefenderGroup& h = *owner;
+    h.members.insert(h.members.end(), g.members.begin(), g.members.end());
+    event(obs.t, GroupMergeEvent{h.id, g.id, into});
+    const int keep_id = h.id;
+    groups_.erase(groups_.begin() + static_cast<std::ptrdiff_t>(gi));
+    for (DefenderGroup& k : groups_)
+      if (k.id == keep_id) regather(k, *tracker_.find(into), obs, "merge");
+    gi = 0;
+  }
+}
+
 void DefenderTeam::allocate(const Observation& obs) {
+  if (!planned_) return;  // the first gathering plan takes every defender (act)
+  merge_groups(obs);
   for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
     DefenderGroup& g = groups_[gi];
     // In every phase (a group that gathers re-plans its line per swarm) until its net is closed.

@@ -23,6 +23,7 @@ void DefenderTeam::perceive(const Observation& obs) {
   } else {
     splits = tracker_.update(obs, frozen);
   }
+  for (const SwarmMerge& m : tracker_.merges()) event(obs.t, SwarmMergeEvent{m.kept, m.absorbed});
   for (const SwarmSplit& s : splits) {
     SwarmSplitEvent e{s.parent, {}};
     for (std::size_t k = 0; k < s.children.size(); ++k)

@@ -175,6 +175,7 @@ std::vector<SwarmSplit> SwarmTracker::update(const Observation& obs,
     TrackedSwarm s;
     s.id = next_id_++;
     parent_of_.push_back(-1);
+    merged_into_.push_back(-1);
     for (int i = 0; i < na; ++i)
       if (active(i)) s.members.push_back(i);
     if (!s.members.empty()) swarms_.push_back(std::move(s));
@@ -228,6 +229,7 @@ std::vector<SwarmSplit> SwarmTracker::update(const Observation& obs,
       c.id = next_id_++;
       c.parent = s.id;
       parent_of_.push_back(s.id);
+      merged_into_.push_back(-1);
       c.members = parts[k];
       measure(c, obs);
       split.children.push_back(c.id);
@@ -236,10 +238,52 @@ std::vector<SwarmSplit> SwarmTracker::update(const Observation& obs,
     }
     splits.push_back(std::move(split));
   }
+  merge(next, obs, frozen);
   std::sort(next.begin(), next.end(),
             [](const TrackedSwarm& a, const TrackedSwarm& b) { return a.id < b.id; });
   swarms_ = std::move(next);
   return splits;
+}
+
+int SwarmTracker::merged_into(int id) const {
+  while (id >= 0 && id < static_cast<int>(merged_into_.size()) && merged_into_[id] >= 0)
+    id = merged_into_[id];
+  return id;
+}
+
+void SwarmTracker::merge(std::vector<TrackedSwarm>& swarms, const Observation& obs,
+                         const std::vector<int>& frozen) {
+  merges_.clear();
+  const double gap = dbscan_eps(params_.max_string_length, params_.num_defenders,
+                                params_.num_attackers, params_.min_pts);
+  auto is_frozen = [&](int id) {
+    return std::find(frozen.begin(), frozen.end(), id) != frozen.end();
+  };
+  for (bool again = true; again;) {
+    again = false;
+    for (std::size_t a = 0; a < swarms.size() && !again; ++a)
+      for (std::size_t b = a + 1; b < swarms.size() && !again; ++b) {
+        const TrackedSwarm& x = swarms[a];
+        const TrackedSwarm& y = swarms[b];
+        if (is_frozen(x.id) || is_frozen(y.id) ||
+            distance(x.center, y.center) >= x.radius + y.radius - gap)
+          continue;
+        const bool x_keeps = x.size() > y.size() || (x.size() == y.size() && x.id < y.id);
+        TrackedSwarm m = x_keeps ? x : y;
+        const TrackedSwarm& gone = x_keeps ? y : x;
+        m.members.insert(m.members.end(), gone.members.begin(), gone.members.end());
+        std::sort(m.members.begin(), m.members.end());
+        m.compact_radius = -1.0;  // a new swarm: its compact radius starts now
+        measure(m, obs);
+        if (m.radius > radius_bound(m.size())) continue;
+        merges_.push_back({m.id, gone.id});
+        merged_into_[gone.id] = m.id;
+        const std::size_t drop = x_keeps ? b : a;
+        swarms[x_keeps ? a : b] = std::move(m);
+        swarms.erase(swarms.begin() + static_cast<std::ptrdiff_t>(drop));
+        again = true;
+      }
+  }
 }
 
 }  // namespace stringnet

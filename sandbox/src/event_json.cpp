@@ -98,6 +98,12 @@ json fields(const GatheringReplannedEvent& e) {
           {"lead", e.lead},          {"feasible", e.feasible}, {"members", e.members}};
 }
 
+json fields(const SwarmMergeEvent& e) { return {{"kept", e.kept}, {"absorbed", e.absorbed}}; }
+
+json fields(const GroupMergeEvent& e) {
+  return {{"group", e.group}, {"absorbed", e.absorbed}, {"swarm", e.swarm}};
+}
+
 json fields(const StallEvent& e) {
   return {{"group", e.group},
           {"swarm", e.swarm},

@@ -484,3 +484,85 @@ TEST_CASE("stall rule: a group that cannot gain on its swarm re-gathers in front
   CHECK(std::abs(wrap_angle(g.gather_phi - std::atan2(-path.y, -path.x))) < 1e-9);
   CHECK(w.max_u <= sc.defenders.u_max + 1e-9);
 }
+
+namespace {
+
+/// 12 defenders and two patches of 6 attackers at a and b.
+Scenario two_swarms(Vec2 a, Vec2 b) {
+  Scenario sc = base_scenario(12, 6, a);
+  const Scenario other = base_scenario(12, 6, b);
+  for (Vec2 p : other.attackers.positions) sc.attackers.positions.push_back(p);
+  return sc;
+}
+
+/// Steps until every group's net is closed (or t_max); the events drained into `ev`.
+bool run_until_closed(PlainWorld& w, DefenderTeam& team, EventLog& ev, double t_max) {
+  while (w.obs.t < t_max) {
+    w.step(team);
+    team.drain_events(ev);
+    bool all = true;
+    for (const DefenderGroup& g : team.group_states()) all = all && g.closed;
+    if (all) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("two swarms at t = 0: one gathering line and one closed net each", "[controllers]") {
+  const Scenario sc = two_swarms({-400, 1000}, {400, 1000});
+  PlainWorld w(sc);
+  const double v_a = std::sqrt(sc.attackers.u_max / sc.drag);
+  w.attacker_velocity = [&](double t, int i, const PlainWorld& pw) {
+    return scripted(t, i, pw, v_a * unit(sc.protected_area.center - pw.obs.attackers[i].r), 80.0);
+  };
+  DefenderTeam team(sc);
+  EventLog ev;
+  REQUIRE(run_until_closed(w, team, ev, 800.0));
+  REQUIRE(team.group_states().size() == 2);
+  int replans = 0;
+  for (const Event& e : ev)
+    if (const auto* r = std::get_if<GatheringReplannedEvent>(&e.data))
+      replans += r->reason == "split";
+  CHECK(replans == 2);
+  for (const DefenderGroup& g : team.group_states()) {
+    const TrackedSwarm* s = team.tracker().find(g.swarm);
+    REQUIRE(s);
+    CHECK(g.members.size() == 6);
+    CHECK(s->size() == 6);
+    for (int i : s->members) CHECK(w.enclosed(i));
+  }
+  CHECK(w.max_u <= sc.defenders.u_max + 1e-9);
+}
+
+TEST_CASE("two swarms that meet merge, and so do their groups", "[controllers]") {
+  const Scenario sc = two_swarms({-200, 1100}, {200, 1100});
+  PlainWorld w(sc);
+  const double v_a = std::sqrt(sc.attackers.u_max / sc.drag);
+  const Vec2 meet{0, 900};
+  // Each patch flies to the meeting point (both arrive together, on top of each other), then at P.
+  const double t_meet = distance(meet, sc.attackers.positions[0]) / v_a;
+  w.attacker_velocity = [&](double t, int i, const PlainWorld& pw) {
+    const Vec2 start = sc.attackers.positions[i < 6 ? 0 : 6];
+    const Vec2 cruise =
+        t < t_meet ? v_a * unit(meet - start) : v_a * unit(sc.protected_area.center - meet);
+    return scripted(t, i, pw, cruise, 80.0);
+  };
+  DefenderTeam team(sc);
+  EventLog ev;
+  REQUIRE(run_until_closed(w, team, ev, 800.0));
+  bool swarm_merge = false, group_merge = false, replanned = false;
+  for (const Event& e : ev) {
+    swarm_merge = swarm_merge || std::holds_alternative<SwarmMergeEvent>(e.data);
+    group_merge = group_merge || std::holds_alternative<GroupMergeEvent>(e.data);
+    if (const auto* r = std::get_if<GatheringReplannedEvent>(&e.data))
+      replanned = replanned || r->reason == "merge";
+  }
+  CHECK(swarm_merge);
+  CHECK(group_merge);
+  CHECK(replanned);
+  REQUIRE(team.group_states().size() == 1);
+  CHECK(team.group_states().front().members.size() == 12);
+  for (int i = 0; i < 12; ++i) CHECK(w.enclosed(i));
+  CHECK(w.max_u <= sc.defenders.u_max + 1e-9);
+}

@@ -139,3 +139,51 @@ TEST_CASE("the divergence trigger splits parts that separate inside the radius b
   tr_off.update(obs_of(a));
   CHECK(tr_off.update(obs_of(moved(d_far))).empty());
 }
+
+TEST_CASE("merge rule: swarms whose discs overlap by more than eps_nb become one",
+          "[controllers]") {
+  const int na = 20;
+  SwarmTracker tr(params(na));
+  auto two = [&](Vec2 a, Vec2 b) {
+    std::vector<AgentState> x = patch(10, a, {0, -6});
+    for (const AgentState& s : patch(10, b, {0, -6})) x.push_back(s);
+    return obs_of(x);
+  };
+  // Far apart: split into two swarms of 10 (the one holding attacker 0 keeps id 0).
+  tr.update(two({-400, 1000}, {400, 1000}));
+  REQUIRE(tr.swarms().size() == 2);
+  CHECK(tr.merges().empty());
+  const double eps = dbscan_eps(40.0, na, na, 3);
+  const Vec2 c{0, 1000};
+  // Discs overlapping by less than eps_nb: kept apart.
+  {
+    const Observation o = two(c, c + Vec2{0, 20});
+    tr.update(o);
+    REQUIRE(tr.swarms().size() == 2);
+    const TrackedSwarm& a = tr.swarms()[0];
+    const TrackedSwarm& b = tr.swarms()[1];
+    CHECK(distance(a.center, b.center) < a.radius + b.radius);
+    CHECK(distance(a.center, b.center) >= a.radius + b.radius - eps);
+    CHECK(tr.merges().empty());
+  }
+  // Overlapping by more than eps_nb, but one of them frozen (held in a closed net): kept apart.
+  const Observation close = two(c, c + Vec2{4, 4});
+  tr.update(close, {1});
+  REQUIRE(tr.swarms().size() == 2);
+  CHECK(tr.merges().empty());
+  // ... and free: one swarm of 20 with id 0, the merge recorded.
+  tr.update(close);
+  REQUIRE(tr.swarms().size() == 1);
+  CHECK(tr.swarms()[0].id == 0);
+  CHECK(tr.swarms()[0].size() == 20);
+  REQUIRE(tr.merges().size() == 1);
+  CHECK(tr.merges()[0].kept == 0);
+  CHECK(tr.merges()[0].absorbed == 1);
+  CHECK(tr.merged_into(1) == 0);
+  CHECK(tr.merged_into(0) == 0);
+  CHECK(tr.swarms()[0].radius <= tr.radius_bound(20));
+  // The merge is reported once; the merged swarm is not split again.
+  tr.update(close);
+  CHECK(tr.merges().empty());
+  CHECK(tr.swarms().size() == 1);
+}

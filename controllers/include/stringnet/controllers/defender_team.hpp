@@ -88,6 +88,9 @@ class DefenderTeam final : public Controller {
   /// Re-plans the group's gathering line for its swarm `s` (a split while gathering, a stall).
   void regather(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
                 const char* reason);
+  /// Merge rule: the group of a swarm merged into another joins that swarm's group (one line,
+  /// re-gathered), or takes the merged swarm on when no group has it.
+  void merge_groups(const Observation& obs);
   /// Stall rule: a seeking or enclosing group whose progress measure has not improved by b_d
   /// over herding.stall_window re-gathers in front of its swarm (phase_stall.cpp).
   void check_stall(DefenderGroup& g, const Observation& obs);

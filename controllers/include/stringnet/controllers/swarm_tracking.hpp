@@ -13,7 +13,11 @@
 //   cluster of their nearest clustered attacker (by position), so every attacker has a swarm.
 // - Ids: the child with the most members keeps the parent's id (ties: the child holding the
 //   smallest attacker id); the others get new ids above every id used so far [T23 §III-B-1].
-//   Swarms never merge (T23 Assumption 4: split attackers never rejoin).
+// - Merge (ours; T23 Assumption 4 says split attackers never rejoin, ours may): two swarms, neither
+//   frozen, whose discs overlap by more than ε_nb (‖r̂_a − r̂_b‖ < ρ_a + ρ_b − ε_nb) become one,
+//   unless the union is over its radius bound (it would be split again at once). The larger keeps
+//   its id (ties: the smaller id). A split needs the discs more than ε_nb apart, so a pair is
+//   never split and merged in turn within a band of 2ε_nb.
 // - Attackers out of play (Observation::attacker_active false) are dropped from their swarm.
 // The defenders read only sensed positions and velocities, never the attackers' split plan.
 #include <vector>
@@ -41,6 +45,11 @@ struct SwarmSplit {
   std::vector<int> sizes;     // members per child
 };
 
+/// One merge: `absorbed` joined `kept` (which keeps its id).
+struct SwarmMerge {
+  int kept = -1, absorbed = -1;
+};
+
 struct SwarmTrackingParams {
   double max_string_length = 40.0;  // R̄_s [m]
   int num_defenders = 3;            // N_d
@@ -61,6 +70,10 @@ class SwarmTracker {
   /// unless their id is in `frozen` (swarms held inside a closed net). Returns the splits.
   std::vector<SwarmSplit> update(const Observation& obs, const std::vector<int>& frozen = {});
 
+  /// The merges of the last update, in order.
+  const std::vector<SwarmMerge>& merges() const { return merges_; }
+  /// The current swarm that `id` was merged into (following merges), `id` if it was not merged.
+  int merged_into(int id) const;
   /// The current (non-empty) swarms, ordered by id.
   const std::vector<TrackedSwarm>& swarms() const { return swarms_; }
   const TrackedSwarm* find(int id) const;
@@ -77,10 +90,15 @@ class SwarmTracker {
   std::vector<std::vector<int>> cluster(const TrackedSwarm& s, const Observation& obs) const;
   /// True when the parts' discs (hull centroid, radius) are pairwise more than ε_nb apart.
   bool disjoint(const std::vector<std::vector<int>>& parts, const Observation& obs) const;
+  /// The merge rule on `swarms` (frozen ids excluded); records merges_ and merged_into_.
+  void merge(std::vector<TrackedSwarm>& swarms, const Observation& obs,
+             const std::vector<int>& frozen);
 
   SwarmTrackingParams params_;
   std::vector<TrackedSwarm> swarms_;
-  std::vector<int> parent_of_;  // parent per id ever used (-1 for the root)
+  std::vector<int> parent_of_;    // parent per id ever used (-1 for the root)
+  std::vector<int> merged_into_;  // per id ever used: the swarm it joined (-1: none)
+  std::vector<SwarmMerge> merges_;
   int next_id_ = 0;
   bool initialised_ = false;
 };

@@ -59,6 +59,21 @@ struct SwarmSplitEvent {
   std::vector<Child> children;
 };
 
+/// Two tracked swarms whose discs overlap became one (docs/method.md "Merging swarms").
+struct SwarmMergeEvent {
+  static constexpr const char* type = "swarm_merge";
+  int kept = 0;      // the swarm that keeps its id
+  int absorbed = 0;  // the swarm that joined it
+};
+
+/// The group of an absorbed swarm joined the group of the swarm that kept its id.
+struct GroupMergeEvent {
+  static constexpr const char* type = "group_merge";
+  int group = 0;     // the group that keeps its id
+  int absorbed = 0;  // the group that joined it
+  int swarm = 0;     // the merged swarm
+};
+
 /// A group's swarm has no attacker left in play.
 struct SwarmLostEvent {
   static constexpr const char* type = "swarm_lost";
@@ -209,8 +224,9 @@ using EventData =
     std::variant<PhaseEvent, GatheringPlanEvent, GatheringTimeoutEvent, SwarmSplitEvent,
                  SwarmLostEvent, SwarmUnassignedEvent, SolverFallbackEvent, AssignmentEvent,
                  GroupSplitEvent, EnclosingStageEvent, NetRadiusLimitedEvent, NetReplannedEvent,
-                 GatheringReplannedEvent, StallEvent, AttackerSplitEvent, StringAttachEvent,
-                 StringCutEvent, StringCrossedEvent, BreachEvent, HerdedEvent>;
+                 GatheringReplannedEvent, StallEvent, SwarmMergeEvent, GroupMergeEvent,
+                 AttackerSplitEvent, StringAttachEvent, StringCutEvent, StringCrossedEvent,
+                 BreachEvent, HerdedEvent>;
 
 struct Event {
   double t = 0.0;  // [s]
