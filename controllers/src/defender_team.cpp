@@ -116,7 +116,11 @@ void DefenderTeam::act(const Observation& obs, Commands& cmd) {
   // between its two ends. Anything else (strings between runs after a split) is cut.
   std::vector<StringLink>& allowed = allowed_;
   allowed.clear();
-  for (const DefenderGroup& g : groups_) {
+  for (DefenderGroup& g : groups_) {
+    if (g.restring) {  // a re-planned gathering line: every string of the group is cut
+      g.restring = false;
+      continue;
+    }
     const int n = static_cast<int>(g.members.size());
     for (int l = 0; l + 1 < n; ++l) allowed.push_back(make_link(g.members[l], g.members[l + 1]));
     const bool closing =

@@ -62,8 +62,8 @@ void DefenderTeam::take_gathering_plan(DefenderGroup& g, const GatheringPlan& pl
 
 // Re-planned gathering (ours; issue 10 items 1 and 4): the group's own line across its swarm's
 // path to P, planned as the first one [T21 Alg. 1] from the swarm's centre and the group's
-// defenders, one formation per swarm as in the multi-cluster gathering of Chipade & Panagou
-// (T-RO 2023, §III-C).
+// defenders, one formation per swarm as in the multi-cluster gathering [T23 Alg. 1, eq 8-9]
+// (which assigns all defenders in one MILP; here each C2GAP run plans its own line).
 void DefenderTeam::regather(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
                             const char* reason) {
   std::vector<AgentState> team;
@@ -71,6 +71,11 @@ void DefenderTeam::regather(DefenderGroup& g, const TrackedSwarm& s, const Obser
   const GatheringPlan plan =
       plan_gathering(team, s.center, p_.protected_area.center, gathering_params());
   take_gathering_plan(g, plan, obs.t);
+  // The defenders cross to new slots near the swarm: strung, they would sweep attackers and
+  // yank each other, so the strings are cut and attach again at the new slots as on the first
+  // line; and they keep out of the swarm's connectivity circle on the way.
+  g.regathered = true;
+  g.restring = true;
   set_phase(g, Phase::gathering, obs.t);
   event(obs.t, GatheringReplannedEvent{g.id, g.swarm, reason, plan.center, plan.phi, plan.t_gather,
                                        plan.lead, plan.feasible, g.members});
@@ -116,7 +121,7 @@ void DefenderTeam::control_gathering(DefenderGroup& g, const Observation& obs, C
     if (!g.gather_handoff[l] && L < handoff) g.gather_handoff[l] = true;
     if (g.gather_handoff[l] && L > kRearmFactor * handoff + kRearmSlack)
       g.gather_handoff[l] = false;
-    const Vec2 u_col = collision_term(g, j, obs, nullptr);
+    const Vec2 u_col = collision_term(g, j, obs, g.regathered ? tracker_.find(g.swarm) : nullptr);
     Vec2 u;
     if (g.gather_handoff[l]) {
       u = slot_tracking(s.r, s.v, Slot{goal, {}, {}}, u_col, k, p_.drag, p_.u_d);
@@ -133,7 +138,7 @@ void DefenderTeam::control_gathering(DefenderGroup& g, const Observation& obs, C
   }
   // Strings attach between line neighbours once both are near their slots (Open-StringNet).
   const double near = std::max(kNearTolerances * tol, kNearSpacing * p_.spacing);
-  for (int l = 0; l + 1 < n; ++l) {
+  for (int l = 0; l + 1 < n && !g.restring; ++l) {
     const int a = g.members[l], b = g.members[l + 1];
     if (distance(obs.defenders[a].r, g.gather_slots[l]) <= near &&
         distance(obs.defenders[b].r, g.gather_slots[l + 1]) <= near)

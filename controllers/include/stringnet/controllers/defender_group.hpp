@@ -31,6 +31,8 @@ struct DefenderGroup {
   double gather_start = 0.0, gather_deadline = 0.0;  // [s]
   Vec2 gather_center;                                // r_df of the line the group gathers on [m]
   double gather_phi = 0.0;                           // its heading φ [rad]
+  bool regathered = false;  // the line was re-planned near the swarm (regather): avoid its circle
+  bool restring = false;    // cut the group's strings this tick (the re-planned line re-attaches)
   // Stall rule (phase_stall.cpp): the smallest progress measure since the phase (or enclosing
   // stage) began, and when it was last improved.
   double progress_best = -1.0;  // [m] (-1: not measured yet)
