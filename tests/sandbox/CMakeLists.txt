@@ -68,6 +68,16 @@ stringnet_scenario_test(paper_18v18 ${SCENARIOS}/paper_18v18.json
 stringnet_scenario_test(enclose_recover_24v24 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/enclose_recover_24v24.json
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --ratios-below-one --nets 24)
+# Splits at any time (docs/method.md, Assignment and group splitting): the swarm splits while the
+# defenders gather; each part gets its own re-planned gathering line at once.
+stringnet_scenario_test(split_gathering_12v12 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/split_gathering_12v12.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --splits 4+8 --events gathering_replanned=split)
+# Stall rule (docs/method.md): diverging parts; a group that does not gain on its part re-gathers.
+stringnet_scenario_test(stall_23v23 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/stall_23v23.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --splits 4+7+12,5+7
+              --events gathering_replanned=split,stall,gathering_replanned=stall)
 # The paper run with the rope barrier model (chains of links, 4 substeps, the default link
 # damping): herded, speeds within v̄, nobody in P (a rope bends, so check_run judges crossings of
 # rope runs by breaches).

@@ -4,6 +4,8 @@
 usage: scenario_test.py --stringnet EXE --check-run check_run.py --scenario S.json --out DIR
                         [--run-args "..."] [--check-args "..."] [--outcome herded|breached|timeout]
                         [--splits "5+13,6+7"] [--nets "5,6,7"] [--closest-safe] [--ratios-below-one]
+                        [--events "stall,gathering_replanned=stall"]  (each logged at least once;
+                        type=reason also matches the event's reason)
                         [--seeds A..B --jitter M]   (a sweep of jittered runs instead of one run)
 Exits 0 when every expectation holds; prints what failed otherwise.
 """
@@ -78,6 +80,12 @@ def check_single(args, scenario, out_dir, failures):
         for k, v in summary["critical_ratios"].items():
             if v >= 1.0:
                 failures.append(f"critical ratio {k} = {v:.3f} >= 1")
+    if args.events:
+        events = [json.loads(line) for line in open(os.path.join(out_dir, "events.jsonl"))]
+        for want in args.events.split(","):
+            kind, _, reason = want.partition("=")
+            if not any(e["type"] == kind and (not reason or e.get("reason") == reason) for e in events):
+                failures.append(f"no {want} event")
     if args.splits:
         want = [sorted(int(x) for x in s.split("+")) for s in args.splits.split(",")]
         got = [sorted(c["size"] for c in s["children"]) for s in summary.get("splits", [])]
@@ -156,6 +164,7 @@ def main():
     ap.add_argument("--outcome")
     ap.add_argument("--splits")
     ap.add_argument("--nets")
+    ap.add_argument("--events")
     ap.add_argument("--closest-safe", action="store_true")
     ap.add_argument("--ratios-below-one", action="store_true")
     ap.add_argument("--safe-by-size", help='e.g. "5:2,6:1,7:1": the net of 5 ends in S2, ...')
