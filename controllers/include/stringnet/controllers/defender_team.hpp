@@ -4,8 +4,10 @@
 // One group of all defenders gathers on a line across the attackers' expected path (gathering.hpp).
 // Afterwards every tick the team tracks the attackers' swarms (swarm_tracking.hpp); when a group's
 // swarm has split it solves the C2GAP over the group's line order (c2gap.hpp), cuts the strings
-// between the runs and makes one group per run [C20 §IV-B]. Each group runs its own phase machine
-// [T21 Alg. 2; C20 §III]:
+// between the runs and makes one group per run [C20 §IV-B] (a group that still gathers re-plans
+// one gathering line per run; swarms that merge merge their groups; a seeking or enclosing group
+// that stalls re-gathers in front of its swarm: docs/method.md). Each group runs its own phase
+// machine [T21 Alg. 2; C20 §III]:
 //   gathering  → bang-bang to the slots, then the tracking law; line strings attach on arrival;
 //   seeking    → line slots on a virtual centre with bounded dynamics [T21 eq 13-14] and a
 //                bounded heading PD towards the swarm, tracked with T21 eq 17-18;
@@ -61,7 +63,8 @@ class DefenderTeam final : public Controller {
 
   /// Swarm tracking: radius check, DBSCAN when violated, stable ids [C20 §IV-A].
   void perceive(const Observation& obs) override;
-  /// On a split of a group's swarm: C2GAP, strings cut between runs, new groups [C20 §IV-B].
+  /// Merges, then on a split of a group's swarm: C2GAP, strings cut between runs, new groups
+  /// [C20 §IV-B]; then the stall rule.
   void allocate(const Observation& obs) override;
   /// Per group phase machine → cmd.u_defenders (‖u‖ ≤ ū_d), cmd.attach, cmd.cut.
   void act(const Observation& obs, Commands& cmd) override;

@@ -67,7 +67,8 @@ class SwarmTracker {
   explicit SwarmTracker(SwarmTrackingParams p);
 
   /// Updates members, centres and radii; re-clusters swarms whose radius exceeds their bound
-  /// unless their id is in `frozen` (swarms held inside a closed net). Returns the splits.
+  /// unless their id is in `frozen` (swarms held inside a closed net), then merges overlapping
+  /// swarms (merges()). Returns the splits.
   std::vector<SwarmSplit> update(const Observation& obs, const std::vector<int>& frozen = {});
 
   /// The merges of the last update, in order.
