@@ -155,6 +155,7 @@ void DefenderTeam::allocate(const Observation& obs) {
     split_group(gi, desc, obs);
   }
   for (DefenderGroup& g : groups_) check_stall(g, obs);
+  allocate_interceptors(obs);
 }
 
 namespace {

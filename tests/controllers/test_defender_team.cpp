@@ -336,8 +336,9 @@ TEST_CASE("DefenderTeam splits into groups of the swarms' sizes along contiguous
     // Split while gathering: the run re-plans its own line for its swarm, with the same defenders.
     CHECK(g->phase == Phase::gathering);
     CHECK(replanned[g->id] == "split");
-    CHECK(std::set<int>(g->members.begin(), g->members.end()) ==
-          std::set<int>(run.members.begin(), run.members.end()));
+    // (The run may give its ends to intercept strays: interception.cpp.)
+    for (int j : g->members)
+      CHECK(std::count(run.members.begin(), run.members.end(), j) == 1);
   }
   std::sort(sizes.begin(), sizes.end());
   CHECK(sizes == std::vector<int>{4, 6});

@@ -237,6 +237,18 @@ TEST_CASE("the elastic model and breaking are read into the model", "[sandbox]")
   check_rejected(no_k, "strings.stiffness", "required (> 0) with strings.model \"elastic\"");
 }
 
+TEST_CASE("capture.distance is read, defaults to 5 (rho_a + rho_d), and is validated",
+          "[sandbox]") {
+  json doc = fixture();
+  const Scenario plain = scenario_from_json(doc, "case.json");
+  CHECK_FALSE(plain.capture.distance.has_value());
+  CHECK(plain.capture_distance() == 5.0 * (plain.attackers.radius + plain.defenders.radius));
+  doc["capture"] = {{"distance", 2.5}};
+  CHECK(scenario_from_json(doc, "case.json").capture_distance() == 2.5);
+  check_rejected(with(doc, "/capture/distance", 0), "capture.distance", "must be > 0, got 0");
+  check_rejected(with(doc, "/capture/distance", "near"), "capture.distance", "must be a number");
+}
+
 TEST_CASE("every required key, removed, is an error naming it", "[sandbox]") {
   const std::vector<std::string> required = {"/name",
                                              "/seed",
@@ -603,7 +615,7 @@ TEST_CASE("a bad spawn names the field", "[sandbox]") {
                  "must be an integer");
   // A million spawned agents would eat the memory: the count is checked before any site is made.
   check_rejected(with(doc, "/defenders/spawn/count", 1000000), "defenders.spawn.count",
-                 "must be <= 100 (the limit of defenders), got 1000000");
+                 "must be <= 500 (the limit of defenders), got 1000000");
   check_rejected(with(doc, "/defenders/spawn/spacing", -1), "defenders.spawn.spacing",
                  "must be > 0, got -1");
   check_rejected(with(doc, "/defenders/spawn/spacing", 0), "defenders.spawn.spacing",
@@ -825,13 +837,13 @@ TEST_CASE("limits: agent counts", "[sandbox]") {
                  "must be <= 10000 (the limit of attackers), got 10001");
   json ropes = fixture();
   ropes["defenders"].erase("positions");
-  ropes["defenders"]["spawn"] = {{"center", {0.0, -500.0}}, {"count", 100}, {"spacing", 3.0}};
+  ropes["defenders"]["spawn"] = {{"center", {0.0, -500.0}}, {"count", 500}, {"spacing", 3.0}};
   ropes["strings"]["model"] = "rope";
   ropes["strings"]["rope_links"] = 1000;
-  CHECK(scenario_from_json(ropes, "c").num_defenders() == 100);
-  ropes["defenders"]["spawn"]["count"] = 101;
+  CHECK(scenario_from_json(ropes, "c").num_defenders() == 500);
+  ropes["defenders"]["spawn"]["count"] = 501;
   check_rejected(ropes, "defenders.spawn.count",
-                 "must be <= 100 (the limit of defenders), got 101");
+                 "must be <= 500 (the limit of defenders), got 501");
 }
 
 TEST_CASE("no input crashes the loader: every value replaced by every kind of bad value",
@@ -907,10 +919,15 @@ std::vector<std::pair<std::string, std::string>> model_fields() {
 TEST_CASE("every field of the scenario model is a key of the format and is documented",
           "[sandbox]") {
   const std::map<std::string, std::string> sections = {
-      {"AttackerParams", "attackers"}, {"DefenderParams", "defenders"},
-      {"StringParams", "strings"},     {"HerdingParams", "herding"},
-      {"RenderParams", "render"},      {"ControllerNames", "controllers"},
-      {"DiscArea", "protected_area"},  {"SplitPlanEntry", "attackers.split_plan[0]"}};
+      {"AttackerParams", "attackers"},
+      {"DefenderParams", "defenders"},
+      {"StringParams", "strings"},
+      {"HerdingParams", "herding"},
+      {"RenderParams", "render"},
+      {"ControllerNames", "controllers"},
+      {"CaptureParams", "capture"},
+      {"DiscArea", "protected_area"},
+      {"SplitPlanEntry", "attackers.split_plan[0]"}};
   const std::map<std::string, std::string> scenario_keys = {
       {"name", "name"},
       {"seed", "seed"},
@@ -928,6 +945,7 @@ TEST_CASE("every field of the scenario model is a key of the format and is docum
       {"defenders", "defenders"},
       {"strings", "strings"},
       {"herding", "herding"},
+      {"capture", "capture"},
       {"render", "render"},
       {"controllers", "controllers"}};
   const std::string docs = slurp(kSource + "/docs/scenario-format.md");

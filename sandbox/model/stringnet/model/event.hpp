@@ -175,6 +175,15 @@ struct StallEvent {
   double since = 0.0;     // when it was reached [s]
 };
 
+/// A defender was assigned to intercept a stray attacker (docs/method.md "Interception").
+struct InterceptEvent {
+  static constexpr const char* type = "intercept";
+  int attacker = 0;
+  int defender = 0;
+  int group = -1;            // the group it left (-1: it was free)
+  double t_intercept = 0.0;  // its time to intercept when assigned [s]
+};
+
 // --- attackers -------------------------------------------------------------------------------
 
 /// A split-plan entry fired (ground truth of the attackers' plan; the defenders never read it).
@@ -214,6 +223,14 @@ struct BreachEvent {
   int attacker = 0;
 };
 
+/// A defender captured an attacker (it requested it and was within the capture distance): the
+/// attacker is out of play, its body inert.
+struct CaptureEvent {
+  static constexpr const char* type = "capture";
+  int attacker = 0;
+  int defender = 0;
+};
+
 /// An attacker is now inside a closed net inside a safe area.
 struct HerdedEvent {
   static constexpr const char* type = "herded";
@@ -225,8 +242,8 @@ using EventData =
                  SwarmLostEvent, SwarmUnassignedEvent, SolverFallbackEvent, AssignmentEvent,
                  GroupSplitEvent, EnclosingStageEvent, NetRadiusLimitedEvent, NetReplannedEvent,
                  GatheringReplannedEvent, StallEvent, SwarmMergeEvent, GroupMergeEvent,
-                 AttackerSplitEvent, StringAttachEvent, StringCutEvent, StringCrossedEvent,
-                 BreachEvent, HerdedEvent>;
+                 InterceptEvent, AttackerSplitEvent, StringAttachEvent, StringCutEvent,
+                 StringCrossedEvent, BreachEvent, CaptureEvent, HerdedEvent>;
 
 struct Event {
   double t = 0.0;  // [s]
