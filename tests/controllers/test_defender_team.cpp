@@ -337,8 +337,7 @@ TEST_CASE("DefenderTeam splits into groups of the swarms' sizes along contiguous
     CHECK(g->phase == Phase::gathering);
     CHECK(replanned[g->id] == "split");
     // (The run may give its ends to intercept strays: interception.cpp.)
-    for (int j : g->members)
-      CHECK(std::count(run.members.begin(), run.members.end(), j) == 1);
+    for (int j : g->members) CHECK(std::count(run.members.begin(), run.members.end(), j) == 1);
   }
   std::sort(sizes.begin(), sizes.end());
   CHECK(sizes == std::vector<int>{4, 6});
