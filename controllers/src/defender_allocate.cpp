@@ -93,12 +93,42 @@ AssignmentChain solve_with_fallback(const AssignmentProblem& problem, const std:
   return out;
 }
 
+void DefenderTeam::merge_groups(const Observation& obs) {
+  for (std::size_t gi = 0; gi < groups_.size();) {
+    DefenderGroup& g = groups_[gi];
+    const int into = g.swarm >= 0 ? tracker_.merged_into(g.swarm) : g.swarm;
+    if (into == g.swarm) {
+      ++gi;
+      continue;
+    }
+    g.swarm = into;  // its swarm joined `into`
+    auto owner = std::find_if(groups_.begin(), groups_.end(), [&](const DefenderGroup& o) {
+      return o.id != g.id && o.swarm == into;
+    });
+    if (owner == groups_.end()) {  // nobody herds `into` yet: this group takes it on
+      ++gi;
+      continue;
+    }
+    // Both groups' defenders form one line for the merged swarm (merged swarms are never held in
+    // a closed net, tracker_ freezes those).
+    DefenderGroup& h = *owner;
+    h.members.insert(h.members.end(), g.members.begin(), g.members.end());
+    event(obs.t, GroupMergeEvent{h.id, g.id, into});
+    const int keep_id = h.id;
+    groups_.erase(groups_.begin() + static_cast<std::ptrdiff_t>(gi));
+    for (DefenderGroup& k : groups_)
+      if (k.id == keep_id) regather(k, *tracker_.find(into), obs, "merge");
+    gi = 0;
+  }
+}
+
 void DefenderTeam::allocate(const Observation& obs) {
+  if (!planned_) return;  // the first gathering plan takes every defender (act)
+  merge_groups(obs);
   for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
     DefenderGroup& g = groups_[gi];
-    // Not while gathering (the line is not formed yet; the split is handled when it is), and
-    // not once the net is closed.
-    if (g.phase == Phase::gathering || net_closed(g) || g.swarm < 0) continue;
+    // In every phase (a group that gathers re-plans its line per swarm) until its net is closed.
+    if (net_closed(g) || g.swarm < 0) continue;
     // The swarms that came out of this group's swarm and no other group has taken (nor was
     // given up for lack of defenders).
     std::vector<int> desc = tracker_.descendants(g.swarm);
@@ -124,6 +154,7 @@ void DefenderTeam::allocate(const Observation& obs) {
     }
     split_group(gi, desc, obs);
   }
+  for (DefenderGroup& g : groups_) check_stall(g, obs);
   allocate_interceptors(obs);
 }
 
@@ -219,11 +250,14 @@ void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarms,
   AssignmentEvent assigned{solver, status, result.cost, result.solve_ms, parent.id, {}};
   GroupSplitEvent divided{parent.id, {}};
   std::vector<DefenderGroup> fresh;
+  // A group that gathers re-plans one line per swarm; otherwise each run seeks its swarm.
+  const Phase start = parent.phase == Phase::gathering ? Phase::gathering : Phase::seeking;
+  const int first_fresh = next_group_id_;
   for (std::size_t r = 0; r < made.size(); ++r) {
     DefenderGroup& g = made[r];
     g.id = r == keep ? parent.id : next_group_id_++;
-    g.phase = r == keep ? parent.phase : Phase::seeking;
-    g.timeline = r == keep ? parent.timeline : std::vector<PhaseStart>{{Phase::seeking, obs.t}};
+    g.phase = r == keep ? parent.phase : start;
+    g.timeline = r == keep ? parent.timeline : std::vector<PhaseStart>{{start, obs.t}};
     // Own formation centre at the midpoint of the run, moving with it; the parent's heading
     // (the run's defenders are on the parent's line, so its slots start where they are).
     const Vec2 a = obs.defenders[g.members.front()].r, b = obs.defenders[g.members.back()].r;
@@ -236,16 +270,20 @@ void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarms,
     assigned.groups.push_back({g.id, g.swarm, g.members});
     divided.children.push_back({g.id, static_cast<int>(g.members.size())});
     if (r == keep) {
-      set_phase(g, Phase::seeking, obs.t);
+      set_phase(g, start, obs.t);
       groups_[gi] = g;
     } else {
-      event(obs.t, PhaseEvent{g.id, parent.phase, Phase::seeking});
+      event(obs.t, PhaseEvent{g.id, parent.phase, start});
       fresh.push_back(g);
     }
   }
   for (DefenderGroup& g : fresh) groups_.push_back(std::move(g));
   event(obs.t, std::move(assigned));
   event(obs.t, std::move(divided));
+  if (start != Phase::gathering) return;
+  for (DefenderGroup& g : groups_)
+    if (g.id == parent.id || g.id >= first_fresh)
+      regather(g, *tracker_.find(g.swarm), obs, "split");
 }
 
 }  // namespace stringnet

@@ -74,6 +74,7 @@ void DefenderTeam::set_phase(DefenderGroup& g, Phase to, double t) {
   if (g.phase == to) return;
   event(t, PhaseEvent{g.id, g.phase, to});
   g.phase = to;
+  g.progress_best = -1.0;  // the stall rule measures each phase afresh
   g.timeline.push_back({to, t});
 }
 
@@ -116,7 +117,11 @@ void DefenderTeam::act(const Observation& obs, Commands& cmd) {
   // between its two ends. Anything else (strings between runs after a split) is cut.
   std::vector<StringLink>& allowed = allowed_;
   allowed.clear();
-  for (const DefenderGroup& g : groups_) {
+  for (DefenderGroup& g : groups_) {
+    if (g.restring) {  // a re-planned gathering line: every string of the group is cut
+      g.restring = false;
+      continue;
+    }
     const int n = static_cast<int>(g.members.size());
     for (int l = 0; l + 1 < n; ++l) allowed.push_back(make_link(g.members[l], g.members[l + 1]));
     const bool closing =

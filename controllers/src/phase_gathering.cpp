@@ -2,10 +2,23 @@
 // path, reached by bang-bang moves, its strings attached on arrival.
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <vector>
 #include "defender_common.hpp"
 #include "stringnet/controllers/min_time.hpp"
 
 namespace stringnet {
+
+GatheringParams DefenderTeam::gathering_params() const {
+  GatheringParams gp;
+  gp.spacing = p_.spacing;
+  gp.u_max = p_.u_gather;
+  gp.drag = p_.drag;
+  gp.attacker_speed = p_.v_a;
+  gp.margin = p_.h.gather_margin;
+  gp.protected_radius = p_.protected_area.radius;
+  return gp;
+}
 
 void DefenderTeam::start_gathering(const Observation& obs) {
   Vec2 acom;
@@ -16,34 +29,56 @@ void DefenderTeam::start_gathering(const Observation& obs) {
       ++n;
     }
   if (n > 0) acom = acom / static_cast<double>(n);  // r_ac(0) [T21 Alg. 1 step 1]
-  GatheringParams gp;
-  gp.spacing = p_.spacing;
-  gp.u_max = p_.u_gather;
-  gp.drag = p_.drag;
-  gp.attacker_speed = p_.v_a;
-  gp.margin = p_.h.gather_margin;
-  gp.protected_radius = p_.protected_area.radius;
-  plan_ = plan_gathering(obs.defenders, acom, p_.protected_area.center, gp);
+  plan_ = plan_gathering(obs.defenders, acom, p_.protected_area.center, gathering_params());
   planned_ = true;
 
   DefenderGroup& g = groups_.front();
-  const int nd = p_.num_defenders;
-  g.members.assign(nd, -1);
-  for (int j = 0; j < nd; ++j) g.members[plan_.assignment.slot_of_defender[j]] = j;
-  g.gather_slots = plan_.slots;
-  g.gather_handoff.assign(nd, false);
-  g.r_df = plan_.center;
-  g.v_df = {};
-  g.phi = plan_.phi;
-  g.phi_dot = 0.0;
-  g.gather_start = obs.t;
+  g.members.assign(p_.num_defenders, -1);
+  std::iota(g.members.begin(), g.members.end(), 0);
+  take_gathering_plan(g, plan_, obs.t);
   event(obs.t, PhaseEvent{g.id, std::nullopt, Phase::gathering});
   g.timeline.front().t = obs.t;
-  // Past this time the attackers are at the line: gathering stops waiting for stragglers.
-  g.gather_deadline = obs.t + plan_.t_gather + p_.h.gather_margin;
   event(obs.t, GatheringPlanEvent{plan_.center, plan_.phi, plan_.gamma, plan_.path_length,
                                   plan_.t_gather, plan_.lead, plan_.feasible, plan_.iterations,
                                   plan_.assignment.exact, g.members, plan_.slots});
+}
+
+void DefenderTeam::take_gathering_plan(DefenderGroup& g, const GatheringPlan& plan, double t) {
+  const std::vector<int> by_index = g.members;  // plan index k is defender by_index[k]
+  for (std::size_t k = 0; k < by_index.size(); ++k)
+    g.members[plan.assignment.slot_of_defender[k]] = by_index[k];
+  g.gather_slots = plan.slots;
+  g.gather_handoff.assign(g.members.size(), false);
+  g.gather_center = plan.center;
+  g.gather_phi = plan.phi;
+  g.r_df = plan.center;
+  g.v_df = {};
+  g.phi = plan.phi;
+  g.phi_dot = 0.0;
+  g.gather_start = t;
+  // Past this time the attackers are at the line: gathering stops waiting for stragglers.
+  g.gather_deadline = t + plan.t_gather + p_.h.gather_margin;
+}
+
+// Re-planned gathering (ours; issue 10 items 1 and 4): the group's own line across its swarm's
+// path to P, planned as the first one [T21 Alg. 1] from the swarm's centre and the group's
+// defenders, one formation per swarm as in the multi-cluster gathering [T23 Alg. 1, eq 8-9]
+// (which assigns all defenders in one MILP; here each C2GAP run plans its own line).
+void DefenderTeam::regather(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
+                            const char* reason) {
+  std::vector<AgentState> team;
+  for (int j : g.members) team.push_back(obs.defenders[j]);
+  const GatheringPlan plan =
+      plan_gathering(team, s.center, p_.protected_area.center, gathering_params());
+  take_gathering_plan(g, plan, obs.t);
+  // The defenders cross to new slots near the swarm: strung, they would sweep attackers and
+  // yank each other, so the strings are cut and attach again at the new slots as on the first
+  // line; and they keep out of the swarm's connectivity circle on the way.
+  g.regathered = true;
+  g.restring = true;
+  set_phase(g, Phase::gathering, obs.t);
+  event(obs.t, GatheringReplannedEvent{g.id, g.swarm, reason, plan.center, plan.phi, plan.t_gather,
+                                       plan.lead, plan.feasible, g.members});
 }
 
 // Gathering [T21 §III-A; C20 §III-1]: each defender runs the straight-line bang-bang towards its
@@ -64,9 +99,9 @@ void DefenderTeam::control_gathering(DefenderGroup& g, const Observation& obs, C
     if (timeout && !(all_in && all_strings))
       event(obs.t, GatheringTimeoutEvent{g.id, all_in, all_strings});
     // Seeking starts from the gathering formation at rest [T21 Alg. 2 step 2].
-    g.r_df = plan_.center;
+    g.r_df = g.gather_center;
     g.v_df = {};
-    g.phi = plan_.phi;
+    g.phi = g.gather_phi;
     g.phi_dot = 0.0;
     set_phase(g, Phase::seeking, obs.t);
     control_seeking(g, obs, cmd);
@@ -86,7 +121,7 @@ void DefenderTeam::control_gathering(DefenderGroup& g, const Observation& obs, C
     if (!g.gather_handoff[l] && L < handoff) g.gather_handoff[l] = true;
     if (g.gather_handoff[l] && L > kRearmFactor * handoff + kRearmSlack)
       g.gather_handoff[l] = false;
-    const Vec2 u_col = collision_term(g, j, obs, nullptr);
+    const Vec2 u_col = collision_term(g, j, obs, g.regathered ? tracker_.find(g.swarm) : nullptr);
     Vec2 u;
     if (g.gather_handoff[l]) {
       u = slot_tracking(s.r, s.v, Slot{goal, {}, {}}, u_col, k, p_.drag, p_.u_d);
@@ -103,7 +138,7 @@ void DefenderTeam::control_gathering(DefenderGroup& g, const Observation& obs, C
   }
   // Strings attach between line neighbours once both are near their slots (Open-StringNet).
   const double near = std::max(kNearTolerances * tol, kNearSpacing * p_.spacing);
-  for (int l = 0; l + 1 < n; ++l) {
+  for (int l = 0; l + 1 < n && !g.restring; ++l) {
     const int a = g.members[l], b = g.members[l + 1];
     if (distance(obs.defenders[a].r, g.gather_slots[l]) <= near &&
         distance(obs.defenders[b].r, g.gather_slots[l + 1]) <= near)

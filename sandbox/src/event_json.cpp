@@ -92,6 +92,26 @@ json fields(const NetReplannedEvent& e) {
           {"from", e.from},   {"to", e.to}};
 }
 
+json fields(const GatheringReplannedEvent& e) {
+  return {{"group", e.group},        {"swarm", e.swarm},       {"reason", e.reason},
+          {"center", vec(e.center)}, {"phi", e.phi},           {"t_gather", e.t_gather},
+          {"lead", e.lead},          {"feasible", e.feasible}, {"members", e.members}};
+}
+
+json fields(const SwarmMergeEvent& e) { return {{"kept", e.kept}, {"absorbed", e.absorbed}}; }
+
+json fields(const GroupMergeEvent& e) {
+  return {{"group", e.group}, {"absorbed", e.absorbed}, {"swarm", e.swarm}};
+}
+
+json fields(const StallEvent& e) {
+  return {{"group", e.group},
+          {"swarm", e.swarm},
+          {"phase", phase_name(e.phase)},
+          {"progress", e.progress},
+          {"since", e.since}};
+}
+
 json fields(const InterceptEvent& e) {
   return {{"attacker", e.attacker},
           {"defender", e.defender},

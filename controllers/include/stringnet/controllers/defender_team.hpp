@@ -4,8 +4,10 @@
 // One group of all defenders gathers on a line across the attackers' expected path (gathering.hpp).
 // Afterwards every tick the team tracks the attackers' swarms (swarm_tracking.hpp); when a group's
 // swarm has split it solves the C2GAP over the group's line order (c2gap.hpp), cuts the strings
-// between the runs and makes one group per run [C20 §IV-B]. Each group runs its own phase machine
-// [T21 Alg. 2; C20 §III]:
+// between the runs and makes one group per run [C20 §IV-B] (a group that still gathers re-plans
+// one gathering line per run; swarms that merge merge their groups; a seeking or enclosing group
+// that stalls re-gathers in front of its swarm: docs/method.md). Each group runs its own phase
+// machine [T21 Alg. 2; C20 §III]:
 //   gathering  → bang-bang to the slots, then the tracking law; line strings attach on arrival;
 //   seeking    → line slots on a virtual centre with bounded dynamics [T21 eq 13-14] and a
 //                bounded heading PD towards the swarm, tracked with T21 eq 17-18;
@@ -61,7 +63,8 @@ class DefenderTeam final : public Controller {
 
   /// Swarm tracking: radius check, DBSCAN when violated, stable ids [C20 §IV-A].
   void perceive(const Observation& obs) override;
-  /// On a split of a group's swarm: C2GAP, strings cut between runs, new groups [C20 §IV-B].
+  /// Merges, then on a split of a group's swarm: C2GAP, strings cut between runs, new groups
+  /// [C20 §IV-B]; then the stall rule.
   void allocate(const Observation& obs) override;
   /// Per group phase machine → cmd.u_defenders (‖u‖ ≤ ū_d), cmd.attach, cmd.cut.
   void act(const Observation& obs, Commands& cmd) override;
@@ -89,6 +92,22 @@ class DefenderTeam final : public Controller {
 
  private:
   void start_gathering(const Observation& obs);
+  GatheringParams gathering_params() const;
+  /// Sets the group's line order (members by the plan's slot assignment; `members` holds the
+  /// plan's defenders in its index order on entry), slots, centre and deadline from `plan`.
+  void take_gathering_plan(DefenderGroup& g, const GatheringPlan& plan, double t);
+  /// Re-plans the group's gathering line for its swarm `s` (a split while gathering, a stall).
+  void regather(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
+                const char* reason);
+  /// Merge rule: the group of a swarm merged into another joins that swarm's group (one line,
+  /// re-gathered), or takes the merged swarm on when no group has it.
+  void merge_groups(const Observation& obs);
+  /// Stall rule: a seeking or enclosing group whose progress measure has not improved by b_d
+  /// over herding.stall_window re-gathers in front of its swarm (phase_stall.cpp).
+  void check_stall(DefenderGroup& g, const Observation& obs);
+  /// The stall rule's progress measure [m]: seeking, the distance from the defenders' mean
+  /// position to the swarm's centre; enclosing, the end defenders' distances to their slots.
+  double progress(const DefenderGroup& g, const TrackedSwarm& s, const Observation& obs) const;
   void set_phase(DefenderGroup& g, Phase to, double t);
   void event(double t, EventData e);
 

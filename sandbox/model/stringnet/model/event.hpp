@@ -59,6 +59,21 @@ struct SwarmSplitEvent {
   std::vector<Child> children;
 };
 
+/// Two tracked swarms whose discs overlap became one (docs/method.md "Merging swarms").
+struct SwarmMergeEvent {
+  static constexpr const char* type = "swarm_merge";
+  int kept = 0;      // the swarm that keeps its id
+  int absorbed = 0;  // the swarm that joined it
+};
+
+/// The group of an absorbed swarm joined the group of the swarm that kept its id.
+struct GroupMergeEvent {
+  static constexpr const char* type = "group_merge";
+  int group = 0;     // the group that keeps its id
+  int absorbed = 0;  // the group that joined it
+  int swarm = 0;     // the merged swarm
+};
+
 /// A group's swarm has no attacker left in play.
 struct SwarmLostEvent {
   static constexpr const char* type = "swarm_lost";
@@ -134,6 +149,32 @@ struct NetReplannedEvent {
   double to = 0.0;            // ρ_sn after [m]
 };
 
+/// A group's gathering line re-planned for its swarm (docs/method.md "Splits at any time",
+/// "Stall rule"): reason "split" (its swarm split while it gathered) or "stall".
+struct GatheringReplannedEvent {
+  static constexpr const char* type = "gathering_replanned";
+  int group = 0;
+  int swarm = -1;
+  std::string reason;
+  Vec2 center;            // r_df of the new line [m]
+  double phi = 0.0;       // its heading [rad]
+  double t_gather = 0.0;  // [s]
+  double lead = 0.0;      // [s]
+  bool feasible = false;
+  std::vector<int> members;  // defender per slot
+};
+
+/// A seeking or enclosing group made no progress over the stall window (docs/method.md "Stall
+/// rule"); it re-gathers (a gathering_replanned event follows).
+struct StallEvent {
+  static constexpr const char* type = "stall";
+  int group = 0;
+  int swarm = -1;
+  Phase phase = Phase::seeking;
+  double progress = 0.0;  // the best progress measure over the window [m]
+  double since = 0.0;     // when it was reached [s]
+};
+
 /// A defender was assigned to intercept a stray attacker (docs/method.md "Interception").
 struct InterceptEvent {
   static constexpr const char* type = "intercept";
@@ -207,6 +248,7 @@ using EventData =
     std::variant<PhaseEvent, GatheringPlanEvent, GatheringTimeoutEvent, SwarmSplitEvent,
                  SwarmLostEvent, SwarmUnassignedEvent, SolverFallbackEvent, AssignmentEvent,
                  GroupSplitEvent, EnclosingStageEvent, NetRadiusLimitedEvent, NetReplannedEvent,
+                 GatheringReplannedEvent, StallEvent, SwarmMergeEvent, GroupMergeEvent,
                  InterceptEvent, AttackerSplitEvent, StringAttachEvent, StringCutEvent,
                  StringBreakEvent, StringCrossedEvent, BreachEvent, CaptureEvent, HerdedEvent>;
 
