@@ -118,6 +118,7 @@ bool AttackerSwarm::trigger_holds(const SplitPlanEntry& e, int swarm,
                                   const Observation& obs) const {
   switch (e.trigger.kind) {
     case SplitTrigger::Kind::time: return obs.t >= e.trigger.value - kTimeTolerance;
+    case SplitTrigger::Kind::sensed: return false;  // not a plan trigger
     case SplitTrigger::Kind::nearest_defender_within: {
       const double d2 = e.trigger.value * e.trigger.value;
       for (int i : swarms_[static_cast<std::size_t>(swarm)].members) {
@@ -246,7 +247,48 @@ void AttackerSwarm::split(int entry, int parent, const Observation& obs) {
     part.detour_direction = unit(part.waypoint - centres[q]);
     part.detour = norm2(part.detour_direction) > 0.0;
   }
+  commit_split(entry, parent, std::move(parts), plan.trigger.kind, obs.t);
+  fired_[static_cast<std::size_t>(entry)] = true;
+  fired_at_[static_cast<std::size_t>(entry)] = obs.t;
+}
 
+void AttackerSwarm::split_towards(int parent, const std::vector<std::vector<int>>& into,
+                                  const std::vector<Vec2>& waypoints, const Observation& obs) {
+  assert(into.size() == waypoints.size() && !into.empty());
+  auto centre_of = [&](const std::vector<int>& ids) {
+    Vec2 c;
+    int m = 0;
+    for (int i : ids)
+      if (is_active(obs, i)) {
+        c += obs.attackers[static_cast<std::size_t>(i)].r;
+        ++m;
+      }
+    return m > 0 ? c / static_cast<double>(m) : c;
+  };
+  const Vec2 c_parent = centre_of(swarms_[static_cast<std::size_t>(parent)].members);
+  const Vec2 left = perp(unit(goal_.center - c_parent));
+  std::vector<SubSwarm> parts(into.size());
+  for (std::size_t q = 0; q < into.size(); ++q) {
+    SubSwarm& part = parts[q];
+    part.members = into[q];
+    std::sort(part.members.begin(), part.members.end());
+    part.entry = into.size() > 1 ? -1 : swarms_[static_cast<std::size_t>(parent)].entry;
+    part.t_split = into.size() > 1 ? obs.t : swarms_[static_cast<std::size_t>(parent)].t_split;
+    part.waypoint = waypoints[q];
+    part.detour_direction = unit(part.waypoint - centre_of(part.members));
+    part.detour = norm2(part.detour_direction) > 0.0;
+    const double lateral = dot(part.waypoint - c_parent, left);
+    part.side = lateral > 1e-12 ? 1 : (lateral < -1e-12 ? -1 : 0);
+  }
+  if (parts.size() == 1)
+    swarms_[static_cast<std::size_t>(parent)] = std::move(parts.front());
+  else
+    commit_split(-1, parent, std::move(parts), SplitTrigger::Kind::sensed, obs.t);
+}
+
+void AttackerSwarm::commit_split(int entry, int parent, std::vector<SubSwarm> parts,
+                                 SplitTrigger::Kind trigger, double t) {
+  const std::size_t m = parts.size();
   // Identity: the part with most members keeps the parent's index (ties: the first listed), the
   // others are appended in the order of `into` (as the defenders' swarm ids, docs/method.md).
   std::size_t keep = 0;
@@ -264,7 +306,7 @@ void AttackerSwarm::split(int entry, int parent, const Observation& obs) {
   AttackerSplitEvent ev;
   ev.entry = entry;
   ev.swarm = swarms_[static_cast<std::size_t>(parent)].members;
-  ev.trigger = plan.trigger.kind;
+  ev.trigger = trigger;
   for (std::size_t q = 0; q < m; ++q) {
     for (int i : parts[q].members) sub_swarm_of_[static_cast<std::size_t>(i)] = index_of[q];
     ev.into.push_back(parts[q].members);
@@ -273,9 +315,7 @@ void AttackerSwarm::split(int entry, int parent, const Observation& obs) {
     ev.waypoints.push_back(parts[q].detour ? std::optional<Vec2>(parts[q].waypoint) : std::nullopt);
     swarms_[static_cast<std::size_t>(index_of[q])] = std::move(parts[q]);
   }
-  fired_[static_cast<std::size_t>(entry)] = true;
-  fired_at_[static_cast<std::size_t>(entry)] = obs.t;
-  pending_.push_back(Event{obs.t, std::move(ev)});
+  pending_.push_back(Event{t, std::move(ev)});
 }
 
 void AttackerSwarm::act(const Observation& obs, Commands& cmd) {

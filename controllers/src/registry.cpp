@@ -2,6 +2,7 @@
 #include "stringnet/controllers/registry.hpp"
 
 #include "named_registry.hpp"
+#include "stringnet/controllers/attacker_adaptive.hpp"
 #include "stringnet/controllers/attacker_swarm.hpp"
 #include "stringnet/controllers/defender_team.hpp"
 #include "stringnet/controllers/plain.hpp"
@@ -19,8 +20,9 @@ using Registry = NamedRegistry<ControllerFactory>;
 Registry& registry(Team team) {
   static Registry defenders({{"stringnet", factory<DefenderTeam>()},  // StringNet herding [C20]
                              {"plain", factory<HoldDefenders>()}});
-  static Registry attackers(
-      {{"swarm", factory<AttackerSwarm>()}, {"plain", factory<PlainAttackers>()}});
+  static Registry attackers({{"swarm", factory<AttackerSwarm>()},
+                             {"adaptive", factory<AdaptiveAttackers>()},  // its own split rule
+                             {"plain", factory<PlainAttackers>()}});
   return team == Team::defender ? defenders : attackers;
 }
 

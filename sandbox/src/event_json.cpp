@@ -13,6 +13,7 @@ const char* trigger_name(SplitTrigger::Kind k) {
   switch (k) {
     case SplitTrigger::Kind::time: return "time";
     case SplitTrigger::Kind::nearest_defender_within: return "nearest_defender_within";
+    case SplitTrigger::Kind::sensed: return "sensed";
   }
   return "?";
 }

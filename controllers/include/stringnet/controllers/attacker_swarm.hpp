@@ -77,6 +77,14 @@ class AttackerSwarm final : public Controller {
   /// fired entry: ground truth of the attackers' plan, for analysis (the defenders never read it).
   void drain_events(EventLog& out) override;
 
+  /// Splits sub-swarm `parent` now into the parts `into` (a partition of its members), part q
+  /// steering for waypoints[q] and then for P, with the identity and detour rules of the split
+  /// plan and a `split` event {entry −1, trigger "sensed"}; a single part only redirects the
+  /// sub-swarm (no split, no event). For controllers that decide splits themselves
+  /// (attacker_adaptive.hpp).
+  void split_towards(int parent, const std::vector<std::vector<int>>& into,
+                     const std::vector<Vec2>& waypoints, const Observation& obs);
+
   /// Current sub-swarm index per attacker.
   const std::vector<int>& sub_swarm_of() const { return sub_swarm_of_; }
   const std::vector<SubSwarm>& sub_swarms() const { return swarms_; }
@@ -89,6 +97,8 @@ class AttackerSwarm final : public Controller {
  private:
   void fire_split_plan(const Observation& obs);
   void split(int entry, int parent, const Observation& obs);
+  void commit_split(int entry, int parent, std::vector<SubSwarm> parts, SplitTrigger::Kind trigger,
+                    double t);
   bool trigger_holds(const SplitPlanEntry& e, int swarm, const Observation& obs) const;
   int find_swarm(const std::vector<int>& sorted_ids) const;
   bool is_active(const Observation& obs, int i) const;

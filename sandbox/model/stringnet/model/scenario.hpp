@@ -24,7 +24,9 @@ struct DiscArea {
 
 /// What triggers one split-plan entry (docs/scenario-format.md "Split plan").
 struct SplitTrigger {
-  enum class Kind { time, nearest_defender_within };
+  // `sensed`: not a plan trigger; the `adaptive` attackers' own split
+  // (controllers/attacker_adaptive.hpp).
+  enum class Kind { time, nearest_defender_within, sensed };
   Kind kind = Kind::time;
   double value = 0.0;  // simulated time [s] or distance [m]
 };
