@@ -4,3 +4,8 @@ stringnet_add_test(test_attacker_swarm
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_attacker_swarm.cpp
   LIBS stringnet::controllers
   LABELS controllers)
+# The adaptive attackers (controllers/attacker_adaptive.hpp).
+stringnet_add_test(test_attacker_adaptive
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_attacker_adaptive.cpp
+  LIBS stringnet::controllers
+  LABELS controllers)

@@ -68,6 +68,12 @@ stringnet_scenario_test(paper_18v18 ${SCENARIOS}/paper_18v18.json
 stringnet_scenario_test(enclose_recover_24v24 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/enclose_recover_24v24.json
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --ratios-below-one --nets 24)
+# The adaptive attackers (docs/method.md "Adaptive attackers") against the StringNet defenders on
+# the authors' configuration: they split by themselves (4 + 4 at 69 s, one breaches); every
+# invariant of check_run holds (no crossing, speeds within 1.02 v̄), whatever the outcome.
+stringnet_scenario_test(reference_8v6_adaptive ${SCENARIOS}/reference_8v6.json
+  RUN_ARGS "--attackers adaptive"
+  EXPECT_ARGS --attacker-splits 4+4)
 # The paper run with the rope barrier model (chains of links, 4 substeps, the default link
 # damping): herded, speeds within v̄, nobody in P (a rope bends, so check_run judges crossings of
 # rope runs by breaches).

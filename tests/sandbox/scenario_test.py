@@ -3,7 +3,7 @@
 
 usage: scenario_test.py --stringnet EXE --check-run check_run.py --scenario S.json --out DIR
                         [--run-args "..."] [--check-args "..."] [--outcome herded|breached|timeout]
-                        [--splits "5+13,6+7"] [--nets "5,6,7"] [--closest-safe] [--ratios-below-one]
+                        [--splits "5+13,6+7"] [--attacker-splits "4+4"] [--nets "5,6,7"] [--closest-safe] [--ratios-below-one]
                         [--seeds A..B --jitter M]   (a sweep of jittered runs instead of one run)
 Exits 0 when every expectation holds; prints what failed otherwise.
 """
@@ -83,6 +83,11 @@ def check_single(args, scenario, out_dir, failures):
         got = [sorted(c["size"] for c in s["children"]) for s in summary.get("splits", [])]
         if got != want:
             failures.append(f"identified splits {got}, expected {want}")
+    if args.attacker_splits:
+        want = [sorted(int(x) for x in s.split("+")) for s in args.attacker_splits.split(",")]
+        got = [sorted(s["sizes"]) for s in summary.get("attacker_splits", [])]
+        if got != want:
+            failures.append(f"attacker splits {got}, expected {want}")
     if args.nets or args.closest_safe:
         nets = final_nets(out_dir)
         sizes = sorted(len(n) for n in nets)
@@ -155,6 +160,7 @@ def main():
     ap.add_argument("--check-args", default="")
     ap.add_argument("--outcome")
     ap.add_argument("--splits")
+    ap.add_argument("--attacker-splits", help='e.g. "4+4": the attackers\' own split events')
     ap.add_argument("--nets")
     ap.add_argument("--closest-safe", action="store_true")
     ap.add_argument("--ratios-below-one", action="store_true")

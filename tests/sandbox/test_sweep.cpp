@@ -142,7 +142,7 @@ TEST_CASE("summary shares match the rows and the compared pairs are counted", "[
 }
 
 TEST_CASE("families: a seed gives one valid scenario, the same every time", "[family]") {
-  for (const char* name : {"paper_like", "many_swarms", "singles", "rope", "large"}) {
+  for (const char* name : {"paper_like", "many_swarms", "singles", "rope", "large", "adaptive"}) {
     INFO(name);
     const Family f = load_family_file(kFamilies + name + ".json");
     std::set<std::string> distinct;
