@@ -237,6 +237,18 @@ TEST_CASE("the elastic model and breaking are read into the model", "[sandbox]")
   check_rejected(no_k, "strings.stiffness", "required (> 0) with strings.model \"elastic\"");
 }
 
+TEST_CASE("capture.distance is read, defaults to 5 (rho_a + rho_d), and is validated",
+          "[sandbox]") {
+  json doc = fixture();
+  const Scenario plain = scenario_from_json(doc, "case.json");
+  CHECK_FALSE(plain.capture.distance.has_value());
+  CHECK(plain.capture_distance() == 5.0 * (plain.attackers.radius + plain.defenders.radius));
+  doc["capture"] = {{"distance", 2.5}};
+  CHECK(scenario_from_json(doc, "case.json").capture_distance() == 2.5);
+  check_rejected(with(doc, "/capture/distance", 0), "capture.distance", "must be > 0, got 0");
+  check_rejected(with(doc, "/capture/distance", "near"), "capture.distance", "must be a number");
+}
+
 TEST_CASE("every required key, removed, is an error naming it", "[sandbox]") {
   const std::vector<std::string> required = {"/name",
                                              "/seed",
@@ -907,10 +919,15 @@ std::vector<std::pair<std::string, std::string>> model_fields() {
 TEST_CASE("every field of the scenario model is a key of the format and is documented",
           "[sandbox]") {
   const std::map<std::string, std::string> sections = {
-      {"AttackerParams", "attackers"}, {"DefenderParams", "defenders"},
-      {"StringParams", "strings"},     {"HerdingParams", "herding"},
-      {"RenderParams", "render"},      {"ControllerNames", "controllers"},
-      {"DiscArea", "protected_area"},  {"SplitPlanEntry", "attackers.split_plan[0]"}};
+      {"AttackerParams", "attackers"},
+      {"DefenderParams", "defenders"},
+      {"StringParams", "strings"},
+      {"HerdingParams", "herding"},
+      {"RenderParams", "render"},
+      {"ControllerNames", "controllers"},
+      {"CaptureParams", "capture"},
+      {"DiscArea", "protected_area"},
+      {"SplitPlanEntry", "attackers.split_plan[0]"}};
   const std::map<std::string, std::string> scenario_keys = {
       {"name", "name"},
       {"seed", "seed"},
@@ -928,6 +945,7 @@ TEST_CASE("every field of the scenario model is a key of the format and is docum
       {"defenders", "defenders"},
       {"strings", "strings"},
       {"herding", "herding"},
+      {"capture", "capture"},
       {"render", "render"},
       {"controllers", "controllers"}};
   const std::string docs = slurp(kSource + "/docs/scenario-format.md");
