@@ -20,9 +20,10 @@
 //   gaps ranked by bearing. Each part steers for the waypoint on its gap's bisector at the distance
 //   of the farthest sensed defender plus attackers.split_lateral_offset (at most the distance to
 //   P's centre), then for P (AttackerSwarm's detour rule). k ≥ 2 is a split (a `split` event,
-//   entry −1, trigger "sensed"); k = 1 steers the whole sub-swarm through its one gap; k = 0 (no
-//   gap) changes nothing.
+//   entry −1, trigger "sensed"); k = 1 (one gap, or fewer than 2·kMinPartSize members) steers
+//   the whole sub-swarm for the widest gap (no event); k = 0 (no gap) changes nothing.
 #include <memory>
+#include <numbers>
 #include <vector>
 
 #include "stringnet/controllers/attacker_swarm.hpp"
@@ -62,9 +63,9 @@ bool bearing_blocked(Vec2 centre, Vec2 axis, const SensedFormation& formation, d
 /// of each sub-swarm's last decision.
 class AdaptiveAttackers final : public Controller {
  public:
-  static constexpr int kMinPartSize = 3;            // parts of at least 3 (each needs a net)
-  static constexpr int kMaxParts = 3;               // at most 3 parts per decision
-  static constexpr double kMinGapWidth = 0.1745;    // 10° [rad]
+  static constexpr int kMinPartSize = 3;  // parts of at least 3 (each needs a net)
+  static constexpr int kMaxParts = 3;     // at most 3 parts per decision
+  static constexpr double kMinGapWidth = std::numbers::pi / 18.0;  // 10° [rad]
   static constexpr double kResplitShare = 0.5;      // re-split within 0.5 ϱ_a of a defender
   static constexpr double kResplitCooldown = 10.0;  // [s] between two decisions of a sub-swarm
 
