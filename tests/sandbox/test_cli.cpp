@@ -62,7 +62,7 @@ TEST_CASE("usage errors are bad input (exit 2)", "[cli]") {
   CHECK(defenders.output.find("stringnet | plain") != std::string::npos);
   const Result attackers = run_cli("run " + kFixture + " --attackers stringnet --quiet");
   CHECK(attackers.status == 2);
-  CHECK(attackers.output.find("swarm | plain") != std::string::npos);
+  CHECK(attackers.output.find("swarm | adaptive | plain") != std::string::npos);
   CHECK(run_cli("run " + kFixture + " --controllers nonesuch --quiet").status == 2);
   CHECK(run_cli("sweep " + kFixture + " --seeds 5..2 --out " + STRINGNET_TEST_RUNS + "/cli/sw")
             .status == 2);

@@ -344,7 +344,7 @@ TEST_CASE("wrong JSON types name the field and what was found", "[sandbox]") {
       {"/controllers/defenders", "swarm", "controllers.defenders",
        "unknown value \"swarm\" (expected stringnet | plain)"},
       {"/controllers/attackers", "stringnet", "controllers.attackers",
-       "unknown value \"stringnet\" (expected swarm | plain)"},
+       "unknown value \"stringnet\" (expected swarm | adaptive | plain)"},
       {"/render", 5, "render", "must be an object, got number 5"},
       {"/render/enabled", 1, "render.enabled", "must be true or false, got number 1"},
       {"/render/view", "wide", "render.view",
