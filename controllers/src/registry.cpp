@@ -5,7 +5,9 @@
 #include "stringnet/controllers/attacker_adaptive.hpp"
 #include "stringnet/controllers/attacker_swarm.hpp"
 #include "stringnet/controllers/defender_team.hpp"
+#include "stringnet/controllers/held_line.hpp"
 #include "stringnet/controllers/plain.hpp"
+#include "stringnet/controllers/pushing_attackers.hpp"
 
 namespace stringnet {
 namespace {
@@ -19,10 +21,12 @@ using Registry = NamedRegistry<ControllerFactory>;
 
 Registry& registry(Team team) {
   static Registry defenders({{"stringnet", factory<DefenderTeam>()},  // StringNet herding [C20]
-                             {"plain", factory<HoldDefenders>()}});
+                             {"plain", factory<HoldDefenders>()},
+                             {"held_line", factory<HeldLine>()}});  // barrier experiments
   static Registry attackers({{"swarm", factory<AttackerSwarm>()},
-                             {"adaptive", factory<AdaptiveAttackers>()},  // its own split rule
-                             {"plain", factory<PlainAttackers>()}});
+                             {"plain", factory<PlainAttackers>()},
+                             {"pushing", factory<PushingAttackers>()},      // barrier stress test
+                             {"adaptive", factory<AdaptiveAttackers>()}});  // its own split rule
   return team == Team::defender ? defenders : attackers;
 }
 

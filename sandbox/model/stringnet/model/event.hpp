@@ -169,6 +169,13 @@ struct StringCutEvent {
   int a = 0, b = 0;
 };
 
+/// String a–b broke: its tension stayed above strings.break_tension for strings.break_duration.
+struct StringBreakEvent {
+  static constexpr const char* type = "string_break";
+  int a = 0, b = 0;      // defender ids
+  double tension = 0.0;  // at the substep it broke [N]
+};
+
 /// An attacker crossed the chord of string a–b (ideal strings).
 struct StringCrossedEvent {
   static constexpr const char* type = "string_crossed";
@@ -201,7 +208,7 @@ using EventData =
                  SwarmLostEvent, SwarmUnassignedEvent, SolverFallbackEvent, AssignmentEvent,
                  GroupSplitEvent, EnclosingStageEvent, NetRadiusLimitedEvent, NetReplannedEvent,
                  InterceptEvent, AttackerSplitEvent, StringAttachEvent, StringCutEvent,
-                 StringCrossedEvent, BreachEvent, CaptureEvent, HerdedEvent>;
+                 StringBreakEvent, StringCrossedEvent, BreachEvent, CaptureEvent, HerdedEvent>;
 
 struct Event {
   double t = 0.0;  // [s]
