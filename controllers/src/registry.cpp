@@ -2,6 +2,7 @@
 #include "stringnet/controllers/registry.hpp"
 
 #include "named_registry.hpp"
+#include "stringnet/controllers/attacker_adaptive.hpp"
 #include "stringnet/controllers/attacker_swarm.hpp"
 #include "stringnet/controllers/defender_team.hpp"
 #include "stringnet/controllers/held_line.hpp"
@@ -24,7 +25,8 @@ Registry& registry(Team team) {
                              {"held_line", factory<HeldLine>()}});  // barrier experiments
   static Registry attackers({{"swarm", factory<AttackerSwarm>()},
                              {"plain", factory<PlainAttackers>()},
-                             {"pushing", factory<PushingAttackers>()}});  // barrier stress test
+                             {"pushing", factory<PushingAttackers>()},      // barrier stress test
+                             {"adaptive", factory<AdaptiveAttackers>()}});  // its own split rule
   return team == Team::defender ? defenders : attackers;
 }
 

@@ -84,6 +84,12 @@ stringnet_scenario_test(stall_23v23 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/stall_2
 stringnet_scenario_test(strays_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/strays_18v18.json
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --ratios-below-one --captured 3 --nets 15)
+# The adaptive attackers (docs/method.md "Adaptive attackers") against the StringNet defenders on
+# the authors' configuration: they split by themselves (4 + 4 at 69 s); every invariant of
+# check_run holds (no crossing, speeds within 1.02 v̄), whatever the outcome.
+stringnet_scenario_test(reference_8v6_adaptive ${SCENARIOS}/reference_8v6.json
+  RUN_ARGS "--attackers adaptive"
+  EXPECT_ARGS --attacker-splits 4+4)
 # The paper run with the rope barrier model (chains of links, 4 substeps, the default link
 # damping): herded, speeds within v̄, nobody in P (a rope bends, so check_run judges crossings of
 # rope runs by breaches).

@@ -6,7 +6,7 @@ usage: scenario_test.py --stringnet EXE --check-run check_run.py --scenario S.js
                         [--splits "5+13,6+7"] [--nets "5,6,7"] [--closest-safe] [--ratios-below-one]
                         [--events "stall,gathering_replanned=stall"]  (each logged at least once;
                         type=reason also matches the event's reason)
-                        [--captured N]
+                        [--captured N] [--attacker-splits "4+4"]
                         [--seeds A..B --jitter M]   (a sweep of jittered runs instead of one run)
 Exits 0 when every expectation holds; prints what failed otherwise.
 """
@@ -95,6 +95,11 @@ def check_single(args, scenario, out_dir, failures):
         got = [sorted(c["size"] for c in s["children"]) for s in summary.get("splits", [])]
         if got != want:
             failures.append(f"identified splits {got}, expected {want}")
+    if args.attacker_splits:
+        want = [sorted(int(x) for x in s.split("+")) for s in args.attacker_splits.split(",")]
+        got = [sorted(s["sizes"]) for s in summary.get("attacker_splits", [])]
+        if got != want:
+            failures.append(f"attacker splits {got}, expected {want}")
     if args.nets or args.closest_safe:
         nets = final_nets(out_dir)
         sizes = sorted(len(n) for n in nets)
@@ -167,6 +172,7 @@ def main():
     ap.add_argument("--check-args", default="")
     ap.add_argument("--outcome")
     ap.add_argument("--splits")
+    ap.add_argument("--attacker-splits", help='e.g. "4+4": the attackers\' own split events')
     ap.add_argument("--nets")
     ap.add_argument("--events")
     ap.add_argument("--captured", type=int, help="attackers captured (summary attackers.captured)")
