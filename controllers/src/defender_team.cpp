@@ -172,9 +172,6 @@ void DefenderTeam::fill_snapshot(Snapshot& snap) const {
         }
     } else if (a.id >= 0 && a.id < na) {
       a.group = swarm_of[a.id];
-      a.phase = Phase::gathering;
-      for (const DefenderGroup& g : groups_)
-        if (g.swarm >= 0 && g.swarm == a.group) a.phase = g.phase;
     }
   }
 }

@@ -89,7 +89,7 @@ py::dict state_dict(const Snapshot& snap) {
     U(i, 0) = a.u.x, U(i, 1) = a.u.y;
     T(i) = a.team == Team::attacker ? 0 : 1;
     G(i) = a.group;
-    F(i) = static_cast<std::int8_t>(a.phase);
+    F(i) = a.phase ? static_cast<std::int8_t>(*a.phase) : std::int8_t{-1};
     n_attackers += a.team == Team::attacker;
   }
   const auto m = static_cast<py::ssize_t>(snap.strings.size());
@@ -257,7 +257,7 @@ PYBIND11_MODULE(_stringnet, m) {
           },
           "The state as numpy arrays: t; positions, velocities, controls (N, 2) [m, m/s, m/s²] "
           "with attackers first (by id) then defenders; team (0 attacker, 1 defender); group; "
-          "phase (0 gathering .. 4 done); strings (M, 2) as rows of positions.")
+          "phase (0 gathering .. 4 done, -1 none: attackers); strings (M, 2) as rows of positions.")
       .def(
           "events",
           [](PySimulation& s) {

@@ -139,9 +139,11 @@ std::vector<LoggedState> read_trajectory(const fs::path& path) {
     a.v = {csv.number(f[5], "vx"), csv.number(f[6], "vy")};
     a.u = {csv.number(f[7], "ux"), csv.number(f[8], "uy")};
     a.group = csv.integer(f[9], "group");
-    const auto phase = parse_phase(f[10]);
-    if (!phase) csv.fail("column phase: unknown phase \"" + std::string(f[10]) + "\"");
-    a.phase = *phase;
+    if (!f[10].empty()) {  // empty: an attacker, or a defender outside a group
+      const auto phase = parse_phase(f[10]);
+      if (!phase) csv.fail("column phase: unknown phase \"" + std::string(f[10]) + "\"");
+      a.phase = *phase;
+    }
     std::vector<AgentSnapshot>& agents = states.back().agents;
     for (const AgentSnapshot& b : agents)
       if (b.team == a.team && b.id == a.id)
@@ -210,7 +212,7 @@ Snapshot snapshot_at(const std::vector<LoggedState>& states, double t) {
     } else {
       GroupSnapshot& g = groups[a.group];
       g.id = a.group;
-      g.phase = a.phase;
+      g.phase = a.phase.value_or(Phase::gathering);  // a group row carries its phase
       g.defenders.push_back(a.id);
       g.formation_center += a.r;
     }

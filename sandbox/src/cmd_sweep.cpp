@@ -22,6 +22,7 @@
 #include <sstream>
 
 #include "program.hpp"
+#include "progress_line.hpp"
 #include "stringnet/model/phase.hpp"
 #include "stringnet/sandbox/cli.hpp"
 #include "stringnet/sandbox/family.hpp"
@@ -253,40 +254,6 @@ Row collect(const Child& c, int status) {
 
 // ---------------------------------------------------------------------------------- progress
 
-class Progress {
- public:
-  explicit Progress(std::size_t total) : total_(total), tty_(isatty(2)) {}
-  void update(std::size_t done, const std::string& last) {
-    const double min =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count() / 60.0;
-    const double rate = min > 0 ? done / min : 0.0;
-    const double eta_s = rate > 0 ? (total_ - done) / rate * 60.0 : 0.0;
-    const int pct = total_ ? static_cast<int>(100.0 * done / total_) : 100;
-    char eta[32];
-    std::snprintf(eta, sizeof eta, "%dm%02ds", static_cast<int>(eta_s) / 60,
-                  static_cast<int>(eta_s) % 60);
-    if (tty_) {
-      constexpr int kWidth = 30;
-      const int fill = total_ ? static_cast<int>(kWidth * done / total_) : kWidth;
-      std::fprintf(stderr, "\r[%s%s] %zu/%zu %3d%%  %.1f runs/min  ETA %s   ",
-                   std::string(fill, '#').c_str(), std::string(kWidth - fill, '.').c_str(), done,
-                   total_, pct, rate, eta);
-      if (done == total_) std::fprintf(stderr, "\n");
-    } else {
-      std::fprintf(stderr, "sweep: %zu/%zu (%d%%) %.1f runs/min ETA %s  %s\n", done, total_, pct,
-                   rate, eta, last.c_str());
-    }
-  }
-  void end_line() const {
-    if (tty_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  std::size_t total_;
-  bool tty_;
-  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
-};
-
 // --------------------------------------------------------------------------------- outputs
 
 std::vector<std::string> header_of(const std::vector<std::string>& keys) {
@@ -444,7 +411,8 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
   sigaction(SIGTERM, &sa, &old_term);
   g_interrupted = 0;
 
-  Progress progress(todo.size());
+  ProgressLine progress("sweep", "runs", static_cast<double>(todo.size()), 0.0);
+  const auto t_start = std::chrono::steady_clock::now();
   std::map<pid_t, Child> running;
   std::size_t next = 0, finished = 0;
   int errors = 0;
@@ -484,8 +452,14 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
     if (!a.keep_runs) fs::remove_all(c.dir);
     std::string what = "seed " + r["seed"];
     for (const auto& [k, v] : c.job->settings) what += " " + k + "=" + v;
-    progress.update(++finished, what + ": " + r["outcome"] +
-                                    (r["cause"].empty() ? "" : " (" + r["cause"] + ")"));
+    const double minutes =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count() / 60.0;
+    ++finished;
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%.1f runs/min", minutes > 0 ? finished / minutes : 0.0);
+    progress.update(static_cast<double>(finished),
+                    std::string(rate) + "  last: " + what + " " + r["outcome"] +
+                        (r["cause"].empty() ? "" : " (" + r["cause"] + ")"));
   }
   const bool interrupted = g_interrupted;
   if (interrupted) {
@@ -496,8 +470,8 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
       waitpid(pid, &status, 0);
       fs::remove_all(c.dir);
     }
-    progress.end_line();
   }
+  progress.finish();
   std::fclose(csv);
   sigaction(SIGINT, &old_int, nullptr);
   sigaction(SIGTERM, &old_term, nullptr);

@@ -81,7 +81,9 @@ void Recorder::log_state(const Snapshot& snap) {
     }
     out += ',';
     put_int(out, a.group);
-    ((out += ',') += phase_name(a.phase)) += '\n';
+    out += ',';
+    if (a.phase) out += phase_name(*a.phase);  // empty: an attacker, or a defender outside a group
+    out += '\n';
   }
   trajectory_->write(out);
   out.clear();

@@ -14,6 +14,7 @@
 #include "stringnet/sandbox/run_folder.hpp"
 
 #include "frame_output.hpp"
+#include "progress_line.hpp"
 #include "summary_collector.hpp"
 
 namespace stringnet {
@@ -85,22 +86,22 @@ void print_profile(const StageProfile& p, double wall_s) {
                wall_s);
 }
 
-/// Progress on stderr every 10 simulated seconds.
+/// Progress on stderr: simulated time of t_max, percent, elapsed and ETA (progress_line.hpp).
 class Progress final : public RunObserver {
  public:
+  explicit Progress(const Scenario& sc) : line_(sc.name, "s", sc.t_max, 0.1) {}
   void tick(const Simulation& sim) override {
-    if (sim.time() < next_) return;
-    const Scenario& sc = sim.scenario();
-    std::fprintf(stderr, "\r%s: t = %7.1f s  breached %d  herded %d/%d", sc.name.c_str(),
-                 sim.time(), sim.figures().breached, sim.figures().herded, sc.num_attackers());
-    next_ += 10.0;
+    const RunFigures& f = sim.figures();
+    line_.update(sim.time(), "herded " + std::to_string(f.herded) + "/" +
+                                 std::to_string(sim.scenario().num_attackers()) + "  breached " +
+                                 std::to_string(f.breached));
   }
   void end(const Simulation& /*sim*/, RunRecord& /*record*/) override {
-    std::fprintf(stderr, "\n");
+    line_.finish();  // `stringnet run` prints the outcome line
   }
 
  private:
-  double next_ = 0.0;  // [s]
+  ProgressLine line_;
 };
 
 }  // namespace
@@ -126,7 +127,7 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
   // The outputs, in the order they end: the recorder last (it writes the summary).
   std::vector<std::unique_ptr<RunObserver>> owned;
   owned.push_back(std::make_unique<SummaryCollector>());
-  if (!options.quiet) owned.push_back(std::make_unique<Progress>());
+  if (!options.quiet) owned.push_back(std::make_unique<Progress>(scenario));
   if (files && options.render)
     owned.push_back(std::make_unique<FrameOutput>(folder->path(), scenario, options.width,
                                                   options.height, options.fps, options.quiet));

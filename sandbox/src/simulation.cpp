@@ -187,6 +187,7 @@ void Simulation::allocate() {
 }
 
 void Simulation::control() {
+  const std::size_t first = tick_events_.size();
   cmd_.clear_requests();
   std::fill(cmd_.u_attackers.begin(), cmd_.u_attackers.end(), Vec2{});
   std::fill(cmd_.u_defenders.begin(), cmd_.u_defenders.end(), Vec2{});
@@ -194,7 +195,16 @@ void Simulation::control() {
   defenders_->act(obs_, cmd_);
   attackers_->drain_events(tick_events_);
   defenders_->drain_events(tick_events_);
-  for (Event& e : tick_events_) e.t = obs_.t;
+  for (std::size_t k = first; k < tick_events_.size(); ++k) tick_events_[k].t = obs_.t;
+}
+
+void Simulation::final_round() {
+  // The controllers see the final state once more, so that what they conclude from it (the
+  // last group's `done` on the tick its swarm is herded) is logged at the run's end. Their
+  // commands are never applied: the run is over.
+  perceive();
+  allocate();
+  control();
 }
 
 bool Simulation::may_attach(int a, int b) const {
@@ -395,6 +405,7 @@ void Simulation::tick() {
   stage(profile_.record, [&] {
     check_invariants(before_);
     decide_outcome();
+    if (finished()) final_round();
     record();
   });
 }
@@ -410,10 +421,10 @@ Snapshot Simulation::snapshot() const {
   s.agents.reserve(na + nd);
   for (int i = 0; i < na; ++i)
     s.agents.push_back({i, Team::attacker, obs_.attackers[i].r, obs_.attackers[i].v,
-                        world_.control(i), -1, Phase::gathering});
+                        world_.control(i), -1, std::nullopt});
   for (int j = 0; j < nd; ++j)
     s.agents.push_back({j, Team::defender, obs_.defenders[j].r, obs_.defenders[j].v,
-                        world_.control(first_defender_ + j), -1, Phase::gathering});
+                        world_.control(first_defender_ + j), -1, std::nullopt});
   s.strings = obs_.strings;
   attackers_->fill_snapshot(s);
   defenders_->fill_snapshot(s);

@@ -257,7 +257,10 @@ TEST_CASE("DefenderTeam gathers in time, seeks, encloses, closes and herds one s
   CHECK(snap.swarms.size() == 1);
   for (const AgentSnapshot& a : snap.agents) {
     CHECK(a.group == 0);
-    CHECK(a.phase == Phase::done);
+    if (a.team == Team::defender)
+      CHECK(a.phase == Phase::done);
+    else
+      CHECK_FALSE(a.phase.has_value());  // a phase is a defender group's, never an attacker's
   }
   EventLog ev;
   team.drain_events(ev);

@@ -12,7 +12,7 @@ def row(t, agent, team, i, state):
     p, v, u = state["positions"][i], state["velocities"][i], state["controls"][i]
     return "%.3f,%d,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%s" % (
         t, agent, team, p[0], p[1], v[0], v[1], u[0], u[1], state["group"][i],
-        stringnet.PHASES[state["phase"][i]])
+        stringnet.PHASES[state["phase"][i]] if state["phase"][i] >= 0 else "")
 
 
 def test_state_equals_cpp_trajectory(paper, tmp_path):

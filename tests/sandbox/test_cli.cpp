@@ -130,6 +130,33 @@ TEST_CASE("run writes every output and a summary that says what happened", "[cli
   CHECK(header == "t,id,team,x,y,vx,vy,ux,uy,group,phase");
 }
 
+TEST_CASE("run shows its progress: simulated time of t_max, percent and ETA", "[cli]") {
+  // Not a terminal here (a pipe): plain lines, one per 10% of t_max, then the outcome line.
+  const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "progress_run";
+  fs::remove_all(out);
+  const Result r =
+      run_cli("run " + kFixture + " --controllers plain --t-max 10 --out " + out.string());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(r.output.find("\r") == std::string::npos);  // no live line on a pipe
+  int lines = 0;
+  for (int pct = 10; pct <= 90; pct += 10) {
+    char want[64];
+    std::snprintf(want, sizeof want, "%.1f/10.0 s %3d%%", pct / 10.0, pct);
+    INFO(want);
+    CHECK(r.output.find(want) != std::string::npos);
+    lines += r.output.find(want) != std::string::npos;
+  }
+  CHECK(lines == 9);
+  CHECK(r.output.find("ETA ") != std::string::npos);
+  CHECK(r.output.find("timeout at t = 10.00 s") != std::string::npos);
+  // --quiet: nothing but errors.
+  fs::remove_all(out);
+  const Result q =
+      run_cli("run " + kFixture + " --controllers plain --t-max 10 --quiet --out " + out.string());
+  CHECK(q.output.find("ETA") == std::string::npos);
+}
+
 TEST_CASE("run --render: one video timing, and frames of a controller without phases in 0-run",
           "[cli][render]") {
   const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "plain_render";

@@ -106,6 +106,7 @@ class Simulation {
   void perceive();
   void allocate();
   void control();
+  void final_round();
   void act();
   void step();
   void record();

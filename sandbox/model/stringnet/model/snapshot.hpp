@@ -2,6 +2,7 @@
 // A snapshot of the simulation for logging and rendering: plain data, no Box2D.
 // The recorder writes it to trajectory.csv / strings.csv; the renderer draws it;
 // `stringnet render` rebuilds it from the logs.
+#include <optional>
 #include <vector>
 
 #include "stringnet/model/observation.hpp"
@@ -12,10 +13,10 @@ namespace stringnet {
 struct AgentSnapshot {
   int id = 0;
   Team team = Team::attacker;
-  Vec2 r, v, u;                    // position [m], velocity [m/s], applied control [m/s²]
-  int group = -1;                  // defenders: group id; attackers: identified swarm id (-1: none)
-  Phase phase = Phase::gathering;  // defenders: own group's phase; attackers: phase of the
-                                   // group assigned to their swarm (gathering when none)
+  Vec2 r, v, u;                // position [m], velocity [m/s], applied control [m/s²]
+  int group = -1;              // defenders: group id; attackers: identified swarm id (-1: none)
+  std::optional<Phase> phase;  // defenders: own group's phase (none outside a group);
+                               // attackers: none (a phase is a defender group's)
 };
 
 /// An identified swarm of attackers (drawn as a red dashed circle).
