@@ -131,6 +131,7 @@ class Simulation {
   /// Grants the defenders' capture requests: a defender within capture_distance() of an attacker
   /// in play captures it (out of play, body inert, `capture` event).
   void capture();
+  void final_round();
   void act();
   void step();
   void record();

@@ -2,6 +2,7 @@
 // A snapshot of the simulation for logging and rendering: plain data, no Box2D.
 // The recorder writes it to trajectory.csv / strings.csv; the renderer draws it;
 // `stringnet render` rebuilds it from the logs.
+#include <optional>
 #include <vector>
 
 #include "stringnet/model/observation.hpp"
@@ -12,18 +13,20 @@ namespace stringnet {
 struct AgentSnapshot {
   int id = 0;
   Team team = Team::attacker;
-  Vec2 r, v, u;                    // position [m], velocity [m/s], applied control [m/s²]
-  int group = -1;                  // defenders: group id; attackers: identified swarm id (-1: none)
-  Phase phase = Phase::gathering;  // defenders: own group's phase; attackers: phase of the
-                                   // group assigned to their swarm (gathering when none)
-  bool captured = false;           // attackers: captured (trajectory.csv phase "captured")
+  Vec2 r, v, u;                // position [m], velocity [m/s], applied control [m/s²]
+  int group = -1;              // defenders: group id; attackers: identified swarm id (-1: none)
+  std::optional<Phase> phase;  // defenders: own group's phase (none outside a group);
+                               // attackers: none (a phase is a defender group's)
+  bool captured = false;       // attackers: captured (trajectory.csv phase "captured")
 };
 
 /// The `phase` column of trajectory.csv for a captured attacker (docs/outputs.md).
 inline constexpr const char* kCapturedPhase = "captured";
-/// The `phase` column of trajectory.csv for an agent: its phase, or kCapturedPhase.
+/// The `phase` column of trajectory.csv for an agent: kCapturedPhase for a captured attacker,
+/// else its phase, empty when it has none (an attacker, a defender outside a group).
 inline const char* logged_phase(const AgentSnapshot& a) {
-  return a.captured ? kCapturedPhase : phase_name(a.phase);
+  if (a.captured) return kCapturedPhase;
+  return a.phase ? phase_name(*a.phase) : "";
 }
 
 /// An identified swarm of attackers (drawn as a red dashed circle).
