@@ -197,7 +197,7 @@ class LagrangianBound {
   static constexpr int kWindow = 20;   // steps between progress checks
 
  public:
-  LagrangianBound(const RunCosts& costs, double upper_bound) : costs_(costs) {
+  LagrangianBound(const RunCosts& costs, double upper_bound) {
     const int n = costs.num_defenders();
     const int k_count = costs.num_swarms();
     // Start from λ_t = min_k ‖r_ac,k − r_dt‖ (each defender priced at its nearest swarm).
@@ -278,7 +278,6 @@ class LagrangianBound {
   }
 
  private:
-  const RunCosts& costs_;
   std::size_t stride_ = 0;
   std::vector<double> suffix_min_;  // per swarm, min_{s ≥ s0} reduced C_k(s)
   std::vector<double> tail_;        // Σ_{t ≥ s0} λ_t
