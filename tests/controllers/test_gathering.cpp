@@ -24,15 +24,21 @@ struct Instance {
   std::vector<std::vector<double>> T;
 };
 
+/// I.T[j][l]: the minimum time from start j to goal l along the straight segment.
+void fill_times(Instance& I, double u = 21.03, double cd = 0.2) {
+  const std::size_t n = I.starts.size();
+  I.T.assign(n, std::vector<double>(I.goals.size()));
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t l = 0; l < I.goals.size(); ++l)
+      I.T[j][l] = min_time_straight(distance(I.starts[j], I.goals[l]), u, cd);
+}
+
 /// n defenders scattered in a box below a horizontal line of n slots (as around P).
-Instance make_instance(int n, std::mt19937_64& g, double u = 21.03, double cd = 0.2) {
+Instance make_instance(int n, std::mt19937_64& g) {
   Instance I;
   for (int j = 0; j < n; ++j) I.starts.push_back({uniform(g, -400, 400), uniform(g, -400, 300)});
   for (int l = 0; l < n; ++l) I.goals.push_back({0.5 * (n - 2 * l - 1) * 38.0, 450.0});
-  I.T.assign(n, std::vector<double>(n));
-  for (int j = 0; j < n; ++j)
-    for (int l = 0; l < n; ++l)
-      I.T[j][l] = min_time_straight(distance(I.starts[j], I.goals[l]), u, cd);
+  fill_times(I);
   return I;
 }
 
@@ -218,9 +224,7 @@ TEST_CASE("threshold search equals a Hungarian solve per threshold (random insta
       for (int j = 0; j < n; ++j)
         I.starts[j] = {(j % side) * 60.0 - 30.0 * side + uniform(g, -15, 15),
                        (j / side) * 60.0 - 30.0 * side + uniform(g, -15, 15)};
-      for (int j = 0; j < n; ++j)
-        for (int l = 0; l < n; ++l)
-          I.T[j][l] = min_time_straight(distance(I.starts[j], I.goals[l]), 21.03, 0.2);
+      fill_times(I);
     }
     const SlotAssignment oracle = threshold_oracle(I);
     const SlotAssignment a = assign_slots(I.starts, I.goals, I.T, 0);
