@@ -15,9 +15,9 @@ def paper():
     return PAPER
 
 
-def cli_run(out_dir, *args):
-    """`stringnet run PAPER --out out_dir --quiet args...` with the C++ CLI."""
+def cli_run(out_dir, *args, scenario=PAPER):
+    """`stringnet run scenario --out out_dir --quiet args...` with the C++ CLI."""
     if not os.path.exists(BIN):
         pytest.skip(f"the CLI {BIN} is not built")
-    subprocess.run([BIN, "run", PAPER, "--out", str(out_dir), "--quiet", *args], check=True)
+    subprocess.run([BIN, "run", scenario, "--out", str(out_dir), "--quiet", *args], check=True)
     return out_dir

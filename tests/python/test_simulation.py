@@ -1,12 +1,10 @@
 """Python simulation state against the C++ run's trajectory.csv (same scenario and seed)."""
 import os
-import subprocess
 
 import numpy as np
-import pytest
 
 import stringnet
-from conftest import BIN, SOURCE, cli_run
+from conftest import SOURCE, cli_run
 
 T_MAX = 20.0  # [s] 1000 ticks of the paper scenario
 
@@ -59,10 +57,7 @@ def test_string_tensions_equal_strings_csv(tmp_path):
     """state()'s string lengths and tensions are those strings.csv logs: the held line charged
     by pushing attackers (assets/scenarios/barrier_ideal.json), whose strings carry a load."""
     lab = os.path.join(SOURCE, "assets", "scenarios", "barrier_ideal.json")
-    if not os.path.exists(BIN):
-        pytest.skip(f"the CLI {BIN} is not built")
-    out = tmp_path / "lab"
-    subprocess.run([BIN, "run", lab, "--out", str(out), "--quiet", "--t-max", "8"], check=True)
+    out = cli_run(tmp_path / "lab", "--t-max", "8", scenario=lab)
     logged = {}
     for line in (out / "strings.csv").read_text().splitlines()[1:]:
         t, a, b, length, tension = line.split(",")
