@@ -316,7 +316,8 @@ void add_scale_bar(Ctx& c, double font_px) {
 }
 
 /// Bottom right: defender, attacker, string, swarm (C20 Fig. 3 has its legend there too).
-void add_legend(Ctx& c) {
+/// Returns the panel's top edge [px].
+double add_legend(Ctx& c) {
   const double f = c.style.font_px * c.s;
   const double row = 1.5 * f;
   const double pad = 7.0 * c.s;
@@ -359,18 +360,18 @@ void add_legend(Ctx& c) {
     t.valign = VAlign::middle;
     c.add(layer::overlay_text, t);
   }
+  return lo.y;
 }
 
 /// Right edge, above the legend (render.string_color "tension"): the colour bar of the strings'
-/// tension, 0 N at the bottom to render.tension_max at the top, in 24 bands.
-void add_tension_bar(Ctx& c) {
+/// tension, 0 N at the bottom to render.tension_max at the top, in 24 bands. below_y [px]: the
+/// legend's top edge, or the view's bottom edge without a legend.
+void add_tension_bar(Ctx& c, double below_y) {
   const double f = c.style.font_px * c.s;
   const double pad = 7.0 * c.s, bar_w = 12.0 * c.s, bar_h = 160.0 * c.s;
   const double w = pad + bar_w + 0.4 * f + estimated_width("000 N", f) + pad;
   const double h = pad + 2.0 * f + bar_h + 0.5 * f + pad;
-  // Above the legend at the bottom right (add_legend: 4 rows of 1.5 em and 1.5 pads high).
-  const double legend_h = c.style.legend ? 1.5 * pad + 6.0 * f + 8.0 * c.s : 0.0;
-  const Vec2 hi{c.view.width_px - 8.0 * c.s, c.view.height_px - legend_h - 8.0 * c.s};
+  const Vec2 hi{c.view.width_px - 8.0 * c.s, below_y - 8.0 * c.s};
   const Vec2 lo = hi - Vec2{w, h};
   add_panel(c, lo, hi, true);
   Text title = label({lo.x + pad, lo.y + pad}, "tension", c.style.text, f);
@@ -456,8 +457,8 @@ DrawList build_draw_list(const Scenario& scenario, const Snapshot& snapshot, con
   if (style.group_labels) add_group_labels(c);
   const double hud_right = style.hud ? add_hud(c) : 0.0;
   if (style.scale_bar) add_scale_bar(c, style.font_px);
-  if (style.legend) add_legend(c);
-  if (scenario.render.string_color == StringColor::tension) add_tension_bar(c);
+  const double legend_top = style.legend ? add_legend(c) : out.view.height_px;
+  if (scenario.render.string_color == StringColor::tension) add_tension_bar(c, legend_top);
   const std::vector<Inset> insets =
       plan_insets(scenario, snapshot, out.view, style, c.s, camera.params().inset_band, hud_right);
   add_insets(c, trails, insets);
