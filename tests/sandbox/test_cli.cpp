@@ -2,7 +2,6 @@
 // that name the file and the field, no output folder on bad input.
 #include <catch2/catch.hpp>
 
-#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -139,15 +138,12 @@ TEST_CASE("run shows its progress: simulated time of t_max, percent and ETA", "[
   INFO(r.output);
   REQUIRE(r.status == 0);
   CHECK(r.output.find("\r") == std::string::npos);  // no live line on a pipe
-  int lines = 0;
   for (int pct = 10; pct <= 90; pct += 10) {
     char want[64];
     std::snprintf(want, sizeof want, "%.1f/10.0 s %3d%%", pct / 10.0, pct);
     INFO(want);
     CHECK(r.output.find(want) != std::string::npos);
-    lines += r.output.find(want) != std::string::npos;
   }
-  CHECK(lines == 9);
   CHECK(r.output.find("ETA ") != std::string::npos);
   CHECK(r.output.find("timeout at t = 10.00 s") != std::string::npos);
   // --quiet: nothing but errors.
