@@ -10,12 +10,11 @@
 #include "stringnet/sandbox/scenario_file.hpp"
 #include "stringnet/sandbox/simulation.hpp"
 
+#include "sandbox_files.hpp"
+
 using namespace stringnet;
 
 namespace {
-
-const std::string kFixture =
-    std::string(STRINGNET_SOURCE_DIR) + "/tests/sandbox/fixtures/minimal.json";
 
 /// Every attacker thrusts towards −y (into P, far below) with ‖u‖ = 1 m/s².
 class Drift final : public Controller {
@@ -51,7 +50,7 @@ class Chase final : public Controller {
 
 TEST_CASE("a requested capture is granted within capture.distance, the body becomes inert",
           "[sandbox][capture]") {
-  Scenario sc = load_scenario_file(kFixture);
+  Scenario sc = load_scenario_file(kMinimal);
   sc.attackers.split_plan.clear();
   sc.capture.distance = 3.0;
   const double reach = sc.capture_distance();
@@ -98,7 +97,7 @@ TEST_CASE("a requested capture is granted within capture.distance, the body beco
 
 TEST_CASE("a captured attacker stays where it was caught and has no contacts",
           "[sandbox][capture]") {
-  Scenario sc = load_scenario_file(kFixture);
+  Scenario sc = load_scenario_file(kMinimal);
   sc.attackers.split_plan.clear();
   sc.t_max = 200.0;
   // Chase attacker 0 only: the run goes on with attackers 1 and 2 in play.

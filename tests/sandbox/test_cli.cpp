@@ -11,20 +11,13 @@
 #include <nlohmann/json.hpp>
 
 #include "run_cli.hpp"
+#include "sandbox_files.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 using Result = CliResult;
-
-const std::string kFixture =
-    std::string(STRINGNET_SOURCE_DIR) + "/tests/sandbox/fixtures/minimal.json";
-
-nlohmann::json fixture() {
-  std::ifstream in(kFixture);
-  return nlohmann::json::parse(in);
-}
 
 std::string write_temp(const std::string& name, const nlohmann::json& doc) {
   const fs::path dir = fs::path(STRINGNET_TEST_RUNS) / "cli";
@@ -49,26 +42,26 @@ TEST_CASE("usage errors are bad input (exit 2)", "[cli]") {
   CHECK(run_cli("").status == 2);
   CHECK(run_cli("frobnicate").status == 2);
   CHECK(run_cli("run").status == 2);
-  CHECK(run_cli("run " + kFixture + " --no-such-flag").status == 2);
+  CHECK(run_cli("run " + kMinimal + " --no-such-flag").status == 2);
   const Result missing = run_cli("run /no/such/file.json");
   CHECK(missing.status == 2);
   CHECK(missing.output.find("/no/such/file.json") != std::string::npos);
-  CHECK(run_cli("run " + kFixture + " --render --no-render").status == 2);
+  CHECK(run_cli("run " + kMinimal + " --render --no-render").status == 2);
   // Controllers by registered name: an unknown one is bad input naming the option and the names.
-  const Result defenders = run_cli("run " + kFixture + " --defenders nonesuch --quiet");
+  const Result defenders = run_cli("run " + kMinimal + " --defenders nonesuch --quiet");
   CHECK(defenders.status == 2);
   CHECK(defenders.output.find("--defenders") != std::string::npos);
   CHECK(defenders.output.find("stringnet | plain | held_line") != std::string::npos);
-  const Result attackers = run_cli("run " + kFixture + " --attackers stringnet --quiet");
+  const Result attackers = run_cli("run " + kMinimal + " --attackers stringnet --quiet");
   CHECK(attackers.status == 2);
   CHECK(attackers.output.find("swarm | plain | pushing | adaptive") != std::string::npos);
-  CHECK(run_cli("run " + kFixture + " --controllers nonesuch --quiet").status == 2);
-  CHECK(run_cli("sweep " + kFixture + " --seeds 5..2 --out " + STRINGNET_TEST_RUNS + "/cli/sw")
+  CHECK(run_cli("run " + kMinimal + " --controllers nonesuch --quiet").status == 2);
+  CHECK(run_cli("sweep " + kMinimal + " --seeds 5..2 --out " + STRINGNET_TEST_RUNS + "/cli/sw")
             .status == 2);
 }
 
 TEST_CASE("validate accepts the fixture and the shipped scenarios", "[cli]") {
-  CHECK(run_cli("validate " + kFixture).status == 0);
+  CHECK(run_cli("validate " + kMinimal).status == 0);
   for (const char* s : {"paper_18v18", "reference_8v6"})
     CHECK(run_cli("validate " + std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/" + s +
                   ".json")
@@ -78,7 +71,7 @@ TEST_CASE("validate accepts the fixture and the shipped scenarios", "[cli]") {
 TEST_CASE("a scenario without a required key is bad input naming the key", "[cli]") {
   for (const char* key : {"name", "seed", "time", "world", "protected_area", "safe_areas",
                           "attackers", "defenders", "strings", "herding"}) {
-    nlohmann::json doc = fixture();
+    nlohmann::json doc = minimal_doc();
     doc.erase(key);
     const std::string path = write_temp(std::string("no_") + key + ".json", doc);
     const Result r = run_cli("validate " + path);
@@ -87,7 +80,7 @@ TEST_CASE("a scenario without a required key is bad input naming the key", "[cli
     CHECK(r.output.find(key) != std::string::npos);
     CHECK(r.output.find(path) != std::string::npos);
   }
-  nlohmann::json doc = fixture();
+  nlohmann::json doc = minimal_doc();
   doc["strings"].erase("max_length");
   const Result r = run_cli("validate " + write_temp("no_max_length.json", doc));
   CHECK(r.status == 2);
@@ -95,7 +88,7 @@ TEST_CASE("a scenario without a required key is bad input naming the key", "[cli
 }
 
 TEST_CASE("bad input writes no output folder", "[cli]") {
-  nlohmann::json doc = fixture();
+  nlohmann::json doc = minimal_doc();
   doc["time"]["dt"] = -0.01;
   const std::string path = write_temp("negative_dt.json", doc);
   const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "negative_dt_out";
@@ -104,7 +97,7 @@ TEST_CASE("bad input writes no output folder", "[cli]") {
   CHECK(r.status == 2);
   CHECK(r.output.find("time.dt") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
-  CHECK(run_cli("run " + kFixture + " --width 641 --height 360 --out " + out.string()).status == 2);
+  CHECK(run_cli("run " + kMinimal + " --width 641 --height 360 --out " + out.string()).status == 2);
   CHECK_FALSE(fs::exists(out));
 }
 
@@ -112,7 +105,7 @@ TEST_CASE("run writes every output and a summary that says what happened", "[cli
   const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "plain_run";
   fs::remove_all(out);
   const Result r =
-      run_cli("run " + kFixture + " --controllers plain --t-max 5 --quiet --out " + out.string());
+      run_cli("run " + kMinimal + " --controllers plain --t-max 5 --quiet --out " + out.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
   for (const char* f : {"summary.json", "trajectory.csv", "strings.csv", "events.jsonl",
@@ -134,7 +127,7 @@ TEST_CASE("run shows its progress: simulated time of t_max, percent and ETA", "[
   const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "progress_run";
   fs::remove_all(out);
   const Result r =
-      run_cli("run " + kFixture + " --controllers plain --t-max 10 --out " + out.string());
+      run_cli("run " + kMinimal + " --controllers plain --t-max 10 --out " + out.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
   CHECK(r.output.find("\r") == std::string::npos);  // no live line on a pipe
@@ -149,7 +142,7 @@ TEST_CASE("run shows its progress: simulated time of t_max, percent and ETA", "[
   // --quiet: nothing but errors.
   fs::remove_all(out);
   const Result q =
-      run_cli("run " + kFixture + " --controllers plain --t-max 10 --quiet --out " + out.string());
+      run_cli("run " + kMinimal + " --controllers plain --t-max 10 --quiet --out " + out.string());
   CHECK(q.output.find("ETA") == std::string::npos);
 }
 
@@ -157,7 +150,7 @@ TEST_CASE("run --render: one video timing, and frames of a controller without ph
           "[cli][render]") {
   const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "plain_render";
   fs::remove_all(out);
-  const Result r = run_cli("run " + kFixture +
+  const Result r = run_cli("run " + kMinimal +
                            " --controllers plain --t-max 2 --quiet --render --width 160 --height 90"
                            " --fps 2 --video-speed 4 --view groups --out " +
                            out.string());
@@ -188,8 +181,8 @@ TEST_CASE("run --render: one video timing, and frames of a controller without ph
     in_run += e.is_regular_file();
   CHECK(in_run == frames);
   CHECK(fs::is_empty(out / "frames" / "1-gathering"));
-  CHECK(run_cli("run " + kFixture + " --t-max 1 --view wide").status == 2);
-  CHECK(run_cli("run " + kFixture + " --t-max 1 --video-speed -1").status == 2);
+  CHECK(run_cli("run " + kMinimal + " --t-max 1 --view wide").status == 2);
+  CHECK(run_cli("run " + kMinimal + " --t-max 1 --video-speed -1").status == 2);
 }
 
 TEST_CASE("cluster and assign follow the command-line contract", "[cli]") {
@@ -239,7 +232,7 @@ TEST_CASE("cluster and assign follow the command-line contract", "[cli]") {
 TEST_CASE("run --set overrides a scenario key; an unknown key is bad input", "[cli]") {
   const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "set_run";
   fs::remove_all(out);
-  const Result r = run_cli("run " + kFixture +
+  const Result r = run_cli("run " + kMinimal +
                            " --controllers plain --quiet --set time.t_max=3 --out " + out.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
@@ -248,7 +241,7 @@ TEST_CASE("run --set overrides a scenario key; an unknown key is bad input", "[c
   std::ifstream sc(out / "scenario.json");
   CHECK(nlohmann::json::parse(sc)["time"]["t_max"] == 3);
   const Result bad =
-      run_cli("run " + kFixture + " --set time.t_maxx=3 --out " + out.string() + "_bad");
+      run_cli("run " + kMinimal + " --set time.t_maxx=3 --out " + out.string() + "_bad");
   CHECK(bad.status == 2);
   CHECK(bad.output.find("time.t_maxx") != std::string::npos);
   CHECK_FALSE(fs::exists(out.string() + "_bad"));
@@ -258,12 +251,12 @@ TEST_CASE("run --set suggests the nearest key and allows annotations, as files d
   const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "set_suggest";
   fs::remove_all(out);
   const Result typo =
-      run_cli("run " + kFixture + " --set herding.asignment=milp --out " + out.string());
+      run_cli("run " + kMinimal + " --set herding.asignment=milp --out " + out.string());
   CHECK(typo.status == 2);
   CHECK(typo.output.find("herding.asignment: unknown key (did you mean \"assignment\"?)") !=
         std::string::npos);
   const Result note =
-      run_cli("run " + kFixture +
+      run_cli("run " + kMinimal +
               " --controllers plain --quiet --t-max 1 --set _note=sweep --out " + out.string());
   INFO(note.output);
   CHECK(note.status == 0);
@@ -273,7 +266,7 @@ TEST_CASE("seeds are 64-bit integers on the command line", "[cli]") {
   const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "seed64";
   const auto run_seed = [&](const std::string& seed) {
     fs::remove_all(out);
-    return run_cli("run " + kFixture + " --controllers plain --quiet --t-max 1 --seed " + seed +
+    return run_cli("run " + kMinimal + " --controllers plain --quiet --t-max 1 --seed " + seed +
                    " --out " + out.string());
   };
   // 2^53 + 1 (a double would make it 2^53), 2^63 − 1 and 2^64 − 1 run with that exact seed.
@@ -291,7 +284,7 @@ TEST_CASE("seeds are 64-bit integers on the command line", "[cli]") {
     CHECK(r.status == 2);
     CHECK(r.output.find("--seed") != std::string::npos);
   }
-  const Result sweep = run_cli("sweep " + kFixture + " --seeds 1..18446744073709551616 --out " +
+  const Result sweep = run_cli("sweep " + kMinimal + " --seeds 1..18446744073709551616 --out " +
                                (out.string() + "_sweep"));
   CHECK(sweep.status == 2);
   CHECK(sweep.output.find("--seeds: must be an integer in 0..18446744073709551615") !=
@@ -302,7 +295,7 @@ TEST_CASE("non-finite and out-of-limit command-line numbers are bad input", "[cl
   const std::string out = std::string(STRINGNET_TEST_RUNS) + "/cli/nan_options";
   for (const std::string option :
        {"--t-max nan", "--t-max inf", "--fps nan", "--fps -inf", "--fps 1e9", "--width 100000"}) {
-    const Result r = run_cli("run " + kFixture + " " + option + " --out " + out);
+    const Result r = run_cli("run " + kMinimal + " " + option + " --out " + out);
     INFO(option << ": " << r.output);
     CHECK(r.status == 2);
     CHECK(r.output.find(option.substr(0, option.find(' '))) != std::string::npos);
@@ -322,7 +315,7 @@ TEST_CASE("cluster, assign and render given a directory say so", "[cli]") {
   const fs::path run = fs::path(STRINGNET_TEST_RUNS) / "cli" / "render_dir";
   fs::remove_all(run);
   fs::create_directories(run / "trajectory.csv");
-  fs::copy_file(kFixture, run / "scenario.json");
+  fs::copy_file(kMinimal, run / "scenario.json");
   const Result r = run_cli("render " + run.string());
   CHECK(r.status == 2);
   CHECK(r.output.find("trajectory.csv: is a directory") != std::string::npos);

@@ -10,7 +10,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "stringnet/sandbox/input_error.hpp"
 #include "stringnet/sandbox/log_file.hpp"
@@ -20,32 +19,18 @@
 #include "stringnet/sandbox/scenario_file.hpp"
 
 #include "run_cli.hpp"
+#include "sandbox_files.hpp"
 
 using namespace stringnet;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kMinimal =
-    std::string(STRINGNET_SOURCE_DIR) + "/tests/sandbox/fixtures/minimal.json";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 fs::path fresh(const std::string& name) {
   fs::path d = fs::path(STRINGNET_TEST_RUNS) / "faults" / name;
   fs::remove_all(d);
   fs::create_directories(d.parent_path());
   return d;
-}
-
-nlohmann::json minimal_doc() {
-  std::ifstream in(kMinimal);
-  return nlohmann::json::parse(in);
 }
 
 /// Log files that fail at the n-th write (counted over all of them), with ENOSPC's reason, as a

@@ -7,24 +7,18 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <variant>
 
 #include "stringnet/model/event.hpp"
 #include "stringnet/sandbox/run.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 
+#include "sandbox_files.hpp"
+
 using namespace stringnet;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 const std::string& outputs_doc() {
   static const std::string doc = slurp(fs::path(STRINGNET_SOURCE_DIR) / "docs" / "outputs.md");

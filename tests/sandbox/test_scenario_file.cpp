@@ -18,6 +18,8 @@
 
 #include "stringnet/sandbox/scenario_file.hpp"
 
+#include "sandbox_files.hpp"
+
 using namespace stringnet;
 using nlohmann::json;
 namespace fs = std::filesystem;
@@ -25,16 +27,6 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kSource = STRINGNET_SOURCE_DIR;
-const std::string kFixture = kSource + "/tests/sandbox/fixtures/minimal.json";
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-json fixture() { return json::parse(slurp(kFixture)); }
 
 /// A copy of `doc` with the value at JSON pointer `pointer` replaced.
 json with(json doc, const std::string& pointer, const json& value) {
@@ -119,11 +111,11 @@ InputError file_rejection(const std::string& path) {
 }  // namespace
 
 TEST_CASE("the minimal fixture loads with its values and the model's defaults", "[sandbox]") {
-  const Scenario s = load_scenario_file(kFixture);
+  const Scenario s = load_scenario_file(kMinimal);
   const Scenario defaults;
   CHECK(s.name == "minimal");
   CHECK(s.seed == 7);
-  CHECK(s.source_path == kFixture);
+  CHECK(s.source_path == kMinimal);
   CHECK(s.dt == 0.02);
   CHECK(s.t_max == 60.0);
   CHECK(s.log_every == 10);
@@ -175,7 +167,7 @@ TEST_CASE("the minimal fixture loads with its values and the model's defaults", 
 }
 
 TEST_CASE("optional keys are read into the model", "[sandbox]") {
-  json doc = fixture();
+  json doc = minimal_doc();
   doc["world"]["substeps"] = 4;
   doc["attackers"]["goal_gain"] = 0.25;
   doc["defenders"]["mass"] = 2.5;
@@ -207,7 +199,7 @@ TEST_CASE("optional keys are read into the model", "[sandbox]") {
 }
 
 TEST_CASE("the elastic model and breaking are read into the model", "[sandbox]") {
-  json doc = fixture();
+  json doc = minimal_doc();
   const Scenario plain = scenario_from_json(doc, "case.json");
   CHECK_FALSE(plain.strings.break_tension.has_value());  // absent: strings never break
   CHECK(plain.strings.break_duration == 0.0);
@@ -239,7 +231,7 @@ TEST_CASE("the elastic model and breaking are read into the model", "[sandbox]")
 
 TEST_CASE("capture.distance is read, defaults to 5 (rho_a + rho_d), and is validated",
           "[sandbox]") {
-  json doc = fixture();
+  json doc = minimal_doc();
   const Scenario plain = scenario_from_json(doc, "case.json");
   CHECK_FALSE(plain.capture.distance.has_value());
   CHECK(plain.capture_distance() == 5.0 * (plain.attackers.radius + plain.defenders.radius));
@@ -250,7 +242,7 @@ TEST_CASE("capture.distance is read, defaults to 5 (rho_a + rho_d), and is valid
 }
 
 TEST_CASE("the tension colouring keys are read and validated", "[sandbox]") {
-  json doc = fixture();
+  json doc = minimal_doc();
   const Scenario plain = scenario_from_json(doc, "case.json");
   CHECK(plain.render.string_color == StringColor::plain);  // default: the golden frames' look
   CHECK(plain.render.tension_max == 100.0);
@@ -297,7 +289,7 @@ TEST_CASE("every required key, removed, is an error naming it", "[sandbox]") {
                                              "/herding",
                                              "/herding/assignment",
                                              "/herding/dbscan_phi"};
-  const json doc = fixture();
+  const json doc = minimal_doc();
   for (const std::string& pointer : required) {
     json broken = doc;
     const json::json_pointer p(pointer);
@@ -315,7 +307,7 @@ TEST_CASE("every required key, removed, is an error naming it", "[sandbox]") {
 }
 
 TEST_CASE("wrong JSON types name the field and what was found", "[sandbox]") {
-  const json doc = fixture();
+  const json doc = minimal_doc();
   const std::vector<Case> cases = {
       {"/time/dt", "0.01", "time.dt", "must be a number, got string \"0.01\""},
       {"/attackers/u_max", nullptr, "attackers.u_max", "must be a number, got null"},
@@ -371,7 +363,7 @@ TEST_CASE("wrong JSON types name the field and what was found", "[sandbox]") {
 }
 
 TEST_CASE("numbers must be finite: NaN, Inf and 1e999 are rejected with the field", "[sandbox]") {
-  const json doc = fixture();
+  const json doc = minimal_doc();
   const double inf = std::numeric_limits<double>::infinity(),
                nan = std::numeric_limits<double>::quiet_NaN();
   check_rejected(with(doc, "/time/dt", nan), "time.dt", "must be finite, got nan");
@@ -404,7 +396,7 @@ TEST_CASE("numbers must be finite: NaN, Inf and 1e999 are rejected with the fiel
 }
 
 TEST_CASE("values out of range are rejected with the bound and the value", "[sandbox]") {
-  const json doc = fixture();
+  const json doc = minimal_doc();
   for (const char* pointer :
        {"/time/dt", "/time/t_max", "/time/log_every", "/world/drag", "/protected_area/radius",
         "/safe_areas/0/radius", "/attackers/radius", "/attackers/u_max",
@@ -455,7 +447,7 @@ TEST_CASE("values out of range are rejected with the bound and the value", "[san
 }
 
 TEST_CASE("team sizes, velocities and starting positions are checked", "[sandbox]") {
-  const json doc = fixture();
+  const json doc = minimal_doc();
   check_rejected(with(doc, "/attackers/positions", json::array()), "attackers.positions",
                  "must give at least 1 attacker, got 0");
   check_rejected(without(doc, "/attackers/velocities/0"), "attackers.velocities",
@@ -475,7 +467,7 @@ TEST_CASE("team sizes, velocities and starting positions are checked", "[sandbox
 
 TEST_CASE("the split plan: ids in range, into a partition of swarm, swarm a known part",
           "[sandbox]") {
-  const json doc = fixture();
+  const json doc = minimal_doc();
   const std::string plan = "/attackers/split_plan";
   const std::vector<Case> cases = {
       {plan + "/1/into/0/0", 25, "attackers.split_plan[1].into[0][0]",
@@ -540,7 +532,7 @@ TEST_CASE("the split plan: ids in range, into a partition of swarm, swarm a know
 }
 
 TEST_CASE("unknown keys are errors; annotations are allowed anywhere", "[sandbox]") {
-  const json doc = fixture();
+  const json doc = minimal_doc();
   check_rejected(with(doc, "/nmae", "x"), "nmae", "unknown key (did you mean \"name\"?)");
   check_rejected(with(doc, "/attackers/u_mx", 7), "attackers.u_mx",
                  "unknown key (did you mean \"u_max\"?)");
@@ -566,7 +558,7 @@ TEST_CASE("unknown keys are errors; annotations are allowed anywhere", "[sandbox
 
 TEST_CASE("spawn places a compact hexagonal block, deterministically, at the given spacing",
           "[sandbox]") {
-  json doc = fixture();
+  json doc = minimal_doc();
   doc["attackers"].erase("positions");
   doc["attackers"].erase("velocities");
   doc["attackers"].erase("split_plan");
@@ -612,14 +604,14 @@ TEST_CASE("spawn places a compact hexagonal block, deterministically, at the giv
     CHECK(nearer_placed == nearer_sites);
   }
 
-  json defenders = fixture();
+  json defenders = minimal_doc();
   defenders["defenders"].erase("positions");
   defenders["defenders"]["spawn"] = {{"center", {0.0, -100.0}}, {"count", 5}, {"spacing", 30.0}};
   CHECK(scenario_from_json(defenders, "case.json").num_defenders() == 5);
 }
 
 TEST_CASE("a bad spawn names the field", "[sandbox]") {
-  json doc = fixture();
+  json doc = minimal_doc();
   doc["defenders"].erase("positions");
   doc["defenders"]["spawn"] = {{"center", {0.0, -100.0}}, {"count", 5}, {"spacing", 30.0}};
   check_rejected(with(doc, "/defenders/spawn/count", 0), "defenders.spawn.count",
@@ -645,7 +637,7 @@ TEST_CASE("a bad spawn names the field", "[sandbox]") {
   check_rejected(with(doc, "/defenders/velocities", {{0, 0}}), "defenders.velocities",
                  "has 1 entries, but there are 5");
   // A spawned attacker inside P is named by its id.
-  json attackers = fixture();
+  json attackers = minimal_doc();
   attackers["attackers"].erase("positions");
   attackers["attackers"].erase("velocities");
   attackers["attackers"]["spawn"] = {{"center", {0.0, 22.0}}, {"count", 7}, {"spacing", 4.0}};
@@ -664,7 +656,7 @@ TEST_CASE("JSON syntax errors give line and column; unreadable files say so", "[
   CHECK_THAT(e.problem(), Catch::StartsWith("invalid JSON at line 3, column 1: "));
   e = file_rejection(write_temp("empty.json", ""));
   CHECK_THAT(e.problem(), Catch::StartsWith("invalid JSON at line 1, column 1: "));
-  e = file_rejection(write_temp("trailing.json", slurp(kFixture) + "\n}"));
+  e = file_rejection(write_temp("trailing.json", slurp(kMinimal) + "\n}"));
   CHECK_THAT(e.problem(), Catch::StartsWith("invalid JSON at line "));
   e = file_rejection(write_temp("array.json", "[1, 2]"));
   CHECK_THAT(e.problem(), Catch::StartsWith("the document must be a JSON object, got array of 2"));
@@ -683,7 +675,7 @@ TEST_CASE("JSON syntax errors give line and column; unreadable files say so", "[
 }
 
 TEST_CASE("apply_override sets values by key path and rejects unknown keys", "[sandbox]") {
-  json doc = fixture();
+  json doc = minimal_doc();
   apply_override(doc, "herding.assignment=milp", "case.json");
   apply_override(doc, "attackers.u_max=8", "case.json");
   apply_override(doc, "herding.gather_margin=10.5", "case.json");  // absent, but a field: created
@@ -705,12 +697,12 @@ TEST_CASE("apply_override sets values by key path and rejects unknown keys", "[s
   CHECK(s.strings.strict_attach);
 
   // The value is validated with the document.
-  json bad = fixture();
+  json bad = minimal_doc();
   apply_override(bad, "time.dt=fast", "case.json");
   check_rejected(bad, "time.dt", "must be a number, got string \"fast\"");
 
   const auto rejected = [&](const std::string& assignment, const std::string& field) {
-    json d = fixture();
+    json d = minimal_doc();
     try {
       apply_override(d, assignment, "case.json");
       FAIL("accepted " << assignment);
@@ -731,7 +723,7 @@ TEST_CASE("apply_override sets values by key path and rejects unknown keys", "[s
 
   // As in a file: the nearest key is suggested, annotations are allowed anywhere.
   const auto problem = [&](const std::string& assignment) {
-    json d = fixture();
+    json d = minimal_doc();
     try {
       apply_override(d, assignment, "case.json");
     } catch (const InputError& e) {
@@ -742,7 +734,7 @@ TEST_CASE("apply_override sets values by key path and rejects unknown keys", "[s
   CHECK(problem("herding.gather_marginn=1") == "unknown key (did you mean \"gather_margin\"?)");
   CHECK(problem("hearding.assignment=milp") == "unknown key (did you mean \"herding\"?)");
   CHECK(problem("attackers.spawn.cnt=3") == "unknown key (did you mean \"count\"?)");
-  json annotated = fixture();
+  json annotated = minimal_doc();
   apply_override(annotated, "_note=a sweep of the drag", "case.json");
   apply_override(annotated, "attackers._source=ours", "case.json");
   CHECK(annotated["_note"] == "a sweep of the drag");
@@ -751,7 +743,7 @@ TEST_CASE("apply_override sets values by key path and rejects unknown keys", "[s
 }
 
 TEST_CASE("seeds are exact 64-bit integers", "[sandbox]") {
-  const json doc = fixture();
+  const json doc = minimal_doc();
   // 2^53 + 1 is not a double: it must not pass through one.
   CHECK(scenario_from_json(with(doc, "/seed", 9007199254740993ULL), "case.json").seed ==
         9007199254740993ULL);
@@ -769,7 +761,7 @@ TEST_CASE("seeds are exact 64-bit integers", "[sandbox]") {
 }
 
 TEST_CASE("limits: what validation accepts, the physics can represent", "[sandbox]") {
-  const json doc = fixture();
+  const json doc = minimal_doc();
   const std::vector<Case> cases = {
       // Every number within ±1e12.
       {"/herding/k0", 1e200, "herding.k0", "must be within ±1e12, got 1e+200"},
@@ -810,7 +802,7 @@ TEST_CASE("limits: what validation accepts, the physics can represent", "[sandbo
 }
 
 TEST_CASE("limits: the step against speeds, radii and drag", "[sandbox]") {
-  const json doc = fixture();  // dt 0.02 s, C_D 0.2, ū_d 22.14: v̄_d = 10.52 m/s, ρ 0.5 m
+  const json doc = minimal_doc();  // dt 0.02 s, C_D 0.2, ū_d 22.14: v̄_d = 10.52 m/s, ρ 0.5 m
   // v_max h <= b2_maxTranslation (2 m): an initial speed of 150 m/s moves 3 m per 0.02 s step.
   check_rejected(with(doc, "/attackers/velocities/0", {150.0, 0.0}), "time.dt",
                  "moves the fastest agent (v_max = 150 m/s, an attacker's initial speed) 3 m, "
@@ -835,13 +827,13 @@ TEST_CASE("limits: the step against speeds, radii and drag", "[sandbox]") {
 }
 
 TEST_CASE("limits: agent counts", "[sandbox]") {
-  json many = fixture();
+  json many = minimal_doc();
   many["attackers"]["positions"] = json::array();
   for (int i = 0; i < 10001; ++i) many["attackers"]["positions"].push_back({i * 2.0, 1000.0});
   many["attackers"].erase("velocities");
   many["attackers"].erase("split_plan");
   check_rejected(many, "attackers.positions", "has 10001 attackers, more than the limit 10000");
-  json spawned = fixture();
+  json spawned = minimal_doc();
   spawned["attackers"].erase("positions");
   spawned["attackers"].erase("velocities");
   spawned["attackers"].erase("split_plan");
@@ -850,7 +842,7 @@ TEST_CASE("limits: agent counts", "[sandbox]") {
   spawned["attackers"]["spawn"]["count"] = 10001;
   check_rejected(spawned, "attackers.spawn.count",
                  "must be <= 10000 (the limit of attackers), got 10001");
-  json ropes = fixture();
+  json ropes = minimal_doc();
   ropes["defenders"].erase("positions");
   ropes["defenders"]["spawn"] = {{"center", {0.0, -500.0}}, {"count", 500}, {"spacing", 3.0}};
   ropes["strings"]["model"] = "rope";
@@ -863,7 +855,7 @@ TEST_CASE("limits: agent counts", "[sandbox]") {
 
 TEST_CASE("no input crashes the loader: every value replaced by every kind of bad value",
           "[sandbox]") {
-  const json doc = fixture();
+  const json doc = minimal_doc();
   std::vector<std::string> pointers;
   const std::function<void(const json&, const std::string&)> walk = [&](const json& v,
                                                                         const std::string& at) {
@@ -982,7 +974,7 @@ TEST_CASE("every field of the scenario model is a key of the format and is docum
       if (it == sections.end()) FAIL("new struct in scenario.hpp: map it to a section here");
       key = it->second + "." + field;
     }
-    json doc = fixture();
+    json doc = minimal_doc();
     CHECK_NOTHROW(apply_override(doc, key + "=0", "case.json"));  // a key of the format
     const std::string documented = std::regex_replace(key, std::regex(R"(\[0\])"), "[]");
     CHECK_THAT(docs, Catch::Contains("`" + documented + "`"));

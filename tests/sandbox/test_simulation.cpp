@@ -3,28 +3,20 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "stringnet/controllers/net_geometry.hpp"
 #include "stringnet/sandbox/run.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 #include "stringnet/sandbox/simulation.hpp"
 
+#include "sandbox_files.hpp"
+
 using namespace stringnet;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kFixture =
-    std::string(STRINGNET_SOURCE_DIR) + "/tests/sandbox/fixtures/minimal.json";
 const std::string kPaper = std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/paper_18v18.json";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 }  // namespace
 
@@ -85,7 +77,7 @@ TEST_CASE("two runs write bit-identical logs", "[sandbox][determinism]") {
 }
 
 TEST_CASE("strings attach only within the attach distance", "[sandbox]") {
-  Scenario sc = load_scenario_file(kFixture);
+  Scenario sc = load_scenario_file(kMinimal);
   Simulation sim(sc, nullptr, nullptr);
   const auto& d = sim.observation().defenders;
   for (int a = 0; a < sc.num_defenders(); ++a)
