@@ -167,6 +167,18 @@ Vec2 scripted(double t, int i, const PlainWorld& w, Vec2 cruise, double stop_ran
   return cruise;
 }
 
+/// Steps until every group's net is closed (or t_max); the events drained into `ev`.
+bool run_until_closed(PlainWorld& w, DefenderTeam& team, EventLog& ev, double t_max) {
+  while (w.obs.t < t_max) {
+    w.step(team);
+    team.drain_events(ev);
+    bool all = true;
+    for (const DefenderGroup& g : team.group_states()) all = all && g.closed;
+    if (all) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 TEST_CASE("DefenderTeam gathers in time, seeks, encloses, closes and herds one swarm",
@@ -350,13 +362,8 @@ TEST_CASE("DefenderTeam splits into groups of the swarms' sizes along contiguous
   const DefenderGroup& b = groups[1];
   for (int x : a.members)
     for (int y : b.members) CHECK(w.strings.count(make_link(x, y)) == 0);
-  // Each group then encloses its own swarm.
-  for (int k = 0; k < 30000; ++k) {
-    w.step(team);
-    bool both = true;
-    for (const DefenderGroup& g : team.group_states()) both = both && g.closed;
-    if (both) break;
-  }
+  // Each group then encloses its own swarm (within 30000 ticks).
+  run_until_closed(w, team, ev, w.obs.t + 30000 * sc.dt);
   for (const DefenderGroup& g : team.group_states()) CHECK(g.closed);
   CHECK(w.max_u <= sc.defenders.u_max + 1e-9);
 }
@@ -496,18 +503,6 @@ Scenario two_swarms(Vec2 a, Vec2 b) {
   const Scenario other = base_scenario(12, 6, b);
   for (Vec2 p : other.attackers.positions) sc.attackers.positions.push_back(p);
   return sc;
-}
-
-/// Steps until every group's net is closed (or t_max); the events drained into `ev`.
-bool run_until_closed(PlainWorld& w, DefenderTeam& team, EventLog& ev, double t_max) {
-  while (w.obs.t < t_max) {
-    w.step(team);
-    team.drain_events(ev);
-    bool all = true;
-    for (const DefenderGroup& g : team.group_states()) all = all && g.closed;
-    if (all) return true;
-  }
-  return false;
 }
 
 }  // namespace
