@@ -26,11 +26,6 @@ OUTSIDE = re.compile("|".join([
     "ecosystem-" + "notes", "style-" + "anchors", r"\bshared/", r"\breference/", "/wo" + "rk/",
 ]))
 
-# Files that still refer to outside notes while their owner rewrites them (the controllers' and
-# the sandbox's sources, rewritten on the architecture branch together with their comments).
-# Each entry must still have a finding: the test fails on an entry that no longer needs to be here.
-PENDING = set()
-
 TOP = ("docs", "tests", "tools", "scripts", "examples", "assets", "physics", "render",
        "controllers", "sandbox", ".ci")
 # A path of the tree: a top folder at the start of a word (not inside build/..., out/...).
@@ -68,7 +63,7 @@ def main():
     dirs = {os.path.dirname(f) for f in files}
     dirs |= {os.path.dirname(d) for d in list(dirs)}
     paths = set(files)
-    findings, pending_seen = [], set()
+    findings = []
 
     def exists(p):
         p = p.rstrip("/.")
@@ -92,18 +87,13 @@ def main():
             continue  # binary files (PNG) and files deleted in the work tree
         for n, line in enumerate(lines, 1):
             for m in OUTSIDE.finditer(line):
-                if rel in PENDING:
-                    pending_seen.add(rel)
-                else:
-                    findings.append(f"{rel}:{n}: refers to an outside note ({m.group(0)!r})")
+                findings.append(f"{rel}:{n}: refers to an outside note ({m.group(0)!r})")
             for m in TREE_PATH.finditer(line):
                 if not exists(m.group(0)):
                     findings.append(f"{rel}:{n}: no such file or folder: {m.group(0)}")
             for m in SOURCE_NAME.finditer(line):
                 if m.group(0) not in names and m.group(0) not in EXTERNAL:
                     findings.append(f"{rel}:{n}: no such file in the tree: {m.group(0)}")
-    for rel in sorted(PENDING - pending_seen):
-        findings.append(f"{rel}: no outside reference left: remove it from PENDING in {me}")
     for f in findings:
         print(f)
     if findings:
