@@ -30,6 +30,11 @@ def load(path):
         return json.load(f)
 
 
+def parse_sizes(spec):
+    """The split sizes of a spec such as "5+13,6+7": one sorted list per split ([[5, 13], [6, 7]])."""
+    return [sorted(int(x) for x in s.split("+")) for s in spec.split(",")]
+
+
 def final_nets(out_dir):
     """Closed nets (cycles of the string graph) at the last logged time, with their member ids."""
     rows = list(csv.DictReader(open(os.path.join(out_dir, "strings.csv"))))
@@ -91,12 +96,12 @@ def check_single(args, scenario, out_dir, failures):
             if not any(e["type"] == kind and (not reason or e.get("reason") == reason) for e in events):
                 failures.append(f"no {want} event")
     if args.splits:
-        want = [sorted(int(x) for x in s.split("+")) for s in args.splits.split(",")]
+        want = parse_sizes(args.splits)
         got = [sorted(c["size"] for c in s["children"]) for s in summary.get("splits", [])]
         if got != want:
             failures.append(f"identified splits {got}, expected {want}")
     if args.attacker_splits:
-        want = [sorted(int(x) for x in s.split("+")) for s in args.attacker_splits.split(",")]
+        want = parse_sizes(args.attacker_splits)
         got = [sorted(s["sizes"]) for s in summary.get("attacker_splits", [])]
         if got != want:
             failures.append(f"attacker splits {got}, expected {want}")
