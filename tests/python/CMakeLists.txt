@@ -7,6 +7,6 @@ foreach(t ${python_tests})
                    "${Python3_EXECUTABLE}" ${PROJECT_BINARY_DIR}/python
                    ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py)
   set_tests_properties(python.${t} PROPERTIES
-    LABELS python SKIP_RETURN_CODE 77
+    LABELS python SKIP_RETURN_CODE ${STRINGNET_SKIP_RETURN_CODE}
     ENVIRONMENT "STRINGNET_BIN=${PROJECT_BINARY_DIR}/stringnet;STRINGNET_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()

@@ -25,7 +25,7 @@ foreach(case signals kill9 tmpfs)
             --scenario ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/minimal.json
             --out ${RUNS}/faults_${case} ${case})
   set_tests_properties(faults.${case} PROPERTIES LABELS "sandbox;faults" TIMEOUT 300
-                       SKIP_RETURN_CODE 77 RESOURCE_LOCK faults_${case})
+                       SKIP_RETURN_CODE ${STRINGNET_SKIP_RETURN_CODE} RESOURCE_LOCK faults_${case})
 endforeach()
 
 # Whole scenarios (scenario_test.py): run, then the independent check of the logs

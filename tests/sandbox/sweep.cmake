@@ -13,5 +13,5 @@ foreach(case rows resume abort generate shard bad)
             --family ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/tiny_family.json
             --work ${RUNS}/sweep_${case} ${case})
   set_tests_properties(sweep.${case} PROPERTIES LABELS "sandbox;sweep" TIMEOUT 600
-                       SKIP_RETURN_CODE 77)
+                       SKIP_RETURN_CODE ${STRINGNET_SKIP_RETURN_CODE})
 endforeach()
