@@ -47,15 +47,14 @@ if(STRINGNET_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # only: clang, which builds the fuzz targets, has no such warning.)
   list(APPEND STRINGNET_WARNINGS -Wno-maybe-uninitialized)
 endif()
-if(STRINGNET_SANITIZE)
-  # A report must fail the test that triggers it: UBSan aborts instead of printing and going on.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
-endif()
-if(STRINGNET_FUZZ)
-  # Coverage for libFuzzer everywhere, ASan and UBSan with every report fatal.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
+if(STRINGNET_SANITIZE OR STRINGNET_FUZZ)
+  # ASan and UBSan. A report must fail the test that triggers it: UBSan aborts instead of
+  # printing and going on.
+  set(sanitizers address,undefined)
+  if(STRINGNET_FUZZ)
+    set(sanitizers fuzzer-no-link,${sanitizers})  # coverage for libFuzzer everywhere
+  endif()
+  add_compile_options(-fsanitize=${sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
