@@ -81,14 +81,6 @@ class DefenderTeam final : public Controller {
   bool gathering_planned() const { return planned_; }
   const std::vector<DefenderGroup>& group_states() const { return groups_; }
   const SwarmTracker& tracker() const { return tracker_; }
-  /// A defender out of the groups intercepting a stray attacker (interception.cpp).
-  struct Interceptor {
-    int defender = -1;
-    int attacker = -1;
-  };
-  const std::vector<Interceptor>& interceptors() const { return interceptors_; }
-  /// Defenders out of every group with no stray to intercept (they brake).
-  const std::vector<int>& free_defenders() const { return free_; }
 
  private:
   void start_gathering(const Observation& obs);
@@ -156,6 +148,12 @@ class DefenderTeam final : public Controller {
   std::vector<int> takeable_swarms(const DefenderGroup& parent, std::vector<int> swarm_ids,
                                    double t);
 
+  /// A defender out of the groups intercepting a stray attacker (interception.cpp).
+  struct Interceptor {
+    int defender = -1;
+    int attacker = -1;
+  };
+
   DefenderTeamParams p_;
   SwarmTracker tracker_;
   std::vector<DefenderGroup> groups_;
@@ -163,7 +161,7 @@ class DefenderTeam final : public Controller {
   bool planned_ = false;
   std::vector<int> unassigned_;  // swarms no group could take (fewer than 3 defenders each)
   std::vector<Interceptor> interceptors_;  // in the order they were assigned
-  std::vector<int> free_;                  // defenders out of the groups, with no stray
+  std::vector<int> free_;                  // defenders out of the groups, with no stray (brake)
   int next_group_id_ = 1;
   EventLog events_;
   // Working memory of act(), rewritten each tick before it is read (kept so that a tick does

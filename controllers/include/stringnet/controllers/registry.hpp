@@ -1,10 +1,10 @@
 #pragma once
 // The controller registry: name → factory, per team. The built-in controllers are registered in
 // controllers/src/registry.cpp: defenders "stringnet" (DefenderTeam), "plain" (HoldDefenders) and
-// "held_line" (HeldLine); attackers "swarm" (AttackerSwarm), "plain" (PlainAttackers) and
-// "pushing" (PushingAttackers). A program adds its own with register_controller() before it loads
-// a scenario that names them (scenario keys controllers.defenders / controllers.attackers,
-// `run --defenders / --attackers`).
+// "held_line" (HeldLine); attackers "swarm" (AttackerSwarm), "plain" (PlainAttackers),
+// "pushing" (PushingAttackers) and "adaptive" (AdaptiveAttackers). A program adds its own with
+// register_controller() before it loads a scenario that names them (scenario keys
+// controllers.defenders / controllers.attackers, `run --defenders / --attackers`).
 #include <functional>
 #include <memory>
 #include <string>
