@@ -48,8 +48,8 @@ void Impl::apply_forces() {
   for (Agent& a : agents) {
     const Vec2 v = from_b2(a.body->GetLinearVelocity());
     const double speed = std::sqrt(norm2(v));
-    a.force = a.mass * (a.u - c_d * speed * v);
-    a.body->ApplyForceToCenter(to_b2(a.force), false);
+    const Vec2 force = a.mass * (a.u - c_d * speed * v);  // [N]
+    a.body->ApplyForceToCenter(to_b2(force), false);
   }
 }
 
@@ -247,7 +247,9 @@ std::vector<Vec2> World::string_polyline(int string_id) const {
 }
 
 double World::string_length(int string_id) const {
-  const std::vector<Vec2> p = string_polyline(string_id);
+  const detail::String& s = impl_->string(string_id);
+  if (s.def.model != BarrierModel::rope) return string_chord(string_id);  // a 2-point polyline
+  const std::vector<Vec2> p = detail::rope_polyline(s);
   double length = 0.0;
   for (std::size_t k = 0; k + 1 < p.size(); ++k) length += distance(p[k], p[k + 1]);
   return length;

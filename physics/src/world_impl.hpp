@@ -34,7 +34,6 @@ struct Agent {
   double mass = 1.0;   // m [kg]
   double u_max = 1.0;  // ū [m/s²]
   Vec2 u;              // clamped control [m/s²]
-  Vec2 force;          // m·u − m·C_D‖v‖v applied in the current substep [N]
   bool inert = false;  // out of play (World::make_inert): no control, no contacts
 };
 
