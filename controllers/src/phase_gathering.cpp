@@ -49,8 +49,7 @@ void DefenderTeam::take_gathering_plan(DefenderGroup& g, const GatheringPlan& pl
     g.members[plan.assignment.slot_of_defender[k]] = by_index[k];
   g.gather_slots = plan.slots;
   g.gather_handoff.assign(g.members.size(), false);
-  g.gather_center = plan.center;
-  g.gather_phi = plan.phi;
+  // Seeking starts from the gathering formation at rest [T21 Alg. 2 step 2].
   g.r_df = plan.center;
   g.v_df = {};
   g.phi = plan.phi;
@@ -98,11 +97,6 @@ void DefenderTeam::control_gathering(DefenderGroup& g, const Observation& obs, C
   if ((all_in && all_strings) || timeout) {
     if (timeout && !(all_in && all_strings))
       event(obs.t, GatheringTimeoutEvent{g.id, all_in, all_strings});
-    // Seeking starts from the gathering formation at rest [T21 Alg. 2 step 2].
-    g.r_df = g.gather_center;
-    g.v_df = {};
-    g.phi = g.gather_phi;
-    g.phi_dot = 0.0;
     set_phase(g, Phase::seeking, obs.t);
     control_seeking(g, obs, cmd);
     return;

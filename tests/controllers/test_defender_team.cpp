@@ -480,11 +480,11 @@ TEST_CASE("stall rule: a group that cannot gain on its swarm re-gathers in front
   const TrackedSwarm* s = team.tracker().find(g.swarm);
   REQUIRE(s);
   const Vec2 path = sc.protected_area.center - s->center;
-  const Vec2 off = g.gather_center - s->center;
+  const Vec2 off = g.r_df - s->center;
   CHECK(std::abs(cross(unit(path), off)) < 1e-6 * norm(path));
   CHECK(dot(off, path) >= 0.0);
   CHECK(dot(off, path) <= dot(path, path));
-  CHECK(std::abs(wrap_angle(g.gather_phi - std::atan2(-path.y, -path.x))) < 1e-9);
+  CHECK(std::abs(wrap_angle(g.phi - std::atan2(-path.y, -path.x))) < 1e-9);
   CHECK(w.max_u <= sc.defenders.u_max + 1e-9);
 }
 

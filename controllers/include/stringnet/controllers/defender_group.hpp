@@ -22,15 +22,14 @@ struct DefenderGroup {
   Phase phase = Phase::gathering;
   std::vector<int> members;  // defender ids in Open-StringNet order: member l takes slot l
   int swarm = -1;            // assigned swarm id (-1: none)
-  // Virtual formation centre r_df with the agents' dynamics [T21 eq 13], and heading φ.
+  // Virtual formation centre r_df with the agents' dynamics [T21 eq 13], and heading φ. While
+  // gathering: the line's centre and heading, at rest (nothing moves them until seeking).
   Vec2 r_df, v_df;
   double phi = 0.0, phi_dot = 0.0;
   // Gathering.
   std::vector<Vec2> gather_slots;    // ξ^g per member
   std::vector<bool> gather_handoff;  // member switched from bang-bang to the tracking law
   double gather_start = 0.0, gather_deadline = 0.0;  // [s]
-  Vec2 gather_center;                                // r_df of the line the group gathers on [m]
-  double gather_phi = 0.0;                           // its heading φ [rad]
   bool regathered = false;  // the line was re-planned near the swarm (regather): avoid its circle
   bool restring = false;    // cut the group's strings this tick (the re-planned line re-attaches)
   // Stall rule (phase_stall.cpp): the smallest progress measure since the phase (or enclosing
