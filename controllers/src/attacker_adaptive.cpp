@@ -133,6 +133,9 @@ void AdaptiveAttackers::act(const Observation& obs, Commands& cmd) {
 void AdaptiveAttackers::decide(int k, const Observation& obs) {
   const AttackerSwarm::SubSwarm& s = swarm_.sub_swarms()[static_cast<std::size_t>(k)];
   const std::vector<AttackerSwarm::Mode>& modes = swarm_.modes();
+  // Within kResplitCooldown of its last decision: no decision (tested before the sensing).
+  const double last = decided_[static_cast<std::size_t>(k)];
+  if (!std::isnan(last) && obs.t - last < kResplitCooldown) return;
   // Only a free sub-swarm decides: every active member flying (none in a net).
   std::vector<Vec2> free_members;
   for (int i : s.members) {
@@ -151,9 +154,7 @@ void AdaptiveAttackers::decide(int k, const Observation& obs) {
   Vec2 axis = unit(goal_ - c);
   if (norm2(axis) == 0.0) return;
   const double clearance = p_.defender_min_distance;
-  const double last = decided_[static_cast<std::size_t>(k)];
   if (!std::isnan(last)) {
-    if (obs.t - last < kResplitCooldown) return;
     double nearest = std::numeric_limits<double>::infinity();
     for (Vec2 d : f.defenders)
       for (Vec2 r : free_members) nearest = std::min(nearest, distance(r, d));
