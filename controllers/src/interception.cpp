@@ -216,8 +216,7 @@ void DefenderTeam::control_interceptors(const Observation& obs, Commands& cmd) {
     const Vec2 aim = intercept_point(d.r, a.r, a.v, p_.v_d) - d.r;
     const double dist = norm(aim);
     const Vec2 v_star = dist > 1e-9 ? (p_.v_d / dist) * aim : Vec2{};
-    cmd.u_defenders[c.defender] =
-        saturate(p_.drag * norm(d.v) * d.v + kBrakeGain * (v_star - d.v), p_.u_d);
+    cmd.u_defenders[c.defender] = cruise_control(v_star, d.v, p_.drag, p_.u_d);
     cmd.capture.push_back({c.attacker, c.defender});
   }
 }

@@ -2,13 +2,10 @@
 
 #include <cmath>
 
+#include "stringnet/controllers/potentials.hpp"
 #include "stringnet/model/terminal_speed.hpp"
 
 namespace stringnet {
-
-Vec2 cruise_control(Vec2 v_des, Vec2 v, double drag, double u_max) {
-  return saturate(2.0 * (v_des - v) + drag * norm(v) * v, u_max);
-}
 
 PlainAttackers::PlainAttackers(const Scenario& s)
     : goal_(s.protected_area.center),

@@ -1,4 +1,4 @@
-// Blending, sig^α, the W potential and the pairwise term [T21 eq 5-8].
+// Blending, sig^α, the velocity loop, the W potential and the pairwise term [T21 eq 5-8].
 #include "stringnet/controllers/potentials.hpp"
 
 #include <algorithm>
@@ -13,6 +13,10 @@ Vec2 sig(Vec2 x, double alpha) {
   const double n = norm(x);
   if (n < 1e-300) return {};
   return x * std::pow(n, alpha - 1.0);
+}
+
+Vec2 cruise_control(Vec2 v_des, Vec2 v, double drag, double u_max) {
+  return saturate(2.0 * (v_des - v) + drag * norm(v) * v, u_max);
 }
 
 double LogBarrierPotential::value(double R) const {

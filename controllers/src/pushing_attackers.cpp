@@ -1,6 +1,5 @@
 #include "stringnet/controllers/pushing_attackers.hpp"
 
-#include "stringnet/controllers/plain.hpp"
 #include "stringnet/controllers/potentials.hpp"
 #include "stringnet/model/terminal_speed.hpp"
 

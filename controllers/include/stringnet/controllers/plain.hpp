@@ -7,10 +7,6 @@
 
 namespace stringnet {
 
-/// The velocity loop of the plain and pushing attackers: u = Ω_ū(k (v_des − v) + C_D‖v‖v),
-/// k = 2 /s, with drag compensation, saturated at ū [m/s²].
-Vec2 cruise_control(Vec2 v_des, Vec2 v, double drag, double u_max);
-
 /// Each attacker flies at P: u = Ω_ū(k (v̄ ô_P − v) + C_D‖v‖v), a velocity loop on the cruise
 /// velocity v̄_a towards P with drag compensation, saturated at ū_a.
 class PlainAttackers final : public Controller {

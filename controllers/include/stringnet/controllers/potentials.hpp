@@ -1,7 +1,8 @@
 #pragma once
 // Building blocks of the bounded control laws of StringNet herding: the saturation Ω [T21 eq 6],
 // the C¹ blending function σ [T21 eq 5, coefficients from C19 eq 1], the fractional power sig^α,
-// the log-barrier potential W and the pairwise avoidance term u_p [T21 Def. 1, eq 7-8].
+// the drag-compensated velocity loop, the log-barrier potential W and the pairwise avoidance term
+// u_p [T21 Def. 1, eq 7-8].
 #include <algorithm>
 #include <cassert>
 #include <limits>
@@ -16,6 +17,10 @@ namespace stringnet {
 
 /// sig^α(x) = x‖x‖^(α−1) [T21 §II notation]; sig^α(0) = 0 for α > 0.
 Vec2 sig(Vec2 x, double alpha);
+
+/// The velocity loop of the plain and pushing attackers and of an interceptor's pursuit:
+/// u = Ω_ū(k (v_des − v) + C_D‖v‖v), k = 2 /s, with drag compensation, saturated at ū [m/s²].
+Vec2 cruise_control(Vec2 v_des, Vec2 v, double drag, double u_max);
 
 /// σ(R) over the doublet (R_lo, R_hi) [T21 eq 5; C19 eq 1]: 1 for R ≤ R_lo, 0 for R ≥ R_hi and the
 /// cubic A R³ + B R² + C R + D in between, with zero slope at both ends. Defined with non-strict
