@@ -10,6 +10,7 @@
 #include "defender_common.hpp"
 #include "stringnet/controllers/dbscan.hpp"
 #include "stringnet/controllers/net_geometry.hpp"
+#include "stringnet/controllers/spatial_grid.hpp"
 
 namespace stringnet {
 
@@ -99,6 +100,10 @@ std::vector<int> DefenderTeam::stray_attackers(const Observation& obs) const {
   const int min_pts = p_.h.dbscan_min_pts;
   const double linkage =
       p_.num_attackers >= 2 ? dbscan_eps(p_.R_s, p_.num_defenders, p_.num_attackers, min_pts) : 0.0;
+  // The candidates of a member's links: the grid's cells around it, within the linkage with a
+  // margin over the rounding of √ (≥ 0: N_d ≥ 3, m_pts ≥ 2), so the exact test below decides.
+  const double reach = linkage * (1.0 + 1e-9) + 1e-9;
+  SpatialGrid grid;
   std::vector<Vec2> poly;
   for (const TrackedSwarm& s : tracker_.swarms()) {
     const DefenderGroup* holder = nullptr;
@@ -116,6 +121,9 @@ std::vector<int> DefenderTeam::stray_attackers(const Observation& obs) const {
     // term of DBSCAN's metric only lengthens distances) [C20 §IV-A; T23's unclustered attackers].
     const int n = s.size();
     if (n < min_pts + 1) continue;
+    grid.reset(reach);
+    for (int k = 0; k < n; ++k) grid.insert(k, obs.attackers[s.members[k]].r);
+    grid.finish();
     std::vector<int> comp(n, -1);
     std::vector<int> sizes;
     for (int k = 0; k < n; ++k) {
@@ -128,9 +136,9 @@ std::vector<int> DefenderTeam::stray_attackers(const Observation& obs) const {
         const int q = stack.back();
         stack.pop_back();
         ++sizes[c];
-        for (int m = 0; m < n; ++m)
-          if (comp[m] < 0 &&
-              distance(obs.attackers[s.members[q]].r, obs.attackers[s.members[m]].r) <= linkage) {
+        const Vec2 r = obs.attackers[s.members[q]].r;
+        for (const int m : grid.query(r - Vec2{reach, reach}, r + Vec2{reach, reach}))
+          if (comp[m] < 0 && distance(r, obs.attackers[s.members[m]].r) <= linkage) {
             comp[m] = c;
             stack.push_back(m);
           }
