@@ -89,7 +89,9 @@ std::pair<int, std::string> run_cli(const std::vector<std::string>& args) {
   stringnet::cli::register_render(app, status);
   std::vector<const char*> argv = {"stringnet"};
   for (const std::string& a : args) argv.push_back(a.c_str());
-  const fs::path log = fs::path(STRINGNET_BINARY_DIR) / "test-output" / "cmd_render_stderr.txt";
+  // One file per process: ctest runs the test cases of this file in parallel processes.
+  const fs::path log = fs::path(STRINGNET_BINARY_DIR) / "test-output" /
+                       ("cmd_render_stderr_" + std::to_string(getpid()) + ".txt");
   std::fflush(stderr);
   const int saved = dup(2);
   std::FILE* f = std::fopen(log.c_str(), "w");
