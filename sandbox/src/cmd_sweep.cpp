@@ -1,6 +1,6 @@
 // `stringnet generate`, `stringnet sweep` and `stringnet sweep merge` (docs/evaluation.md).
 // Every run is a child process: this executable (/proc/self/exe) `run INPUT --out DIR --quiet`,
-// whose summary.json, events.jsonl and last trajectory rows make its row of results.csv. A child
+// whose summary.json and events.jsonl make its row of results.csv. A child
 // that crashes or aborts becomes an `error` row; SIGINT stops the sweep with the rows done.
 #include <fcntl.h>
 #include <signal.h>
@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -68,54 +67,23 @@ json read_json_file(const std::string& path) {
 
 // ------------------------------------------------------------------------------ one run's row
 
-/// The first breach (attacker, t) of a run's events.jsonl; attacker −1 when there is none.
-std::pair<int, double> first_breach(const std::string& events_path) {
+/// The time [s] of the first breach in a run's events.jsonl (0 when there is none).
+double first_breach(const std::string& events_path) {
   std::ifstream in(events_path);
   std::string line;
   while (std::getline(in, line)) {
     if (line.find("\"breach\"") == std::string::npos) continue;
     const json e = json::parse(line, nullptr, false);
-    if (!e.is_discarded() && e.value("type", "") == "breach")
-      return {e.value("attacker", -1), e.value("t", 0.0)};
+    if (!e.is_discarded() && e.value("type", "") == "breach") return e.value("t", 0.0);
   }
-  return {-1, 0.0};
+  return 0.0;
 }
 
-/// The phase behind a breach (docs/evaluation.md "Failure causes"): the phase of the group
-/// assigned to the breaching attacker's swarm, from the run's last trajectory rows when the run
-/// ended at the breach (time.stop_on_breach); otherwise, or when no group holds that swarm, the
-/// earliest phase among the defender groups (the whole team's).
-std::string breach_phase(const std::string& run_dir, const json& summary, int attacker,
-                         double t_b) {
-  const double t_end = summary.value("sim_time_s", 0.0);
-  std::string attacker_phase;
-  std::set<std::string> defender_phases;
-  if (std::abs(t_end - t_b) < 1e-3) {
-    std::ifstream in(run_dir + "/trajectory.csv");
-    std::string line, last_t;
-    std::vector<std::string> last;
-    while (std::getline(in, line)) {
-      const std::string t = line.substr(0, line.find(','));
-      if (t != last_t) last.clear(), last_t = t;
-      last.push_back(line);
-    }
-    for (const std::string& l : last) {
-      std::vector<std::string> f{""};
-      for (char c : l) {
-        if (c == ',')
-          f.emplace_back();
-        else
-          f.back().push_back(c);
-      }
-      if (f.size() < 11) continue;
-      if (f[2] == "attacker" && f[1] == std::to_string(attacker)) attacker_phase = f[10];
-      if (f[2] == "defender") defender_phases.insert(f[10]);
-    }
-  }
-  // A group that is done has herded its swarm: a breach from it is put on herding.
-  if (!attacker_phase.empty() && defender_phases.count(attacker_phase))
-    return attacker_phase == phase_name(Phase::done) ? phase_name(Phase::herding) : attacker_phase;
-  // The whole team: the earliest phase any group was in at t_b.
+/// The phase behind a breach at t_b (docs/evaluation.md "Breach phase"): the whole team's, the
+/// earliest phase any defender group was in at t_b on summary.json's phase_timeline. A team whose
+/// groups are all done has herded its swarms: the breach is put on herding. (An attacker carries no
+/// phase of its own: trajectory.csv leaves its phase column empty.)
+std::string breach_phase(const json& summary, double t_b) {
   Phase earliest = Phase::done;
   const json timeline = summary.value("phase_timeline", json::object());
   for (const auto& [group, marks] : timeline.items()) {
@@ -167,8 +135,7 @@ Row row_of_run(const std::string& run_dir, const json& s) {
   if (s.value("nonfinite_states", 0) > 0) {
     cause = "invariant";
   } else if (outcome == "breached") {
-    const auto [attacker, t_b] = first_breach(run_dir + "/events.jsonl");
-    cause = "breach_" + breach_phase(run_dir, s, attacker, t_b);
+    cause = "breach_" + breach_phase(s, first_breach(run_dir + "/events.jsonl"));
   } else if (outcome != "herded" && s.value("string_crossings", 0) > 0) {
     cause = "crossing";
   } else if (outcome == "timeout") {
@@ -214,7 +181,7 @@ struct Child {
 };
 
 /// Starts the run of `job` in `dir` (its input.json, stderr.txt and the run's outputs). Without
-/// `full_logs` only the first and the last state are logged (all a row needs).
+/// `full_logs` only the first and the last state are logged (a row reads none of them).
 pid_t launch(const Job& job, const std::string& dir, bool full_logs) {
   fs::create_directories(dir);
   const std::string input = dir + "/input.json", err = dir + "/stderr.txt";
