@@ -14,8 +14,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <functional>
-#include <iostream>
 #include <map>
 #include <optional>
 #include <set>
@@ -509,15 +507,6 @@ int do_generate(const std::string& family_path, const std::string& seeds_text,
   return 0;
 }
 
-int guarded(const std::function<int()>& body) {
-  try {
-    return body();
-  } catch (const InputError& e) {
-    std::cerr << "stringnet: " << e.what() << "\n";
-    return 2;
-  }
-}
-
 }  // namespace
 
 void register_sweep(CLI::App& app, int& status) {
@@ -543,15 +532,12 @@ void register_sweep(CLI::App& app, int& status) {
   CLI::App* merge = sub->add_subcommand("merge", "Merge shard folders into one sweep");
   merge->add_option("dirs", *dirs, "Shard folders")->required()->check(CLI::ExistingDirectory);
   merge->add_option("--out", *merged, "Output folder")->required();
-  merge->callback(
-      [dirs, merged, &status] { status = guarded([&] { return do_merge(*dirs, *merged); }); });
+  merge->callback([dirs, merged, &status] { status = do_merge(*dirs, *merged); });
   sub->callback([a, merge, &status] {
     if (merge->parsed()) return;
-    status = guarded([&] {
-      if (a->seeds.empty()) throw InputError("command line", "--seeds", "is required");
-      if (a->out.empty()) throw InputError("command line", "--out", "is required");
-      return do_sweep(*a, invocation());
-    });
+    if (a->seeds.empty()) throw InputError("command line", "--seeds", "is required");
+    if (a->out.empty()) throw InputError("command line", "--out", "is required");
+    status = do_sweep(*a, invocation());
   });
 }
 
@@ -564,9 +550,7 @@ void register_generate(CLI::App& app, int& status) {
   sub->add_option("family", *family, "Family file (JSON)")->required()->check(CLI::ExistingFile);
   sub->add_option("--seeds", *seeds, "Seeds: A..B, A,B,C or a mixture")->required();
   sub->add_option("--out", *out, "Output folder")->required();
-  sub->callback([family, seeds, out, &status] {
-    status = guarded([&] { return do_generate(*family, *seeds, *out); });
-  });
+  sub->callback([family, seeds, out, &status] { status = do_generate(*family, *seeds, *out); });
 }
 
 }  // namespace stringnet::cli
