@@ -280,9 +280,8 @@ double percentile(std::vector<double> values, double q) {
 nlohmann::json summarize(const std::vector<Row>& rows, const std::vector<std::string>& keys,
                          const std::string& compare, const nlohmann::json& meta) {
   nlohmann::json s = meta;
-  // Combinations in the order their first row appears in the full row order (rows sorted by
-  // the caller's order: the summary does not depend on the order within a combination).
-  std::vector<std::string> order;
+  // Combinations in the order of their ids "k1=v1;k2=v2;" (by_combo's order), whatever the
+  // order of the rows.
   std::map<std::string, std::vector<const Row*>> by_combo;
   std::map<std::string, nlohmann::json> settings;
   for (const Row& r : rows) {
@@ -292,14 +291,12 @@ nlohmann::json summarize(const std::vector<Row>& rows, const std::vector<std::st
       id += k + "=" + r.at(k) + ";";
       set[k] = r.at(k);
     }
-    if (!by_combo.count(id)) order.push_back(id);
     by_combo[id].push_back(&r);
     settings[id] = set;
   }
-  std::sort(order.begin(), order.end());
   s["combinations"] = nlohmann::json::array();
-  for (const std::string& id : order) {
-    nlohmann::json c = statistics(by_combo[id]);
+  for (const auto& [id, combo_rows] : by_combo) {
+    nlohmann::json c = statistics(combo_rows);
     c["settings"] = settings[id];
     s["combinations"].push_back(c);
   }
