@@ -340,11 +340,7 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
     for (const Row& r : rows) done_keys.insert(sweep::row_key(r, keys));
     // Rewrite the complete rows only (drops a line cut short by an interrupted write).
     std::string text = sweep::csv_line(header) + "\n";
-    for (const Row& r : rows) {
-      std::vector<std::string> f;
-      for (const std::string& c : header) f.push_back(r.at(c));
-      text += sweep::csv_line(f) + "\n";
-    }
+    for (const Row& r : rows) text += sweep::csv_row(header, r) + "\n";
     write_file_atomic(csv_path, text);
   } else {
     write_file_atomic(csv_path, sweep::csv_line(header) + "\n");
@@ -416,9 +412,7 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
     r["wall_s"] =
         fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - c.start).count(), 3);
     errors += r["outcome"] == "error";
-    std::vector<std::string> f;
-    for (const std::string& col : header) f.push_back(r[col]);
-    std::fputs((sweep::csv_line(f) + "\n").c_str(), csv);
+    std::fputs((sweep::csv_row(header, r) + "\n").c_str(), csv);
     std::fflush(csv);
     if (!a.keep_runs) fs::remove_all(c.dir);
     std::string what = "seed " + r["seed"];
@@ -476,11 +470,7 @@ int do_merge(const std::vector<std::string>& dirs, const std::string& out) {
   }
   fs::create_directories(out);
   std::string text = sweep::csv_line(header) + "\n";
-  for (const Row& r : rows) {
-    std::vector<std::string> f;
-    for (const std::string& c : header) f.push_back(r.at(c));
-    text += sweep::csv_line(f) + "\n";
-  }
+  for (const Row& r : rows) text += sweep::csv_row(header, r) + "\n";
   write_file_atomic(out + "/results.csv", text);
   meta["shard"] = nullptr;
   meta["merged_from"] = dirs;

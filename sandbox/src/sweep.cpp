@@ -194,6 +194,12 @@ std::string csv_line(const std::vector<std::string>& fields) {
   return line;
 }
 
+std::string csv_row(const std::vector<std::string>& header, const Row& row) {
+  std::vector<std::string> fields;
+  for (const std::string& c : header) fields.push_back(row.at(c));
+  return csv_line(fields);
+}
+
 std::pair<std::vector<std::string>, std::vector<Row>> read_csv(const std::string& text,
                                                                const std::string& file) {
   std::vector<std::vector<std::string>> lines;

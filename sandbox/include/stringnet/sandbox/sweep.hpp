@@ -44,6 +44,8 @@ bool in_shard(std::size_t k, int shard, int shards);
 
 /// One CSV line (quoted where a field holds a comma or a quote), without the newline.
 std::string csv_line(const std::vector<std::string>& fields);
+/// The CSV line of `row`: its fields in the order of the `header` columns (each one present).
+std::string csv_row(const std::vector<std::string>& header, const Row& row);
 /// The rows of a results.csv text; throws InputError(file, "results.csv", ...) when malformed.
 std::pair<std::vector<std::string>, std::vector<Row>> read_csv(const std::string& text,
                                                                const std::string& file);
