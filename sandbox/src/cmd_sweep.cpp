@@ -168,7 +168,8 @@ struct Job {
   std::size_t index = 0;  // position in the full (unsharded) row order
   std::uint64_t seed = 0;
   std::vector<std::pair<std::string, std::string>> settings;
-  json doc;  // the scenario document of the run
+  json doc;           // the scenario document of the run
+  Scenario scenario;  // doc, validated
 };
 
 struct Child {
@@ -315,9 +316,9 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
       j.doc = family ? generate_scenario(*family, static_cast<std::uint64_t>(seed)) : base_doc;
       j.doc["seed"] = seed;
       for (const auto& [k, v] : combo) apply_override(j.doc, k + "=" + v, source);
-      const Scenario sc = scenario_from_json(j.doc, source);
-      random_input =
-          random_input || sc.attackers.position_jitter > 0 || sc.defenders.position_jitter > 0;
+      j.scenario = scenario_from_json(j.doc, source);
+      random_input = random_input || j.scenario.attackers.position_jitter > 0 ||
+                     j.scenario.defenders.position_jitter > 0;
       if (sweep::in_shard(j.index, shard, shards)) jobs.push_back(std::move(j));
     }
 
@@ -407,8 +408,7 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
     Row r = collect(c, status);
     r["seed"] = std::to_string(c.job->seed);
     for (const auto& [k, v] : c.job->settings) r[k] = v;
-    const Scenario sc = scenario_from_json(c.job->doc, source);
-    r["feasible"] = feasibility(sc).feasible ? "1" : "0";
+    r["feasible"] = feasibility(c.job->scenario).feasible ? "1" : "0";
     r["wall_s"] =
         fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - c.start).count(), 3);
     errors += r["outcome"] == "error";
