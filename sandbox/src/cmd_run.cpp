@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "stringnet/controllers/registry.hpp"
@@ -27,14 +26,6 @@ std::string& invocation() {
 }
 
 namespace {
-
-/// Loads and validates a scenario, returning the model and its parsed document.
-std::pair<Scenario, nlohmann::json> load_with_document(const std::string& path) {
-  Scenario s = load_scenario_file(path);  // throws InputError with file/field/problem
-  std::ifstream in(path);
-  nlohmann::json doc = nlohmann::json::parse(in);  // valid: load_scenario_file parsed it
-  return {std::move(s), std::move(doc)};
-}
 
 int report_input_error(const InputError& e) {
   std::cerr << "stringnet: " << e.what() << "\n";
@@ -103,7 +94,7 @@ void refuse_overwriting_input(const std::string& scenario_path, const std::strin
 
 int do_run(const RunArgs& a, const std::string& command_line) {
   try {
-    auto [scenario, doc] = load_with_document(a.scenario);
+    auto [scenario, doc] = load_scenario_document(a.scenario);
     if (!a.seed.empty()) doc["seed"] = parse_seed(a.seed, "--seed");
     if (a.t_max > 0) doc["time"]["t_max"] = a.t_max;
     if (a.log_every > 0) doc["time"]["log_every"] = a.log_every;

@@ -299,9 +299,9 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
     family = load_family_file(a.family);
     name = family->name;
   } else {
-    const Scenario s = load_scenario_file(a.scenario);
-    base_doc = read_json_file(a.scenario);
-    name = s.name;
+    auto [scenario, doc] = load_scenario_document(a.scenario);
+    base_doc = std::move(doc);
+    name = scenario.name;
   }
   const std::string source = family ? a.family : a.scenario;
   std::vector<Job> jobs;

@@ -1153,6 +1153,12 @@ Scenario load_scenario_file(const std::string& path) {
   return scenario_from_text(read_input_file(path), path);
 }
 
+std::pair<Scenario, json> load_scenario_document(const std::string& path) {
+  json doc = parse_document(read_input_file(path), path);
+  Scenario s = scenario_from_json(doc, path);
+  return {std::move(s), std::move(doc)};
+}
+
 Scenario scenario_from_text(const std::string& text, const std::string& file) {
   return scenario_from_json(parse_document(text, file), file);
 }

@@ -2,6 +2,7 @@
 // Scenario files (JSON; docs/scenario-format.md): load and validate.
 #include <array>
 #include <string>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,10 @@ namespace stringnet {
 /// Reads, parses and validates a scenario file. Throws InputError naming the file, the field
 /// path (e.g. "attackers.split_plan[1].into") and the problem.
 Scenario load_scenario_file(const std::string& path);
+
+/// Reads, parses and validates a scenario file once (errors as load_scenario_file): the model and
+/// the parsed document (the base that `run` and `sweep` apply their overrides to).
+std::pair<Scenario, nlohmann::json> load_scenario_document(const std::string& path);
 
 /// Parses and validates the text of a scenario file; `file` is used in messages.
 Scenario scenario_from_text(const std::string& text, const std::string& file);
