@@ -26,6 +26,7 @@
 #include "stringnet/sandbox/family.hpp"
 #include "stringnet/sandbox/feasibility.hpp"
 #include "stringnet/sandbox/input_error.hpp"
+#include "stringnet/sandbox/input_file.hpp"
 #include "stringnet/sandbox/recorder.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 #include "stringnet/sandbox/sweep.hpp"
@@ -51,16 +52,6 @@ std::string fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
-}
-
-json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open file");
-  try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path, "", std::string("not valid JSON: ") + e.what());
-  }
 }
 
 // ------------------------------------------------------------------------------ one run's row

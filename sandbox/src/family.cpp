@@ -5,13 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <random>
 #include <sstream>
 #include <tuple>
 
 #include "stringnet/model/random.hpp"
+#include "stringnet/sandbox/input_file.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 
 namespace stringnet {
@@ -247,15 +247,7 @@ Family load_family_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(path, "", "cannot open file (it is a directory)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open file");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path, "", std::string("not valid JSON: ") + e.what());
-  }
-  return family_from_json(doc, path);
+  return family_from_json(read_json_file(path), path);
 }
 
 json generate_scenario(const Family& f, std::uint64_t seed) {

@@ -297,31 +297,37 @@ void Simulation::interrupt() {
 
 // A NaN or an infinity stops the run at once with Outcome::error, naming the first agent
 // (attackers first), the time and the stage.
+bool Simulation::stop_nonfinite(const char* stage, const char* what, const char* team,
+                                std::size_t id) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "non-finite %s of %s %zu at t = %.3f s (stage %s)", what, team, id,
+                obs_.t, stage);
+  error_ = buf;
+  outcome_ = Outcome::error;
+  return true;
+}
+
 bool Simulation::stop_if_nonfinite(const char* stage, const char* what,
                                    const std::vector<Vec2>& attackers,
                                    const std::vector<Vec2>& defenders) {
-  auto stop = [&](const char* team, std::size_t id) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "non-finite %s of %s %zu at t = %.3f s (stage %s)", what, team,
-                  id, obs_.t, stage);
-    error_ = buf;
-    outcome_ = Outcome::error;
-    return true;
-  };
   for (std::size_t i = 0; i < attackers.size(); ++i)
-    if (!is_finite(attackers[i])) return stop("attacker", i);
+    if (!is_finite(attackers[i])) return stop_nonfinite(stage, what, "attacker", i);
   for (std::size_t j = 0; j < defenders.size(); ++j)
-    if (!is_finite(defenders[j])) return stop("defender", j);
+    if (!is_finite(defenders[j])) return stop_nonfinite(stage, what, "defender", j);
   return false;
 }
 
 bool Simulation::nonfinite_state() {
-  std::vector<Vec2> a, d;
-  for (const AgentState& s : obs_.attackers) a.push_back(is_finite(s.r) ? s.v : s.r);
-  for (const AgentState& s : obs_.defenders) d.push_back(is_finite(s.r) ? s.v : s.r);
-  if (!stop_if_nonfinite("step", "position or velocity", a, d)) return false;
-  ++figures_.nonfinite_states;
-  return true;
+  const auto stop = [this](const char* team, std::size_t id) {
+    ++figures_.nonfinite_states;
+    return stop_nonfinite("step", "position or velocity", team, id);
+  };
+  const auto finite = [](const AgentState& s) { return is_finite(s.r) && is_finite(s.v); };
+  for (std::size_t i = 0; i < obs_.attackers.size(); ++i)
+    if (!finite(obs_.attackers[i])) return stop("attacker", i);
+  for (std::size_t j = 0; j < obs_.defenders.size(); ++j)
+    if (!finite(obs_.defenders[j])) return stop("defender", j);
+  return false;
 }
 
 void Simulation::note_tension(StringLink l, double tension, double t) {

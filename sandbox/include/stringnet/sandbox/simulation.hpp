@@ -135,6 +135,8 @@ class Simulation {
   void act();
   void step();
   void record();
+  /// Stops the run with Outcome::error naming the agent (team, id), the time and the stage.
+  bool stop_nonfinite(const char* stage, const char* what, const char* team, std::size_t id);
   bool stop_if_nonfinite(const char* stage, const char* what, const std::vector<Vec2>& attackers,
                          const std::vector<Vec2>& defenders);
   bool nonfinite_state();
