@@ -1,6 +1,6 @@
 // `stringnet generate`, `stringnet sweep` and `stringnet sweep merge` (docs/evaluation.md).
 // Every run is a child process: this executable (/proc/self/exe) `run INPUT --out DIR --quiet`,
-// whose summary.json, events.jsonl and last trajectory rows make its row of results.csv. A child
+// whose summary.json and events.jsonl make its row of results.csv. A child
 // that crashes or aborts becomes an `error` row; SIGINT stops the sweep with the rows done.
 #include <fcntl.h>
 #include <signal.h>
@@ -9,14 +9,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <functional>
-#include <iostream>
 #include <map>
 #include <optional>
 #include <set>
@@ -29,6 +26,7 @@
 #include "stringnet/sandbox/family.hpp"
 #include "stringnet/sandbox/feasibility.hpp"
 #include "stringnet/sandbox/input_error.hpp"
+#include "stringnet/sandbox/input_file.hpp"
 #include "stringnet/sandbox/recorder.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 #include "stringnet/sandbox/sweep.hpp"
@@ -56,66 +54,25 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
-json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open file");
-  try {
-    return json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path, "", std::string("not valid JSON: ") + e.what());
-  }
-}
-
 // ------------------------------------------------------------------------------ one run's row
 
-/// The first breach (attacker, t) of a run's events.jsonl; attacker −1 when there is none.
-std::pair<int, double> first_breach(const std::string& events_path) {
+/// The time [s] of the first breach in a run's events.jsonl (0 when there is none).
+double first_breach(const std::string& events_path) {
   std::ifstream in(events_path);
   std::string line;
   while (std::getline(in, line)) {
     if (line.find("\"breach\"") == std::string::npos) continue;
     const json e = json::parse(line, nullptr, false);
-    if (!e.is_discarded() && e.value("type", "") == "breach")
-      return {e.value("attacker", -1), e.value("t", 0.0)};
+    if (!e.is_discarded() && e.value("type", "") == "breach") return e.value("t", 0.0);
   }
-  return {-1, 0.0};
+  return 0.0;
 }
 
-/// The phase behind a breach (docs/evaluation.md "Failure causes"): the phase of the group
-/// assigned to the breaching attacker's swarm, from the run's last trajectory rows when the run
-/// ended at the breach (time.stop_on_breach); otherwise, or when no group holds that swarm, the
-/// earliest phase among the defender groups (the whole team's).
-std::string breach_phase(const std::string& run_dir, const json& summary, int attacker,
-                         double t_b) {
-  const double t_end = summary.value("sim_time_s", 0.0);
-  std::string attacker_phase;
-  std::set<std::string> defender_phases;
-  if (std::abs(t_end - t_b) < 1e-3) {
-    std::ifstream in(run_dir + "/trajectory.csv");
-    std::string line, last_t;
-    std::vector<std::string> last;
-    while (std::getline(in, line)) {
-      const std::string t = line.substr(0, line.find(','));
-      if (t != last_t) last.clear(), last_t = t;
-      last.push_back(line);
-    }
-    for (const std::string& l : last) {
-      std::vector<std::string> f{""};
-      for (char c : l) {
-        if (c == ',')
-          f.emplace_back();
-        else
-          f.back().push_back(c);
-      }
-      if (f.size() < 11) continue;
-      if (f[2] == "attacker" && f[1] == std::to_string(attacker)) attacker_phase = f[10];
-      if (f[2] == "defender") defender_phases.insert(f[10]);
-    }
-  }
-  // A group that is done has herded its swarm: a breach from it is put on herding.
-  if (!attacker_phase.empty() && defender_phases.count(attacker_phase))
-    return attacker_phase == phase_name(Phase::done) ? phase_name(Phase::herding) : attacker_phase;
-  // The whole team: the earliest phase any group was in at t_b.
+/// The phase behind a breach at t_b (docs/evaluation.md "Breach phase"): the whole team's, the
+/// earliest phase any defender group was in at t_b on summary.json's phase_timeline. A team whose
+/// groups are all done has herded its swarms: the breach is put on herding. (An attacker carries no
+/// phase of its own: trajectory.csv leaves its phase column empty.)
+std::string breach_phase(const json& summary, double t_b) {
   Phase earliest = Phase::done;
   const json timeline = summary.value("phase_timeline", json::object());
   for (const auto& [group, marks] : timeline.items()) {
@@ -167,8 +124,7 @@ Row row_of_run(const std::string& run_dir, const json& s) {
   if (s.value("nonfinite_states", 0) > 0) {
     cause = "invariant";
   } else if (outcome == "breached") {
-    const auto [attacker, t_b] = first_breach(run_dir + "/events.jsonl");
-    cause = "breach_" + breach_phase(run_dir, s, attacker, t_b);
+    cause = "breach_" + breach_phase(s, first_breach(run_dir + "/events.jsonl"));
   } else if (outcome != "herded" && s.value("string_crossings", 0) > 0) {
     cause = "crossing";
   } else if (outcome == "timeout") {
@@ -203,7 +159,8 @@ struct Job {
   std::size_t index = 0;  // position in the full (unsharded) row order
   std::uint64_t seed = 0;
   std::vector<std::pair<std::string, std::string>> settings;
-  json doc;  // the scenario document of the run
+  json doc;           // the scenario document of the run
+  Scenario scenario;  // doc, validated
 };
 
 struct Child {
@@ -214,7 +171,7 @@ struct Child {
 };
 
 /// Starts the run of `job` in `dir` (its input.json, stderr.txt and the run's outputs). Without
-/// `full_logs` only the first and the last state are logged (all a row needs).
+/// `full_logs` only the first and the last state are logged (a row reads none of them).
 pid_t launch(const Job& job, const std::string& dir, bool full_logs) {
   fs::create_directories(dir);
   const std::string input = dir + "/input.json", err = dir + "/stderr.txt";
@@ -333,9 +290,9 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
     family = load_family_file(a.family);
     name = family->name;
   } else {
-    const Scenario s = load_scenario_file(a.scenario);
-    base_doc = read_json_file(a.scenario);
-    name = s.name;
+    auto [scenario, doc] = load_scenario_document(a.scenario);
+    base_doc = std::move(doc);
+    name = scenario.name;
   }
   const std::string source = family ? a.family : a.scenario;
   std::vector<Job> jobs;
@@ -350,9 +307,9 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
       j.doc = family ? generate_scenario(*family, static_cast<std::uint64_t>(seed)) : base_doc;
       j.doc["seed"] = seed;
       for (const auto& [k, v] : combo) apply_override(j.doc, k + "=" + v, source);
-      const Scenario sc = scenario_from_json(j.doc, source);
-      random_input =
-          random_input || sc.attackers.position_jitter > 0 || sc.defenders.position_jitter > 0;
+      j.scenario = scenario_from_json(j.doc, source);
+      random_input = random_input || j.scenario.attackers.position_jitter > 0 ||
+                     j.scenario.defenders.position_jitter > 0;
       if (sweep::in_shard(j.index, shard, shards)) jobs.push_back(std::move(j));
     }
 
@@ -375,11 +332,7 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
     for (const Row& r : rows) done_keys.insert(sweep::row_key(r, keys));
     // Rewrite the complete rows only (drops a line cut short by an interrupted write).
     std::string text = sweep::csv_line(header) + "\n";
-    for (const Row& r : rows) {
-      std::vector<std::string> f;
-      for (const std::string& c : header) f.push_back(r.at(c));
-      text += sweep::csv_line(f) + "\n";
-    }
+    for (const Row& r : rows) text += sweep::csv_row(header, r) + "\n";
     write_file_atomic(csv_path, text);
   } else {
     write_file_atomic(csv_path, sweep::csv_line(header) + "\n");
@@ -446,14 +399,11 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
     Row r = collect(c, status);
     r["seed"] = std::to_string(c.job->seed);
     for (const auto& [k, v] : c.job->settings) r[k] = v;
-    const Scenario sc = scenario_from_json(c.job->doc, source);
-    r["feasible"] = feasibility(sc).feasible ? "1" : "0";
+    r["feasible"] = feasibility(c.job->scenario).feasible ? "1" : "0";
     r["wall_s"] =
         fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - c.start).count(), 3);
     errors += r["outcome"] == "error";
-    std::vector<std::string> f;
-    for (const std::string& col : header) f.push_back(r[col]);
-    std::fputs((sweep::csv_line(f) + "\n").c_str(), csv);
+    std::fputs((sweep::csv_row(header, r) + "\n").c_str(), csv);
     std::fflush(csv);
     if (!a.keep_runs) fs::remove_all(c.dir);
     std::string what = "seed " + r["seed"];
@@ -511,11 +461,7 @@ int do_merge(const std::vector<std::string>& dirs, const std::string& out) {
   }
   fs::create_directories(out);
   std::string text = sweep::csv_line(header) + "\n";
-  for (const Row& r : rows) {
-    std::vector<std::string> f;
-    for (const std::string& c : header) f.push_back(r.at(c));
-    text += sweep::csv_line(f) + "\n";
-  }
+  for (const Row& r : rows) text += sweep::csv_row(header, r) + "\n";
   write_file_atomic(out + "/results.csv", text);
   meta["shard"] = nullptr;
   meta["merged_from"] = dirs;
@@ -540,15 +486,6 @@ int do_generate(const std::string& family_path, const std::string& seeds_text,
   std::fprintf(stderr, "generate: %zu scenarios of %s -> %s\n", seeds.size(), family.name.c_str(),
                out.c_str());
   return 0;
-}
-
-int guarded(const std::function<int()>& body) {
-  try {
-    return body();
-  } catch (const InputError& e) {
-    std::cerr << "stringnet: " << e.what() << "\n";
-    return 2;
-  }
 }
 
 }  // namespace
@@ -576,15 +513,12 @@ void register_sweep(CLI::App& app, int& status) {
   CLI::App* merge = sub->add_subcommand("merge", "Merge shard folders into one sweep");
   merge->add_option("dirs", *dirs, "Shard folders")->required()->check(CLI::ExistingDirectory);
   merge->add_option("--out", *merged, "Output folder")->required();
-  merge->callback(
-      [dirs, merged, &status] { status = guarded([&] { return do_merge(*dirs, *merged); }); });
+  merge->callback([dirs, merged, &status] { status = do_merge(*dirs, *merged); });
   sub->callback([a, merge, &status] {
     if (merge->parsed()) return;
-    status = guarded([&] {
-      if (a->seeds.empty()) throw InputError("command line", "--seeds", "is required");
-      if (a->out.empty()) throw InputError("command line", "--out", "is required");
-      return do_sweep(*a, invocation());
-    });
+    if (a->seeds.empty()) throw InputError("command line", "--seeds", "is required");
+    if (a->out.empty()) throw InputError("command line", "--out", "is required");
+    status = do_sweep(*a, invocation());
   });
 }
 
@@ -597,9 +531,7 @@ void register_generate(CLI::App& app, int& status) {
   sub->add_option("family", *family, "Family file (JSON)")->required()->check(CLI::ExistingFile);
   sub->add_option("--seeds", *seeds, "Seeds: A..B, A,B,C or a mixture")->required();
   sub->add_option("--out", *out, "Output folder")->required();
-  sub->callback([family, seeds, out, &status] {
-    status = guarded([&] { return do_generate(*family, *seeds, *out); });
-  });
+  sub->callback([family, seeds, out, &status] { status = do_generate(*family, *seeds, *out); });
 }
 
 }  // namespace stringnet::cli
