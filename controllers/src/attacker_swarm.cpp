@@ -471,7 +471,8 @@ void AttackerSwarm::index_neighbours(const Observation& obs, const Terms& t) {
 
 // Attacker pairs: R, σ(R) and the W′ coefficient are the same seen from either attacker (only ê
 // changes sign), so they are evaluated once per pair i < j within reach; pairs with σ = 0 add
-// nothing and are dropped. Per attacker, its pairs are listed in increasing order of the other.
+// nothing and are dropped. Per attacker, its pairs are listed in increasing order of the other:
+// the grid's candidates come cell by cell, so the pairs kept for i are sorted by j.
 void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
   const std::size_t n = static_cast<std::size_t>(n_);
   const std::vector<bool>& out = out_;
@@ -483,7 +484,8 @@ void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
   for (std::size_t i = 0; i < n; ++i) {
     if (out[i]) continue;
     const Vec2 r = obs.attackers[i].r;
-    for (const int c : attacker_grid_.query(r - Vec2{reach, reach}, r + Vec2{reach, reach})) {
+    const std::size_t first = pairs_.size();
+    for (const int c : attacker_grid_.candidates(r - Vec2{reach, reach}, r + Vec2{reach, reach})) {
       const std::size_t j = static_cast<std::size_t>(c);
       if (j <= i || out[j]) continue;
       const Vec2 delta = r - obs.attackers[j].r;
@@ -507,6 +509,8 @@ void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
       }
       if (pr.sigma > 0.0) pairs_.push_back(pr);
     }
+    std::sort(pairs_.begin() + static_cast<std::ptrdiff_t>(first), pairs_.end(),
+              [](const AttackerPair& a, const AttackerPair& b) { return a.j < b.j; });
   }
   // The pairs are in (i, j) order, so filling the lists in that order sorts each by the other.
   neighbour_start_.assign(n + 1, 0);

@@ -38,7 +38,8 @@ std::vector<Vec2> jittered(const std::vector<Vec2>& p, double r, std::mt19937_64
 
 /// The smallest ‖p − q‖² below `below` over p in `a` and q in `b` (pairs i < j when `same`), or
 /// `below` when there is none: only the pairs within √below are candidates. Non-finite positions
-/// are left out (their distances are infinite or NaN, which never lowers a minimum).
+/// are left out (their distances are infinite or NaN, which never lowers a minimum). A minimum
+/// does not depend on the order of the candidates, so they are taken unsorted.
 double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>& b, bool same,
                 double below, SpatialGrid& grid) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
@@ -61,7 +62,7 @@ double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>&
   for (std::size_t i = 0; i < a.size(); ++i) {
     const Vec2 p = a[i].r;
     if (!is_finite(p)) continue;
-    for (const int j : grid.query(p - Vec2{r, r}, p + Vec2{r, r}))
+    for (const int j : grid.candidates(p - Vec2{r, r}, p + Vec2{r, r}))
       if (!same || static_cast<std::size_t>(j) > i)
         m = std::min(m, norm2(p - b[static_cast<std::size_t>(j)].r));
   }

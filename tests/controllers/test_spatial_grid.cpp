@@ -1,5 +1,6 @@
 // SpatialGrid: every query lists, ascending and once each, a superset of the items whose boxes
-// overlap the query box (checked against a pass over all items), on the cell and all-items paths.
+// overlap the query box (checked against a pass over all items), on the cell and all-items paths;
+// candidates() lists the same items (a point item once), unsorted.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <random>
@@ -40,7 +41,14 @@ TEST_CASE("SpatialGrid queries hold every overlapping item, ascending, once") {
       const Vec2 c{pos(g), pos(g)};
       const double r = q % 3 == 0 ? 30.0 : len(g);
       const Box query{c - Vec2{r, r}, c + Vec2{r, r}};
+      // candidates(): the same items, in cell order; a point item once.
+      std::vector<int> cand = grid.candidates(query.lo, query.hi);
+      for (const int k : cand)
+        if (k % 2) REQUIRE(std::count(cand.begin(), cand.end(), k) == 1);
+      std::sort(cand.begin(), cand.end());
+      cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
       const std::vector<int> found = grid.query(query.lo, query.hi);
+      REQUIRE(found == cand);
       INFO("n = " << n << ", query " << q);
       REQUIRE(std::is_sorted(found.begin(), found.end()));
       REQUIRE(std::adjacent_find(found.begin(), found.end()) == found.end());

@@ -12,12 +12,18 @@
 namespace stringnet {
 
 /// Each item is listed in every cell its box [lo, hi] overlaps (a point is a box of size zero).
-/// query(lo, hi) lists, ascending and once each, the items listed in the cells the query box
-/// overlaps: a superset of the items whose boxes overlap it (the cell of a coordinate is
-/// floor(x / cell), monotone in x), so a caller that keeps its own exact cull and walks the
-/// candidates in ascending id sums the same terms in the same order as a pass over all items.
+/// candidates(lo, hi) lists the items listed in the cells the query box overlaps: a superset of
+/// the items whose boxes overlap it (the cell of a coordinate is floor(x / cell), monotone in x),
+/// cell by cell, ascending within a cell, an item once per cell (a point item once). query(lo, hi)
+/// lists the same items ascending and once each, so a caller that keeps its own exact cull and
+/// walks them in order sums the same terms in the same order as a pass over all items; a caller
+/// that sorts what survives its cull (or takes a minimum) can walk candidates() instead.
 /// With few items (kAllItems or fewer) every query lists them all: below that a pass over all is
 /// cheaper than the cells.
+///
+/// The cells are hashed into a table of twice as many buckets as entries, filled by a counting
+/// sort (stable: ascending ids within a bucket): building is O(entries) and a query O(cells of
+/// the box + their entries), whatever the extent of the items.
 class SpatialGrid {
  public:
   static constexpr std::size_t kAllItems = 48;
@@ -26,45 +32,65 @@ class SpatialGrid {
     cell_ = cell;
     entries_.clear();
     ids_.clear();
+    lo_ = {INT64_MAX, INT64_MAX};
+    hi_ = {INT64_MIN, INT64_MIN};
   }
   /// Inserts item `id`; the ids must be inserted in ascending order.
   void insert(int id, Vec2 lo, Vec2 hi) {
     ids_.push_back(id);
-    const std::int64_t x0 = index(lo.x), x1 = index(hi.x);
-    const std::int64_t y0 = index(lo.y), y1 = index(hi.y);
-    for (std::int64_t cx = x0; cx <= x1; ++cx)
-      for (std::int64_t cy = y0; cy <= y1; ++cy) entries_.push_back(Entry{cx, cy, id});
+    const Cell a = cell_of(lo), b = cell_of(hi);
+    lo_ = {std::min(lo_.x, a.x), std::min(lo_.y, a.y)};
+    hi_ = {std::max(hi_.x, b.x), std::max(hi_.y, b.y)};
+    for (std::int64_t cx = a.x; cx <= b.x; ++cx)
+      for (std::int64_t cy = a.y; cy <= b.y; ++cy) entries_.push_back(Entry{{cx, cy}, id});
   }
   void insert(int id, Vec2 p) { insert(id, p, p); }
-  /// Sorts the cells; call after the inserts and before the queries.
+  /// Fills the buckets; call after the inserts and before the queries.
   void finish() {
     if (ids_.size() <= kAllItems) return;
-    std::sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) {
-      return a.cx != b.cx ? a.cx < b.cx : (a.cy != b.cy ? a.cy < b.cy : a.id < b.id);
-    });
+    std::size_t buckets = 1;
+    while (buckets < 2 * entries_.size()) buckets *= 2;
+    mask_ = buckets - 1;
+    start_.assign(buckets + 1, 0);
+    for (const Entry& e : entries_) ++start_[bucket(e.cell) + 1];
+    for (std::size_t b = 0; b < buckets; ++b) start_[b + 1] += start_[b];
+    sorted_.resize(entries_.size());
+    fill_.assign(start_.begin(), start_.end() - 1);
+    for (const Entry& e : entries_) sorted_[fill_[bucket(e.cell)]++] = e;
   }
-  /// The candidates for the box [lo, hi], ascending (valid until the next query or reset).
-  const std::vector<int>& query(Vec2 lo, Vec2 hi) {
+  /// The candidates for the box [lo, hi] in cell order (valid until the next query or reset).
+  const std::vector<int>& candidates(Vec2 lo, Vec2 hi) {
     if (ids_.size() <= kAllItems) return ids_;
     std::vector<int>& out = found_;
     out.clear();
-    const std::int64_t x0 = index(lo.x), x1 = index(hi.x);
-    const std::int64_t y0 = index(lo.y), y1 = index(hi.y);
-    for (std::int64_t cx = x0; cx <= x1; ++cx) {
-      // The entries of one column with cy in [y0, y1] are contiguous.
-      auto it = std::lower_bound(
-          entries_.begin(), entries_.end(), Entry{cx, y0, -1},
-          [](const Entry& a, const Entry& b) { return a.cx != b.cx ? a.cx < b.cx : a.cy < b.cy; });
-      for (; it != entries_.end() && it->cx == cx && it->cy <= y1; ++it) out.push_back(it->id);
-    }
+    const Cell a = cell_of(lo), b = cell_of(hi);
+    const std::int64_t x0 = std::max(a.x, lo_.x), x1 = std::min(b.x, hi_.x);
+    const std::int64_t y0 = std::max(a.y, lo_.y), y1 = std::min(b.y, hi_.y);
+    for (std::int64_t cx = x0; cx <= x1; ++cx)
+      for (std::int64_t cy = y0; cy <= y1; ++cy) {
+        const std::size_t k = bucket({cx, cy});
+        for (std::size_t e = start_[k]; e < start_[k + 1]; ++e)
+          if (sorted_[e].cell.x == cx && sorted_[e].cell.y == cy) out.push_back(sorted_[e].id);
+      }
+    return out;
+  }
+  /// The candidates for the box [lo, hi], ascending and once each (valid until the next query
+  /// or reset).
+  const std::vector<int>& query(Vec2 lo, Vec2 hi) {
+    if (ids_.size() <= kAllItems) return ids_;
+    std::vector<int>& out = found_;
+    candidates(lo, hi);
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
   }
 
  private:
+  struct Cell {
+    std::int64_t x, y;
+  };
   struct Entry {
-    std::int64_t cx, cy;
+    Cell cell;
     int id;
   };
   /// The cell of a coordinate, clamped so that far coordinates share the end cells (NaN: the
@@ -74,10 +100,21 @@ class SpatialGrid {
     const double c = std::floor(x / cell_);
     return static_cast<std::int64_t>(c >= -kMaxCell ? std::min(c, kMaxCell) : -kMaxCell);
   }
+  Cell cell_of(Vec2 p) const { return {index(p.x), index(p.y)}; }
+  std::size_t bucket(Cell c) const {
+    const std::uint64_t h = static_cast<std::uint64_t>(c.x) * 0x9E3779B97F4A7C15ULL ^
+                            static_cast<std::uint64_t>(c.y) * 0xC2B2AE3D27D4EB4FULL;
+    return static_cast<std::size_t>(h ^ (h >> 29)) & mask_;
+  }
   double cell_ = 1.0;
-  std::vector<Entry> entries_;
-  std::vector<int> ids_;    // the items, ascending
-  std::vector<int> found_;  // the last query's candidates
+  std::vector<Entry> entries_;      // in insertion order
+  std::vector<Entry> sorted_;       // by bucket, ascending ids within one
+  std::vector<std::size_t> start_;  // sorted_[start_[b], start_[b + 1]) is bucket b
+  std::vector<std::size_t> fill_;   // counting sort's cursors
+  std::size_t mask_ = 0;            // buckets − 1 (a power of two)
+  Cell lo_{}, hi_{};                // the cells the items occupy, lowest and highest
+  std::vector<int> ids_;            // the items, ascending
+  std::vector<int> found_;          // the last query's candidates
 };
 
 }  // namespace stringnet
