@@ -6,6 +6,7 @@
 // DIR: also write trajectory.csv and strings.csv there and time it, ms per tick), one
 // profiled run: ms per tick per stage, the real-time factor and the peak memory (maxrss) of this
 // process, so run one process per size (docs/benchmarks.md "Scale").
+// --help, an unknown option or a scenario that does not load: the usage or the error, exit 2.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -17,11 +18,16 @@
 #include <vector>
 
 #include "bench_scenes.hpp"
+#include "stringnet/sandbox/input_error.hpp"
 #include "stringnet/sandbox/recorder.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 #include "stringnet/sandbox/simulation.hpp"
 
 namespace {
+
+constexpr const char* kUsage =
+    "usage: scenario_bench [SCENARIO.json ...]\n"
+    "       scenario_bench --scene N [--t-max T] [--defenders NAME] [--log DIR]\n";
 
 int run_scene(int n, double t_max, const std::string& defenders, const std::string& log_dir) {
   stringnet::Scenario sc = stringnet::bench::scaled_paper_scene(n, t_max);
@@ -71,9 +77,7 @@ int run_scene(int n, double t_max, const std::string& defenders, const std::stri
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   std::vector<std::string> files;
   int scene = 0;
   double t_max = 20.0;
@@ -88,8 +92,15 @@ int main(int argc, char** argv) {
       defenders = argv[++i];
     else if (a == "--t-max" && i + 1 < argc)
       t_max = std::atof(argv[++i]);
-    else
+    else if (a.rfind("-", 0) == 0) {  // --help, or an option without its value
+      std::fputs(kUsage, stderr);
+      return 2;
+    } else
       files.push_back(a);
+  }
+  if (scene < 0 || t_max <= 0.0) {
+    std::fputs(kUsage, stderr);
+    return 2;
   }
   if (scene > 0) return run_scene(scene, t_max, defenders, log_dir);
   if (files.empty())
@@ -123,4 +134,15 @@ int main(int argc, char** argv) {
                 prof.act, prof.step, prof.observe + prof.record);
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const stringnet::InputError& e) {  // a scenario file that does not load
+    std::fprintf(stderr, "scenario_bench: %s\n", e.what());
+    return 2;
+  }
 }
