@@ -21,12 +21,15 @@ namespace stringnet {
 /// With few items (kAllItems or fewer) every query lists them all: below that a pass over all is
 /// cheaper than the cells.
 ///
-/// The cells are hashed into a table of twice as many buckets as entries, filled by a counting
-/// sort (stable: ascending ids within a bucket): building is O(entries) and a query O(cells of
-/// the box + their entries), whatever the extent of the items.
+/// The entries are sorted into buckets by a counting sort (stable: ascending ids within a
+/// bucket): one bucket per cell of the items' extent, column by column, when the extent has at
+/// most kDenseCells cells per entry (a column's cells are then one run of entries), else the cells
+/// hashed into twice as many buckets as entries. Building is O(entries) and a query O(cells of the
+/// box + their entries), whatever the extent of the items.
 class SpatialGrid {
  public:
   static constexpr std::size_t kAllItems = 48;
+  static constexpr std::int64_t kDenseCells = 4;
   /// Starts a grid of square cells of side `cell` [m] (> 0).
   void reset(double cell) {
     cell_ = cell;
@@ -48,9 +51,19 @@ class SpatialGrid {
   /// Fills the buckets; call after the inserts and before the queries.
   void finish() {
     if (ids_.size() <= kAllItems) return;
+    const auto n = static_cast<std::int64_t>(entries_.size());
+    // The extent in cells, compared without overflow (the cells are clamped to ±1e15).
+    const double nx = static_cast<double>(hi_.x) - static_cast<double>(lo_.x) + 1.0;
+    const double ny = static_cast<double>(hi_.y) - static_cast<double>(lo_.y) + 1.0;
+    dense_ = nx * ny <= static_cast<double>(kDenseCells * n);
     std::size_t buckets = 1;
-    while (buckets < 2 * entries_.size()) buckets *= 2;
-    mask_ = buckets - 1;
+    if (dense_) {
+      ny_ = static_cast<std::int64_t>(ny);
+      buckets = static_cast<std::size_t>(nx * ny);
+    } else {
+      while (buckets < 2 * entries_.size()) buckets *= 2;
+      mask_ = buckets - 1;
+    }
     start_.assign(buckets + 1, 0);
     for (const Entry& e : entries_) ++start_[bucket(e.cell) + 1];
     for (std::size_t b = 0; b < buckets; ++b) start_[b + 1] += start_[b];
@@ -66,12 +79,19 @@ class SpatialGrid {
     const Cell a = cell_of(lo), b = cell_of(hi);
     const std::int64_t x0 = std::max(a.x, lo_.x), x1 = std::min(b.x, hi_.x);
     const std::int64_t y0 = std::max(a.y, lo_.y), y1 = std::min(b.y, hi_.y);
-    for (std::int64_t cx = x0; cx <= x1; ++cx)
+    if (y0 > y1) return out;
+    for (std::int64_t cx = x0; cx <= x1; ++cx) {
+      if (dense_) {  // the column's cells y0..y1 are one run of entries
+        const std::size_t e0 = start_[bucket({cx, y0})], e1 = start_[bucket({cx, y1}) + 1];
+        for (std::size_t e = e0; e < e1; ++e) out.push_back(sorted_[e].id);
+        continue;
+      }
       for (std::int64_t cy = y0; cy <= y1; ++cy) {
         const std::size_t k = bucket({cx, cy});
         for (std::size_t e = start_[k]; e < start_[k + 1]; ++e)
           if (sorted_[e].cell.x == cx && sorted_[e].cell.y == cy) out.push_back(sorted_[e].id);
       }
+    }
     return out;
   }
   /// The candidates for the box [lo, hi], ascending and once each (valid until the next query
@@ -102,6 +122,7 @@ class SpatialGrid {
   }
   Cell cell_of(Vec2 p) const { return {index(p.x), index(p.y)}; }
   std::size_t bucket(Cell c) const {
+    if (dense_) return static_cast<std::size_t>((c.x - lo_.x) * ny_ + (c.y - lo_.y));
     const std::uint64_t h = static_cast<std::uint64_t>(c.x) * 0x9E3779B97F4A7C15ULL ^
                             static_cast<std::uint64_t>(c.y) * 0xC2B2AE3D27D4EB4FULL;
     return static_cast<std::size_t>(h ^ (h >> 29)) & mask_;
@@ -111,7 +132,9 @@ class SpatialGrid {
   std::vector<Entry> sorted_;       // by bucket, ascending ids within one
   std::vector<std::size_t> start_;  // sorted_[start_[b], start_[b + 1]) is bucket b
   std::vector<std::size_t> fill_;   // counting sort's cursors
-  std::size_t mask_ = 0;            // buckets − 1 (a power of two)
+  bool dense_ = false;              // a bucket per cell of the extent (else hashed cells)
+  std::int64_t ny_ = 0;             // dense: the extent's cells per column
+  std::size_t mask_ = 0;            // hashed: buckets − 1 (a power of two)
   Cell lo_{}, hi_{};                // the cells the items occupy, lowest and highest
   std::vector<int> ids_;            // the items, ascending
   std::vector<int> found_;          // the last query's candidates
