@@ -37,9 +37,10 @@ std::vector<Vec2> jittered(const std::vector<Vec2>& p, double r, std::mt19937_64
 }
 
 /// The smallest ‖p − q‖² below `below` over p in `a` and q in `b` (pairs i < j when `same`), or
-/// `below` when there is none: only the pairs within √below are candidates. Non-finite positions
-/// are left out (their distances are infinite or NaN, which never lowers a minimum). A minimum
-/// does not depend on the order of the candidates, so they are taken unsorted.
+/// `below` when there is none: each p looks only at the points of b within √m of it, m the
+/// smallest found so far. Non-finite positions are left out (their distances are infinite or NaN,
+/// which never lowers a minimum). A minimum does not depend on the order of the candidates, so
+/// they are taken unsorted.
 double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>& b, bool same,
                 double below, SpatialGrid& grid) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
@@ -50,11 +51,16 @@ double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>&
         hi = {std::max(hi.x, s.r.x), std::max(hi.y, s.r.y)};
       }
   if (lo.x > hi.x) return below;
-  // The range (with a margin over the rounding of √), at most the extent of a and b: then every
+  // The range √m (with a margin over the rounding of √), at most the extent of a and b: then every
   // point of b is a candidate of every query.
-  const double r =
-      std::min(std::sqrt(below) * (1.0 + 1e-9) + 1e-9, std::max(hi.x - lo.x, hi.y - lo.y) + 1.0);
-  grid.reset(r);
+  const double span = std::max(hi.x - lo.x, hi.y - lo.y);
+  auto range = [&](double m) { return std::min(std::sqrt(m) * (1.0 + 1e-9) + 1e-9, span + 1.0); };
+  // Cells of the range, or finer when b is sparse (about one point of b per cell): while a and b
+  // are far apart, a query then lists only the points of b in the part of its box that b
+  // occupies.
+  const double r0 = range(below);
+  const double sparse = span / std::sqrt(static_cast<double>(b.size()));
+  grid.reset(std::min(r0, std::max(sparse, 1e-3 * r0)));
   for (std::size_t j = 0; j < b.size(); ++j)
     if (is_finite(b[j].r)) grid.insert(static_cast<int>(j), b[j].r);
   grid.finish();
@@ -62,6 +68,7 @@ double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>&
   for (std::size_t i = 0; i < a.size(); ++i) {
     const Vec2 p = a[i].r;
     if (!is_finite(p)) continue;
+    const double r = range(m);
     for (const int j : grid.candidates(p - Vec2{r, r}, p + Vec2{r, r}))
       if (!same || static_cast<std::size_t>(j) > i)
         m = std::min(m, norm2(p - b[static_cast<std::size_t>(j)].r));
