@@ -44,22 +44,25 @@ std::vector<Vec2> jittered(const std::vector<Vec2>& p, double r, std::mt19937_64
 double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>& b, bool same,
                 double below, SpatialGrid& grid) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
-  for (const auto* team : {&a, &b})
+  double span_b = 0.0;  // the extent of b
+  for (const auto* team : {&b, &a}) {
     for (const AgentState& s : *team)
       if (is_finite(s.r)) {
         lo = {std::min(lo.x, s.r.x), std::min(lo.y, s.r.y)};
         hi = {std::max(hi.x, s.r.x), std::max(hi.y, s.r.y)};
       }
+    if (team == &b) span_b = lo.x > hi.x ? 0.0 : std::max(hi.x - lo.x, hi.y - lo.y);
+  }
   if (lo.x > hi.x) return below;
   // The range √m (with a margin over the rounding of √), at most the extent of a and b: then every
   // point of b is a candidate of every query.
   const double span = std::max(hi.x - lo.x, hi.y - lo.y);
   auto range = [&](double m) { return std::min(std::sqrt(m) * (1.0 + 1e-9) + 1e-9, span + 1.0); };
-  // Cells of the range, or finer when b is sparse (about one point of b per cell): while a and b
-  // are far apart, a query then lists only the points of b in the part of its box that b
-  // occupies.
+  // Cells of the range, or finer when b is sparse (about one point of b per cell of its extent):
+  // while a and b are far apart, a query then lists only the points of b in the part of its box
+  // that b occupies.
   const double r0 = range(below);
-  const double sparse = span / std::sqrt(static_cast<double>(b.size()));
+  const double sparse = span_b / std::sqrt(static_cast<double>(b.size()));
   grid.reset(std::min(r0, std::max(sparse, 1e-3 * r0)));
   for (std::size_t j = 0; j < b.size(); ++j)
     if (is_finite(b[j].r)) grid.insert(static_cast<int>(j), b[j].r);
