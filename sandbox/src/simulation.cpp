@@ -367,13 +367,12 @@ void Simulation::check_invariants(const Observation& before) {
   // Critical distance ratios (contact distance / smallest distance), from squared distances.
   // Captured attackers are inert and out of play (no contacts): closest2 skips them as
   // non-finite positions.
-  std::vector<AgentState> in_play;
   if (figures_.captured > 0) {
-    in_play = obs_.attackers;
+    in_play_.assign(obs_.attackers.begin(), obs_.attackers.end());
     for (int i = 0; i < na; ++i)
-      if (captured_[i]) in_play[i].r = {std::nan(""), std::nan("")};
+      if (captured_[i]) in_play_[i].r = {std::nan(""), std::nan("")};
   }
-  const std::vector<AgentState>& att = figures_.captured > 0 ? in_play : obs_.attackers;
+  const std::vector<AgentState>& att = figures_.captured > 0 ? in_play_ : obs_.attackers;
   min_dd2_ = closest2(obs_.defenders, obs_.defenders, true, min_dd2_, grid_);
   min_da2_ = closest2(obs_.defenders, att, false, min_da2_, grid_);
   min_aa2_ = closest2(att, att, true, min_aa2_, grid_);
@@ -416,9 +415,10 @@ void Simulation::decide_outcome() {
     }
   }
   // Herded: inside a closed net whose... centre is inside a safe area (the attacker's centre).
+  // The nets' polygons are built for the first attacker that needs them (none outside the safe
+  // areas).
   const auto& nets = nets_.cycles(obs_.strings, scenario_.num_defenders());
-  std::vector<std::vector<Vec2>> polys(nets.size());
-  for (std::size_t c = 0; c < nets.size(); ++c) net_polygon(nets[c], obs_.defenders, polys[c]);
+  bool polygons = false;
   int herded = 0;
   for (int i = 0; i < na; ++i) {
     const Vec2 p = obs_.attackers[i].r;
@@ -426,8 +426,15 @@ void Simulation::decide_outcome() {
     for (const DiscArea& s : scenario_.safe_areas) in_safe = in_safe || s.contains(p);
     bool in_net = false;  // tested only where it decides h
     const bool in_play = !breached_[i] && !captured_[i];
+    if (in_play && in_safe && !polygons) {
+      net_polys_.resize(nets.size());
+      for (std::size_t c = 0; c < nets.size(); ++c)
+        net_polygon(nets[c], obs_.defenders, net_polys_[c]);
+      polygons = true;
+    }
     if (in_play && in_safe)
-      for (const auto& poly : polys) in_net = in_net || inside_polygon(p, poly);
+      for (std::size_t c = 0; c < nets.size(); ++c)
+        in_net = in_net || inside_polygon(p, net_polys_[c]);
     const bool h = in_play && in_safe && in_net;
     if (h && !herded_[i]) emit(HerdedEvent{i});
     herded_[i] = h;

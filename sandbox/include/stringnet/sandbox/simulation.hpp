@@ -169,6 +169,8 @@ class Simulation {
   // them.
   double min_dd2_ = 1e300, min_da2_ = 1e300, min_aa2_ = 1e300;
   SpatialGrid grid_;
+  std::vector<AgentState> in_play_;           // the attackers, captured ones at NaN
+  std::vector<std::vector<Vec2>> net_polys_;  // the closed nets' polygons of this tick
   RunFigures figures_;
   StageProfile profile_;
   std::vector<PhaseMark> phase_marks_;
