@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "stringnet/controllers/net_geometry.hpp"
 #include "stringnet/controllers/potentials.hpp"
@@ -62,7 +63,7 @@ double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>&
   // while a and b are far apart, a query then lists only the points of b in the part of its box
   // that b occupies.
   const double r0 = range(below);
-  const double sparse = span_b / std::sqrt(static_cast<double>(b.size()));
+  const double sparse = span_b / std::sqrt(static_cast<double>(std::max<std::size_t>(b.size(), 1)));
   grid.reset(std::min(r0, std::max(sparse, 1e-3 * r0)));
   for (std::size_t j = 0; j < b.size(); ++j)
     if (is_finite(b[j].r)) grid.insert(static_cast<int>(j), b[j].r);
@@ -77,6 +78,21 @@ double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>&
         m = std::min(m, norm2(p - b[static_cast<std::size_t>(j)].r));
   }
   return m;
+}
+
+/// How far from the segment [a0, b0] an attacker's position before the step can be when it
+/// changes side of the string in the step (inside its span at both times), for string ends that
+/// move at most δ = max(‖a1 − a0‖, ‖b1 − b0‖) and attackers that move at most `moved`; ∞ when
+/// that is not bounded (2δ ≥ ‖b0 − a0‖, or a motion that is not finite). With f_t(p) =
+/// (b_t − a_t) × (p − a_t) and L = ‖b0 − a0‖: a change of sign needs |f0(p0)| ≤ |f1(p1) − f0(p0)|
+/// ≤ L·moved + L·δ + 2δ‖p1 − a1‖, and ‖p1 − a1‖ ≤ moved + L + d + δ for p0 at the distance d
+/// from the segment within its span, so d (1 − 2δ/L) ≤ moved + 3δ + 2δ(moved + δ)/L.
+double crossing_reach(Vec2 a0, Vec2 b0, Vec2 a1, Vec2 b1, double moved) {
+  const double L = distance(a0, b0);
+  const double delta = std::max(distance(a0, a1), distance(b0, b1));
+  if (!(2.0 * delta < L) || !std::isfinite(moved)) return std::numeric_limits<double>::infinity();
+  const double q = 2.0 * delta / L;
+  return (moved + 3.0 * delta + q * (moved + delta)) / (1.0 - q);
 }
 
 /// Is the string's chord its barrier line? A rope bends, so its chord is no barrier line: rope
@@ -384,12 +400,31 @@ void Simulation::check_invariants(const Observation& before) {
   for (std::size_t k = 0; k < obs_.strings.size(); ++k)
     note_tension(obs_.strings[k], loads_[k].tension, obs_.t);
   const bool chord = chord_is_barrier(scenario_.strings.model);
+  // The crossing test's candidates: the attackers (by their positions before the step) within
+  // crossing_reach of a string, in ascending id; all of them when that is not bounded.
+  double moved = 0.0;  // the largest step of an attacker [m]; ∞ when a position is not finite
+  if (chord && !obs_.strings.empty()) {
+    all_attackers_.resize(static_cast<std::size_t>(na));
+    crossing_grid_.reset(scenario_.strings.max_length > 0.0 ? scenario_.strings.max_length : 1.0);
+    for (int i = 0; i < na; ++i) {
+      const Vec2 p0 = before.attackers[i].r, p1 = obs_.attackers[i].r;
+      all_attackers_[static_cast<std::size_t>(i)] = i;
+      moved = is_finite(p0) && is_finite(p1) ? std::max(moved, distance(p0, p1))
+                                             : std::numeric_limits<double>::infinity();
+      crossing_grid_.insert(i, p0);
+    }
+    crossing_grid_.finish();
+  }
   for (const StringLink& l : obs_.strings) {
     const Vec2 a1 = obs_.defenders[l.a].r, b1 = obs_.defenders[l.b].r;
     figures_.max_string_length = std::max(figures_.max_string_length, distance(a1, b1));
     if (!chord || !std::binary_search(before.strings.begin(), before.strings.end(), l)) continue;
     const Vec2 a0 = before.defenders[l.a].r, b0 = before.defenders[l.b].r;
-    for (int i = 0; i < na; ++i) {
+    // The segment's box widened by the reach (with a margin over rounding: kCullSlack).
+    const double reach = crossing_reach(a0, b0, a1, b1, moved) * (1.0 + 1e-9) + kCullSlack;
+    const Vec2 lo{std::min(a0.x, b0.x) - reach, std::min(a0.y, b0.y) - reach};
+    const Vec2 hi{std::max(a0.x, b0.x) + reach, std::max(a0.y, b0.y) + reach};
+    for (const int i : std::isfinite(reach) ? crossing_grid_.query(lo, hi) : all_attackers_) {
       // A captured attacker is inert and out of play: strings pass over it.
       if (crossed_[i] || captured_[i]) continue;
       const Vec2 p0 = before.attackers[i].r, p1 = obs_.attackers[i].r;

@@ -169,6 +169,8 @@ class Simulation {
   // them.
   double min_dd2_ = 1e300, min_da2_ = 1e300, min_aa2_ = 1e300;
   SpatialGrid grid_;
+  SpatialGrid crossing_grid_;                 // the attackers before the step (crossing test)
+  std::vector<int> all_attackers_;            // 0 … N_a − 1
   std::vector<AgentState> in_play_;           // the attackers, captured ones at NaN
   std::vector<std::vector<Vec2>> net_polys_;  // the closed nets' polygons of this tick
   RunFigures figures_;
