@@ -13,6 +13,7 @@
 #include "stringnet/model/attach_rule.hpp"
 #include "stringnet/model/random.hpp"
 #include "stringnet/model/terminal_speed.hpp"
+#include "stringnet/sandbox/crossing_reach.hpp"
 #include "stringnet/sandbox/input_error.hpp"
 
 namespace stringnet {
@@ -78,21 +79,6 @@ double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>&
         m = std::min(m, norm2(p - b[static_cast<std::size_t>(j)].r));
   }
   return m;
-}
-
-/// How far from the segment [a0, b0] an attacker's position before the step can be when it
-/// changes side of the string in the step (inside its span at both times), for string ends that
-/// move at most δ = max(‖a1 − a0‖, ‖b1 − b0‖) and attackers that move at most `moved`; ∞ when
-/// that is not bounded (2δ ≥ ‖b0 − a0‖, or a motion that is not finite). With f_t(p) =
-/// (b_t − a_t) × (p − a_t) and L = ‖b0 − a0‖: a change of sign needs |f0(p0)| ≤ |f1(p1) − f0(p0)|
-/// ≤ L·moved + L·δ + 2δ‖p1 − a1‖, and ‖p1 − a1‖ ≤ moved + L + d + δ for p0 at the distance d
-/// from the segment within its span, so d (1 − 2δ/L) ≤ moved + 3δ + 2δ(moved + δ)/L.
-double crossing_reach(Vec2 a0, Vec2 b0, Vec2 a1, Vec2 b1, double moved) {
-  const double L = distance(a0, b0);
-  const double delta = std::max(distance(a0, a1), distance(b0, b1));
-  if (!(2.0 * delta < L) || !std::isfinite(moved)) return std::numeric_limits<double>::infinity();
-  const double q = 2.0 * delta / L;
-  return (moved + 3.0 * delta + q * (moved + delta)) / (1.0 - q);
 }
 
 /// Is the string's chord its barrier line? A rope bends, so its chord is no barrier line: rope
