@@ -20,8 +20,9 @@ def interval(ci):
 
 def main(dirs):
     print("| family | method | runs | herded % [95 % CI] | feasible % | herded % of feasible "
-          "[95 % CI] | failure causes | median t_end [s] | multi − single, points [95 % CI] |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "[95 % CI] | herded with every invariant % [95 % CI] | failure causes | "
+          "median t_end [s] | multi − single, points [95 % CI] |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for d in dirs:
         s = json.loads((Path(d) / "summary.json").read_text())
         comp = s.get("comparison")
@@ -37,6 +38,8 @@ def main(dirs):
             print(f"| {s['name']} | {method} | {c['runs']} | {pct(c['herded_share'])} "
                   f"{interval(c['herded_ci95'])} | {pct(c['feasible_share'])} | "
                   f"{pct(c['herded_share_feasible'])} {interval(c['herded_ci95_feasible'])} | "
+                  f"{pct(c['herded_with_invariants_share'])} "
+                  f"{interval(c['herded_with_invariants_ci95'])} | "
                   f"{causes} | {t:.0f} | {diff} |")
 
 

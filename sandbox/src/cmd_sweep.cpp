@@ -91,6 +91,29 @@ std::string number_text(const json& object, const char* key, int digits) {
   return it != object.end() && it->is_number() ? fixed(it->get<double>(), digits) : "";
 }
 
+/// Whether a run kept every invariant asked of a herding run (issue 10 "Show"; the same bounds
+/// as tools/check_run.py): no string crossed; every critical distance ratio Δ below 1 (no two
+/// agents in contact; a null ratio is two discs at one point); no agent above 1.02 v̄ (a 2 %
+/// margin for the speed bound v̄ = sqrt(ū/C_D) in contact, docs/method.md "Speed bounds in
+/// contact"); no string chord above 1.01 R̄_s (the solver's slack on the distance joint's limit).
+bool invariants_kept(const json& s) {
+  constexpr double kSpeedMargin = 1.02, kStringMargin = 1.01;
+  if (s.value("string_crossings", 0) != 0 || s.value("nonfinite_states", 0) != 0) return false;
+  const auto all_below = [&s](const char* key, double bound, bool inclusive) {
+    const auto it = s.find(key);
+    if (it == s.end()) return true;
+    return std::all_of(it->begin(), it->end(), [&](const json& ratio) {
+      return ratio.is_number() &&
+             (inclusive ? ratio.get<double>() <= bound : ratio.get<double>() < bound);
+    });
+  };
+  if (!all_below("critical_ratios", 1.0, false) ||
+      !all_below("max_speed_ratio", kSpeedMargin, true))
+    return false;
+  const double limit = s.value("string_limit", 0.0);
+  return limit <= 0.0 || s.value("max_string_length", 0.0) <= kStringMargin * limit;
+}
+
 /// The row of a finished child (figures from its summary.json).
 Row row_of_run(const std::string& run_dir, const json& s) {
   Row r;
@@ -119,6 +142,10 @@ Row row_of_run(const std::string& run_dir, const json& s) {
   r["ratio_dd"] = number_text(cr, "defender_defender", 4);
   r["ratio_da"] = number_text(cr, "defender_attacker", 4);
   r["ratio_aa"] = number_text(cr, "attacker_attacker", 4);
+  const json speed = s.value("max_speed_ratio", json::object());
+  r["speed_ratio_a"] = number_text(speed, "attacker", 4);
+  r["speed_ratio_d"] = number_text(speed, "defender", 4);
+  r["invariants"] = invariants_kept(s) ? "1" : "0";
   // Cause: invariant first, then the breach's phase, a crossing, the timeout; empty when herded.
   std::string cause;
   if (s.value("nonfinite_states", 0) > 0) {

@@ -47,7 +47,7 @@ nlohmann::json interval_json(std::pair<double, double> ci) { return {ci.first, c
 
 /// The statistics of one set of rows (a combination, or all).
 nlohmann::json statistics(const std::vector<const Row*>& rows) {
-  int herded = 0, feasible = 0, herded_feasible = 0, errors = 0;
+  int herded = 0, feasible = 0, herded_feasible = 0, herded_kept = 0, errors = 0;
   std::map<std::string, int> causes;
   std::vector<double> t_end;
   for (const Row* r : rows) {
@@ -55,6 +55,7 @@ nlohmann::json statistics(const std::vector<const Row*>& rows) {
     herded += h;
     feasible += f;
     herded_feasible += h && f;
+    herded_kept += h && is_true(*r, "invariants");
     const std::string& cause = r->at("cause");
     if (!cause.empty()) ++causes[cause.starts_with("error") ? "error" : cause];
     if (r->at("outcome") == "error")
@@ -73,6 +74,9 @@ nlohmann::json statistics(const std::vector<const Row*>& rows) {
   s["herded_feasible"] = herded_feasible;
   s["herded_share_feasible"] = feasible ? static_cast<double>(herded_feasible) / feasible : 0.0;
   s["herded_ci95_feasible"] = interval_json(wilson_interval(herded_feasible, feasible));
+  s["herded_with_invariants"] = herded_kept;
+  s["herded_with_invariants_share"] = n ? static_cast<double>(herded_kept) / n : 0.0;
+  s["herded_with_invariants_ci95"] = interval_json(wilson_interval(herded_kept, n));
   s["causes"] = causes;
   s["errors"] = errors;
   if (t_end.empty())
@@ -161,6 +165,9 @@ const std::vector<std::string>& metric_columns() {
                                                    "ratio_dd",
                                                    "ratio_da",
                                                    "ratio_aa",
+                                                   "speed_ratio_a",
+                                                   "speed_ratio_d",
+                                                   "invariants",
                                                    "wall_s"};
   return columns;
 }

@@ -25,7 +25,8 @@ from pathlib import Path
 COLUMNS = [
     "seed", "feasible", "outcome", "cause", "herded", "breached", "captured", "crossings",
     "t_end", "t_first_identification", "nets", "max_string_length", "string_breaks",
-    "peak_tension", "ratio_dd", "ratio_da", "ratio_aa", "wall_s",
+    "peak_tension", "ratio_dd", "ratio_da", "ratio_aa", "speed_ratio_a", "speed_ratio_d",
+    "invariants", "wall_s",
 ]
 Z = 1.959963984540054
 
@@ -82,6 +83,18 @@ def case_rows(a):
         if r["outcome"] == "breached":
             check(r["cause"].startswith("breach_"), r["cause"])
         check(r["feasible"] in ("0", "1"), r["feasible"])
+    # invariants: recomputed from the row's own figures and the member's string limit
+    members = a.work / "rows_members"
+    shutil.rmtree(members, ignore_errors=True)
+    run([a.stringnet, "generate", a.family, "--seeds", "1..4", "--out", members], expect=0)
+    limit = {p.stem.rsplit("_", 1)[1]: json.loads(p.read_text())["strings"]["max_length"]
+             for p in members.glob("*.json")}
+    for r in rows:
+        ratios = [r[k] for k in ("ratio_dd", "ratio_da", "ratio_aa")]
+        kept = (r["crossings"] == "0" and all(x != "" and float(x) < 1 for x in ratios)
+                and all(float(r[k]) <= 1.02 for k in ("speed_ratio_a", "speed_ratio_d"))
+                and float(r["max_string_length"]) <= 1.01 * limit[r["seed"]])
+        check(r["invariants"] == ("1" if kept else "0"), f"invariants of {r}")
     summary = json.loads((out / "summary.json").read_text())
     check(len(summary["combinations"]) == 2, "two combinations")
     for c in summary["combinations"]:
@@ -92,6 +105,11 @@ def case_rows(a):
         check(c["runs"] == 4 and c["herded"] == herded, f"counts {c}")
         check(abs(c["herded_share"] - herded / 4) < 1e-12, "herded_share")
         check(all(abs(x - y) < 1e-12 for x, y in zip(c["herded_ci95"], wilson(herded, 4))), "ci")
+        kept = sum(r["outcome"] == "herded" and r["invariants"] == "1" for r in mine)
+        check(c["herded_with_invariants"] == kept, "herded_with_invariants")
+        check(all(abs(x - y) < 1e-12
+                  for x, y in zip(c["herded_with_invariants_ci95"], wilson(kept, 4))),
+              "herded_with_invariants ci")
         check(c["feasible_runs"] == len(feasible), "feasible_runs")
         check(all(abs(x - y) < 1e-12
                   for x, y in zip(c["herded_ci95_feasible"], wilson(hf, len(feasible)))),
