@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "stringnet/controllers/net_geometry.hpp"
 #include "stringnet/controllers/potentials.hpp"
@@ -12,6 +13,7 @@
 #include "stringnet/model/attach_rule.hpp"
 #include "stringnet/model/random.hpp"
 #include "stringnet/model/terminal_speed.hpp"
+#include "stringnet/sandbox/crossing_reach.hpp"
 #include "stringnet/sandbox/input_error.hpp"
 
 namespace stringnet {
@@ -37,23 +39,33 @@ std::vector<Vec2> jittered(const std::vector<Vec2>& p, double r, std::mt19937_64
 }
 
 /// The smallest ‖p − q‖² below `below` over p in `a` and q in `b` (pairs i < j when `same`), or
-/// `below` when there is none: only the pairs within √below are candidates. Non-finite positions
-/// are left out (their distances are infinite or NaN, which never lowers a minimum).
+/// `below` when there is none: each p looks only at the points of b within √m of it, m the
+/// smallest found so far. Non-finite positions are left out (their distances are infinite or NaN,
+/// which never lowers a minimum). A minimum does not depend on the order of the candidates, so
+/// they are taken unsorted.
 double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>& b, bool same,
                 double below, SpatialGrid& grid) {
   Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
-  for (const auto* team : {&a, &b})
+  double span_b = 0.0;  // the extent of b
+  for (const auto* team : {&b, &a}) {
     for (const AgentState& s : *team)
       if (is_finite(s.r)) {
         lo = {std::min(lo.x, s.r.x), std::min(lo.y, s.r.y)};
         hi = {std::max(hi.x, s.r.x), std::max(hi.y, s.r.y)};
       }
+    if (team == &b) span_b = lo.x > hi.x ? 0.0 : std::max(hi.x - lo.x, hi.y - lo.y);
+  }
   if (lo.x > hi.x) return below;
-  // The range (with a margin over the rounding of √), at most the extent of a and b: then every
+  // The range √m (with a margin over the rounding of √), at most the extent of a and b: then every
   // point of b is a candidate of every query.
-  const double r =
-      std::min(std::sqrt(below) * (1.0 + 1e-9) + 1e-9, std::max(hi.x - lo.x, hi.y - lo.y) + 1.0);
-  grid.reset(r);
+  const double span = std::max(hi.x - lo.x, hi.y - lo.y);
+  auto range = [&](double m) { return std::min(std::sqrt(m) * (1.0 + 1e-9) + 1e-9, span + 1.0); };
+  // Cells of the range, or finer when b is sparse (about one point of b per cell of its extent):
+  // while a and b are far apart, a query then lists only the points of b in the part of its box
+  // that b occupies.
+  const double r0 = range(below);
+  const double sparse = span_b / std::sqrt(static_cast<double>(std::max<std::size_t>(b.size(), 1)));
+  grid.reset(std::min(r0, std::max(sparse, 1e-3 * r0)));
   for (std::size_t j = 0; j < b.size(); ++j)
     if (is_finite(b[j].r)) grid.insert(static_cast<int>(j), b[j].r);
   grid.finish();
@@ -61,7 +73,8 @@ double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>&
   for (std::size_t i = 0; i < a.size(); ++i) {
     const Vec2 p = a[i].r;
     if (!is_finite(p)) continue;
-    for (const int j : grid.query(p - Vec2{r, r}, p + Vec2{r, r}))
+    const double r = range(m);
+    for (const int j : grid.candidates(p - Vec2{r, r}, p + Vec2{r, r}))
       if (!same || static_cast<std::size_t>(j) > i)
         m = std::min(m, norm2(p - b[static_cast<std::size_t>(j)].r));
   }
@@ -356,13 +369,12 @@ void Simulation::check_invariants(const Observation& before) {
   // Critical distance ratios (contact distance / smallest distance), from squared distances.
   // Captured attackers are inert and out of play (no contacts): closest2 skips them as
   // non-finite positions.
-  std::vector<AgentState> in_play;
   if (figures_.captured > 0) {
-    in_play = obs_.attackers;
+    in_play_.assign(obs_.attackers.begin(), obs_.attackers.end());
     for (int i = 0; i < na; ++i)
-      if (captured_[i]) in_play[i].r = {std::nan(""), std::nan("")};
+      if (captured_[i]) in_play_[i].r = {std::nan(""), std::nan("")};
   }
-  const std::vector<AgentState>& att = figures_.captured > 0 ? in_play : obs_.attackers;
+  const std::vector<AgentState>& att = figures_.captured > 0 ? in_play_ : obs_.attackers;
   min_dd2_ = closest2(obs_.defenders, obs_.defenders, true, min_dd2_, grid_);
   min_da2_ = closest2(obs_.defenders, att, false, min_da2_, grid_);
   min_aa2_ = closest2(att, att, true, min_aa2_, grid_);
@@ -374,12 +386,31 @@ void Simulation::check_invariants(const Observation& before) {
   for (std::size_t k = 0; k < obs_.strings.size(); ++k)
     note_tension(obs_.strings[k], loads_[k].tension, obs_.t);
   const bool chord = chord_is_barrier(scenario_.strings.model);
+  // The crossing test's candidates: the attackers (by their positions before the step) within
+  // crossing_reach of a string, in ascending id; all of them when that is not bounded.
+  double moved = 0.0;  // the largest step of an attacker [m]; ∞ when a position is not finite
+  if (chord && !obs_.strings.empty()) {
+    all_attackers_.resize(static_cast<std::size_t>(na));
+    crossing_grid_.reset(scenario_.strings.max_length > 0.0 ? scenario_.strings.max_length : 1.0);
+    for (int i = 0; i < na; ++i) {
+      const Vec2 p0 = before.attackers[i].r, p1 = obs_.attackers[i].r;
+      all_attackers_[static_cast<std::size_t>(i)] = i;
+      moved = is_finite(p0) && is_finite(p1) ? std::max(moved, distance(p0, p1))
+                                             : std::numeric_limits<double>::infinity();
+      crossing_grid_.insert(i, p0);
+    }
+    crossing_grid_.finish();
+  }
   for (const StringLink& l : obs_.strings) {
     const Vec2 a1 = obs_.defenders[l.a].r, b1 = obs_.defenders[l.b].r;
     figures_.max_string_length = std::max(figures_.max_string_length, distance(a1, b1));
     if (!chord || !std::binary_search(before.strings.begin(), before.strings.end(), l)) continue;
     const Vec2 a0 = before.defenders[l.a].r, b0 = before.defenders[l.b].r;
-    for (int i = 0; i < na; ++i) {
+    // The segment's box widened by the reach (with a margin over rounding: kCullSlack).
+    const double reach = crossing_reach(a0, b0, a1, b1, moved) * (1.0 + 1e-9) + kCullSlack;
+    const Vec2 lo{std::min(a0.x, b0.x) - reach, std::min(a0.y, b0.y) - reach};
+    const Vec2 hi{std::max(a0.x, b0.x) + reach, std::max(a0.y, b0.y) + reach};
+    for (const int i : std::isfinite(reach) ? crossing_grid_.query(lo, hi) : all_attackers_) {
       // A captured attacker is inert and out of play: strings pass over it.
       if (crossed_[i] || captured_[i]) continue;
       const Vec2 p0 = before.attackers[i].r, p1 = obs_.attackers[i].r;
@@ -405,9 +436,10 @@ void Simulation::decide_outcome() {
     }
   }
   // Herded: inside a closed net whose... centre is inside a safe area (the attacker's centre).
+  // The nets' polygons are built for the first attacker that needs them (none outside the safe
+  // areas).
   const auto& nets = nets_.cycles(obs_.strings, scenario_.num_defenders());
-  std::vector<std::vector<Vec2>> polys(nets.size());
-  for (std::size_t c = 0; c < nets.size(); ++c) net_polygon(nets[c], obs_.defenders, polys[c]);
+  bool polygons = false;
   int herded = 0;
   for (int i = 0; i < na; ++i) {
     const Vec2 p = obs_.attackers[i].r;
@@ -415,8 +447,15 @@ void Simulation::decide_outcome() {
     for (const DiscArea& s : scenario_.safe_areas) in_safe = in_safe || s.contains(p);
     bool in_net = false;  // tested only where it decides h
     const bool in_play = !breached_[i] && !captured_[i];
+    if (in_play && in_safe && !polygons) {
+      net_polys_.resize(nets.size());
+      for (std::size_t c = 0; c < nets.size(); ++c)
+        net_polygon(nets[c], obs_.defenders, net_polys_[c]);
+      polygons = true;
+    }
     if (in_play && in_safe)
-      for (const auto& poly : polys) in_net = in_net || inside_polygon(p, poly);
+      for (std::size_t c = 0; c < nets.size(); ++c)
+        in_net = in_net || inside_polygon(p, net_polys_[c]);
     const bool h = in_play && in_safe && in_net;
     if (h && !herded_[i]) emit(HerdedEvent{i});
     herded_[i] = h;
