@@ -193,6 +193,23 @@ std::size_t kept_run(const std::vector<DefenderGroup>& made, const DefenderGroup
   return keep;
 }
 
+/// A run's group as it starts (its id set): the kept run goes on in the parent's phase with its
+/// timeline, a fresh one in `start`; its own formation centre at the midpoint of the run, moving
+/// with it, and the parent's heading (the run's defenders are on the parent's line, so its slots
+/// start where they are).
+void start_run(DefenderGroup& g, const DefenderGroup& parent, bool kept, Phase start,
+               const Observation& obs) {
+  g.phase = kept ? parent.phase : start;
+  g.timeline = kept ? parent.timeline : std::vector<PhaseStart>{{start, obs.t}};
+  const Vec2 a = obs.defenders[g.members.front()].r, b = obs.defenders[g.members.back()].r;
+  g.r_df = 0.5 * (a + b);
+  Vec2 v;
+  for (int j : g.members) v += obs.defenders[j].v;
+  g.v_df = v / static_cast<double>(g.members.size());
+  g.phi = parent.phase == Phase::enclosing ? parent.phi_e : parent.phi;
+  g.phi_dot = 0.0;
+}
+
 }  // namespace
 
 std::vector<int> DefenderTeam::takeable_swarms(const DefenderGroup& parent,
@@ -215,39 +232,42 @@ std::vector<int> DefenderTeam::takeable_swarms(const DefenderGroup& parent,
   return swarm_ids;
 }
 
+AssignmentChain DefenderTeam::assign_split(const DefenderGroup& parent,
+                                           const std::vector<int>& swarm_ids,
+                                           const Observation& obs) {
+  std::vector<int> sizes;
+  sizes.reserve(swarm_ids.size());
+  for (int id : swarm_ids) sizes.push_back(tracker_.find(id)->size());
+  const std::vector<int> R = defenders_per_swarm(static_cast<int>(parent.members.size()), sizes);
+  AssignmentProblem problem;
+  for (int j : parent.members) problem.defenders.push_back(obs.defenders[j].r);
+  for (std::size_t k = 0; k < swarm_ids.size(); ++k)
+    problem.swarms.push_back({tracker_.find(swarm_ids[k])->center, R[k]});
+  // The scenario's solver first, then the ones below it (solve_with_fallback).
+  AssignmentChain chain =
+      solve_with_fallback(problem, p_.h.assignment, p_.h.leaf_swarms,
+                          Budget{p_.h.assignment_budget_s}, heading(parent.phi + pi / 2));
+  for (const AssignmentChain::Failure& f : chain.failures)
+    event(obs.t, SolverFallbackEvent{f.solver, f.status, f.why});
+  return chain;
+}
+
 void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarms,
                                const Observation& obs) {
   const DefenderGroup parent = groups_[gi];
-  const int m = static_cast<int>(parent.members.size());
   const std::vector<int> swarm_ids = takeable_swarms(parent, swarms, obs.t);
   if (swarm_ids.size() < 2) {
     groups_[gi].swarm = swarm_ids[0];
     return;
   }
-  std::vector<int> sizes;
-  for (int id : swarm_ids) sizes.push_back(tracker_.find(id)->size());
-  const std::vector<int> R = defenders_per_swarm(m, sizes);
-
-  AssignmentProblem problem;
-  for (int j : parent.members) problem.defenders.push_back(obs.defenders[j].r);
-  for (std::size_t k = 0; k < swarm_ids.size(); ++k)
-    problem.swarms.push_back({tracker_.find(swarm_ids[k])->center, R[k]});
-
-  // The scenario's solver first, then the ones below it (solve_with_fallback).
-  const AssignmentChain chain =
-      solve_with_fallback(problem, p_.h.assignment, p_.h.leaf_swarms,
-                          Budget{p_.h.assignment_budget_s}, heading(parent.phi + pi / 2));
-  for (const AssignmentChain::Failure& f : chain.failures)
-    event(obs.t, SolverFallbackEvent{f.solver, f.status, f.why});
+  const AssignmentChain chain = assign_split(parent, swarm_ids, obs);
   const AssignmentResult& result = chain.result;
-  const std::string& solver = chain.solver;
-  const std::string& status = chain.status;
 
   // Runs → groups. The run of the swarm that kept the parent's swarm id keeps the group id.
   std::vector<DefenderGroup> made = runs_of(parent, result.swarm_of_defender, swarm_ids);
   const std::size_t keep = kept_run(made, parent);
 
-  AssignmentEvent assigned{solver, status, result.cost, result.solve_ms, parent.id, {}};
+  AssignmentEvent assigned{chain.solver, chain.status, result.cost, result.solve_ms, parent.id, {}};
   GroupSplitEvent divided{parent.id, {}};
   std::vector<DefenderGroup> fresh;
   // A group that gathers re-plans one line per swarm; otherwise each run seeks its swarm.
@@ -256,17 +276,7 @@ void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarms,
   for (std::size_t r = 0; r < made.size(); ++r) {
     DefenderGroup& g = made[r];
     g.id = r == keep ? parent.id : next_group_id_++;
-    g.phase = r == keep ? parent.phase : start;
-    g.timeline = r == keep ? parent.timeline : std::vector<PhaseStart>{{start, obs.t}};
-    // Own formation centre at the midpoint of the run, moving with it; the parent's heading
-    // (the run's defenders are on the parent's line, so its slots start where they are).
-    const Vec2 a = obs.defenders[g.members.front()].r, b = obs.defenders[g.members.back()].r;
-    g.r_df = 0.5 * (a + b);
-    Vec2 v;
-    for (int j : g.members) v += obs.defenders[j].v;
-    g.v_df = v / static_cast<double>(g.members.size());
-    g.phi = parent.phase == Phase::enclosing ? parent.phi_e : parent.phi;
-    g.phi_dot = 0.0;
+    start_run(g, parent, r == keep, start, obs);
     assigned.groups.push_back({g.id, g.swarm, g.members});
     divided.children.push_back({g.id, static_cast<int>(g.members.size())});
     if (r == keep) {

@@ -55,61 +55,84 @@ void score(const Problem& P, SlotAssignment& a, bool known_crossing_free = false
       }
 }
 
+/// Maximum bipartite matching by Hopcroft–Karp (O(E √V)) between n defenders and n goals, the
+/// edges of defender j in `adj[j]`; the buffers are kept from one call to the next.
+class HopcroftKarp {
+ public:
+  explicit HopcroftKarp(int n)
+      : adj(n), n_(n), goal_of_(n), defender_of_(n), level_(n), next_edge_(n), queue_(n) {}
+
+  std::vector<std::vector<int>> adj;  // goals per defender
+
+  /// True when every defender can be matched to a goal over `adj`.
+  bool perfect() {
+    std::fill(goal_of_.begin(), goal_of_.end(), -1);
+    std::fill(defender_of_.begin(), defender_of_.end(), -1);
+    // Phases: BFS levels from the free defenders, then vertex-disjoint shortest augmenting paths.
+    int matched = 0;
+    while (level_free_defenders()) {
+      std::fill(next_edge_.begin(), next_edge_.end(), 0);
+      for (int j = 0; j < n_; ++j)
+        if (goal_of_[j] < 0 && augment(j)) ++matched;
+    }
+    return matched == n_;
+  }
+
+ private:
+  /// BFS levels from the free defenders; true when a free goal is reachable.
+  bool level_free_defenders() {
+    int head = 0, tail = 0;
+    for (int j = 0; j < n_; ++j) {
+      level_[j] = goal_of_[j] < 0 ? 0 : -1;
+      if (goal_of_[j] < 0) queue_[tail++] = j;
+    }
+    bool found = false;
+    while (head < tail) {
+      const int j = queue_[head++];
+      for (int l : adj[j]) {
+        const int k = defender_of_[l];
+        if (k < 0)
+          found = true;
+        else if (level_[k] < 0) {
+          level_[k] = level_[j] + 1;
+          queue_[tail++] = k;
+        }
+      }
+    }
+    return found;
+  }
+
+  /// An augmenting path from defender j along rising levels.
+  bool augment(int j) {
+    for (; next_edge_[j] < static_cast<int>(adj[j].size()); ++next_edge_[j]) {
+      const int l = adj[j][next_edge_[j]], k = defender_of_[l];
+      if (k < 0 || (level_[k] == level_[j] + 1 && augment(k))) {
+        goal_of_[j] = l;
+        defender_of_[l] = j;
+        ++next_edge_[j];
+        return true;
+      }
+    }
+    level_[j] = -1;  // dead end in this phase
+    return false;
+  }
+
+  int n_;
+  std::vector<int> goal_of_, defender_of_, level_, next_edge_, queue_;
+};
+
 /// Smallest τ among the time entries such that a perfect assignment exists on {T ≤ τ}
 /// (the unconstrained bottleneck), by bisection over the sorted entries with a maximum bipartite
 /// matching on {T ≤ τ} (Hopcroft–Karp, O(n^2.5)) as the feasibility test.
 double bottleneck_value(const Problem& P, const std::vector<double>& sorted) {
-  const int n = P.n;
-  std::vector<std::vector<int>> adj(n);
-  std::vector<int> goal_of(n), defender_of(n), level(n), next_edge(n);
-  std::vector<int> queue(n);
+  HopcroftKarp matching(P.n);
   auto perfect = [&](double tau) {
-    for (int j = 0; j < n; ++j) {
-      adj[j].clear();
-      for (int l = 0; l < n; ++l)
-        if (P.time[j][l] <= tau) adj[j].push_back(l);
+    for (int j = 0; j < P.n; ++j) {
+      matching.adj[j].clear();
+      for (int l = 0; l < P.n; ++l)
+        if (P.time[j][l] <= tau) matching.adj[j].push_back(l);
     }
-    std::fill(goal_of.begin(), goal_of.end(), -1);
-    std::fill(defender_of.begin(), defender_of.end(), -1);
-    // Phases: BFS levels from the free defenders, then vertex-disjoint shortest augmenting paths.
-    auto augment = [&](auto&& self, int j) -> bool {
-      for (; next_edge[j] < static_cast<int>(adj[j].size()); ++next_edge[j]) {
-        const int l = adj[j][next_edge[j]], k = defender_of[l];
-        if (k < 0 || (level[k] == level[j] + 1 && self(self, k))) {
-          goal_of[j] = l;
-          defender_of[l] = j;
-          ++next_edge[j];
-          return true;
-        }
-      }
-      level[j] = -1;  // dead end in this phase
-      return false;
-    };
-    int matched = 0;
-    for (;;) {
-      int head = 0, tail = 0;
-      for (int j = 0; j < n; ++j) {
-        level[j] = goal_of[j] < 0 ? 0 : -1;
-        if (goal_of[j] < 0) queue[tail++] = j;
-      }
-      bool found = false;
-      while (head < tail) {
-        const int j = queue[head++];
-        for (int l : adj[j]) {
-          const int k = defender_of[l];
-          if (k < 0)
-            found = true;
-          else if (level[k] < 0) {
-            level[k] = level[j] + 1;
-            queue[tail++] = k;
-          }
-        }
-      }
-      if (!found) return matched == n;
-      std::fill(next_edge.begin(), next_edge.end(), 0);
-      for (int j = 0; j < n; ++j)
-        if (goal_of[j] < 0 && augment(augment, j)) ++matched;
-    }
+    return matching.perfect();
   };
   std::size_t lo = 0, hi = sorted.size() - 1;
   while (lo < hi) {
@@ -122,6 +145,71 @@ double bottleneck_value(const Problem& P, const std::vector<double>& sorted) {
   return sorted[lo];
 }
 
+/// The distinct entries of the time matrix, ascending.
+std::vector<double> distinct_times(const Problem& P) {
+  std::vector<double> sorted;
+  sorted.reserve(static_cast<std::size_t>(P.n) * P.n);
+  for (const auto& row : P.time) sorted.insert(sorted.end(), row.begin(), row.end());
+  std::sort(sorted.begin(), sorted.end());
+  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  return sorted;
+}
+
+/// The minimum-total-distance assignment on {T ≤ τ} while τ rises from τ0, kept by one
+/// warm-started HungarianState (threshold_heuristic).
+class ThresholdMinimum {
+ public:
+  ThresholdMinimum(const Problem& P, double tau0) : P_(P), state_(P.n), release_(P.n, 0) {
+    const int n = P.n;
+    std::vector<std::vector<double>> cost(n, std::vector<double>(n, inf));
+    for (int j = 0; j < n; ++j)
+      for (int l = 0; l < n; ++l)
+        if (P.time[j][l] <= tau0) cost[j][l] = P.dist[j][l];
+    flat_ = finite_costs(cost);
+    for (int j = 0; j < n; ++j) state_.add_row(flat_, j);
+    // The pairs not yet allowed, by ascending time.
+    for (int e = 0; e < n * n; ++e)
+      if (!(time(e) <= tau0)) entering_.push_back(e);
+    std::stable_sort(entering_.begin(), entering_.end(),
+                     [&](int a, int b) { return time(a) < time(b); });
+  }
+
+  /// Admits the pairs with T ≤ tau; true when rows were assigned again (the minimum may differ).
+  bool raise_to(double tau) {
+    const int n = P_.n;
+    bool reassigned = false;
+    for (; next_ < entering_.size() && time(entering_[next_]) <= tau; ++next_) {
+      const int j = entering_[next_] / n, l = entering_[next_] % n;
+      flat_[entering_[next_]] = P_.dist[j][l];
+      if (state_.reduced_cost(flat_, j, l) < 0.0) {
+        release_[j] = 1;
+        reassigned = true;
+      }
+    }
+    if (!reassigned) return false;
+    for (int j = 0; j < n; ++j)
+      if (release_[j]) state_.release_row(j);
+    for (int j = 0; j < n; ++j)
+      if (release_[j]) {
+        state_.add_row(flat_, j);
+        release_[j] = 0;
+      }
+    return true;
+  }
+
+  std::vector<int> minimum() const { return state_.col_of_row(); }
+
+ private:
+  double time(int e) const { return P_.time[e / P_.n][e % P_.n]; }  // pair e = j·n + l
+
+  const Problem& P_;
+  std::vector<double> flat_;  // the costs: distance where T ≤ τ, forbidden elsewhere
+  HungarianState state_;
+  std::vector<int> entering_;  // pairs with T > τ0, by ascending time
+  std::size_t next_ = 0;       // the first of entering_ not yet admitted
+  std::vector<char> release_;  // rows to assign again
+};
+
 /// The threshold search: for each distinct time τ ascending from the unconstrained bottleneck, the
 /// minimum-total-distance assignment on {T ≤ τ}, uncrossed and scored; the best crossing-free one
 /// is kept. Raising τ only lowers the costs of the pairs whose time enters (from the forbidden cost
@@ -132,28 +220,9 @@ double bottleneck_value(const Problem& P, const std::vector<double>& sorted) {
 /// Over all τ this is O(n² log n + (rows re-assigned)·n² + (distinct minima)·(uncrossing)), where
 /// a Hungarian solve per τ was O(n³) per candidate.
 SlotAssignment threshold_heuristic(const Problem& P) {
-  const int n = P.n;
-  std::vector<double> sorted;
-  sorted.reserve(P.n * P.n);
-  for (const auto& row : P.time) sorted.insert(sorted.end(), row.begin(), row.end());
-  std::sort(sorted.begin(), sorted.end());
-  sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  const std::vector<double> sorted = distinct_times(P);
   const double tau0 = bottleneck_value(P, sorted);
-
-  std::vector<std::vector<double>> cost(P.n, std::vector<double>(P.n));
-  for (int j = 0; j < n; ++j)
-    for (int l = 0; l < n; ++l) cost[j][l] = P.time[j][l] <= tau0 ? P.dist[j][l] : inf;
-  std::vector<double> flat = finite_costs(cost);
-  HungarianState state(n);
-  for (int j = 0; j < n; ++j) state.add_row(flat, j);
-  // The pairs not yet allowed, by ascending time.
-  std::vector<int> entering;
-  for (int e = 0; e < n * n; ++e)
-    if (!(P.time[e / n][e % n] <= tau0)) entering.push_back(e);
-  std::stable_sort(entering.begin(), entering.end(),
-                   [&](int a, int b) { return P.time[a / n][a % n] < P.time[b / n][b % n]; });
-  std::size_t next = 0;
-  std::vector<char> release(n, 0);
+  ThresholdMinimum search(P, tau0);
 
   SlotAssignment best, candidate;
   bool have = false, have_candidate = false;
@@ -161,27 +230,9 @@ SlotAssignment threshold_heuristic(const Problem& P) {
   for (auto it = std::lower_bound(sorted.begin(), sorted.end(), tau0); it != sorted.end(); ++it) {
     const double tau = *it;
     if (have && !less_than(tau, best.latest)) break;  // no candidate left below the best
-    bool reassigned = false;
-    for (; next < entering.size() && P.time[entering[next] / n][entering[next] % n] <= tau;
-         ++next) {
-      const int j = entering[next] / n, l = entering[next] % n;
-      flat[entering[next]] = P.dist[j][l];
-      if (state.reduced_cost(flat, j, l) < 0.0) {
-        release[j] = 1;
-        reassigned = true;
-      }
-    }
-    if (reassigned) {
-      for (int j = 0; j < n; ++j)
-        if (release[j]) state.release_row(j);
-      for (int j = 0; j < n; ++j)
-        if (release[j]) {
-          state.add_row(flat, j);
-          release[j] = 0;
-        }
-    }
-    if (!have_candidate || (reassigned && state.col_of_row() != minimum)) {
-      minimum = state.col_of_row();
+    const bool reassigned = search.raise_to(tau);
+    if (!have_candidate || (reassigned && search.minimum() != minimum)) {
+      minimum = search.minimum();
       // The previous candidate, when crossing-free, is the base of the uncrossing.
       if (!(have_candidate && candidate.crossing_free)) candidate.slot_of_defender.clear();
       const std::vector<int> base = std::move(candidate.slot_of_defender);
@@ -198,16 +249,14 @@ SlotAssignment threshold_heuristic(const Problem& P) {
   if (!have) {
     // Unreachable for points in general position (τ = max T gives the crossing-free global
     // minimum-distance matching); keep the global minimum-distance matching anyway.
-    for (int j = 0; j < P.n; ++j)
-      for (int l = 0; l < P.n; ++l) cost[j][l] = P.dist[j][l];
-    best.slot_of_defender = hungarian(cost);
+    best.slot_of_defender = hungarian(P.dist);
     score(P, best, uncross_slots(P.starts, P.goals, best.slot_of_defender));
   }
   return best;
 }
 
 /// Exhaustive branch and bound over the crossing-free assignments, seeded with `incumbent`.
-SlotAssignment exhaustive(const Problem& P, SlotAssignment incumbent) {
+SlotAssignment exhaustive(const Problem& P, const SlotAssignment& incumbent) {
   std::vector<std::vector<int>> order(P.n);
   for (int j = 0; j < P.n; ++j) {
     order[j].resize(P.n);
@@ -217,8 +266,11 @@ SlotAssignment exhaustive(const Problem& P, SlotAssignment incumbent) {
   }
   std::vector<int> slot(P.n, -1);
   std::vector<bool> used(P.n, false);
-  double best_latest = incumbent.crossing_free ? incumbent.latest : inf;
-  double best_total = incumbent.crossing_free ? incumbent.total_distance : inf;
+  double best_latest = inf, best_total = inf;
+  if (incumbent.crossing_free) {
+    best_latest = incumbent.latest;
+    best_total = incumbent.total_distance;
+  }
   std::vector<int> best_slot = incumbent.slot_of_defender;
   auto dfs = [&](auto&& self, int j, double latest, double total) -> void {
     if (j == P.n) {
@@ -278,7 +330,7 @@ bool uncross_slots(const std::vector<Vec2>& starts, const std::vector<Vec2>& goa
   std::vector<char> moved(n, 1);
   std::vector<int> moved_rows;  // ascending
   for (int j = 0; j < n; ++j) {
-    if (!crossing_free_base.empty()) moved[j] = slot[j] != crossing_free_base[j];
+    if (!crossing_free_base.empty()) moved[j] = slot[j] != crossing_free_base[j] ? 1 : 0;
     if (moved[j]) moved_rows.push_back(j);
   }
   auto mark = [&](int j) {

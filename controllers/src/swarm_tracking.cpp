@@ -95,7 +95,7 @@ void SwarmTracker::measure(TrackedSwarm& s, const Observation& obs) const {
   s.center = hull_centroid(pts);
   s.radius = 0.0;
   for (Vec2 p : pts) s.radius = std::max(s.radius, distance(p, s.center));
-  if (s.compact_radius < 0 || s.radius < s.compact_radius) s.compact_radius = s.radius;
+  if (!s.compact_radius || s.radius < *s.compact_radius) s.compact_radius = s.radius;
 }
 
 std::vector<std::vector<int>> SwarmTracker::cluster(const TrackedSwarm& s,
@@ -165,84 +165,99 @@ bool SwarmTracker::disjoint(const std::vector<std::vector<int>>& parts,
 
 std::vector<SwarmSplit> SwarmTracker::update(const Observation& obs,
                                              const std::vector<int>& frozen) {
+  if (!initialised_) start(obs);
+  drop_out_of_play(obs);
   std::vector<SwarmSplit> splits;
-  const int na = static_cast<int>(obs.attackers.size());
-  auto active = [&](int i) {
-    return i < na && (obs.attacker_active.empty() || obs.attacker_active[i]);
-  };
-  if (!initialised_) {
-    // The attackers start as one swarm [C20 §III-1]; it is re-clustered below if it is not one.
-    TrackedSwarm s;
-    s.id = next_id_++;
-    parent_of_.push_back(-1);
-    merged_into_.push_back(-1);
-    for (int i = 0; i < na; ++i)
-      if (active(i)) s.members.push_back(i);
-    if (!s.members.empty()) swarms_.push_back(std::move(s));
-    initialised_ = true;
-  }
-  // Drop attackers out of play, then empty swarms.
-  for (TrackedSwarm& s : swarms_)
-    s.members.erase(
-        std::remove_if(s.members.begin(), s.members.end(), [&](int i) { return !active(i); }),
-        s.members.end());
-  swarms_.erase(std::remove_if(swarms_.begin(), swarms_.end(),
-                               [](const TrackedSwarm& s) { return s.members.empty(); }),
-                swarms_.end());
   std::vector<TrackedSwarm> next;
   for (TrackedSwarm& s : swarms_) {
     measure(s, obs);
     const bool is_frozen = std::find(frozen.begin(), frozen.end(), s.id) != frozen.end();
-    const bool over_bound = s.radius > radius_bound(s.size());
-    const bool diverged = s.radius > params_.divergence_factor * s.compact_radius;
-    if (is_frozen || s.size() < 2 * params_.min_pts || (!over_bound && !diverged)) {
+    const std::vector<std::vector<int>> parts =
+        is_frozen ? std::vector<std::vector<int>>{} : split_parts(s, obs);
+    if (parts.size() < 2)
       next.push_back(std::move(s));
-      continue;
-    }
-    std::vector<std::vector<int>> parts = cluster(s, obs);
-    // Below the radius bound a split must also be geometric: the parts' discs (centre, radius)
-    // are more than ε_nb apart. Parts that have only begun to move apart still interleave, and
-    // DBSCAN would cut them along the wrong line.
-    if (parts.size() >= 2 && !over_bound && !disjoint(parts, obs)) parts.resize(1);
-    if (parts.size() < 2) {
-      next.push_back(std::move(s));
-      continue;
-    }
-    // The child with most members keeps the id (ties: the earlier part, i.e. the one holding
-    // the smaller attacker id); the others get fresh ids in part order.
-    std::size_t keep = 0;
-    for (std::size_t k = 1; k < parts.size(); ++k)
-      if (parts[k].size() > parts[keep].size()) keep = k;
-    SwarmSplit split;
-    split.parent = s.id;
-    split.children.push_back(s.id);
-    split.sizes.push_back(static_cast<int>(parts[keep].size()));
-    TrackedSwarm kept;
-    kept.id = s.id;
-    kept.parent = s.parent;
-    kept.members = parts[keep];
-    measure(kept, obs);
-    next.push_back(std::move(kept));
-    for (std::size_t k = 0; k < parts.size(); ++k) {
-      if (k == keep) continue;
-      TrackedSwarm c;
-      c.id = next_id_++;
-      c.parent = s.id;
-      parent_of_.push_back(s.id);
-      merged_into_.push_back(-1);
-      c.members = parts[k];
-      measure(c, obs);
-      split.children.push_back(c.id);
-      split.sizes.push_back(c.size());
-      next.push_back(std::move(c));
-    }
-    splits.push_back(std::move(split));
+    else
+      splits.push_back(split_swarm(s, parts, obs, next));
   }
   merge(next, obs, frozen);
   std::sort(next.begin(), next.end(),
             [](const TrackedSwarm& a, const TrackedSwarm& b) { return a.id < b.id; });
   swarms_ = std::move(next);
   return splits;
+}
+
+bool SwarmTracker::in_play(const Observation& obs, int i) {
+  return i < static_cast<int>(obs.attackers.size()) &&
+         (obs.attacker_active.empty() || obs.attacker_active[i]);
+}
+
+void SwarmTracker::start(const Observation& obs) {
+  // The attackers start as one swarm [C20 §III-1]; it is re-clustered if it is not one.
+  TrackedSwarm s;
+  s.id = next_id_++;
+  parent_of_.push_back(-1);
+  merged_into_.push_back(-1);
+  for (int i = 0; i < static_cast<int>(obs.attackers.size()); ++i)
+    if (in_play(obs, i)) s.members.push_back(i);
+  if (!s.members.empty()) swarms_.push_back(std::move(s));
+  initialised_ = true;
+}
+
+void SwarmTracker::drop_out_of_play(const Observation& obs) {
+  for (TrackedSwarm& s : swarms_)
+    s.members.erase(
+        std::remove_if(s.members.begin(), s.members.end(), [&](int i) { return !in_play(obs, i); }),
+        s.members.end());
+  swarms_.erase(std::remove_if(swarms_.begin(), swarms_.end(),
+                               [](const TrackedSwarm& s) { return s.members.empty(); }),
+                swarms_.end());
+}
+
+std::vector<std::vector<int>> SwarmTracker::split_parts(const TrackedSwarm& s,
+                                                        const Observation& obs) const {
+  const bool over_bound = s.radius > radius_bound(s.size());
+  const bool diverged = s.radius > params_.divergence_factor * *s.compact_radius;
+  if (s.size() < 2 * params_.min_pts || (!over_bound && !diverged)) return {};
+  std::vector<std::vector<int>> parts = cluster(s, obs);
+  // Below the radius bound a split must also be geometric: the parts' discs (centre, radius)
+  // are more than ε_nb apart. Parts that have only begun to move apart still interleave, and
+  // DBSCAN would cut them along the wrong line.
+  if (parts.size() >= 2 && !over_bound && !disjoint(parts, obs)) parts.resize(1);
+  return parts;
+}
+
+SwarmSplit SwarmTracker::split_swarm(const TrackedSwarm& s,
+                                     const std::vector<std::vector<int>>& parts,
+                                     const Observation& obs, std::vector<TrackedSwarm>& next) {
+  // The child with most members keeps the id (ties: the earlier part, i.e. the one holding
+  // the smaller attacker id); the others get fresh ids in part order.
+  std::size_t keep = 0;
+  for (std::size_t k = 1; k < parts.size(); ++k)
+    if (parts[k].size() > parts[keep].size()) keep = k;
+  SwarmSplit split;
+  split.parent = s.id;
+  split.children.push_back(s.id);
+  split.sizes.push_back(static_cast<int>(parts[keep].size()));
+  TrackedSwarm kept;
+  kept.id = s.id;
+  kept.parent = s.parent;
+  kept.members = parts[keep];
+  measure(kept, obs);
+  next.push_back(std::move(kept));
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    if (k == keep) continue;
+    TrackedSwarm c;
+    c.id = next_id_++;
+    c.parent = s.id;
+    parent_of_.push_back(s.id);
+    merged_into_.push_back(-1);
+    c.members = parts[k];
+    measure(c, obs);
+    split.children.push_back(c.id);
+    split.sizes.push_back(c.size());
+    next.push_back(std::move(c));
+  }
+  return split;
 }
 
 int SwarmTracker::merged_into(int id) const {
@@ -273,7 +288,7 @@ void SwarmTracker::merge(std::vector<TrackedSwarm>& swarms, const Observation& o
         const TrackedSwarm& gone = x_keeps ? y : x;
         m.members.insert(m.members.end(), gone.members.begin(), gone.members.end());
         std::sort(m.members.begin(), m.members.end());
-        m.compact_radius = -1.0;  // a new swarm: its compact radius starts now
+        m.compact_radius.reset();  // a new swarm: its compact radius starts now
         measure(m, obs);
         if (m.radius > radius_bound(m.size())) continue;
         merges_.push_back({m.id, gone.id});

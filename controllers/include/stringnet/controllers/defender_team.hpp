@@ -143,6 +143,10 @@ class DefenderTeam final : public Controller {
   void integrate_centre(DefenderGroup& g, Vec2 u_df) const;
   /// Re-assigns group gi over the given swarms: C2GAP, then one new group per run.
   void split_group(std::size_t gi, const std::vector<int>& swarm_ids, const Observation& obs);
+  /// The C2GAP of a split: the parent's defenders over the swarms (defenders_per_swarm each), by
+  /// the scenario's solver and its fallbacks (a solver_fallback event per failure).
+  AssignmentChain assign_split(const DefenderGroup& parent, const std::vector<int>& swarm_ids,
+                               const Observation& obs);
   /// The swarms a group of its size can take (3 defenders each), the largest first; the others
   /// are given up (swarm_unassigned). Sorted by id.
   std::vector<int> takeable_swarms(const DefenderGroup& parent, std::vector<int> swarm_ids,

@@ -20,6 +20,7 @@
 //   never split and merged in turn within a band of 2ε_nb.
 // - Attackers out of play (Observation::attacker_active false) are dropped from their swarm.
 // The defenders read only sensed positions and velocities, never the attackers' split plan.
+#include <optional>
 #include <vector>
 
 #include "stringnet/model/observation.hpp"
@@ -29,12 +30,13 @@ namespace stringnet {
 
 struct TrackedSwarm {
   int id = 0;
-  int parent = -1;               // the swarm it split from (-1 for the initial swarm)
-  std::vector<int> members;      // attacker ids, ascending
-  Vec2 center;                   // r̂_ac,k: centroid of the convex hull of the members [m]
-  Vec2 velocity;                 // v_ac,k: mean velocity of the members [m/s]
-  double radius = 0.0;           // ρ_ac,k = max ‖r_ai − r̂_ac,k‖ [m]
-  double compact_radius = -1.0;  // the smallest ρ_ac,k measured since the swarm was formed [m]
+  int parent = -1;           // the swarm it split from (-1 for the initial swarm)
+  std::vector<int> members;  // attacker ids, ascending
+  Vec2 center;               // r̂_ac,k: centroid of the convex hull of the members [m]
+  Vec2 velocity;             // v_ac,k: mean velocity of the members [m/s]
+  double radius = 0.0;       // ρ_ac,k = max ‖r_ai − r̂_ac,k‖ [m]
+  // The smallest ρ_ac,k measured since the swarm was formed (none before its first measure) [m].
+  std::optional<double> compact_radius;
   int size() const { return static_cast<int>(members.size()); }
 };
 
@@ -87,6 +89,18 @@ class SwarmTracker {
   bool initialised() const { return initialised_; }
 
  private:
+  /// Attacker i is in the observation and in play (Observation::attacker_active).
+  static bool in_play(const Observation& obs, int i);
+  /// The first update: every attacker in play in one swarm.
+  void start(const Observation& obs);
+  /// Drops attackers out of play from their swarms, then the empty swarms.
+  void drop_out_of_play(const Observation& obs);
+  /// The parts a measured swarm splits into: DBSCAN's clusters when the swarm is over its radius
+  /// bound or has diverged, kept when over the bound or disjoint(); fewer than 2: no split.
+  std::vector<std::vector<int>> split_parts(const TrackedSwarm& s, const Observation& obs) const;
+  /// Appends the children of `s` made of `parts` to `next` (ids as in the header comment).
+  SwarmSplit split_swarm(const TrackedSwarm& s, const std::vector<std::vector<int>>& parts,
+                         const Observation& obs, std::vector<TrackedSwarm>& next);
   void measure(TrackedSwarm& s, const Observation& obs) const;
   std::vector<std::vector<int>> cluster(const TrackedSwarm& s, const Observation& obs) const;
   /// True when the parts' discs (hull centroid, radius) are pairwise more than ε_nb apart.
