@@ -20,8 +20,23 @@ namespace {
 
 constexpr double kTimeTolerance = 1e-9;  // a time trigger t fires at the first obs.t ≥ t − this [s]
 
+/// A split part whose side measure (its weight λ, or its waypoint's lateral offset [m]) is within
+/// this of 0 is a middle part and keeps heading for P: rounding of an exact 0 (the middle rank of
+/// an odd split, a waypoint on the axis) must not pick a side.
+constexpr double kMiddleBand = 1e-12;
+
+/// The approach axis when the parent swarm's centre is at P's centre (any unit vector would do).
+constexpr Vec2 kFallbackAxis{0.0, 1.0};
+
 /// ê = (r_i − r_o)/R, or a fixed direction when the two points coincide.
-Vec2 away(Vec2 delta, double r, Vec2 fallback) { return r > 1e-12 ? delta / r : fallback; }
+Vec2 away(Vec2 delta, double r, Vec2 fallback) {
+  return r > kMinDirectionLength ? delta / r : fallback;
+}
+
+/// The side a split part goes to: +1 (left of the approach axis), −1, or 0 (a middle part).
+int side_of(double measure) {
+  return measure > kMiddleBand ? 1 : (measure < -kMiddleBand ? -1 : 0);
+}
 
 Vec2 centroid(const std::vector<Vec2>& pts) {
   Vec2 c;
@@ -164,7 +179,7 @@ void AttackerSwarm::split(int entry, int parent, const Observation& obs) {
   // The approach axis: from the parent's centre c_S to P; n̂ points to its left.
   const Vec2 c_parent = centroid(positions_of(swarms_[static_cast<std::size_t>(parent)].members));
   Vec2 axis = unit(goal_.center - c_parent);
-  if (norm2(axis) == 0.0) axis = {0.0, 1.0};
+  if (norm2(axis) == 0.0) axis = kFallbackAxis;
   const Vec2 left = perp(axis);
 
   // The defenders the parent swarm sees (its members share what they sense): those within the
@@ -217,7 +232,7 @@ void AttackerSwarm::split(int entry, int parent, const Observation& obs) {
     const double lambda = m < 2 ? 0.0
                                 : (2.0 * static_cast<double>(rank) - static_cast<double>(m - 1)) /
                                       static_cast<double>(m - 1);
-    part.side = lambda > 1e-12 ? 1 : (lambda < -1e-12 ? -1 : 0);
+    part.side = side_of(lambda);
     if (part.side == 0) continue;
     // Coordinates along the axis (a) and to the side the part goes (s' = side·lateral).
     const double side = part.side;
@@ -278,7 +293,7 @@ void AttackerSwarm::split_towards(int parent, const std::vector<std::vector<int>
     part.detour_direction = unit(part.waypoint - centre_of(part.members));
     part.detour = norm2(part.detour_direction) > 0.0;
     const double lateral = dot(part.waypoint - c_parent, left);
-    part.side = lateral > 1e-12 ? 1 : (lateral < -1e-12 ? -1 : 0);
+    part.side = side_of(lateral);
   }
   if (parts.size() == 1)
     swarms_[static_cast<std::size_t>(parent)] = std::move(parts.front());
@@ -433,8 +448,8 @@ AttackerSwarm::Terms AttackerSwarm::make_terms() const {
                      p_.string_repulsion_gain, p_.string_damping, u_bar);
   return Terms{
       LogBarrierPotential(p_.attacker_min_distance, p_.separation_distance,
-                          2.0 * p_.neighbour_range),
-      LogBarrierPotential(p_.attacker_min_distance, p_.split_gap, 2.0 * p_.split_gap),
+                          kPotentialSpan * p_.neighbour_range),
+      LogBarrierPotential(p_.attacker_min_distance, p_.split_gap, kPotentialSpan * p_.split_gap),
       p_.separation_gain > 0.0 ? u_bar / p_.separation_gain : 0.0,
       band_def,
       band_str,

@@ -15,8 +15,12 @@ Vec2 sig(Vec2 x, double alpha) {
   return x * std::pow(n, alpha - 1.0);
 }
 
+/// k of cruise_control [1/s]: unsaturated, the velocity error decays with the time constant
+/// 1/k = 0.5 s, short against the seconds over which a desired velocity changes.
+constexpr double kCruiseGain = 2.0;
+
 Vec2 cruise_control(Vec2 v_des, Vec2 v, double drag, double u_max) {
-  return saturate(2.0 * (v_des - v) + drag * norm(v) * v, u_max);
+  return saturate(kCruiseGain * (v_des - v) + drag * norm(v) * v, u_max);
 }
 
 double LogBarrierPotential::value(double R) const {
@@ -27,7 +31,7 @@ double LogBarrierPotential::value(double R) const {
 
 Vec2 pairwise_term(Vec2 rel_r, Vec2 rel_v, const LogBarrierPotential& W, const PairwiseGains& g) {
   const double R = norm(rel_r);
-  const Vec2 n = R > 1e-12 ? rel_r / R : Vec2{1.0, 0.0};
+  const Vec2 n = R > kMinDirectionLength ? rel_r / R : Vec2{1.0, 0.0};
   // u_p = −ζ(v_ı − v_ȷ) − μ (r_ı − r_ȷ)/R · D(R) [T21 eq 8]
   return -g.zeta * rel_v - g.mu * W.clipped_derivative(R, g.nu) * n;
 }

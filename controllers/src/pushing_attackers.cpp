@@ -1,5 +1,7 @@
 #include "stringnet/controllers/pushing_attackers.hpp"
 
+#include <limits>
+
 #include "stringnet/controllers/potentials.hpp"
 #include "stringnet/model/terminal_speed.hpp"
 
@@ -20,7 +22,7 @@ void PushingAttackers::act(const Observation& obs, Commands& cmd) {
     }
     // The closest point over the strings' chords (a rope's chord stands for its links).
     Vec2 target = goal_;
-    double best = 1e300;
+    double best = std::numeric_limits<double>::infinity();
     for (const StringLink& l : obs.strings) {
       const Vec2 q = closest_point_on_segment(a.r, obs.defenders[l.a].r, obs.defenders[l.b].r);
       if (const double d2 = norm2(q - a.r); d2 < best) {

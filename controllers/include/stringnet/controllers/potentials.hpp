@@ -105,6 +105,15 @@ inline bool outside_segment_box(Vec2 p, Vec2 a, Vec2 b, double range) {
 /// the coordinates used here (≈1e-12 m at 10 km), far below any physical distance.
 inline constexpr double kCullSlack = 1e-6;
 
+/// Below this distance [m] two points have no direction between them: the pairwise terms use a
+/// fixed unit vector instead of dividing by it (coincident agents; far below any physical gap).
+inline constexpr double kMinDirectionLength = 1e-12;
+
+/// The upper end R_hi∞ of a pairwise term's potential W, as a multiple of the range beyond which
+/// σ turns the term off: W stays finite wherever the term acts, and only its repulsive side (its
+/// shape set by R_hi∞ through w1 [T21 Def. 1]) is used.
+inline constexpr double kPotentialSpan = 2.0;
+
 /// Wraps an angle to (−π, π].
 double wrap_angle(double a);
 
@@ -149,8 +158,8 @@ inline double LogBarrierPotential::clipped_derivative(double R, double nu) const
   const double R = norm(rel_r);
   if (R >= band.R_hi) return {};
   const double s = blend(R, band.R_lo, band.R_hi);
-  const Vec2 n = R > 1e-12 ? rel_r / R : Vec2{1.0, 0.0};
-  const LogBarrierPotential W(band.R_contact, band.R_hi, 2.0 * band.R_hi);
+  const Vec2 n = R > kMinDirectionLength ? rel_r / R : Vec2{1.0, 0.0};
+  const LogBarrierPotential W(band.R_contact, band.R_hi, kPotentialSpan * band.R_hi);
   // Gradient part of T21 eq 8 (repulsive on the whole band since R̆ = R_hi) ...
   Vec2 u = -band.gains.mu * W.clipped_derivative(R, band.gains.nu) * n;
   // ... and damping of the closing speed only (eq 8 damps the whole relative velocity, which
