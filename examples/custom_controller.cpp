@@ -86,7 +86,7 @@ void print(const char* who, const Summary& s, int num_attackers) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   const std::string path =
       argc > 1 ? argv[1] : std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/paper_18v18.json";
   // Registered before the scenario that names it is loaded.
@@ -118,4 +118,7 @@ int main(int argc, char** argv) {
                   kamikaze.figures.max_u_attacker <= u_bar && model.figures.nonfinite_states == 0 &&
                   kamikaze.figures.nonfinite_states == 0;
   return ok ? 0 : 1;
+} catch (const std::exception& e) {  // a failed write, a malformed file, ...
+  std::fprintf(stderr, "%s\n", e.what());
+  return 1;
 }

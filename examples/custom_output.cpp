@@ -53,7 +53,7 @@ class HerdingCsv final : public RunObserver {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   const std::string path =
       argc > 1 ? argv[1]
                : std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/reference_8v6.json";
@@ -86,4 +86,7 @@ int main(int argc, char** argv) {
                  r.summary.value("herding_csv_rows", -1) == csv.rows()
              ? 0
              : 1;
+} catch (const std::exception& e) {  // a failed write, a malformed file, ...
+  std::fprintf(stderr, "%s\n", e.what());
+  return 1;
 }

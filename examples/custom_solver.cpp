@@ -53,7 +53,7 @@ class GreedySolver final : public AssignmentSolver {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   const std::string path =
       argc > 1 ? argv[1] : std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/paper_18v18.json";
   // Registered before the scenario that names it is loaded.
@@ -87,4 +87,7 @@ int main(int argc, char** argv) {
   std::printf("%s: %s at t = %.1f s, %d assignments, %d by greedy\n", scenario.name.c_str(),
               outcome_name(sim.outcome()), sim.time(), assignments, by_greedy);
   return assignments > 0 && by_greedy == assignments ? 0 : 1;
+} catch (const std::exception& e) {  // a failed write, a malformed file, ...
+  std::fprintf(stderr, "%s\n", e.what());
+  return 1;
 }

@@ -180,6 +180,7 @@ void AdaptiveAttackers::decide(int k, const Observation& obs) {
   const double dist = std::min(reach + p_.split_lateral_offset, distance(c, goal_));
   const Vec2 left = perp(axis);
   std::vector<Vec2> waypoints;
+  waypoints.reserve(gaps.size());
   for (const BearingGap& g : gaps)
     waypoints.push_back(c + dist * (std::cos(g.mid()) * axis + std::sin(g.mid()) * left));
   // Members ranked right to left (ties by id), dealt into near-equal parts in that order.

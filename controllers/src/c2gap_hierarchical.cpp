@@ -292,9 +292,9 @@ class HierarchicalSolver final : public AssignmentSolver {
       message_ = "leaf: " + leaf.message;
     }
     if (static_cast<int>(leaf.result.swarm_of_defender.size()) != count) return;
-    for (int j = 0; j < count; ++j)
-      swarm_of_defender[static_cast<std::size_t>(first + j)] = swarms[static_cast<std::size_t>(
-          leaf.result.swarm_of_defender[static_cast<std::size_t>(j)])];
+    for (std::size_t j = 0; j < leaf.result.swarm_of_defender.size(); ++j)
+      swarm_of_defender[static_cast<std::size_t>(first) + j] =
+          swarms[static_cast<std::size_t>(leaf.result.swarm_of_defender[j])];
   }
 
   /// The local search (ours) from Algorithm 1's order; keeps the better of the two by J.

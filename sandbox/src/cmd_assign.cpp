@@ -77,7 +77,11 @@ void reject_unknown_keys(const json& obj, std::initializer_list<const char*> kno
   for (const auto& [key, value] : obj.items()) {
     bool ok = false;
     for (const char* k : known) ok = ok || key == k;
-    if (!ok) throw InputError(file, where.empty() ? key : where + "." + key, "is not a known key");
+    if (ok) continue;
+    std::string field = where;  // where.key
+    if (!field.empty()) field += '.';
+    field += key;
+    throw InputError(file, field, "is not a known key");
   }
 }
 

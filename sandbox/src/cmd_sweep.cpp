@@ -280,6 +280,7 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
   }
   const std::vector<sweep::Axis> axes = sweep::parse_axes(sets);
   std::vector<std::string> keys;
+  keys.reserve(axes.size());
   for (const auto& ax : axes) keys.push_back(ax.key);
 
   // The documents of every row, validated before anything runs.
@@ -306,7 +307,8 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
       j.settings = combo;
       j.doc = family ? generate_scenario(*family, static_cast<std::uint64_t>(seed)) : base_doc;
       j.doc["seed"] = seed;
-      for (const auto& [k, v] : combo) apply_override(j.doc, k + "=" + v, source);
+      for (const auto& [k, v] : combo)
+        apply_override(j.doc, std::string(k).append("=").append(v), source);
       j.scenario = scenario_from_json(j.doc, source);
       random_input = random_input || j.scenario.attackers.position_jitter > 0 ||
                      j.scenario.defenders.position_jitter > 0;
@@ -407,12 +409,13 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
     std::fflush(csv);
     if (!a.keep_runs) fs::remove_all(c.dir);
     std::string what = "seed " + r["seed"];
-    for (const auto& [k, v] : c.job->settings) what += " " + k + "=" + v;
+    for (const auto& [k, v] : c.job->settings) what.append(" ").append(k).append("=").append(v);
     const double minutes =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count() / 60.0;
     ++finished;
     char rate[32];
-    std::snprintf(rate, sizeof rate, "%.1f runs/min", minutes > 0 ? finished / minutes : 0.0);
+    std::snprintf(rate, sizeof rate, "%.1f runs/min",
+                  minutes > 0 ? static_cast<double>(finished) / minutes : 0.0);
     progress.update(static_cast<double>(finished),
                     std::string(rate) + "  last: " + what + " " + r["outcome"] +
                         (r["cause"].empty() ? "" : " (" + r["cause"] + ")"));

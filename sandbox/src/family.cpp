@@ -150,6 +150,7 @@ std::vector<Vec2> hex_pack(Vec2 center, int n, double spacing) {
     return std::tie(a.ring, a.q, a.r) < std::tie(b.ring, b.q, b.r);
   });
   std::vector<Vec2> out;
+  out.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
     out.push_back(center +
                   spacing * Vec2{cells[i].q + 0.5 * cells[i].r, 0.5 * std::sqrt(3.0) * cells[i].r});

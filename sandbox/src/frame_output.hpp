@@ -2,7 +2,6 @@
 // The rendered outputs of a run: a PNG frame every 1/fps simulated seconds (the first at t = 0,
 // the last at the end) and, when ffmpeg is there, video.mp4 at render.video_speed times real time
 // (render::FrameSink does the work).
-#include <cstdint>
 #include <string>
 
 #include "stringnet/model/scenario.hpp"
@@ -29,7 +28,7 @@ class FrameOutput final : public RunObserver {
   double frame_dt_ = 0.1;      // [s] of simulated time between frames
   double dt_ = 0.01;           // the tick [s]
   bool quiet_ = false;
-  std::int64_t frames_ = 0;
+  int frames_ = 0;  // frames taken so far
 };
 
 }  // namespace stringnet

@@ -8,7 +8,8 @@
 #include "stringnet/sandbox/cli.hpp"
 #include "stringnet/sandbox/input_error.hpp"
 
-int main(int argc, char** argv) {
+// A function-try-block: what escapes the registration of the subcommands is an internal error too.
+int main(int argc, char** argv) try {
   CLI::App app{"stringnet: a Box2D sandbox for multi-swarm StringNet herding"};
   app.set_version_flag("--version", std::string("stringnet ") + STRINGNET_VERSION);
   app.require_subcommand(1);
@@ -45,4 +46,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   return status;
+} catch (const std::exception& e) {
+  std::cerr << "stringnet: internal error: " << e.what() << "\n";
+  return 1;
 }

@@ -19,7 +19,7 @@ fs::path tool_script(const std::string& name) {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "stringnet" / name;
+    fs::path installed = exe.parent_path().parent_path() / "share" / "stringnet" / name;
     if (fs::exists(installed)) return installed;
   }
   return fs::path(STRINGNET_SOURCE_DIR) / "tools" / name;
@@ -29,6 +29,7 @@ ProgramResult run_program(const std::vector<std::string>& args, bool capture) {
   ProgramResult r;
   std::vector<char*> argv;
   std::vector<std::string> copy = args;
+  argv.reserve(copy.size() + 1);
   for (std::string& a : copy) argv.push_back(a.data());
   argv.push_back(nullptr);
   int pipe_fd[2] = {-1, -1};

@@ -140,6 +140,7 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
     owned.push_back(std::make_unique<FrameOutput>(folder->path(), scenario, options.width,
                                                   options.height, options.fps, options.quiet));
   std::vector<RunObserver*> outputs;
+  outputs.reserve(owned.size() + options.observers.size());
   for (auto& o : owned) outputs.push_back(o.get());
   outputs.insert(outputs.end(), options.observers.begin(), options.observers.end());
   std::unique_ptr<Recorder> recorder;

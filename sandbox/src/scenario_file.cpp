@@ -461,7 +461,7 @@ Reader custom(Get get, Parse parse) {
 
 // clang-format off
 // The member of Scenario a key is read into.
-#define AT(member) [](Scenario& s) -> auto& { return s.member; }
+#define AT(member) ([](Scenario& s) -> auto& { return s.member; })
 
 /// Every key of a scenario file, one line each (docs/scenario-format.md has the same table with
 /// units and sources). To add a field of the model: add its line here and its row in the docs.

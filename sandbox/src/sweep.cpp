@@ -196,6 +196,7 @@ std::string csv_line(const std::vector<std::string>& fields) {
 
 std::string csv_row(const std::vector<std::string>& header, const Row& row) {
   std::vector<std::string> fields;
+  fields.reserve(header.size());
   for (const std::string& c : header) fields.push_back(row.at(c));
   return csv_line(fields);
 }
@@ -307,6 +308,7 @@ nlohmann::json summarize(const std::vector<Row>& rows, const std::vector<std::st
     s["combinations"].push_back(c);
   }
   std::vector<const Row*> all;
+  all.reserve(rows.size());
   for (const Row& r : rows) all.push_back(&r);
   s["all"] = statistics(all);
 

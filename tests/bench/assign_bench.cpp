@@ -163,7 +163,7 @@ void print_error_summary(const char* name, const std::vector<double>& err) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   const Options opt = parse(argc, argv);
   std::ofstream csv(opt.out);
   csv.precision(12);
@@ -274,4 +274,7 @@ int main(int argc, char** argv) {
       worse_than_paper, below_optimum);
   std::printf("exact vs milp cost mismatches: %d\n", mismatches);
   return mismatches == 0 && worse_than_paper == 0 && below_optimum == 0 ? 0 : 1;
+} catch (const std::exception& e) {  // a failed write, a malformed file, ...
+  std::fprintf(stderr, "%s\n", e.what());
+  return 1;
 }

@@ -49,7 +49,8 @@ inline Scenario scaled_paper_scene(int n, double t_max) {
   std::uniform_real_distribution<double> jitter(-0.25 * kDefenderSpacing, 0.25 * kDefenderSpacing);
   const double half = 0.5 * (side - 1) * kDefenderSpacing;
   for (int k = 0; k < n; ++k) {
-    const Vec2 grid{(k % side) * kDefenderSpacing - half, (k / side) * kDefenderSpacing - half};
+    const int row = k / side, col = k % side;
+    const Vec2 grid{col * kDefenderSpacing - half, row * kDefenderSpacing - half};
     const double dx = jitter(rng), dy = jitter(rng);
     sc.defenders.positions.push_back(sc.protected_area.center + grid + Vec2{dx, dy});
   }

@@ -36,7 +36,8 @@ int reencode(const fs::path& from, const fs::path& to) {
     if (n++ % 100 == 0) {
       ++patched;
       for (int y = 100; y < std::min(200, img.height); ++y)
-        for (int x = 100; x < std::min(200, img.width); ++x) img.row(y)[x * img.channels] ^= 0x80;
+        for (int x = 100; x < std::min(200, img.width); ++x)
+          img.row(y)[static_cast<std::ptrdiff_t>(x) * img.channels] ^= 0x80;
     }
     const fs::path out = to / e.path().lexically_relative(from);
     fs::create_directories(out.parent_path());

@@ -41,7 +41,8 @@ Scene make_scene(int n) {
   int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
   cols += cols % 2;  // even: the teams alternate along rows, each column is one team
   for (int i = 0; i < n; ++i) {
-    s.r.push_back({3.0 * (i % cols), 3.0 * (i / cols)});
+    const int row = i / cols, col = i % cols;
+    s.r.push_back({3.0 * col, 3.0 * row});
     s.attacker.push_back(i % 2 == 0);
   }
   std::mt19937_64 rng(42);

@@ -32,8 +32,10 @@ Scenario scenario() {
   s.drag = 0.2;
   s.dt = 0.02;
   s.protected_area = {{0.0, 2000.0}, 45.0};
-  for (int i = 0; i < 12; ++i)
-    s.attackers.positions.push_back({(i % 4 - 1.5) * 8.0, (i / 4 - 1.0) * 8.0});
+  for (int i = 0; i < 12; ++i) {
+    const int row = i / 4, col = i % 4;
+    s.attackers.positions.push_back({(col - 1.5) * 8.0, (row - 1.0) * 8.0});
+  }
   return s;
 }
 

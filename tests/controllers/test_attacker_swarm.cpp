@@ -88,9 +88,10 @@ std::vector<int> ids(int from, int to) {
 std::vector<Vec2> block(Vec2 c, int n, double spacing) {
   std::vector<Vec2> p;
   p.reserve(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i)  // row i / 5 (integer), the rows centred on c
-    p.push_back(
-        c + Vec2{(i % 5 - 2.0) * spacing, (static_cast<double>(i / 5) - (n - 1) / 10.0) * spacing});
+  for (int i = 0; i < n; ++i) {  // the rows centred on c
+    const int row = i / 5, col = i % 5;
+    p.push_back(c + Vec2{(col - 2.0) * spacing, (row - (n - 1) / 10.0) * spacing});
+  }
   return p;
 }
 

@@ -186,7 +186,7 @@ TEST_CASE(
       if (n < 3 * k_count) continue;
       for (std::uint64_t seed = 1; seed <= 6; ++seed) {
         const AssignmentProblem p =
-            bench::random_instance(n, k_count, 1000ULL * seed + 37 * k_count + n);
+            bench::random_instance(n, k_count, 1000ULL * seed + 37ULL * k_count + n);
         const double opt = brute_force_optimum(p);
         INFO("K=" << k_count << " N=" << n << " seed=" << seed);
         for (AssignmentSolverKind kind : kAllKinds) {
@@ -336,7 +336,7 @@ TEST_CASE("hierarchical_paper is C20 Algorithm 1 as is", "[controllers][c2gap]")
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
         for (double spread : {1.2, 0.3}) {
           const AssignmentProblem p =
-              bench::random_instance(n, k_count, 7000ULL * seed + 31 * k_count + n, 3, spread);
+              bench::random_instance(n, k_count, 7000ULL * seed + 31ULL * k_count + n, 3, spread);
           for (int leaf : {2, 3, 4}) {
             INFO("K=" << k_count << " N=" << n << " seed=" << seed << " spread=" << spread
                       << " leaf=" << leaf);
@@ -412,7 +412,7 @@ TEST_CASE(
       for (std::uint64_t seed = 1; seed <= 2; ++seed) {
         for (double spread : {1.2, 0.3}) {
           const AssignmentProblem p =
-              bench::random_instance(n, k_count, 90001ULL * seed + 101 * k_count + n, 3, spread);
+              bench::random_instance(n, k_count, 90001ULL * seed + 101ULL * k_count + n, 3, spread);
           for (const HierarchicalOptions& o : {HierarchicalOptions{}, small_search, leaf2}) {
             INFO("N=" << n << " K=" << k_count << " seed=" << seed << " spread=" << spread
                       << " leaf=" << o.leaf_swarms << " W=" << o.window_swarms

@@ -221,9 +221,11 @@ TEST_CASE("threshold search equals a Hungarian solve per threshold (random insta
     Instance I = make_instance(n, g);
     if (trial % 2 == 1) {  // a jittered grid around P, as the benchmark scene
       const int side = static_cast<int>(std::ceil(std::sqrt(n)));
-      for (int j = 0; j < n; ++j)
-        I.starts[j] = {(j % side) * 60.0 - 30.0 * side + uniform(g, -15, 15),
-                       (j / side) * 60.0 - 30.0 * side + uniform(g, -15, 15)};
+      for (int j = 0; j < n; ++j) {
+        const int row = j / side, col = j % side;
+        I.starts[j] = {col * 60.0 - 30.0 * side + uniform(g, -15, 15),
+                       row * 60.0 - 30.0 * side + uniform(g, -15, 15)};
+      }
       fill_times(I);
     }
     const SlotAssignment oracle = threshold_oracle(I);

@@ -12,8 +12,9 @@ using namespace stringnet;
 
 namespace {
 
-std::vector<AgentState> at(std::vector<Vec2> r) {
+std::vector<AgentState> at(const std::vector<Vec2>& r) {
   std::vector<AgentState> s;
+  s.reserve(r.size());
   for (Vec2 p : r) s.push_back({p, {}});
   return s;
 }

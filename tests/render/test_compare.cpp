@@ -25,7 +25,7 @@ Image gradient(int w = 20, int h = 10) {
 }
 
 fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::path(STRINGNET_BINARY_DIR) / "test-output" / "compare" / name;
+  fs::path dir = fs::path(STRINGNET_BINARY_DIR) / "test-output" / "compare" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -75,7 +75,8 @@ TEST_CASE("compare_frame_trees: same, re-encoded, differing, missing and extra f
   const Image img = gradient();
   Image changed = img;
   for (int x = 0; x < 20; ++x)
-    changed.row(4)[3 * x] ^= 0x80;  // one row (20 px, 10 %), red off by 128
+    changed.row(4)[3 * static_cast<std::ptrdiff_t>(x)] ^=
+        0x80;  // one row (20 px, 10 %), red off by 128
   put(a / "1-gathering" / "frame_00000.png", img);
   put(b / "1-gathering" / "frame_00000.png", img);  // same bytes
   put(a / "1-gathering" / "frame_00001.png", img);

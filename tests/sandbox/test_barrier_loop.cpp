@@ -157,7 +157,7 @@ void check_break_and_reattach(const Scenario& sc) {
     sim.tick();
     breaks = events_of<StringBreakEvent>(sim.tick_events());
   }
-  REQUIRE(breaks.size() >= 1);
+  REQUIRE(!breaks.empty());
   const StringBreakEvent b = breaks.front();
   CHECK(b.tension > limit);
   const StringLink l = make_link(b.a, b.b);

@@ -130,7 +130,7 @@ TEST_CASE("run shows its progress: simulated time of t_max, percent and ETA", "[
       run_cli("run " + kMinimal + " --controllers plain --t-max 10 --out " + out.string());
   INFO(r.output);
   REQUIRE(r.status == 0);
-  CHECK(r.output.find("\r") == std::string::npos);  // no live line on a pipe
+  CHECK(r.output.find('\r') == std::string::npos);  // no live line on a pipe
   for (int pct = 10; pct <= 90; pct += 10) {
     char want[64];
     std::snprintf(want, sizeof want, "%.1f/10.0 s %3d%%", pct / 10.0, pct);
@@ -295,7 +295,9 @@ TEST_CASE("non-finite and out-of-limit command-line numbers are bad input", "[cl
   const std::string out = std::string(STRINGNET_TEST_RUNS) + "/cli/nan_options";
   for (const std::string option :
        {"--t-max nan", "--t-max inf", "--fps nan", "--fps -inf", "--fps 1e9", "--width 100000"}) {
-    const Result r = run_cli("run " + kMinimal + " " + option + " --out " + out);
+    const Result r = run_cli(
+        std::string("run ").append(kMinimal).append(" ").append(option).append(" --out ").append(
+            out));
     INFO(option << ": " << r.output);
     CHECK(r.status == 2);
     CHECK(r.output.find(option.substr(0, option.find(' '))) != std::string::npos);

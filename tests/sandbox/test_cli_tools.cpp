@@ -22,7 +22,7 @@ namespace {
 const std::string kInputs = std::string(STRINGNET_SOURCE_DIR) + "/assets/inputs/";
 
 fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::path(STRINGNET_TEST_RUNS) / "cli_tools" / name;
+  fs::path dir = fs::path(STRINGNET_TEST_RUNS) / "cli_tools" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

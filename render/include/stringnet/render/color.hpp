@@ -29,8 +29,8 @@ constexpr Rgba faded(Rgba c, double factor) {
 constexpr Rgba mixed(Rgba a, Rgba b, double f) {
   const double t = std::clamp(f, 0.0, 1.0);
   auto ch = [t](std::uint8_t x, std::uint8_t y) {
-    return static_cast<std::uint8_t>(x + (y - x) * t +
-                                     0.5);  // NOLINT(bugprone-incorrect-roundings)
+    const double v = x + (y - x) * t;           // in [0, 255], so +0.5 rounds to nearest
+    return static_cast<std::uint8_t>(v + 0.5);  // NOLINT(bugprone-incorrect-roundings)
   };
   return {ch(a.r, b.r), ch(a.g, b.g), ch(a.b, b.b), ch(a.a, b.a)};
 }
