@@ -92,7 +92,7 @@ int run(int argc, char** argv) {
       defenders = argv[++i];
     else if (a == "--t-max" && i + 1 < argc)
       t_max = std::atof(argv[++i]);
-    else if (a.rfind("-", 0) == 0) {  // --help, or an option without its value
+    else if (a.starts_with('-')) {  // --help, or an option without its value
       std::fputs(kUsage, stderr);
       return 2;
     } else
