@@ -49,7 +49,8 @@ DefenderTeamParams defender_team_params(const Scenario& s) {
 DefenderTeam::DefenderTeam(const Scenario& s)
     : p_(defender_team_params(s)),
       tracker_(SwarmTrackingParams{s.strings.max_length, s.num_defenders(), s.num_attackers(),
-                                   s.herding.dbscan_min_pts, s.herding.dbscan_phi}) {
+                                   s.herding.dbscan_min_pts, s.herding.dbscan_phi}),
+      contact_(contact_speed_params(s)) {
   DefenderGroup g;
   g.id = 0;
   g.phase = Phase::gathering;
@@ -113,6 +114,7 @@ void DefenderTeam::act(const Observation& obs, Commands& cmd) {
     }
   }
   control_interceptors(obs, cmd);
+  contact_.apply(obs, cmd.u_defenders);  // every phase's commands, finished
   // Strings: a group keeps the strings between its line neighbours and, once closing, the one
   // between its two ends. Anything else (strings between runs after a split) is cut.
   std::vector<StringLink>& allowed = allowed_;

@@ -86,16 +86,18 @@ stringnet_scenario_test(strays_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/strays
   EXPECT_ARGS --outcome herded --ratios-below-one --captured 3 --nets 15)
 # The adaptive attackers (docs/method.md "Adaptive attackers") against the StringNet defenders on
 # the authors' configuration: they split by themselves (4 + 4 at 69 s); every invariant of
-# check_run holds (no crossing, speeds within 1.02 v̄), whatever the outcome.
+# check_run holds (no crossing, speeds within 1.02 v̄), whatever the outcome. (Before the contact
+# speed rule the defenders' group 1 dragged its strings into attackers 2 and 5 at up to 10.5 m/s
+# and pushed them to 1.41 v̄_a.)
 stringnet_scenario_test(reference_8v6_adaptive ${SCENARIOS}/reference_8v6.json
   RUN_ARGS "--attackers adaptive"
   EXPECT_ARGS --attacker-splits 4+4)
-# Disabled (ctest lists it as "Not Run (Disabled)", never as passed): since the stall rule and
-# the split re-plan (docs/method.md) the defenders' group 1 drags its strings into attackers 2
-# and 5 at up to 10.5 m/s during seeking and enclosing (t = 235..268 s), which pushes them to
-# 1.41 v̄_a: the string-contact speed bound of issue 10 item 8, still open. Re-enable it with that
-# rule (this line removed).
-set_tests_properties(scenario.reference_8v6_adaptive PROPERTIES DISABLED TRUE)
+# The contact speed rule (docs/method.md "Speed bounds in contact"): strings sweep into attackers
+# in about 280 ticks while the nets seek and enclose; every speed stays within 1.02 v̄ (it was
+# 1.37 v̄_a without the rule), no crossing, herded.
+stringnet_scenario_test(contact_sweep_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/contact_sweep_18v18.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --min-string-contacts 200)
 # The paper run with the rope barrier model (chains of links, 4 substeps, the default link
 # damping): herded, speeds within v̄, nobody in P (a rope bends, so check_run judges crossings of
 # rope runs by breaches).

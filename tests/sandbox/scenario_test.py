@@ -7,6 +7,7 @@ usage: scenario_test.py --stringnet EXE --check-run check_run.py --scenario S.js
                         [--events "stall,gathering_replanned=stall"]  (each logged at least once;
                         type=reason also matches the event's reason)
                         [--captured N] [--attacker-splits "4+4"]
+                        [--min-string-contacts N]   (ticks with an attacker touching a string)
                         [--seeds A..B --jitter M]   (a sweep of jittered runs instead of one run)
 Exits 0 when every expectation holds; prints what failed otherwise.
 """
@@ -89,6 +90,12 @@ def check_single(args, scenario, out_dir, failures):
         for k, v in summary["critical_ratios"].items():
             if v >= 1.0:
                 failures.append(f"critical ratio {k} = {v:.3f} >= 1")
+    if args.min_string_contacts is not None:
+        with open(os.path.join(out_dir, "contacts.csv")) as f:
+            ticks = {row["t"] for row in csv.DictReader(f)}
+        if len(ticks) < args.min_string_contacts:
+            failures.append(f"{len(ticks)} ticks of string contact, expected at least "
+                            f"{args.min_string_contacts}")
     if args.events:
         events = [json.loads(line) for line in open(os.path.join(out_dir, "events.jsonl"))]
         for want in args.events.split(","):
@@ -181,6 +188,8 @@ def main():
     ap.add_argument("--nets")
     ap.add_argument("--events")
     ap.add_argument("--captured", type=int, help="attackers captured (summary attackers.captured)")
+    ap.add_argument("--min-string-contacts", type=int,
+                    help="ticks with an attacker touching a string (contacts.csv), at least")
     ap.add_argument("--closest-safe", action="store_true")
     ap.add_argument("--ratios-below-one", action="store_true")
     ap.add_argument("--safe-by-size", help='e.g. "5:2,6:1,7:1": the net of 5 ends in S2, ...')

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "stringnet/controllers/c2gap.hpp"
+#include "stringnet/controllers/contact_speed.hpp"
 #include "stringnet/controllers/controller.hpp"
 #include "stringnet/controllers/defender_group.hpp"
 #include "stringnet/controllers/gathering.hpp"
@@ -169,6 +170,9 @@ class DefenderTeam final : public Controller {
   std::vector<int> owner_;                   // per defender: the id of its group this tick, or -1
   std::vector<StringLink> allowed_;          // the strings the groups keep this tick, sorted
   SpatialGrid defender_grid_, string_grid_;  // collision_term's candidates (a string by its box)
+  // The contact speed rule: the last word on every command (docs/method.md "Speed bounds in
+  // contact").
+  ContactSpeedRule contact_;
 };
 
 }  // namespace stringnet

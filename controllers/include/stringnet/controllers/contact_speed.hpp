@@ -1,0 +1,118 @@
+#pragma once
+// The contact speed rule of the StringNet defenders (docs/method.md "Speed bounds in contact"): a
+// defender whose disc, or one of whose strings, is near an attacker does not move towards that
+// attacker faster than the attacker can be pushed within its speed bound v̄_a. Applied to the
+// finished commands of every defender, in every phase.
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "stringnet/controllers/spatial_grid.hpp"
+#include "stringnet/model/observation.hpp"
+#include "stringnet/model/scenario.hpp"
+
+namespace stringnet {
+
+/// A pushed attacker may reach at most kContactSpeedShare·v̄_a: half of the 2% the run invariant
+/// allows (tools/check_run.py), the other half for the tick of latency and the solver's
+/// penetration recovery.
+inline constexpr double kContactSpeedShare = 1.01;
+
+struct ContactSpeedParams {
+  double drag = 0.0;        // C_D [1/m]
+  double dt = 0.0;          // tick [s]
+  double u_d = 0.0;         // ū_d [m/s²]
+  double v_d = 0.0;         // v̄_d [m/s]
+  double v_a = 0.0;         // v̄_a [m/s]
+  double rho_a = 0.0;       // attacker radius [m]
+  double rho_d = 0.0;       // defender radius [m]
+  double thickness = 0.0;   // the string rod's radius [m]
+  double max_length = 0.0;  // the chord at which a string is taut: R̄_s (a rope: R̄_s·slack) [m]
+};
+ContactSpeedParams contact_speed_params(const Scenario& s);
+
+/// The largest speed b [m/s] at which a pusher may advance along the contact normal into an
+/// attacker whose velocity has the component v_t [m/s] across that normal. The pushed attacker
+/// moves at b along the normal and, at most, at its own v_t across it: ‖v‖² = b² + v_t² ≤ κ²v̄_a²
+/// gives b = sqrt(κ²v̄_a² − v_t²). Its floor β v̄_a holds whatever the attacker does: thrusting
+/// wholly across the normal it settles at C_D‖v‖v_t = ū_a [T21 eq 1-3] with ‖v‖² = b² + v_t²,
+/// i.e. x² − β²x − 1 = 0 for x = ‖v‖²/v̄_a², so ‖v‖ ≤ κ v̄_a iff β² ≤ (κ⁴ − 1)/κ² (β = 0.1995
+/// at κ = 1.01). κ = kContactSpeedShare.
+double contact_push_bound(double v_a, double v_t);
+
+/// The largest speed [m/s] along the normal at which a defender a gap g [m] from the attacker's
+/// surface may still approach it, when the attacker closes at w ≥ 0 [m/s]: braking at ū_d from v
+/// to b while the gap closes at v + w takes (v² − b²)/(2ū_d) + w(v − b)/ū_d ≤ g, so
+/// v = sqrt((b + w)² + 2ū_d g) − w (= b at contact). Drag only helps the brake.
+double contact_approach_bound(double b, double gap, double w, double u_d);
+
+/// The largest normal speed [m/s] of a pusher whose contact normal makes cos θ = c with that of
+/// another contact on the same attacker, pushing at s_other along its own normal, so that the
+/// attacker's least velocity meeting both, v·n ≥ s and v·n_o ≥ s_other, stays within v_max: the
+/// attacker is pinched (two strings in a V, a string and a disc). With both active
+/// ‖v‖² = (s² − 2 s s_other c + s_other²)/(1 − c²), so s ≤ s_other c + sqrt((1 − c²)(v_max² −
+/// s_other²)); v_max when at s = v_max the other contact is not reached (v_max c ≥ s_other).
+double contact_pinch_bound(double c, double s_other, double v_max);
+
+/// The distance from an attacker's surface [m] beyond which the rule never binds:
+/// contact_approach_bound reaches v̄_d there for w = v̄_a and b = 0, plus the one tick in which
+/// the gap closes at up to v̄_d + v̄_a before the command acts.
+double contact_margin(const ContactSpeedParams& p);
+
+/// The slack below max_length [m] beyond which the taut-string part never binds: two ends
+/// separating at up to 2v̄_d brake it at ū_d (one end alone), plus one tick of latency.
+double taut_margin(const ContactSpeedParams& p);
+
+/// A bound on an agent's velocity component along the unit normal n [m/s].
+struct SpeedLimit {
+  Vec2 n;
+  double v_max = 0.0;
+};
+
+/// A limit counts as met within this much of its command bound [m/s²] (rounding).
+inline constexpr double kLimitTolerance = 1e-9;
+
+/// Limits the command u [m/s²] of an agent at velocity v so that, for every limit, its velocity
+/// component along n after one tick, v_n + dt(u_n − C_D‖v‖v_n) [T21 eq 1-3, explicit Euler], is at
+/// most v_max: the command nearest u that meets them all (each a half-plane of commands; in 2-D
+/// the nearest is on one line or where two meet). Beyond ū_d: with one active limit its normal
+/// part keeps priority (the part across n is shortened); with two it is scaled to ū_d; when no
+/// command meets them all, −ū_d along the sum of the normals. Unchanged when no limit binds.
+Vec2 limit_speeds(Vec2 u, Vec2 v, std::span<const SpeedLimit> limits, const ContactSpeedParams& p);
+
+/// The rule on a team's commands: for every defender, every attacker in play within the margin
+/// of its disc or of one of its strings (the segment to a neighbour; the chord's points move at
+/// (1 − λ)v_a + λv_b, so bounding both ends bounds every point), with the push bound lowered by
+/// the pinch bound for every other contact on the same attacker (at κ v̄_a). Attackers are found
+/// through a grid (linear cost). And for every string near taut: an inextensible string at its
+/// limit passes one end's thrust to the other, whose speed then exceeds v̄_d (docs/method.md); each
+/// end keeps the chord's growth rate (v_self − v_other)·e at most contact_approach_bound(0, slack,
+/// 0, ū_d), so a string reaches its limit with its ends not separating and never pulls.
+class ContactSpeedRule {
+ public:
+  explicit ContactSpeedRule(const ContactSpeedParams& p) : p_(p) {}
+  void apply(const Observation& obs, std::vector<Vec2>& u_defenders);
+
+ private:
+  /// A disc (b = −1) or a string's chord point near an attacker.
+  struct Contact {
+    int attacker, a, b;
+    Vec2 n;      // unit normal from the disc or chord towards the attacker
+    double gap;  // between the surfaces [m]
+    double s;    // the pusher's point's speed along n [m/s]
+  };
+  /// Lists the contact of the attacker with the disc of a (b = −1) or with the chord a–b at its
+  /// point q = a + λ(b − a), when within the margin; `reach` is the sum of the radii [m].
+  void add_contact(const Observation& obs, int attacker, int a, int b, Vec2 q, double lambda,
+                   double reach);
+  /// Adds defender j's limit for contact c: the approach bound at push bound b.
+  void limit(const Observation& obs, int j, const Contact& c, double b);
+  ContactSpeedParams p_;
+  SpatialGrid attackers_;
+  // This tick's, rewritten by apply() (kept so that a tick does not allocate).
+  std::vector<Contact> contacts_;
+  std::vector<std::pair<int, SpeedLimit>> limits_;  // by defender
+  std::vector<SpeedLimit> one_;                     // one defender's limits
+};
+
+}  // namespace stringnet

@@ -1,0 +1,202 @@
+// The contact speed rule of the StringNet defenders (contact_speed.hpp; docs/method.md "Speed
+// bounds in contact").
+#include "stringnet/controllers/contact_speed.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "stringnet/controllers/potentials.hpp"
+#include "stringnet/model/terminal_speed.hpp"
+
+namespace stringnet {
+
+ContactSpeedParams contact_speed_params(const Scenario& s) {
+  ContactSpeedParams p;
+  p.drag = s.drag;
+  p.dt = s.dt;
+  p.u_d = s.defenders.u_max;
+  p.v_d = terminal_speed(p.u_d, p.drag);
+  p.v_a = terminal_speed(s.attackers.u_max, p.drag);
+  p.rho_a = s.attackers.radius;
+  p.rho_d = s.defenders.radius;
+  p.thickness = s.strings.thickness;
+  p.max_length =
+      s.strings.max_length * (s.strings.model == BarrierModel::rope ? s.strings.rope_slack : 1.0);
+  return p;
+}
+
+double contact_push_bound(double v_a, double v_t) {
+  constexpr double k = kContactSpeedShare;
+  const double beta = std::sqrt((k * k * k * k - 1.0) / (k * k));
+  const double cap2 = k * k * v_a * v_a - v_t * v_t;
+  return std::max(beta * v_a, cap2 > 0.0 ? std::sqrt(cap2) : 0.0);
+}
+
+double contact_approach_bound(double b, double gap, double w, double u_d) {
+  return std::sqrt((b + w) * (b + w) + 2.0 * u_d * std::max(gap, 0.0)) - w;
+}
+
+double contact_margin(const ContactSpeedParams& p) {
+  const double closing = p.v_d + p.v_a;
+  return (closing * closing - p.v_a * p.v_a) / (2.0 * p.u_d) + closing * p.dt;
+}
+
+double taut_margin(const ContactSpeedParams& p) {
+  const double separating = 2.0 * p.v_d;
+  return separating * separating / (2.0 * p.u_d) + separating * p.dt;
+}
+
+Vec2 limit_speeds(Vec2 u, Vec2 v, std::span<const SpeedLimit> limits, const ContactSpeedParams& p) {
+  // Each limit is the half-plane u·n ≤ a of commands, a = C_D‖v‖v_n + (v_max − v_n)/dt.
+  const double speed = norm(v);
+  auto bound = [&](const SpeedLimit& l) {
+    const double v_n = dot(v, l.n);
+    return p.drag * speed * v_n + (l.v_max - v_n) / p.dt;
+  };
+  auto feasible = [&](Vec2 c) {
+    for (const SpeedLimit& l : limits)
+      if (dot(c, l.n) > bound(l) + kLimitTolerance) return false;
+    return true;
+  };
+  if (feasible(u)) return u;
+  // The feasible command nearest u: on one limit's line, or where two lines meet (2-D).
+  Vec2 best;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  const SpeedLimit* single = nullptr;  // the one active limit, when best is on a single line
+  auto consider = [&](Vec2 c, const SpeedLimit* one) {
+    if (norm2(c - u) < best_d2 && feasible(c)) {
+      best = c;
+      best_d2 = norm2(c - u);
+      single = one;
+    }
+  };
+  for (const SpeedLimit& l : limits) consider(u - (dot(u, l.n) - bound(l)) * l.n, &l);
+  for (std::size_t k = 0; k < limits.size(); ++k)
+    for (std::size_t m = k + 1; m < limits.size(); ++m) {
+      const Vec2 n1 = limits[k].n, n2 = limits[m].n;
+      const double det = cross(n1, n2), a1 = bound(limits[k]), a2 = bound(limits[m]);
+      if (std::abs(det) > 1e-12)
+        consider({(a1 * n2.y - a2 * n1.y) / det, (n1.x * a2 - n2.x * a1) / det}, nullptr);
+    }
+  if (!std::isfinite(best_d2)) {  // no command meets them all (opposed limits): brake along all
+    Vec2 sum;
+    for (const SpeedLimit& l : limits) sum += l.n;
+    return norm(sum) > 1e-9 ? (-p.u_d / norm(sum)) * sum : Vec2{};
+  }
+  if (norm2(best) <= p.u_d * p.u_d) return best;
+  if (!single) return (p.u_d / norm(best)) * best;
+  // One active limit beyond ū_d: its normal part keeps priority, the part across n is shortened.
+  const Vec2 n = single->n;
+  const double u_n = std::max(dot(best, n), -p.u_d);
+  Vec2 u_t = best - dot(best, n) * n;
+  const double t_max2 = p.u_d * p.u_d - u_n * u_n, t2 = norm2(u_t);
+  if (t2 > t_max2) u_t = std::sqrt(std::max(t_max2, 0.0) / t2) * u_t;
+  return u_t + u_n * n;
+}
+
+double contact_pinch_bound(double c, double s_other, double v_max) {
+  if (v_max * c >= s_other) return v_max;  // at v_max alone the other contact is not reached
+  return s_other * c +
+         std::sqrt(std::max(0.0, (1.0 - c * c) * (v_max * v_max - s_other * s_other)));
+}
+
+void ContactSpeedRule::limit(const Observation& obs, int j, const Contact& c, double b) {
+  const AgentState& me = obs.defenders[static_cast<std::size_t>(j)];
+  const AgentState& att = obs.attackers[static_cast<std::size_t>(c.attacker)];
+  const double w = std::max(0.0, -dot(att.v, c.n));  // the attacker's own closing speed
+  // The gap left after the tick of latency, closing at the defender's and the attacker's speeds.
+  const double gap = c.gap - p_.dt * std::max(0.0, dot(me.v, c.n) + w);
+  limits_.push_back({j, {c.n, contact_approach_bound(b, gap, w, p_.u_d)}});
+}
+
+void ContactSpeedRule::add_contact(const Observation& obs, int attacker, int a, int b, Vec2 q,
+                                   double lambda, double reach) {
+  const AgentState& att = obs.attackers[static_cast<std::size_t>(attacker)];
+  const Vec2 rel = att.r - q;
+  const double d = norm(rel);
+  if (d < 1e-9 || d - reach >= contact_margin(p_)) return;
+  const Vec2 n = rel / d;  // from the disc or string towards the attacker
+  Vec2 v = obs.defenders[static_cast<std::size_t>(a)].v;  // the pusher's point
+  if (b >= 0) v = (1.0 - lambda) * v + lambda * obs.defenders[static_cast<std::size_t>(b)].v;
+  contacts_.push_back(Contact{attacker, a, b, n, d - reach, dot(v, n)});
+}
+
+void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defenders) {
+  const double margin = contact_margin(p_);
+  const double disc_reach = p_.rho_d + p_.rho_a, rod_reach = p_.thickness + p_.rho_a;
+  const double range = margin + std::max(disc_reach, rod_reach);
+  attackers_.reset(range);
+  for (std::size_t i = 0; i < obs.attackers.size(); ++i)
+    if (obs.attacker_active.empty() || obs.attacker_active[i])
+      attackers_.insert(static_cast<int>(i), obs.attackers[i].r);
+  attackers_.finish();
+  const Vec2 box{range, range};  // the grid lists only the attackers in play
+  contacts_.clear();
+  limits_.clear();
+  for (std::size_t j = 0; j < obs.defenders.size(); ++j) {
+    const Vec2 r = obs.defenders[j].r;
+    for (const int i : attackers_.query(r - box, r + box))
+      add_contact(obs, i, static_cast<int>(j), -1, r, 0.0, disc_reach);
+  }
+  for (const StringLink& l : obs.strings) {
+    const Vec2 a = obs.defenders[static_cast<std::size_t>(l.a)].r;
+    const Vec2 b = obs.defenders[static_cast<std::size_t>(l.b)].r;
+    const Vec2 lo{std::min(a.x, b.x), std::min(a.y, b.y)},
+        hi{std::max(a.x, b.x), std::max(a.y, b.y)};
+    for (const int i : attackers_.query(lo - box, hi + box)) {
+      const Vec2 p = obs.attackers[static_cast<std::size_t>(i)].r;
+      const double lambda = std::clamp(segment_param(p, a, b), 0.0, 1.0);
+      add_contact(obs, i, l.a, l.b, a + lambda * (b - a), lambda, rod_reach);
+    }
+  }
+  // Per attacker, in the order found: each contact's bound, lowered for every other contact.
+  std::stable_sort(contacts_.begin(), contacts_.end(),
+                   [](const Contact& x, const Contact& y) { return x.attacker < y.attacker; });
+  const double v_cap = kContactSpeedShare * p_.v_a;
+  for (std::size_t k0 = 0; k0 < contacts_.size();) {
+    std::size_t k1 = k0;
+    while (k1 < contacts_.size() && contacts_[k1].attacker == contacts_[k0].attacker) ++k1;
+    const AgentState& att = obs.attackers[static_cast<std::size_t>(contacts_[k0].attacker)];
+    for (std::size_t k = k0; k < k1; ++k) {
+      const Contact& c = contacts_[k];
+      double b = contact_push_bound(p_.v_a, std::abs(cross(att.v, c.n)));
+      for (std::size_t o = k0; o < k1; ++o)
+        if (o != k)
+          b = std::min(b, contact_pinch_bound(dot(c.n, contacts_[o].n), contacts_[o].s, v_cap));
+      b = std::max(b, 0.0);
+      limit(obs, c.a, c, b);
+      if (c.b >= 0) limit(obs, c.b, c, b);
+    }
+    k0 = k1;
+  }
+  for (const StringLink& l : obs.strings) {
+    const Vec2 a = obs.defenders[static_cast<std::size_t>(l.a)].r;
+    const Vec2 b = obs.defenders[static_cast<std::size_t>(l.b)].r;
+    // Taut: e from a to b; the chord grows at (v_b − v_a)·e.
+    const double L = distance(a, b), slack = p_.max_length - L;
+    if (slack >= taut_margin(p_) || L < 1e-9) continue;
+    const Vec2 e = (b - a) / L;
+    const AgentState &da = obs.defenders[static_cast<std::size_t>(l.a)],
+                     &db = obs.defenders[static_cast<std::size_t>(l.b)];
+    const double growth = dot(db.v - da.v, e);
+    const double rate =
+        contact_approach_bound(0.0, slack - p_.dt * std::max(0.0, growth), 0.0, p_.u_d);
+    limits_.push_back({l.b, {e, dot(da.v, e) + rate}});
+    limits_.push_back({l.a, {-e, -dot(db.v, e) + rate}});
+  }
+  // Per defender, every limit at once.
+  std::stable_sort(limits_.begin(), limits_.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (std::size_t k0 = 0; k0 < limits_.size();) {
+    std::size_t k1 = k0;
+    while (k1 < limits_.size() && limits_[k1].first == limits_[k0].first) ++k1;
+    one_.clear();
+    for (std::size_t k = k0; k < k1; ++k) one_.push_back(limits_[k].second);
+    const std::size_t j = static_cast<std::size_t>(limits_[k0].first);
+    u_defenders[j] = limit_speeds(u_defenders[j], obs.defenders[j].v, one_, p_);
+    k0 = k1;
+  }
+}
+
+}  // namespace stringnet

@@ -1,0 +1,238 @@
+// The contact speed rule (controllers/contact_speed.hpp): its bounds against their formulas and
+// the dynamics they come from, and the rule on a defender's disc and on a string.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "stringnet/controllers/contact_speed.hpp"
+
+namespace stringnet {
+namespace {
+
+// The paper_like family's agents: C_D = 0.2, ū_a = 7.2 (v̄_a = 6), ū_d = 22.14, dt = 0.02.
+ContactSpeedParams params() {
+  ContactSpeedParams p;
+  p.drag = 0.2;
+  p.dt = 0.02;
+  p.u_d = 22.14;
+  p.v_d = std::sqrt(22.14 / 0.2);
+  p.v_a = 6.0;
+  p.rho_a = 0.5;
+  p.rho_d = 0.5;
+  p.thickness = 0.1;
+  p.max_length = 44.0;
+  return p;
+}
+
+TEST_CASE("the push bound keeps a pushed attacker within κ v̄_a", "[controllers][contact]") {
+  const double k = kContactSpeedShare, v_a = 6.0;
+  // Head-on (nothing across the normal): pushed at κ v̄_a.
+  CHECK(contact_push_bound(v_a, 0.0) == Approx(k * v_a).margin(1e-12));
+  // Across the normal at v_t: b² + v_t² = κ²v̄_a².
+  CHECK(contact_push_bound(v_a, 3.0) == Approx(std::sqrt(k * k * 36.0 - 9.0)).margin(1e-12));
+  // The floor: an attacker thrusting wholly across the normal (ū_a = C_D v̄_a²) pushed at b settles
+  // where C_D‖v‖v_t = ū_a, ‖v‖² = b² + v_t²; there ‖v‖ = κ v̄_a exactly.
+  const double b = contact_push_bound(v_a, v_a);
+  CHECK(b == Approx(v_a * std::sqrt((k * k * k * k - 1.0) / (k * k))).margin(1e-12));
+  const double cd = 0.2, u_a = cd * v_a * v_a;
+  double lo = 0.0, hi = v_a;  // C_D sqrt(b² + v_t²) v_t − ū_a is increasing in v_t
+  for (int i = 0; i < 200; ++i) {
+    const double m = 0.5 * (lo + hi);
+    (cd * std::sqrt(b * b + m * m) * m < u_a ? lo : hi) = m;
+  }
+  CHECK(std::sqrt(b * b + lo * lo) == Approx(k * v_a).margin(1e-9));
+  // And it is the floor for every faster sideways motion too.
+  CHECK(contact_push_bound(v_a, 1.5 * v_a) == Approx(b));
+}
+
+TEST_CASE("the approach bound brakes to the push bound at contact", "[controllers][contact]") {
+  const double u_d = 22.14;
+  CHECK(contact_approach_bound(1.2, 0.0, 6.0, u_d) == Approx(1.2).margin(1e-12));
+  CHECK(contact_approach_bound(1.2, 0.0, 0.0, u_d) == Approx(1.2).margin(1e-12));
+  // Braking at ū_d from the bound at gap g while the attacker closes at w: the speed reaches b as
+  // the gap closes (integrated in small steps).
+  for (const double w : {0.0, 3.0, 6.0}) {
+    const double b = 1.2, g0 = 4.0;
+    double v = contact_approach_bound(b, g0, w, u_d), gap = g0;
+    const double h = 1e-6;
+    while (v > b) {
+      gap -= h * (v + w);
+      v -= h * u_d;
+    }
+    INFO("w = " << w);
+    CHECK(gap == Approx(0.0).margin(1e-4));
+  }
+  // The margin: beyond it the bound is at least v̄_d for every b ≥ 0 and w ≤ v̄_a.
+  const ContactSpeedParams p = params();
+  const double m = contact_margin(p), closing = p.v_d + p.v_a;
+  CHECK(contact_approach_bound(0.0, m - closing * p.dt, p.v_a, p.u_d) ==
+        Approx(p.v_d).margin(1e-9));
+  CHECK(contact_approach_bound(0.0, m - closing * p.dt, 0.0, p.u_d) > p.v_d);
+}
+
+// limit_speeds with the one limit (n, v_max).
+Vec2 limit_one(Vec2 u, Vec2 v, Vec2 n, double v_max, const ContactSpeedParams& p) {
+  const SpeedLimit l{n, v_max};
+  return limit_speeds(u, v, std::span<const SpeedLimit>(&l, 1), p);
+}
+
+TEST_CASE("limit_speeds bounds the normal speed after one tick", "[controllers][contact]") {
+  const ContactSpeedParams p = params();
+  const Vec2 n{1.0, 0.0};
+  const Vec2 v{8.0, 3.0};
+  const Vec2 u{10.0, 15.0};
+  const double v_max = 7.9;
+  const Vec2 out = limit_one(u, v, n, v_max, p);
+  // v_n after the tick: v_n + dt(u_n − C_D‖v‖v_n) = v_max.
+  CHECK(v.x + p.dt * (out.x - p.drag * norm(v) * v.x) == Approx(v_max).margin(1e-12));
+  CHECK(out.y == Approx(u.y));  // within ū_d, the part across n is kept
+  // A bound that needs more braking than ū_d: the normal part is −ū_d, nothing across n is left.
+  const Vec2 hard = limit_one(u, v, n, 0.0, p);
+  CHECK(hard.x == Approx(-p.u_d).margin(1e-12));
+  CHECK(hard.y == Approx(0.0).margin(1e-12));
+  // Partial budget: the normal part has priority, ‖u‖ = ū_d.
+  const Vec2 part = limit_one({0.0, 22.0}, {6.0, 0.0}, n, 5.8, p);
+  CHECK(part.x == Approx(p.drag * 36.0 + (5.8 - 6.0) / p.dt).margin(1e-12));
+  CHECK(norm(part) == Approx(p.u_d).margin(1e-9));
+  CHECK(part.y > 0.0);
+  // Not binding: unchanged.
+  const Vec2 free = limit_one(u, {1.0, 0.0}, n, 7.0, p);
+  CHECK(free.x == u.x);
+  CHECK(free.y == u.y);
+  // Two limits at right angles: the command where both lines meet, both met with equality.
+  const SpeedLimit two[] = {{{1.0, 0.0}, 7.9}, {{0.0, 1.0}, 2.9}};
+  const Vec2 both = limit_speeds(u, v, two, p);
+  CHECK(v.x + p.dt * (both.x - p.drag * norm(v) * v.x) == Approx(7.9));
+  CHECK(v.y + p.dt * (both.y - p.drag * norm(v) * v.y) == Approx(2.9));
+}
+
+TEST_CASE("the pinch bound keeps a pinched attacker within v_max", "[controllers][contact]") {
+  const double V = 6.06;
+  // Normals at right angles: s² + s_o² ≤ V².
+  CHECK(contact_pinch_bound(0.0, 3.0, V) == Approx(std::sqrt(V * V - 9.0)));
+  // Opposed normals (a sandwich): the pusher may only follow the other one's retreat.
+  CHECK(contact_pinch_bound(-1.0, 2.0, V) == Approx(-2.0));
+  // The other contact still (s_o = 0) with normals at an acute angle: a push at V never reaches it.
+  CHECK(contact_pinch_bound(0.5, 0.0, V) == Approx(V));
+  // A V of 15° (normals at 165°) closing at 1.2 m/s each squeezes the attacker out at
+  // 1.2/sin(7.5°) = 9.2 m/s; at the bound the forced velocity is exactly V.
+  const double c = std::cos(165.0 * 3.14159265358979323846 / 180.0);
+  const double s = contact_pinch_bound(c, 1.2, V);
+  CHECK(s < 1.2);
+  const Vec2 n1{1.0, 0.0}, n2{c, std::sqrt(1.0 - c * c)};
+  // v·n1 = s, v·n2 = 1.2
+  const double vx = s, vy = (1.2 - c * s) / n2.y;
+  CHECK(std::hypot(vx, vy) == Approx(V));
+  CHECK(dot(Vec2{vx, vy}, n1) == Approx(s));
+}
+
+Observation two_defenders_one_attacker(Vec2 attacker, Vec2 attacker_v) {
+  Observation obs;
+  obs.dt = 0.02;
+  obs.defenders = {{{0.0, 0.0}, {10.0, 0.0}}, {{0.0, 40.0}, {10.0, 0.0}}};
+  obs.attackers = {{attacker, attacker_v}};
+  obs.attacker_active = {true};
+  return obs;
+}
+
+TEST_CASE("the rule on a defender disc and on a string", "[controllers][contact]") {
+  const ContactSpeedParams p = params();
+  const double u_d = p.u_d;
+  // Defender 0 at v̄_d·0.95 towards an attacker 1.5 m ahead (gap 0.5 m), the attacker still.
+  Observation obs = two_defenders_one_attacker({1.5, -0.1}, {0.0, 0.0});
+  std::vector<Vec2> u = {{u_d, 0.0}, {u_d, 0.0}};
+  ContactSpeedRule rule(p);
+  rule.apply(obs, u);
+  CHECK(u[0].x < 0.0);   // brakes
+  CHECK(u[1].x == u_d);  // 40 m away: untouched
+  // The same attacker 20 m ahead: beyond the margin, untouched.
+  obs = two_defenders_one_attacker({20.0, 0.0}, {0.0, 0.0});
+  u = {{u_d, 0.0}, {u_d, 0.0}};
+  rule.apply(obs, u);
+  CHECK(u[0].x == u_d);
+  // With the string 0–1 (x = 0, y in [0, 40]) swept at 7 m/s into an attacker 1 m ahead of its
+  // middle: both ends are held to the approach bound along +x.
+  obs = two_defenders_one_attacker({1.0, 20.0}, {0.0, 0.0});
+  obs.defenders[0].v = obs.defenders[1].v = {7.0, 0.0};
+  obs.strings = {make_link(0, 1)};
+  u = {{u_d, 0.0}, {u_d, 0.0}};
+  rule.apply(obs, u);
+  const double gap = 1.0 - (p.thickness + p.rho_a) - p.dt * 7.0;
+  const double v_max = contact_approach_bound(kContactSpeedShare * p.v_a, gap, 0.0, p.u_d);
+  CHECK(v_max < 7.0);
+  for (int j = 0; j < 2; ++j) {
+    INFO("end " << j);
+    CHECK(7.0 + p.dt * (u[j].x - p.drag * 7.0 * 7.0) == Approx(v_max).margin(1e-9));
+  }
+  // At 10 m/s the same bound needs more than ū_d: both ends brake with all of it.
+  obs.defenders[0].v = obs.defenders[1].v = {10.0, 0.0};
+  u = {{u_d, 0.0}, {u_d, 0.0}};
+  rule.apply(obs, u);
+  CHECK(u[0].x == Approx(-u_d));
+  CHECK(u[1].x == Approx(-u_d));
+  // A V: strings 0–1 and 0–2 from defender 0 at ±7.5° about −x; the vertex moves along −x at
+  // 9 m/s into an attacker inside the V (0.5 m from each string), which it would squeeze out at
+  // 9 m/s. Each string's normal speed there is 9 sin 7.5° = 1.17 m/s, within the push floor, but
+  // the pinch bound holds the vertex.
+  {
+    const double h = 7.5 * 3.14159265358979323846 / 180.0;
+    Observation v;
+    v.dt = p.dt;
+    v.defenders = {{{0.0, 0.0}, {-9.0, 0.0}},
+                   {{-40.0 * std::cos(h), 40.0 * std::sin(h)}, {-9.0, 0.0}},
+                   {{-40.0 * std::cos(h), -40.0 * std::sin(h)}, {-9.0, 0.0}}};
+    v.strings = {make_link(0, 1), make_link(0, 2)};
+    v.attackers = {{{-(0.6 + 0.01) / std::sin(h), 0.0}, {-9.0, 0.0}}};
+    v.attacker_active = {true};
+    std::vector<Vec2> uv = {{-u_d, 0.0}, {-u_d, 0.0}, {-u_d, 0.0}};
+    rule.apply(v, uv);
+    CHECK(uv[0].x > 0.0);  // the vertex brakes with all it has
+    CHECK(uv[0].x == Approx(u_d));
+  }
+  // An attacker out of play is no obstacle.
+  obs.attacker_active = {false};
+  u = {{u_d, 0.0}, {u_d, 0.0}};
+  rule.apply(obs, u);
+  CHECK(u[0].x == u_d);
+}
+
+TEST_CASE("the ends of a near-taut string stop separating", "[controllers][contact]") {
+  const ContactSpeedParams p = params();
+  // Margin: separating at 2v̄_d, one end braking at ū_d stops the growth within the margin.
+  CHECK(contact_approach_bound(0.0, taut_margin(p) - 2.0 * p.v_d * p.dt, 0.0, p.u_d) ==
+        Approx(2.0 * p.v_d).margin(1e-9));
+  // Defender 0 at rest, defender 1 43.9 m from it on x (slack 0.1 m) leaving at 2 m/s, both
+  // thrusting apart: each is held so that the chord grows at most at the rate after the tick.
+  Observation obs;
+  obs.dt = p.dt;
+  obs.defenders = {{{0.0, 0.0}, {0.0, 0.0}}, {{43.9, 0.0}, {2.0, 0.0}}};
+  obs.strings = {make_link(0, 1)};
+  std::vector<Vec2> u = {{-p.u_d, 0.0}, {p.u_d, 0.0}};
+  ContactSpeedRule rule(p);
+  rule.apply(obs, u);
+  const double rate = contact_approach_bound(0.0, 0.1 - p.dt * 2.0, 0.0, p.u_d);
+  CHECK(rate < 2.0);
+  CHECK(2.0 + p.dt * (u[1].x - p.drag * 4.0) == Approx(rate).margin(1e-9));
+  CHECK(p.dt * u[0].x == Approx(2.0 - rate).margin(1e-9));
+  // Separating faster than ū_d can stop in one tick: both brake with all of ū_d.
+  obs.defenders = {{{0.0, 0.0}, {-5.0, 0.0}}, {{43.9, 0.0}, {5.0, 0.0}}};
+  u = {{-p.u_d, 3.0}, {p.u_d, 3.0}};
+  rule.apply(obs, u);
+  CHECK(u[0].x == Approx(p.u_d));
+  CHECK(u[1].x == Approx(-p.u_d));
+  CHECK(u[1].y == Approx(0.0).margin(1e-12));
+  // Moving together along the string (no growth): untouched.
+  obs.defenders = {{{0.0, 0.0}, {5.0, 0.0}}, {{43.5, 0.0}, {5.0, 0.0}}};
+  u = {{3.0, 1.0}, {3.0, 1.0}};
+  rule.apply(obs, u);
+  CHECK(u[0].x == 3.0);
+  CHECK(u[1].x == 3.0);
+  // Slack beyond the margin: untouched whatever the growth.
+  obs.defenders = {{{0.0, 0.0}, {-5.0, 0.0}}, {{30.0, 0.0}, {5.0, 0.0}}};
+  u = {{-p.u_d, 0.0}, {p.u_d, 0.0}};
+  rule.apply(obs, u);
+  CHECK(u[1].x == p.u_d);
+}
+
+}  // namespace
+}  // namespace stringnet
