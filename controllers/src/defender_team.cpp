@@ -75,7 +75,7 @@ void DefenderTeam::set_phase(DefenderGroup& g, Phase to, double t) {
   if (g.phase == to) return;
   event(t, PhaseEvent{g.id, g.phase, to});
   g.phase = to;
-  g.progress_best = -1.0;  // the stall rule measures each phase afresh
+  g.progress_best.reset();  // the stall rule measures each phase afresh
   g.timeline.push_back({to, t});
 }
 

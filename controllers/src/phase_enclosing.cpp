@@ -45,7 +45,7 @@ void DefenderTeam::control_enclosing(DefenderGroup& g, const Observation& obs, C
   };
   if (g.enclose_stage == 1 && n >= 3 && err(0) < p_.h.b_d && err(n - 1) < p_.h.b_d) {
     g.enclose_stage = 2;  // both ends within b_d of their stage-1 slots [C20 §III-3]
-    g.progress_best = -1.0;
+    g.progress_best.reset();
     event(obs.t, EnclosingStageEvent{g.id, 2});
   }
   if (g.enclose_stage == 2) {

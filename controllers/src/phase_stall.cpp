@@ -34,13 +34,13 @@ void DefenderTeam::check_stall(DefenderGroup& g, const Observation& obs) {
   const double m = progress(g, *s, obs);
   // Progress: the measure improved by more than b_d on its best value since the phase (or the
   // enclosing stage) began.
-  if (g.progress_best < 0.0 || m < g.progress_best - p_.h.b_d) {
+  if (!g.progress_best || m < *g.progress_best - p_.h.b_d) {
     g.progress_best = m;
     g.progress_t = obs.t;
     return;
   }
   if (obs.t - g.progress_t < p_.h.stall_window) return;
-  event(obs.t, StallEvent{g.id, g.swarm, g.phase, g.progress_best, g.progress_t});
+  event(obs.t, StallEvent{g.id, g.swarm, g.phase, *g.progress_best, g.progress_t});
   regather(g, *s, obs, "stall");
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "stringnet/controllers/potentials.hpp"
@@ -62,7 +63,7 @@ ErrorDerivatives lyapunov_rate(Vec2 e, Vec2 w, double k0, double a2, double q1, 
 /// min over the orbit section of −V̇/V^β, or a value ≤ 0 when V or −V̇ is not positive somewhere.
 double decay_constant(double k0, double a2, double q1, double q2, int ns, int npsi) {
   const double beta = 2.0 / (3.0 - a2);
-  double c = 1e300;
+  double c = std::numeric_limits<double>::infinity();
   for (int is = 0; is <= ns; ++is) {
     // Section of the dilation orbits: ‖p‖^{2/(2−α2)} + ‖ṽ‖² = 1 (a homogeneous unit circle),
     // parametrised as ‖p‖ = cos(s)^{2−α2}, ‖ṽ‖ = sin(s). Rotational symmetry fixes p on the x axis;

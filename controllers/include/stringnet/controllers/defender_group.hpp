@@ -1,6 +1,7 @@
 #pragma once
 // The state the defender team's stages and phases share: a group's state (controller memory) and
 // the team's parameters.
+#include <optional>
 #include <vector>
 
 #include "stringnet/model/observation.hpp"
@@ -34,8 +35,8 @@ struct DefenderGroup {
   bool restring = false;    // cut the group's strings this tick (the re-planned line re-attaches)
   // Stall rule (phase_stall.cpp): the smallest progress measure since the phase (or enclosing
   // stage) began, and when it was last improved.
-  double progress_best = -1.0;  // [m] (-1: not measured yet)
-  double progress_t = 0.0;      // [s]
+  std::optional<double> progress_best;  // [m] (none: not measured yet)
+  double progress_t = 0.0;              // [s]
   // Enclosing / herding.
   int enclose_stage = 1;    // 1: semicircle (Open-StringNet), 2: circle (Closed-StringNet)
   double rho_sn = 0.0;      // ρ_sn,k [m]
