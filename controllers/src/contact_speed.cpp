@@ -111,11 +111,11 @@ void ContactSpeedRule::limit(const Observation& obs, int j, const Contact& c, do
 }
 
 void ContactSpeedRule::add_contact(const Observation& obs, int attacker, int a, int b, Vec2 q,
-                                   double lambda, double reach) {
+                                   double lambda, double reach, double margin) {
   const AgentState& att = obs.attackers[static_cast<std::size_t>(attacker)];
   const Vec2 rel = att.r - q;
   const double d = norm(rel);
-  if (d < 1e-9 || d - reach >= contact_margin(p_)) return;
+  if (d < 1e-9 || d - reach >= margin) return;
   const Vec2 n = rel / d;  // from the disc or string towards the attacker
   Vec2 v = obs.defenders[static_cast<std::size_t>(a)].v;  // the pusher's point
   if (b >= 0) v = (1.0 - lambda) * v + lambda * obs.defenders[static_cast<std::size_t>(b)].v;
@@ -137,7 +137,7 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
   for (std::size_t j = 0; j < obs.defenders.size(); ++j) {
     const Vec2 r = obs.defenders[j].r;
     for (const int i : attackers_.query(r - box, r + box))
-      add_contact(obs, i, static_cast<int>(j), -1, r, 0.0, disc_reach);
+      add_contact(obs, i, static_cast<int>(j), -1, r, 0.0, disc_reach, margin);
   }
   for (const StringLink& l : obs.strings) {
     const Vec2 a = obs.defenders[static_cast<std::size_t>(l.a)].r;
@@ -147,7 +147,7 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
     for (const int i : attackers_.query(lo - box, hi + box)) {
       const Vec2 p = obs.attackers[static_cast<std::size_t>(i)].r;
       const double lambda = std::clamp(segment_param(p, a, b), 0.0, 1.0);
-      add_contact(obs, i, l.a, l.b, a + lambda * (b - a), lambda, rod_reach);
+      add_contact(obs, i, l.a, l.b, a + lambda * (b - a), lambda, rod_reach, margin);
     }
   }
   // Per attacker, in the order found: each contact's bound, lowered for every other contact.
@@ -170,12 +170,13 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
     }
     k0 = k1;
   }
+  const double taut = taut_margin(p_);
   for (const StringLink& l : obs.strings) {
     const Vec2 a = obs.defenders[static_cast<std::size_t>(l.a)].r;
     const Vec2 b = obs.defenders[static_cast<std::size_t>(l.b)].r;
     // Taut: e from a to b; the chord grows at (v_b − v_a)·e.
     const double L = distance(a, b), slack = p_.max_length - L;
-    if (slack >= taut_margin(p_) || L < 1e-9) continue;
+    if (slack >= taut || L < 1e-9) continue;
     const Vec2 e = (b - a) / L;
     const AgentState &da = obs.defenders[static_cast<std::size_t>(l.a)],
                      &db = obs.defenders[static_cast<std::size_t>(l.b)];

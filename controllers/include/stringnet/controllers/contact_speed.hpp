@@ -102,9 +102,10 @@ class ContactSpeedRule {
     double s;    // the pusher's point's speed along n [m/s]
   };
   /// Lists the contact of the attacker with the disc of a (b = −1) or with the chord a–b at its
-  /// point q = a + λ(b − a), when within the margin; `reach` is the sum of the radii [m].
+  /// point q = a + λ(b − a), when within `margin` (contact_margin) [m]; `reach` is the sum of
+  /// the radii [m].
   void add_contact(const Observation& obs, int attacker, int a, int b, Vec2 q, double lambda,
-                   double reach);
+                   double reach, double margin);
   /// Adds defender j's limit for contact c: the approach bound at push bound b.
   void limit(const Observation& obs, int j, const Contact& c, double b);
   ContactSpeedParams p_;
