@@ -134,10 +134,15 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
   const Vec2 box{range, range};  // the grid lists only the attackers in play
   contacts_.clear();
   limits_.clear();
+  // Far beyond the margin (with a slack over rounding, so that add_contact's exact test decides
+  // every case near it) a disc is skipped without a square root (a small team's grid lists every
+  // attacker).
+  const double far = (disc_reach + margin) * (1.0 + 1e-9) + 1e-9;
   for (std::size_t j = 0; j < obs.defenders.size(); ++j) {
     const Vec2 r = obs.defenders[j].r;
     for (const int i : attackers_.query(r - box, r + box))
-      add_contact(obs, i, static_cast<int>(j), -1, r, 0.0, disc_reach, margin);
+      if (norm2(obs.attackers[static_cast<std::size_t>(i)].r - r) <= far * far)
+        add_contact(obs, i, static_cast<int>(j), -1, r, 0.0, disc_reach, margin);
   }
   for (const StringLink& l : obs.strings) {
     const Vec2 a = obs.defenders[static_cast<std::size_t>(l.a)].r;
@@ -146,6 +151,9 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
         hi{std::max(a.x, b.x), std::max(a.y, b.y)};
     for (const int i : attackers_.query(lo - box, hi + box)) {
       const Vec2 p = obs.attackers[static_cast<std::size_t>(i)].r;
+      // Outside the chord's box widened by the range, it is farther than the range from the chord.
+      if (p.x < lo.x - box.x || p.x > hi.x + box.x || p.y < lo.y - box.y || p.y > hi.y + box.y)
+        continue;
       const double lambda = std::clamp(segment_param(p, a, b), 0.0, 1.0);
       add_contact(obs, i, l.a, l.b, a + lambda * (b - a), lambda, rod_reach, margin);
     }
