@@ -48,4 +48,10 @@ inline constexpr double kMinHeadingRate = 1e-4;
 /// T21 Thm 3 gain C_D v̄_d²/(v̄_d − η̄)^α2 grows without bound as η̄ → v̄_d.
 inline constexpr double kSlotSpeedCap = 0.95;
 
+/// Large teams (docs/method.md "Large teams"): a line that cannot be formed in time holds at most
+/// this many times the defenders of its swarm's net. A swarm split into m parts of equal size
+/// needs about √m times its own net's defenders (each part's net has radius ≈ ρ/√m and chords at
+/// the spacing), 1.7 for m = 3; the rest is margin for uneven parts and the 3-defender minimum.
+inline constexpr int kLineNets = 3;
+
 }  // namespace stringnet

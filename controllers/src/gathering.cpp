@@ -11,6 +11,7 @@
 
 #include "stringnet/controllers/formations.hpp"
 #include "stringnet/controllers/min_time.hpp"
+#include "stringnet/controllers/potentials.hpp"
 
 namespace stringnet {
 namespace {
@@ -465,6 +466,68 @@ GatheringPlan plan_gathering(const std::vector<AgentState>& defenders, Vec2 acom
   }
   best.iterations = it;
   return best;  // the end with lead ≥ ΔT, within the tolerance when T_lead is continuous there
+}
+
+namespace {
+
+/// The n defenders nearest the segment of the n-slot line at γ (ties: the smaller index), in
+/// ascending index order.
+std::vector<int> nearest_to_line(const std::vector<AgentState>& defenders, int n, double gamma,
+                                 Vec2 acom, Vec2 protected_center, const GatheringParams& p) {
+  const Vec2 to_p = protected_center - acom;
+  const double L = norm(to_p);
+  const Vec2 e = L > 1e-9 ? to_p / L : Vec2{0.0, -1.0};
+  const Vec2 c = acom + gamma * e;
+  const Vec2 half = (0.5 * (n - 1) * p.spacing) * Vec2{-e.y, e.x};  // the line is normal to ê
+  const int m = static_cast<int>(defenders.size());
+  std::vector<double> d(m);
+  for (int j = 0; j < m; ++j)
+    d[j] = distance(defenders[j].r, closest_point_on_segment(defenders[j].r, c - half, c + half));
+  std::vector<int> order(m);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return d[a] < d[b]; });
+  order.resize(n);
+  std::sort(order.begin(), order.end());
+  return order;
+}
+
+std::vector<AgentState> subset(const std::vector<AgentState>& defenders,
+                               const std::vector<int>& ids) {
+  std::vector<AgentState> out;
+  out.reserve(ids.size());
+  for (int j : ids) out.push_back(defenders[j]);
+  return out;
+}
+
+}  // namespace
+
+std::vector<int> gathering_members(const std::vector<AgentState>& defenders, Vec2 acom,
+                                   Vec2 protected_center, const GatheringParams& p, int n_min,
+                                   int n_max) {
+  const double hi = std::max(0.0, distance(acom, protected_center) - p.protected_radius);
+  auto team = [&](int n) { return nearest_to_line(defenders, n, hi, acom, protected_center, p); };
+  auto in_time = [&](const std::vector<int>& ids) {
+    return gathering_at(hi, subset(defenders, ids), acom, protected_center, p).lead >= p.margin;
+  };
+  n_max = std::clamp(n_max, 1, static_cast<int>(defenders.size()));
+  n_min = std::clamp(n_min, 1, n_max);
+  std::vector<int> whole = team(n_max);
+  if (in_time(whole)) return whole;
+  // Invariant: the line of `lo` defenders is in time (or lo = n_min), that of `up` is not.
+  int lo = n_min, up = n_max;
+  std::vector<int> best = team(n_min);
+  if (n_min == n_max || !in_time(best)) return best;
+  while (up - lo > 1) {
+    const int mid = lo + (up - lo) / 2;
+    std::vector<int> ids = team(mid);
+    if (in_time(ids)) {
+      lo = mid;
+      best = std::move(ids);
+    } else {
+      up = mid;
+    }
+  }
+  return best;
 }
 
 }  // namespace stringnet

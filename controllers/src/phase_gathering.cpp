@@ -5,6 +5,7 @@
 #include <numeric>
 #include <vector>
 #include "defender_common.hpp"
+#include "stringnet/controllers/interception.hpp"
 #include "stringnet/controllers/min_time.hpp"
 
 namespace stringnet {
@@ -29,18 +30,57 @@ void DefenderTeam::start_gathering(const Observation& obs) {
       ++n;
     }
   if (n > 0) acom = acom / static_cast<double>(n);  // r_ac(0) [T21 Alg. 1 step 1]
-  plan_ = plan_gathering(obs.defenders, acom, p_.protected_area.center, gathering_params());
+  double rho_ac = 0.0;
+  for (std::size_t i = 0; i < obs.attackers.size(); ++i)
+    if (obs.attacker_active.empty() || obs.attacker_active[i])
+      rho_ac = std::max(rho_ac, distance(obs.attackers[i].r, acom));
   planned_ = true;
 
   DefenderGroup& g = groups_.front();
   g.members.assign(p_.num_defenders, -1);
   std::iota(g.members.begin(), g.members.end(), 0);
+  plan_ = plan_line(g, acom, rho_ac, obs);
   take_gathering_plan(g, plan_, obs.t);
   event(obs.t, PhaseEvent{g.id, std::nullopt, Phase::gathering});
   g.timeline.front().t = obs.t;
   event(obs.t, GatheringPlanEvent{plan_.center, plan_.phi, plan_.gamma, plan_.path_length,
                                   plan_.t_gather, plan_.lead, plan_.feasible, plan_.iterations,
                                   plan_.assignment.exact, g.members, plan_.slots});
+}
+
+GatheringPlan DefenderTeam::plan_line(DefenderGroup& g, Vec2 from, double rho_ac,
+                                      const Observation& obs) {
+  const GatheringParams gp = gathering_params();
+  std::vector<AgentState> team;
+  for (int j : g.members) team.push_back(obs.defenders[j]);
+  GatheringPlan plan = plan_gathering(team, from, p_.protected_area.center, gp);
+  if (plan.feasible) return plan;
+  // Large teams (ours; issue 10 item 6): the line of all the group's defenders cannot be formed
+  // before the swarm arrives, so the largest team whose line can be gathers, at least the net
+  // the swarm needs (chords at most the line spacing around ρ_ac + b_d + margin, C20 §III-3)
+  // and at most kLineNets such nets; the others join the reserve (free_: they brake and
+  // intercept strays).
+  const int n_net = defenders_for_net(rho_ac + p_.h.b_d + p_.h.net_margin, p_.spacing);
+  const std::vector<int> chosen =
+      gathering_members(team, from, p_.protected_area.center, gp, n_net, kLineNets * n_net);
+  if (chosen.size() == team.size()) return plan;
+  std::vector<int> members;
+  std::vector<AgentState> states;
+  for (int k : chosen) {
+    members.push_back(g.members[k]);
+    states.push_back(team[k]);
+  }
+  for (std::size_t k = 0, c = 0; k < team.size(); ++k) {
+    if (c < chosen.size() && chosen[c] == static_cast<int>(k))
+      ++c;
+    else
+      free_.push_back(g.members[k]);
+  }
+  std::sort(free_.begin(), free_.end());
+  g.members = members;
+  event(obs.t, ReserveEvent{g.id, g.swarm, static_cast<int>(team.size()),
+                            static_cast<int>(members.size()), plan.lead});
+  return plan_gathering(states, from, p_.protected_area.center, gp);
 }
 
 void DefenderTeam::take_gathering_plan(DefenderGroup& g, const GatheringPlan& plan, double t) {
@@ -65,10 +105,7 @@ void DefenderTeam::take_gathering_plan(DefenderGroup& g, const GatheringPlan& pl
 // (which assigns all defenders in one MILP; here each C2GAP run plans its own line).
 void DefenderTeam::regather(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
                             const char* reason) {
-  std::vector<AgentState> team;
-  for (int j : g.members) team.push_back(obs.defenders[j]);
-  const GatheringPlan plan =
-      plan_gathering(team, s.center, p_.protected_area.center, gathering_params());
+  const GatheringPlan plan = plan_line(g, s.center, s.radius, obs);
   take_gathering_plan(g, plan, obs.t);
   // The defenders cross to new slots near the swarm: strung, they would sweep attackers and
   // yank each other, so the strings are cut and attach again at the new slots as on the first

@@ -93,6 +93,10 @@ json fields(const NetReplannedEvent& e) {
           {"from", e.from},   {"to", e.to}};
 }
 
+json fields(const ReserveEvent& e) {
+  return {{"group", e.group}, {"swarm", e.swarm}, {"from", e.from}, {"to", e.to}, {"lead", e.lead}};
+}
+
 json fields(const GatheringReplannedEvent& e) {
   return {{"group", e.group},        {"swarm", e.swarm},       {"reason", e.reason},
           {"center", vec(e.center)}, {"phi", e.phi},           {"t_gather", e.t_gather},

@@ -296,3 +296,67 @@ TEST_CASE("gathering plan: infeasible when the attackers are too close", "[contr
   CHECK_FALSE(plan.feasible);
   CHECK(plan.gamma == Approx(200.0 - gp.protected_radius));
 }
+
+TEST_CASE("large teams: the largest team whose line is formed in time gathers (issue 10 item 6)",
+          "[controllers]") {
+  std::mt19937_64 g(11);
+  const Vec2 P{0, 200};
+  GatheringParams gp;
+  gp.spacing = 38.0;
+  gp.u_max = 0.95 * 22.14;
+  gp.drag = 0.2;
+  gp.attacker_speed = 6.0;
+  gp.margin = 16.0;
+  gp.protected_radius = 45.0;
+  // 120 defenders within 1.2 km of P, a swarm 1.1 km out: the line of all of them is 4.5 km
+  // long and its end slots are out of reach before the swarm arrives.
+  std::vector<AgentState> d;
+  for (int j = 0; j < 120; ++j)
+    d.push_back({{uniform(g, -1200, 1200), uniform(g, -1000, 1200)}, {}});
+  const Vec2 acom{100.0, 1300.0};
+  const double hi = distance(acom, P) - gp.protected_radius;
+  auto lead_of = [&](const std::vector<int>& ids) {
+    std::vector<AgentState> s;
+    for (int j : ids) s.push_back(d[j]);
+    return gathering_at(hi, s, acom, P, gp).lead;
+  };
+  REQUIRE_FALSE(plan_gathering(d, acom, P, gp).feasible);
+  const int n_min = 10;
+  const std::vector<int> team = gathering_members(d, acom, P, gp, n_min, 120);
+  const int n = static_cast<int>(team.size());
+  INFO("team of " << n);
+  REQUIRE(n > n_min);
+  REQUIRE(n < 120);
+  CHECK(std::is_sorted(team.begin(), team.end()));
+  CHECK(std::adjacent_find(team.begin(), team.end()) == team.end());
+  // In time at the point nearest P, so the bisection of T21 Alg. 1 finds a feasible plan.
+  CHECK(lead_of(team) >= gp.margin);
+  std::vector<AgentState> chosen;
+  for (int j : team) chosen.push_back(d[j]);
+  CHECK(plan_gathering(chosen, acom, P, gp).feasible);
+  // The next larger team (the n + 1 nearest its own line) is not in time: n is the largest of
+  // the bisection's bracket.
+  std::vector<double> dist(d.size());
+  const Vec2 e = (P - acom) / distance(P, acom);
+  const Vec2 c = acom + hi * e;
+  const Vec2 half = (0.5 * n * gp.spacing) * Vec2{-e.y, e.x};
+  std::vector<int> order(d.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto seg_dist = [&](Vec2 r) {
+    const Vec2 a = c - half, b = c + half;
+    const double lam = std::clamp(dot(r - a, b - a) / dot(b - a, b - a), 0.0, 1.0);
+    return distance(r, a + lam * (b - a));
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return seg_dist(d[a].r) < seg_dist(d[b].r); });
+  order.resize(static_cast<std::size_t>(n + 1));
+  CHECK(lead_of(order) < gp.margin);
+
+  // A team in time at n_max is returned whole; with no team in time, the n_min nearest.
+  const std::vector<AgentState> few(d.begin(), d.begin() + 6);
+  CHECK(gathering_members(few, {0, 1800}, P, gp, 3, 6).size() == 6);
+  const std::vector<int> late = gathering_members(d, {0, 400}, P, gp, n_min, 120);
+  CHECK(static_cast<int>(late.size()) == n_min);
+  // The cap: a team in time at the cap is the cap's nearest.
+  CHECK(gathering_members(d, acom, P, gp, 3, n_min).size() == static_cast<std::size_t>(n_min));
+}

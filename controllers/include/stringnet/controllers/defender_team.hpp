@@ -89,6 +89,10 @@ class DefenderTeam final : public Controller {
   /// Sets the group's line order (members by the plan's slot assignment; `members` holds the
   /// plan's defenders in its index order on entry), slots, centre and deadline from `plan`.
   void take_gathering_plan(DefenderGroup& g, const GatheringPlan& plan, double t);
+  /// The plan of g's line across the path from `from` (a swarm of radius rho_ac [m]) to P
+  /// [T21 Alg. 1]; when the line of all of g's members cannot be formed in time, the plan of the
+  /// largest team whose line can (gathering_members), the others leaving g for the reserve.
+  GatheringPlan plan_line(DefenderGroup& g, Vec2 from, double rho_ac, const Observation& obs);
   /// Re-plans the group's gathering line for its swarm `s` (a split while gathering, a stall).
   void regather(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
                 const char* reason);

@@ -238,6 +238,17 @@ struct CaptureEvent {
   int defender = 0;
 };
 
+/// A group's line of all its defenders could not be formed in time: only `to` of its `from`
+/// defenders gather, the others join the reserve (docs/method.md "Large teams").
+struct ReserveEvent {
+  static constexpr const char* type = "reserve";
+  int group = 0;
+  int swarm = -1;
+  int from = 0;       // the group's defenders before
+  int to = 0;         // the defenders of its line
+  double lead = 0.0;  // T_lead of the line of all `from` at the point nearest P [s]
+};
+
 /// An attacker is now inside a closed net inside a safe area.
 struct HerdedEvent {
   static constexpr const char* type = "herded";
@@ -249,8 +260,9 @@ using EventData =
                  SwarmLostEvent, SwarmUnassignedEvent, SolverFallbackEvent, AssignmentEvent,
                  GroupSplitEvent, EnclosingStageEvent, NetRadiusLimitedEvent, NetReplannedEvent,
                  GatheringReplannedEvent, StallEvent, SwarmMergeEvent, GroupMergeEvent,
-                 InterceptEvent, AttackerSplitEvent, StringAttachEvent, StringCutEvent,
-                 StringBreakEvent, StringCrossedEvent, BreachEvent, CaptureEvent, HerdedEvent>;
+                 InterceptEvent, ReserveEvent, AttackerSplitEvent, StringAttachEvent,
+                 StringCutEvent, StringBreakEvent, StringCrossedEvent, BreachEvent, CaptureEvent,
+                 HerdedEvent>;
 
 struct Event {
   double t = 0.0;  // [s]
