@@ -47,18 +47,27 @@ double taut_margin(const ContactSpeedParams& p) {
   return separating * separating / (2.0 * p.u_d) + separating * p.dt;
 }
 
+double defender_pair_margin(const ContactSpeedParams& p) {
+  return p.v_d * p.v_d / (kPairBrakeShare * p.u_d) + kDefenderStopGap + 2.0 * p.v_d * p.dt;
+}
+
+namespace {
+/// Each limit is the half-plane u·n ≤ a of commands, a = C_D‖v‖v_n + (v_max − v_n)/dt.
+double command_bound(const SpeedLimit& l, Vec2 v, const ContactSpeedParams& p) {
+  const double v_n = dot(v, l.n);
+  return p.drag * norm(v) * v_n + (l.v_max - v_n) / p.dt;
+}
+}  // namespace
+
+bool meets_limits(Vec2 u, Vec2 v, std::span<const SpeedLimit> limits, const ContactSpeedParams& p) {
+  for (const SpeedLimit& l : limits)
+    if (dot(u, l.n) > command_bound(l, v, p) + kLimitTolerance) return false;
+  return true;
+}
+
 Vec2 limit_speeds(Vec2 u, Vec2 v, std::span<const SpeedLimit> limits, const ContactSpeedParams& p) {
-  // Each limit is the half-plane u·n ≤ a of commands, a = C_D‖v‖v_n + (v_max − v_n)/dt.
-  const double speed = norm(v);
-  auto bound = [&](const SpeedLimit& l) {
-    const double v_n = dot(v, l.n);
-    return p.drag * speed * v_n + (l.v_max - v_n) / p.dt;
-  };
-  auto feasible = [&](Vec2 c) {
-    for (const SpeedLimit& l : limits)
-      if (dot(c, l.n) > bound(l) + kLimitTolerance) return false;
-    return true;
-  };
+  auto bound = [&](const SpeedLimit& l) { return command_bound(l, v, p); };
+  auto feasible = [&](Vec2 c) { return meets_limits(c, v, limits, p); };
   if (feasible(u)) return u;
   // The feasible command nearest u: on one limit's line, or where two lines meet (2-D).
   Vec2 best;
@@ -120,6 +129,34 @@ void ContactSpeedRule::add_contact(const Observation& obs, int attacker, int a, 
   Vec2 v = obs.defenders[static_cast<std::size_t>(a)].v;  // the pusher's point
   if (b >= 0) v = (1.0 - lambda) * v + lambda * obs.defenders[static_cast<std::size_t>(b)].v;
   contacts_.push_back(Contact{attacker, a, b, n, d - reach, dot(v, n)});
+}
+
+void ContactSpeedRule::add_defender_pairs(const Observation& obs) {
+  const double contact = 2.0 * p_.rho_d + kDefenderStopGap;
+  const double range = 2.0 * p_.rho_d + defender_pair_margin(p_);
+  defenders_.reset(range);
+  for (std::size_t j = 0; j < obs.defenders.size(); ++j)
+    defenders_.insert(static_cast<int>(j), obs.defenders[j].r);
+  defenders_.finish();
+  const Vec2 box{range, range};
+  for (std::size_t j = 0; j < obs.defenders.size(); ++j) {
+    const AgentState& me = obs.defenders[j];
+    for (const int k : defenders_.query(me.r - box, me.r + box)) {
+      if (static_cast<std::size_t>(k) <= j) continue;  // each pair once
+      const AgentState& other = obs.defenders[static_cast<std::size_t>(k)];
+      const Vec2 rel = other.r - me.r;
+      const double d = norm(rel);
+      if (d >= range || d < 1e-9) continue;
+      const Vec2 n = rel / d;                                   // from j towards k
+      const double s_j = dot(me.v, n), s_k = -dot(other.v, n);  // each one's own approach
+      // The gap left after the tick of latency, closing at both approach speeds; each end
+      // brakes over its half.
+      const double gap = d - contact - p_.dt * std::max(0.0, s_j + s_k);
+      const double b = contact_approach_bound(0.0, 0.5 * gap, 0.0, kPairBrakeShare * p_.u_d);
+      limits_.push_back({static_cast<int>(j), {n, b}});
+      limits_.push_back({k, {-n, b}});
+    }
+  }
 }
 
 void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defenders) {
@@ -191,9 +228,10 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
     const double growth = dot(db.v - da.v, e);
     const double rate =
         contact_approach_bound(0.0, slack - p_.dt * std::max(0.0, growth), 0.0, p_.u_d);
-    limits_.push_back({l.b, {e, dot(da.v, e) + rate}});
-    limits_.push_back({l.a, {-e, -dot(db.v, e) + rate}});
+    limits_.push_back({l.b, {e, dot(da.v, e) + rate, true}});
+    limits_.push_back({l.a, {-e, -dot(db.v, e) + rate, true}});
   }
+  add_defender_pairs(obs);
   // Per defender, every limit at once.
   std::stable_sort(limits_.begin(), limits_.end(),
                    [](const auto& x, const auto& y) { return x.first < y.first; });
@@ -201,9 +239,16 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
     std::size_t k1 = k0;
     while (k1 < limits_.size() && limits_[k1].first == limits_[k0].first) ++k1;
     one_.clear();
-    for (std::size_t k = k0; k < k1; ++k) one_.push_back(limits_[k].second);
+    firm_.clear();
+    for (std::size_t k = k0; k < k1; ++k) {
+      one_.push_back(limits_[k].second);
+      if (!limits_[k].second.yields) firm_.push_back(limits_[k].second);
+    }
     const std::size_t j = static_cast<std::size_t>(limits_[k0].first);
-    u_defenders[j] = limit_speeds(u_defenders[j], obs.defenders[j].v, one_, p_);
+    const Vec2 v = obs.defenders[j].v, asked = u_defenders[j];
+    u_defenders[j] = limit_speeds(asked, v, one_, p_);
+    if (firm_.size() < one_.size() && !meets_limits(u_defenders[j], v, firm_, p_))
+      u_defenders[j] = limit_speeds(asked, v, firm_, p_);
     k0 = k1;
   }
 }

@@ -2,7 +2,10 @@
 // the dynamics they come from, and the rule on a defender's disc and on a string.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "stringnet/controllers/contact_speed.hpp"
 
@@ -234,5 +237,97 @@ TEST_CASE("the ends of a near-taut string stop separating", "[controllers][conta
   CHECK(u[1].x == p.u_d);
 }
 
+// Two defenders on x, 0 at the origin and 1 at distance d, both thrusting at each other at ū_d,
+// integrated with the Euler step the rule assumes (v̇ = u − C_D‖v‖v [T21 eq 1-3]); returns the
+// smallest distance between their centres.
+double closest_head_on(const ContactSpeedParams& p, double d, double v0, double v1, bool rule_on) {
+  Observation obs;
+  obs.dt = p.dt;
+  obs.defenders = {{{0.0, 0.0}, {v0, 0.0}}, {{d, 0.0}, {-v1, 0.0}}};
+  ContactSpeedRule rule(p);
+  double closest = d;
+  for (int tick = 0; tick < 1000; ++tick) {
+    std::vector<Vec2> u = {{p.u_d, 0.0}, {-p.u_d, 0.0}};
+    if (rule_on) rule.apply(obs, u);
+    for (int j = 0; j < 2; ++j) {
+      AgentState& s = obs.defenders[static_cast<std::size_t>(j)];
+      s.v += p.dt * (u[static_cast<std::size_t>(j)] - p.drag * norm(s.v) * s.v);
+      s.r += p.dt * s.v;
+    }
+    closest = std::min(closest, distance(obs.defenders[0].r, obs.defenders[1].r));
+  }
+  return closest;
+}
+
+TEST_CASE("two defenders closing on each other stop before their discs touch",
+          "[controllers][contact]") {
+  const ContactSpeedParams p = params();
+  // Margin: beyond it each may approach at v̄_d (sqrt(kPairBrakeShare·ū_d·g) = v̄_d at
+  // g = 1/(kPairBrakeShare·C_D) = 10 m of gap, plus the stop gap and a tick at 2v̄_d).
+  const double u_b = kPairBrakeShare * p.u_d;
+  const double margin = defender_pair_margin(p);
+  CHECK(margin == Approx(10.0 + kDefenderStopGap + 2.0 * p.v_d * p.dt).margin(1e-12));
+  CHECK(contact_approach_bound(0.0, 0.5 * (margin - kDefenderStopGap - 2.0 * p.v_d * p.dt), 0.0,
+                               u_b) == Approx(p.v_d).margin(1e-9));
+  // One tick: defender 0 approaches at 5.5 m/s, defender 1 at 3 m/s, 4 m apart (gap 3 m). Each
+  // is held to sqrt(kPairBrakeShare·ū_d·g), g the gap short of the stop gap after the tick
+  // (2.58 m): 5.34 m/s, which binds defender 0 and not defender 1 (its command untouched).
+  Observation obs;
+  obs.dt = p.dt;
+  obs.defenders = {{{0.0, 0.0}, {5.5, 0.0}}, {{4.0, 0.0}, {-3.0, 0.0}}};
+  std::vector<Vec2> u = {{p.u_d, 0.0}, {-p.u_d, 0.0}};
+  ContactSpeedRule rule(p);
+  rule.apply(obs, u);
+  const double gap = 4.0 - 2.0 * p.rho_d - kDefenderStopGap - p.dt * 8.5;
+  const double b = std::sqrt(u_b * gap);
+  CHECK(b == Approx(5.34).margin(0.01));
+  CHECK(contact_approach_bound(0.0, 0.5 * gap, 0.0, u_b) == Approx(b).margin(1e-12));
+  CHECK(5.5 + p.dt * (u[0].x - p.drag * 5.5 * 5.5) == Approx(b).margin(1e-9));
+  CHECK(u[1].x == -p.u_d);
+  // Moving apart, or beyond the margin: untouched.
+  obs.defenders = {{{0.0, 0.0}, {-6.0, 0.0}}, {{3.0, 0.0}, {6.0, 0.0}}};
+  u = {{-p.u_d, 0.0}, {p.u_d, 0.0}};
+  rule.apply(obs, u);
+  CHECK(u[0].x == -p.u_d);
+  CHECK(u[1].x == p.u_d);
+  obs.defenders = {{{0.0, 0.0}, {p.v_d, 0.0}},
+                   {{2.0 * p.rho_d + margin + 0.01, 0.0}, {-p.v_d, 0.0}}};
+  u = {{p.u_d, 0.0}, {-p.u_d, 0.0}};
+  rule.apply(obs, u);
+  CHECK(u[0].x == p.u_d);
+  CHECK(u[1].x == -p.u_d);
+  // Whole approaches: head-on at v̄_d each from 30 m, one at v̄_d into one at rest, both driven
+  // at each other all the way. Without the rule they meet; with it they stop short of contact.
+  for (const auto& [v0, v1] : {std::pair{p.v_d, p.v_d}, std::pair{p.v_d, 0.0}}) {
+    INFO("v0 " << v0 << " v1 " << v1);
+    CHECK(closest_head_on(p, 30.0, v0, v1, false) < 2.0 * p.rho_d);
+    const double closest = closest_head_on(p, 30.0, v0, v1, true);
+    CHECK(closest > 2.0 * p.rho_d);
+    CHECK(closest < 2.0 * p.rho_d + kDefenderStopGap + 0.05);
+  }
+}
+
+TEST_CASE("a taut string's limit yields to a defender pair's", "[controllers][contact]") {
+  const ContactSpeedParams p = params();
+  // Defender 0 at the origin moving at 5 m/s along +x; its neighbour 1 on the same line 43.9 m
+  // ahead (slack 0.1 m of R̄_s = 44 m) leaving at 7 m/s; defender 2 of another group 1.5 m ahead
+  // of 0 at rest. The taut string asks 0 to keep up with 1 (≥ about 7 m/s), the pair limit asks it
+  // to stop short of 2: no command meets both, and 0 brakes along the pair's normal with all of
+  // ū_d instead of being driven into 2.
+  Observation obs;
+  obs.dt = p.dt;
+  obs.defenders = {{{0.0, 0.0}, {5.0, 0.0}}, {{43.9, 0.0}, {7.0, 0.0}}, {{1.5, 0.0}, {0.0, 0.0}}};
+  obs.strings = {make_link(0, 1)};
+  std::vector<Vec2> u = {{0.0, 0.0}, {p.u_d, 0.0}, {0.0, 0.0}};
+  ContactSpeedRule rule(p);
+  rule.apply(obs, u);
+  CHECK(u[0].x == Approx(-p.u_d));
+  CHECK(u[0].y == Approx(0.0).margin(1e-9));
+  // Without defender 2 the string's limit holds: 0 is driven along +x.
+  obs.defenders.pop_back();
+  u = {{0.0, 0.0}, {p.u_d, 0.0}};
+  rule.apply(obs, u);
+  CHECK(u[0].x > 0.0);
+}
 }  // namespace
 }  // namespace stringnet

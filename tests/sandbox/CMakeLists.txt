@@ -99,6 +99,12 @@ stringnet_scenario_test(reference_8v6_adaptive ${SCENARIOS}/reference_8v6.json
 stringnet_scenario_test(contact_sweep_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/contact_sweep_18v18.json
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --min-string-contacts 200)
+# Defenders of different groups (docs/method.md "Defenders of different groups"): two groups'
+# lines seek through each other; the pair part of the contact speed rule keeps their discs apart
+# (0.90 m, Δ_d^d = 1.11 without it); herded with every invariant, the two strays captured.
+stringnet_scenario_test(groups_pass_20v20 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/groups_pass_20v20.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --captured 2)
 # The paper run with the rope barrier model (chains of links, 4 substeps, the default link
 # damping): herded, speeds within v̄, nobody in P (a rope bends, so check_run judges crossings of
 # rope runs by breaches).

@@ -1,8 +1,9 @@
 #pragma once
 // The contact speed rule of the StringNet defenders (docs/method.md "Speed bounds in contact"): a
 // defender whose disc, or one of whose strings, is near an attacker does not move towards that
-// attacker faster than the attacker can be pushed within its speed bound v̄_a. Applied to the
-// finished commands of every defender, in every phase.
+// attacker faster than the attacker can be pushed within its speed bound v̄_a, and no two
+// defenders close on each other faster than they can brake to rest before their discs touch.
+// Applied to the finished commands of every defender, in every phase.
 #include <span>
 #include <utility>
 #include <vector>
@@ -63,10 +64,30 @@ double contact_margin(const ContactSpeedParams& p);
 /// separating at up to 2v̄_d brake it at ū_d (one end alone), plus one tick of latency.
 double taut_margin(const ContactSpeedParams& p);
 
+/// The gap [m] between two defenders' discs at which the pair part of the rule brings their
+/// approach to rest: a margin over Box2D's contact slop (5 mm) and over the speed a tick of
+/// rounding leaves, far below the pair's avoidance band (herding.avoid_distance).
+inline constexpr double kDefenderStopGap = 0.25;
+
+/// The share of ū_d each defender of a pair is assumed to brake with: the rest is the reserve
+/// against a taut string pulling it with its neighbour's thrust until the neighbour's own limit
+/// brakes it, and against the other defender's limits that it cannot meet.
+inline constexpr double kPairBrakeShare = 0.5;
+
+/// The distance between two defenders' surfaces [m] beyond which the pair part never binds:
+/// each one's bound contact_approach_bound(0, g/2, 0, ū_d) = sqrt(ū_d g) reaches v̄_d at
+/// g = v̄_d²/ū_d = 1/C_D, plus kDefenderStopGap and the tick in which the gap closes at up to
+/// 2v̄_d before the command acts.
+double defender_pair_margin(const ContactSpeedParams& p);
+
 /// A bound on an agent's velocity component along the unit normal n [m/s].
 struct SpeedLimit {
   Vec2 n;
   double v_max = 0.0;
+  /// A taut string's limit: yields to the contact limits (attackers, other defenders) when the
+  /// command that meets them all is not the one limit_speeds finds (a collision is worse than a
+  /// string pulling its end: the pulling end's own limit brakes it on the next tick).
+  bool yields = false;
 };
 
 /// A limit counts as met within this much of its command bound [m/s²] (rounding).
@@ -80,6 +101,9 @@ inline constexpr double kLimitTolerance = 1e-9;
 /// command meets them all, −ū_d along the sum of the normals. Unchanged when no limit binds.
 Vec2 limit_speeds(Vec2 u, Vec2 v, std::span<const SpeedLimit> limits, const ContactSpeedParams& p);
 
+/// True when the command u at velocity v meets every limit (within kLimitTolerance).
+bool meets_limits(Vec2 u, Vec2 v, std::span<const SpeedLimit> limits, const ContactSpeedParams& p);
+
 /// The rule on a team's commands: for every defender, every attacker in play within the margin
 /// of its disc or of one of its strings (the segment to a neighbour; the chord's points move at
 /// (1 − λ)v_a + λv_b, so bounding both ends bounds every point), with the push bound lowered by
@@ -88,6 +112,14 @@ Vec2 limit_speeds(Vec2 u, Vec2 v, std::span<const SpeedLimit> limits, const Cont
 /// limit passes one end's thrust to the other, whose speed then exceeds v̄_d (docs/method.md); each
 /// end keeps the chord's growth rate (v_self − v_other)·e at most contact_approach_bound(0, slack,
 /// 0, ū_d), so a string reaches its limit with its ends not separating and never pulls.
+/// And for every pair of defenders within defender_pair_margin (through a grid of defenders):
+/// each approaches the other at most at contact_approach_bound(0, g/2, 0, ū_d) = sqrt(ū_d g), g
+/// the gap short of kDefenderStopGap after the tick: each brakes at ū_d over its half of the gap,
+/// whatever the other does within its own half (a bound on each end's approach, where a bound
+/// on one end given the other's speed lets the other speed up into it), so the closing speed
+/// stays within 2 sqrt(ū_d g) and the pair comes to rest before the discs touch, whatever the
+/// phases' laws or the avoidance terms ask of them. When a defender's limits are met only without
+/// its taut-string limits (a string pulling it into another defender), those yield.
 class ContactSpeedRule {
  public:
   explicit ContactSpeedRule(const ContactSpeedParams& p) : p_(p) {}
@@ -108,12 +140,15 @@ class ContactSpeedRule {
                    double reach, double margin);
   /// Adds defender j's limit for contact c: the approach bound at push bound b.
   void limit(const Observation& obs, int j, const Contact& c, double b);
+  /// Adds the pair limits of every two defenders within defender_pair_margin.
+  void add_defender_pairs(const Observation& obs);
   ContactSpeedParams p_;
-  SpatialGrid attackers_;
+  SpatialGrid attackers_, defenders_;
   // This tick's, rewritten by apply() (kept so that a tick does not allocate).
   std::vector<Contact> contacts_;
   std::vector<std::pair<int, SpeedLimit>> limits_;  // by defender
   std::vector<SpeedLimit> one_;                     // one defender's limits
+  std::vector<SpeedLimit> firm_;                    // ... those that do not yield
 };
 
 }  // namespace stringnet
