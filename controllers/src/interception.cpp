@@ -43,6 +43,23 @@ int defenders_for_net(double rho, double chord_max) {
   return std::max(3, static_cast<int>(std::min(m, 1e9)));
 }
 
+namespace {
+
+// The positions in a source's member list it can give: its two ends when ends_only, else all.
+std::vector<std::size_t> offered_members(const InterceptorSource& src) {
+  std::vector<std::size_t> offered;
+  if (src.ends_only) {
+    offered.push_back(0);
+    if (src.members.size() > 1) offered.push_back(src.members.size() - 1);
+  } else {
+    offered.resize(src.members.size());
+    std::iota(offered.begin(), offered.end(), std::size_t{0});
+  }
+  return offered;
+}
+
+}  // namespace
+
 std::vector<InterceptorAssignment> assign_interceptors(std::vector<StrayAttacker> strays,
                                                        std::vector<InterceptorSource> sources,
                                                        const std::vector<AgentState>& defenders,
@@ -52,43 +69,36 @@ std::vector<InterceptorAssignment> assign_interceptors(std::vector<StrayAttacker
     return a.distance_to_p < b.distance_to_p ||
            (a.distance_to_p == b.distance_to_p && a.attacker < b.attacker);
   });
+  // The best offer for one stray, and where it sits among the sources.
+  struct Pick {
+    InterceptorAssignment assignment;
+    int rank = 0;
+    std::size_t source = 0, index = 0;
+  };
   std::vector<InterceptorAssignment> out;
   for (const StrayAttacker& s : strays) {
     const AgentState& a = attackers[s.attacker];
-    InterceptorAssignment best;
-    int best_rank = 0;
-    std::size_t best_source = 0, best_index = 0;
+    std::optional<Pick> best;
     for (std::size_t k = 0; k < sources.size(); ++k) {
       const InterceptorSource& src = sources[k];
       if (src.spare <= 0 || src.members.empty()) continue;
-      std::vector<std::size_t> offered;
-      if (src.ends_only) {
-        offered.push_back(0);
-        if (src.members.size() > 1) offered.push_back(src.members.size() - 1);
-      } else {
-        offered.resize(src.members.size());
-        std::iota(offered.begin(), offered.end(), std::size_t{0});
-      }
-      for (std::size_t idx : offered) {
+      for (const std::size_t idx : offered_members(src)) {
         const int j = src.members[idx];
         const double tau = time_to_intercept(defenders[j].r, a.r, a.v, v_d);
         if (!std::isfinite(tau)) continue;
         const bool better =
-            best.defender < 0 || src.rank < best_rank ||
-            (src.rank == best_rank &&
-             (tau < best.t_intercept || (tau == best.t_intercept && j < best.defender)));
-        if (!better) continue;
-        best = {s.attacker, j, src.group, tau};
-        best_rank = src.rank;
-        best_source = k;
-        best_index = idx;
+            !best || src.rank < best->rank ||
+            (src.rank == best->rank &&
+             (tau < best->assignment.t_intercept ||
+              (tau == best->assignment.t_intercept && j < best->assignment.defender)));
+        if (better) best = Pick{{s.attacker, j, src.group, tau}, src.rank, k, idx};
       }
     }
-    if (best.defender < 0) continue;
-    InterceptorSource& src = sources[best_source];
-    src.members.erase(src.members.begin() + static_cast<std::ptrdiff_t>(best_index));
+    if (!best) continue;
+    InterceptorSource& src = sources[best->source];
+    src.members.erase(src.members.begin() + static_cast<std::ptrdiff_t>(best->index));
     --src.spare;
-    out.push_back(best);
+    out.push_back(best->assignment);
   }
   return out;
 }
@@ -153,15 +163,10 @@ std::vector<int> DefenderTeam::stray_attackers(const Observation& obs) const {
 }
 
 void DefenderTeam::allocate_interceptors(const Observation& obs) {
-  auto in_play = [&](int i) { return obs.attacker_active.empty() || obs.attacker_active[i]; };
-  // An interceptor whose stray is out of play (captured or breached) is free again: it stays
-  // out of the groups (rejoining would re-plan a net that is being formed or held).
-  for (const Interceptor& c : interceptors_)
-    if (!in_play(c.attacker)) free_.push_back(c.defender);
-  std::erase_if(interceptors_, [&](const Interceptor& c) { return !in_play(c.attacker); });
+  release_interceptors(obs);
   if (!planned_) return;
-  std::vector<StrayAttacker> strays;
   const std::vector<int> found = stray_attackers(obs);
+  std::vector<StrayAttacker> strays;
   for (int i : found) {
     if (std::any_of(interceptors_.begin(), interceptors_.end(),
                     [&](const Interceptor& c) { return c.attacker == i; }))
@@ -170,11 +175,27 @@ void DefenderTeam::allocate_interceptors(const Observation& obs) {
         {i, distance(obs.attackers[i].r, p_.protected_area.center) - p_.protected_area.radius});
   }
   if (strays.empty()) return;
-  // Sources, in rank order: free defenders (and the members of a group whose swarm is gone);
-  // the ends of an open line or net beyond the members its net needs; a closed net's members
-  // beyond what its circle needs with one to spare (it re-closes after the gap).
+  for (const InterceptorAssignment& a : assign_interceptors(strays, interceptor_sources(obs, found),
+                                                            obs.defenders, obs.attackers, p_.v_d))
+    take_interceptor(obs.t, a);
+}
+
+void DefenderTeam::release_interceptors(const Observation& obs) {
+  auto in_play = [&](int i) { return obs.attacker_active.empty() || obs.attacker_active[i]; };
+  // An interceptor whose stray is out of play (captured or breached) is free again: it stays
+  // out of the groups (rejoining would re-plan a net that is being formed or held).
+  for (const Interceptor& c : interceptors_)
+    if (!in_play(c.attacker)) free_.push_back(c.defender);
+  std::erase_if(interceptors_, [&](const Interceptor& c) { return !in_play(c.attacker); });
+}
+
+std::vector<InterceptorSource> DefenderTeam::interceptor_sources(
+    const Observation& obs, const std::vector<int>& strays) const {
+  // In rank order: free defenders (and the members of a group whose swarm is gone); the ends of
+  // an open line or net beyond the members its net needs; a closed net's members beyond what its
+  // circle needs with one to spare (it re-closes after the gap).
   std::vector<InterceptorSource> sources;
-  sources.push_back({-1, free_, static_cast<int>(free_.size()), false, 0});
+  sources.push_back({std::nullopt, free_, static_cast<int>(free_.size()), false, 0});
   for (const DefenderGroup& g : groups_) {
     const int n = static_cast<int>(g.members.size());
     if (g.swarm < 0) {
@@ -186,7 +207,7 @@ void DefenderTeam::allocate_interceptors(const Observation& obs) {
     // The net its swarm needs without the strays (ρ_sn = ρ_ac + b_d + margin, as net_radius).
     std::vector<Vec2> core;
     for (int i : s->members)
-      if (!std::binary_search(found.begin(), found.end(), i)) core.push_back(obs.attackers[i].r);
+      if (!std::binary_search(strays.begin(), strays.end(), i)) core.push_back(obs.attackers[i].r);
     const Vec2 c = hull_centroid(core);
     double rho_ac = 0.0;
     for (Vec2 r : core) rho_ac = std::max(rho_ac, distance(r, c));
@@ -196,22 +217,23 @@ void DefenderTeam::allocate_interceptors(const Observation& obs) {
     else
       sources.push_back({g.id, g.members, n - needed - 1, false, 2});
   }
-  for (const InterceptorAssignment& a :
-       assign_interceptors(strays, sources, obs.defenders, obs.attackers, p_.v_d)) {
-    if (a.group < 0) {
-      std::erase(free_, a.defender);
-    } else {
-      for (DefenderGroup& g : groups_) {
-        if (g.id != a.group) continue;
-        std::erase(g.members, a.defender);
-        // The net's radius within what its remaining chords allow (as net_radius).
-        const int n = static_cast<int>(g.members.size());
-        if (n >= 3) g.rho_sn = std::min(g.rho_sn, p_.spacing / (2.0 * std::sin(pi / n)));
-      }
+  return sources;
+}
+
+void DefenderTeam::take_interceptor(double t, const InterceptorAssignment& a) {
+  if (!a.group) {
+    std::erase(free_, a.defender);
+  } else {
+    for (DefenderGroup& g : groups_) {
+      if (g.id != *a.group) continue;
+      std::erase(g.members, a.defender);
+      // The net's radius within what its remaining chords allow (as net_radius).
+      const int n = static_cast<int>(g.members.size());
+      if (n >= 3) g.rho_sn = std::min(g.rho_sn, p_.spacing / (2.0 * std::sin(pi / n)));
     }
-    interceptors_.push_back({a.defender, a.attacker});
-    event(obs.t, InterceptEvent{a.attacker, a.defender, a.group, a.t_intercept});
   }
+  interceptors_.push_back({a.defender, a.attacker});
+  event(t, InterceptEvent{a.attacker, a.defender, a.group, a.t_intercept});
 }
 
 void DefenderTeam::control_interceptors(const Observation& obs, Commands& cmd) {

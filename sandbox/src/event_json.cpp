@@ -116,7 +116,7 @@ json fields(const StallEvent& e) {
 json fields(const InterceptEvent& e) {
   return {{"attacker", e.attacker},
           {"defender", e.defender},
-          {"group", e.group},
+          {"group", e.group ? json(*e.group) : json()},
           {"t_intercept", e.t_intercept}};
 }
 

@@ -57,11 +57,12 @@ TEST_CASE("the stray nearest to P is intercepted first", "[controllers][intercep
   const auto attackers = at({{10, 0}, {400, 0}});
   const auto defenders = at({{0, 0}});
   const std::vector<StrayAttacker> strays{{0, 900.0}, {1, 50.0}};
-  const auto a = assign_interceptors(strays, {{-1, {0}, 1, false, 0}}, defenders, attackers, 10.0);
+  const auto a =
+      assign_interceptors(strays, {{std::nullopt, {0}, 1, false, 0}}, defenders, attackers, 10.0);
   REQUIRE(a.size() == 1);
   CHECK(a[0].attacker == 1);
   CHECK(a[0].defender == 0);
-  CHECK(a[0].group == -1);
+  CHECK(!a[0].group);
   CHECK(a[0].t_intercept == Approx(40.0));
 }
 
@@ -71,8 +72,8 @@ TEST_CASE("with fewer defenders than strays the farthest from P wait",
   const auto defenders = at({{0, 0}, {50, 0}});
   // Distances to P: 2 nearest, then 0, then 1.
   const std::vector<StrayAttacker> strays{{0, 200.0}, {1, 300.0}, {2, 100.0}};
-  const auto a =
-      assign_interceptors(strays, {{-1, {0, 1}, 2, false, 0}}, defenders, attackers, 10.0);
+  const auto a = assign_interceptors(strays, {{std::nullopt, {0, 1}, 2, false, 0}}, defenders,
+                                     attackers, 10.0);
   REQUIRE(a.size() == 2);
   CHECK(a[0].attacker == 2);
   CHECK(a[1].attacker == 0);
@@ -104,7 +105,8 @@ TEST_CASE("a line gives only its terminal defenders, and at most its spares",
 TEST_CASE("free defenders are used before a group's spares", "[controllers][interception]") {
   const auto defenders = at({{0, 0}, {500, 0}});
   const auto attackers = at({{10, 10}});
-  const std::vector<InterceptorSource> sources{{3, {0}, 1, true, 1}, {-1, {1}, 1, false, 0}};
+  const std::vector<InterceptorSource> sources{{3, {0}, 1, true, 1},
+                                               {std::nullopt, {1}, 1, false, 0}};
   const auto a = assign_interceptors({{0, 5.0}}, sources, defenders, attackers, 10.0);
   REQUIRE(a.size() == 1);
   CHECK(a[0].defender == 1);  // the free one, though the group's end is much nearer

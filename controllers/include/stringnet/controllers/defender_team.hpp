@@ -27,6 +27,7 @@
 #include "stringnet/controllers/controller.hpp"
 #include "stringnet/controllers/defender_group.hpp"
 #include "stringnet/controllers/gathering.hpp"
+#include "stringnet/controllers/interception.hpp"
 #include "stringnet/controllers/potentials.hpp"
 #include "stringnet/controllers/spatial_grid.hpp"
 #include "stringnet/controllers/swarm_tracking.hpp"
@@ -115,6 +116,13 @@ class DefenderTeam final : public Controller {
   std::vector<int> stray_attackers(const Observation& obs) const;
   /// Frees the interceptors whose stray is out of play; assigns the strays that have none.
   void allocate_interceptors(const Observation& obs);
+  /// Frees the interceptors whose stray is out of play (captured or breached).
+  void release_interceptors(const Observation& obs);
+  /// Who can give interceptors, given this tick's strays (sorted ids), in rank order.
+  std::vector<InterceptorSource> interceptor_sources(const Observation& obs,
+                                                     const std::vector<int>& strays) const;
+  /// Takes an assigned interceptor out of its source and logs the intercept event.
+  void take_interceptor(double t, const InterceptorAssignment& a);
   /// Interceptors pursue and request the capture; free defenders brake.
   void control_interceptors(const Observation& obs, Commands& cmd);
   void hold(DefenderGroup& g, const Observation& obs, Commands& cmd);

@@ -6,6 +6,7 @@
 // defender with the least time to capture first [T23 eq 3-6, C^int]. T23's allocation is a
 // MIQCQP with a collision cost; ours is greedy (below) and has no collision term.
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "stringnet/model/observation.hpp"
@@ -23,13 +24,13 @@ Vec2 intercept_point(Vec2 r_d, Vec2 r_a, Vec2 v_a, double v_d);
 
 /// A stray attacker to intercept.
 struct StrayAttacker {
-  int attacker = -1;
+  int attacker = 0;
   double distance_to_p = 0.0;  // ‖r_a − r_P‖ − ρ_P: the priority (nearest to P first) [m]
 };
 
 /// Defenders a source can give: free defenders, or a group's spare members.
 struct InterceptorSource {
-  int group = -1;            // the group they come from (-1: free defenders)
+  std::optional<int> group;  // the group they come from (none: free defenders)
   std::vector<int> members;  // defender ids (a group's in line order)
   int spare = 0;             // how many it can give
   bool ends_only = false;    // only its first or last member can go (an open line, T23)
@@ -37,9 +38,9 @@ struct InterceptorSource {
 };
 
 struct InterceptorAssignment {
-  int attacker = -1;
-  int defender = -1;
-  int group = -1;                                                // the source's group
+  int attacker = 0;
+  int defender = 0;
+  std::optional<int> group;                                      // the source's group
   double t_intercept = std::numeric_limits<double>::infinity();  // [s]
 };
 

@@ -180,7 +180,7 @@ struct InterceptEvent {
   static constexpr const char* type = "intercept";
   int attacker = 0;
   int defender = 0;
-  int group = -1;            // the group it left (-1: it was free)
+  std::optional<int> group;  // the group it left (none: it was free)
   double t_intercept = 0.0;  // its time to intercept when assigned [s]
 };
 
