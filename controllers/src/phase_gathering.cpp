@@ -40,6 +40,9 @@ void DefenderTeam::start_gathering(const Observation& obs) {
   g.members.assign(p_.num_defenders, -1);
   std::iota(g.members.begin(), g.members.end(), 0);
   plan_ = plan_line(g, acom, rho_ac, obs);
+  // A large team (its line of all could not be formed in time): the C20 radius bound grows with
+  // N_d, so the swarms are identified once whatever their radius (docs/method.md "Large teams").
+  if (static_cast<int>(g.members.size()) < p_.num_defenders) tracker_.request_identification();
   take_gathering_plan(g, plan_, obs.t);
   event(obs.t, PhaseEvent{g.id, std::nullopt, Phase::gathering});
   g.timeline.front().t = obs.t;

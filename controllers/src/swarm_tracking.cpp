@@ -179,7 +179,7 @@ std::vector<SwarmSplit> SwarmTracker::update(const Observation& obs,
     else
       splits.push_back(split_swarm(s, parts, obs, next));
   }
-  identified_ = identified_ || !swarms_.empty();
+  identify_ = identify_ && swarms_.empty();
   merge(next, obs, frozen);
   std::sort(next.begin(), next.end(),
             [](const TrackedSwarm& a, const TrackedSwarm& b) { return a.id < b.id; });
@@ -218,7 +218,7 @@ std::vector<std::vector<int>> SwarmTracker::split_parts(const TrackedSwarm& s,
                                                         const Observation& obs) const {
   const bool over_bound = s.radius > radius_bound(s.size());
   const bool diverged = s.radius > params_.divergence_factor * *s.compact_radius;
-  if (s.size() < 2 * params_.min_pts || (!over_bound && !diverged && identified_)) return {};
+  if (s.size() < 2 * params_.min_pts || (!over_bound && !diverged && !identify_)) return {};
   std::vector<std::vector<int>> parts = cluster(s, obs);
   // Below the radius bound a split must also be geometric: the parts' discs (centre, radius)
   // are more than ε_nb apart. Parts that have only begun to move apart still interleave, and

@@ -188,7 +188,7 @@ TEST_CASE("merge rule: swarms whose discs overlap by more than eps_nb become one
   CHECK(tr.swarms().size() == 1);
 }
 
-TEST_CASE("swarms apart at the first update are told apart inside the radius bound (large teams)",
+TEST_CASE("an identification on request tells swarms apart inside the radius bound (large teams)",
           "[controllers]") {
   // 300 defenders with 40 m strings: the bound of the whole set is (R̄_s/2)·cot(π/300) ≈ 1.9 km,
   // so two packs of 30 600 m apart are inside it, and at the first update nothing has diverged.
@@ -196,15 +196,19 @@ TEST_CASE("swarms apart at the first update are told apart inside the radius bou
   SwarmTracker tr(p);
   auto a = patch(30, {-300, 2500}, {0, -6});
   for (const AgentState& s : patch(30, {300, 2500}, {0, -6})) a.push_back(s);
+  REQUIRE(tr.update(obs_of(a)).empty());  // inside the bound, not diverged: one swarm
+  CHECK(tr.swarms().size() == 1);
+  tr.request_identification();
   const auto splits = tr.update(obs_of(a));
   REQUIRE(tr.swarms().size() == 2);
   CHECK(tr.find(0)->members.size() == 30);
   CHECK(tr.find(1)->members.size() == 30);
   REQUIRE(splits.size() == 1);
-  // The first update alone: two packs that come apart later (inside the bound, not diverged
-  // from the swarm's own compact radius) are not re-clustered by it.
+  // One request, one identification: parts that come apart later (inside the bound, not
+  // diverged from the swarm's own compact radius) are not re-clustered by it.
   SwarmTracker one(p);
   auto b = patch(60, {0, 2500}, {0, -6});
+  one.request_identification();
   REQUIRE(one.update(obs_of(b)).empty());
   CHECK(one.swarms().size() == 1);
   for (int i = 0; i < 60; ++i) b[i].r += Vec2{i % 2 == 0 ? -10.0 : 10.0, 0};

@@ -7,10 +7,10 @@
 // ρ_ac,k = max_i ‖r_ai − r̂_ac,k‖ and its mean velocity. DBSCAN runs on a swarm only when its radius
 // exceeds ρ̄_ac,k = (R̄_s/2)·cot(π/N_d)·(|A_k| − 1)/(N_a − 1) [C20 §IV-A], on x = [r; v] with
 // M = diag(1, 1, φ, φ), m_pts and ε_nb = ρ̄_ac (m_pts − 1)/(N_a − 1), or when it has diverged:
-// ρ_ac,k above `divergence_factor` times its compact radius (ours), or once on the first update
-// with attackers (ours: the bound grows with N_d, 1.9 km for 300 defenders with 40 m strings,
-// so separate swarms at t = 0 would not be seen in a large team); a split found below the
-// radius bound is kept only when the parts' discs are more than ε_nb apart.
+// ρ_ac,k above `divergence_factor` times its compact radius (ours), or once on the update after
+// request_identification() (ours: the bound grows with N_d, 1.9 km for 300 defenders with 40 m
+// strings, so separate swarms at t = 0 would not be seen in a large team); a split found below
+// the radius bound is kept only when the parts' discs are more than ε_nb apart.
 // - Noise points and clusters smaller than m_pts (C20 assumes none; T23 intercepts them) join the
 //   cluster of their nearest clustered attacker (by position), so every attacker has a swarm.
 // - Ids: the child with the most members keeps the parent's id (ties: the child holding the
@@ -89,6 +89,9 @@ class SwarmTracker {
   /// Swarm id per attacker (-1 for attackers out of play).
   std::vector<int> swarm_of_attacker(int num_attackers) const;
   bool initialised() const { return initialised_; }
+  /// The next update with attackers runs DBSCAN on every swarm, whatever its radius (large
+  /// teams, docs/method.md "Large teams").
+  void request_identification() { identify_ = true; }
 
  private:
   /// Attacker i is in the observation and in play (Observation::attacker_active).
@@ -118,7 +121,7 @@ class SwarmTracker {
   std::vector<SwarmMerge> merges_;
   int next_id_ = 0;
   bool initialised_ = false;
-  bool identified_ = false;  // the first update with attackers has clustered them
+  bool identify_ = false;  // the next update with attackers clusters every swarm once
 };
 
 /// Centroid of the convex hull (area centroid; the mean of the points when the hull has no area).
