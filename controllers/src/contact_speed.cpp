@@ -95,6 +95,31 @@ Vec2 limit_speeds(Vec2 u, Vec2 v, std::span<const SpeedLimit> limits, const Cont
   return u_t + u_n * n;
 }
 
+bool chord_may_attach(const Observation& obs, int a, int b, const ContactSpeedParams& p) {
+  const AgentState& da = obs.defenders[static_cast<std::size_t>(a)];
+  const AgentState& db = obs.defenders[static_cast<std::size_t>(b)];
+  const double reach = p.thickness + p.rho_a;
+  const double range = contact_margin(p) + reach;  // beyond it the rule never binds
+  for (std::size_t i = 0; i < obs.attackers.size(); ++i) {
+    if (!obs.attacker_active.empty() && !obs.attacker_active[i]) continue;
+    const AgentState& att = obs.attackers[i];
+    if (outside_segment_box(att.r, da.r, db.r, range)) continue;
+    const Vec2 rel = att.r - closest_point_on_segment(att.r, da.r, db.r);
+    const double d = norm(rel);
+    if (d >= range) continue;
+    if (d <= reach) return false;  // the chord would pass through the attacker
+    const Vec2 n = rel / d;        // from the chord towards the attacker
+    const double w = std::max(0.0, -dot(att.v, n));
+    const double push = contact_push_bound(p.v_a, std::abs(cross(att.v, n)));
+    for (const AgentState* end : {&da, &db}) {
+      const double s = dot(end->v, n);
+      const double gap = d - reach - p.dt * std::max(0.0, s + w);
+      if (s > contact_approach_bound(push, gap, w, p.u_d)) return false;
+    }
+  }
+  return true;
+}
+
 double contact_pinch_bound(double c, double s_other, double v_max) {
   if (v_max * c >= s_other) return v_max;  // at v_max alone the other contact is not reached
   return s_other * c +
@@ -172,7 +197,9 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
       for (std::size_t o = k0; o < k1; ++o)
         if (o != k)
           b = std::min(b, contact_pinch_bound(dot(c.n, contacts_[o].n), contacts_[o].s, v_cap));
-      b = std::max(b, 0.0);
+      // A disc does not push: its contact is Δ_d^a ≥ 1, which a run must never reach (the
+      // pusher's thrust along n ends at the attacker's surface). A string pushes within b.
+      b = c.b >= 0 ? std::max(b, 0.0) : 0.0;
       limit(obs, c.a, c, b);
       if (c.b >= 0) limit(obs, c.b, c, b);
     }

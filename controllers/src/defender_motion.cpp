@@ -25,8 +25,10 @@ TrackingGains DefenderTeam::gains(double eta_bar, double u_track) const {
 
 void DefenderTeam::request_attach(const Observation& obs, Commands& cmd, int a, int b) const {
   // Requested only while missing and while the attach rule holds, so the loop never has to
-  // reject it; re-requested every tick while wanted.
-  if (!has_string(obs, a, b) && may_attach(p_.strings, obs.defenders[a], obs.defenders[b]))
+  // reject it; re-requested every tick while wanted. And only while the contact speed rule would
+  // already hold for it (docs/method.md "Speed bounds in contact").
+  if (!has_string(obs, a, b) && may_attach(p_.strings, obs.defenders[a], obs.defenders[b]) &&
+      chord_may_attach(obs, a, b, contact_.params()))
     cmd.attach.push_back(make_link(a, b));
 }
 

@@ -145,6 +145,18 @@ TEST_CASE("the rule on a defender disc and on a string", "[controllers][contact]
   rule.apply(obs, u);
   CHECK(u[0].x < 0.0);   // brakes
   CHECK(u[1].x == u_d);  // 40 m away: untouched
+  // A disc does not push (push bound 0): following an attacker that flies away at 6 m/s, 0.1 m
+  // from its surface, at 1.8 m/s, the defender's speed towards it after the tick is the approach
+  // bound at b = 0, sqrt(2ū_d g) for the gap g left after the tick (with the push bound κ v̄_a
+  // of a string it would not bind).
+  obs = two_defenders_one_attacker({1.1, 0.0}, {6.0, 0.0});
+  obs.defenders[0].v = {1.8, 0.0};
+  u = {{u_d, 0.0}, {u_d, 0.0}};
+  rule.apply(obs, u);
+  const double g_disc = 0.1 - p.dt * 1.8;
+  CHECK(1.8 + p.dt * (u[0].x - p.drag * 1.8 * 1.8) ==
+        Approx(std::sqrt(2.0 * u_d * g_disc)).margin(1e-9));
+  CHECK(contact_approach_bound(kContactSpeedShare * p.v_a, g_disc, 0.0, u_d) > 1.8 + p.dt * u_d);
   // The same attacker 20 m ahead: beyond the margin, untouched.
   obs = two_defenders_one_attacker({20.0, 0.0}, {0.0, 0.0});
   u = {{u_d, 0.0}, {u_d, 0.0}};
@@ -194,6 +206,57 @@ TEST_CASE("the rule on a defender disc and on a string", "[controllers][contact]
   u = {{u_d, 0.0}, {u_d, 0.0}};
   rule.apply(obs, u);
   CHECK(u[0].x == u_d);
+}
+
+TEST_CASE("a string attaches only when the rule already holds for it", "[controllers][contact]") {
+  const ContactSpeedParams p = params();
+  const double reach = p.thickness + p.rho_a, range = contact_margin(p) + reach;
+  // The chord 0–1 on x = 0, y in [0, 40], its ends moving at 10 m/s along +x.
+  // An attacker at rest beyond the margin from the chord's middle: it attaches.
+  Observation obs = two_defenders_one_attacker({range + 0.01, 20.0}, {0.0, 0.0});
+  CHECK(chord_may_attach(obs, 0, 1, p));
+  // Inside the margin, the ends faster than the approach bound at its gap: not yet.
+  const double x = 1.5;  // gap x − reach, after the tick x − reach − 10 dt
+  obs = two_defenders_one_attacker({x, 20.0}, {0.0, 0.0});
+  const double bound =
+      contact_approach_bound(kContactSpeedShare * p.v_a, x - reach - 10.0 * p.dt, 0.0, p.u_d);
+  CHECK(bound < 10.0);
+  CHECK_FALSE(chord_may_attach(obs, 0, 1, p));
+  // The same attacker, the ends at the approach bound (and just below it): it attaches.
+  obs.defenders[0].v = obs.defenders[1].v = {bound - 1e-6, 0.0};
+  CHECK(chord_may_attach(obs, 0, 1, p));
+  // Ends moving away from the attacker: it attaches, however close the attacker is.
+  obs = two_defenders_one_attacker({reach + 0.05, 20.0}, {0.0, 0.0});
+  obs.defenders[0].v = obs.defenders[1].v = {-10.0, 0.0};
+  CHECK(chord_may_attach(obs, 0, 1, p));
+  // A chord that would pass through an attacker never attaches, whatever the speeds.
+  obs = two_defenders_one_attacker({0.5 * reach, 20.0}, {0.0, 0.0});
+  obs.defenders[0].v = obs.defenders[1].v = {-10.0, 0.0};
+  CHECK_FALSE(chord_may_attach(obs, 0, 1, p));
+  // The attacker closing on the chord at w = 5 m/s: the bound at the gap is
+  // sqrt((b + w)² + 2ū_d g) − w, lower than at rest. Ends at 7.5 m/s lie between the two.
+  const double b = kContactSpeedShare * p.v_a, w = 5.0, s = 7.5;
+  const double g_w = x - reach - p.dt * (s + w), g_0 = x - reach - p.dt * s;
+  const double bound_w = std::sqrt((b + w) * (b + w) + 2.0 * p.u_d * g_w) - w;
+  const double bound_0 = std::sqrt(b * b + 2.0 * p.u_d * g_0);
+  REQUIRE(bound_w < s);
+  REQUIRE(s < bound_0);
+  obs = two_defenders_one_attacker({x, 20.0}, {-w, 0.0});
+  obs.defenders[0].v = obs.defenders[1].v = {s, 0.0};
+  CHECK_FALSE(chord_may_attach(obs, 0, 1, p));
+  obs.attackers[0].v = {0.0, 0.0};
+  CHECK(chord_may_attach(obs, 0, 1, p));
+  // The attacker sliding along the chord at 6 m/s (across the normal): the push bound is its
+  // floor β v̄_a, so the same ends at the bound for b = κ v̄_a may not attach.
+  obs.attackers[0].v = {0.0, 6.0};
+  obs.defenders[0].v = obs.defenders[1].v = {bound - 1e-6, 0.0};
+  CHECK_FALSE(chord_may_attach(obs, 0, 1, p));
+  // Beyond the chord's end (the nearest point is an end defender) and out of play: no obstacle.
+  obs = two_defenders_one_attacker({0.0, 40.0 + range + 0.01}, {0.0, 0.0});
+  CHECK(chord_may_attach(obs, 0, 1, p));
+  obs = two_defenders_one_attacker({0.5 * reach, 20.0}, {0.0, 0.0});
+  obs.attacker_active = {false};
+  CHECK(chord_may_attach(obs, 0, 1, p));
 }
 
 TEST_CASE("the ends of a near-taut string stop separating", "[controllers][contact]") {

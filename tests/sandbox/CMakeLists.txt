@@ -93,8 +93,15 @@ stringnet_scenario_test(strays_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/strays
 stringnet_scenario_test(reference_8v6_adaptive ${SCENARIOS}/reference_8v6.json
   RUN_ARGS "--attackers adaptive"
   EXPECT_ARGS --attacker-splits 4+4)
+# The attach rule's contact part (docs/method.md "Speed bounds in contact"): the adaptive attackers
+# split by themselves (9 + 9, then 5 + 4 twice); strings re-attach while the nets herd, and attach
+# only where the contact speed rule already holds for them. Herded with every invariant (without
+# the rule: strings attached next to attackers pushed them to 1.27 v̄_a and an attacker reached P).
+stringnet_scenario_test(adaptive_attach_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/adaptive_attach_18v18.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --attacker-splits 9+9,4+5,4+5)
 # The contact speed rule (docs/method.md "Speed bounds in contact"): strings sweep into attackers
-# in about 280 ticks while the nets seek and enclose; every speed stays within 1.02 v̄ (it was
+# in about 900 ticks while the nets seek and enclose; every speed stays within 1.02 v̄ (it was
 # 1.37 v̄_a without the rule), no crossing, herded.
 stringnet_scenario_test(contact_sweep_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/contact_sweep_18v18.json
   CHECK_ARGS "--require-herded"

@@ -63,6 +63,14 @@ double contact_margin(const ContactSpeedParams& p);
 /// separating at up to 2v̄_d brake it at ū_d (one end alone), plus one tick of latency.
 double taut_margin(const ContactSpeedParams& p);
 
+/// The contact rule's part of the attach rule (docs/method.md "Speed bounds in contact"): may the
+/// string a–b attach now? A string appears whole, as a rod on its chord, on the tick it attaches,
+/// too late for the rule to brake its ends. So it attaches only when the rule would already hold
+/// for it: its chord passes no attacker in play (gap > 0), and towards every attacker within the
+/// margin each end's speed along the normal is at most contact_approach_bound at that gap (with
+/// the push bound, and the gap after the tick of latency, as the rule has them).
+bool chord_may_attach(const Observation& obs, int a, int b, const ContactSpeedParams& p);
+
 /// A bound on an agent's velocity component along the unit normal n [m/s].
 struct SpeedLimit {
   Vec2 n;
@@ -83,7 +91,9 @@ Vec2 limit_speeds(Vec2 u, Vec2 v, std::span<const SpeedLimit> limits, const Cont
 /// The rule on a team's commands: for every defender, every attacker in play within the margin
 /// of its disc or of one of its strings (the segment to a neighbour; the chord's points move at
 /// (1 − λ)v_a + λv_b, so bounding both ends bounds every point), with the push bound lowered by
-/// the pinch bound for every other contact on the same attacker (at κ v̄_a). Attackers are found
+/// the pinch bound for every other contact on the same attacker (at κ v̄_a); a disc's push bound is
+/// 0 (a defender touching an attacker is a broken invariant, Δ_d^a ≥ 1: it may follow an attacker
+/// but not drive into it). Attackers are found
 /// through a grid (linear cost). And for every string near taut: an inextensible string at its
 /// limit passes one end's thrust to the other, whose speed then exceeds v̄_d (docs/method.md); each
 /// end keeps the chord's growth rate (v_self − v_other)·e at most contact_approach_bound(0, slack,
@@ -91,6 +101,7 @@ Vec2 limit_speeds(Vec2 u, Vec2 v, std::span<const SpeedLimit> limits, const Cont
 class ContactSpeedRule {
  public:
   explicit ContactSpeedRule(const ContactSpeedParams& p) : p_(p) {}
+  const ContactSpeedParams& params() const { return p_; }
   void apply(const Observation& obs, std::vector<Vec2>& u_defenders);
 
  private:
