@@ -94,18 +94,24 @@ stringnet_scenario_test(reference_8v6_adaptive ${SCENARIOS}/reference_8v6.json
   RUN_ARGS "--attackers adaptive"
   EXPECT_ARGS --attacker-splits 4+4)
 # The attach rule's contact part (docs/method.md "Speed bounds in contact"): the adaptive attackers
-# split by themselves (9 + 9, then 5 + 4 twice); strings re-attach while the nets herd, and attach
-# only where the contact speed rule already holds for them. Herded with every invariant (without
-# the rule: strings attached next to attackers pushed them to 1.27 v̄_a and an attacker reached P).
-stringnet_scenario_test(adaptive_attach_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/adaptive_attach_18v18.json
+# split by themselves (10 + 10, then 5 + 5 twice); a herding net re-attaches a string, only where
+# the contact speed rule already holds for it. Herded with every invariant (without the rule that
+# string attached next to an attacker and pushed it to 1.22 v̄_a).
+stringnet_scenario_test(adaptive_attach_20v20 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/adaptive_attach_20v20.json
   CHECK_ARGS "--require-herded"
-  EXPECT_ARGS --outcome herded --ratios-below-one --attacker-splits 9+9,4+5,4+5)
+  EXPECT_ARGS --outcome herded --ratios-below-one --attacker-splits 10+10,5+5,5+5)
 # The contact speed rule (docs/method.md "Speed bounds in contact"): strings sweep into attackers
 # in about 900 ticks while the nets seek and enclose; every speed stays within 1.02 v̄ (it was
 # 1.37 v̄_a without the rule), no crossing, herded.
 stringnet_scenario_test(contact_sweep_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/contact_sweep_18v18.json
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --min-string-contacts 200)
+# Defenders of different groups (docs/method.md "Defenders of different groups"): two groups'
+# lines seek through each other; the pair part of the contact speed rule keeps their discs apart
+# (0.90 m, Δ_d^d = 1.11 without it); herded with every invariant, the two strays captured.
+stringnet_scenario_test(groups_pass_20v20 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/groups_pass_20v20.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --captured 2)
 # The paper run with the rope barrier model (chains of links, 4 substeps, the default link
 # damping): herded, speeds within v̄, nobody in P (a rope bends, so check_run judges crossings of
 # rope runs by breaches).
