@@ -39,7 +39,7 @@ void DefenderTeam::start_gathering(const Observation& obs) {
   DefenderGroup& g = groups_.front();
   g.members.assign(p_.num_defenders, -1);
   std::iota(g.members.begin(), g.members.end(), 0);
-  plan_ = plan_line(g, acom, rho_ac, obs);
+  plan_ = plan_line(g, acom, rho_ac, obs, true);
   // A large team (its line of all could not be formed in time): the C20 radius bound grows with
   // N_d, so the swarms are identified once whatever their radius (docs/method.md "Large teams").
   if (static_cast<int>(g.members.size()) < p_.num_defenders) tracker_.request_identification();
@@ -52,12 +52,12 @@ void DefenderTeam::start_gathering(const Observation& obs) {
 }
 
 GatheringPlan DefenderTeam::plan_line(DefenderGroup& g, Vec2 from, double rho_ac,
-                                      const Observation& obs) {
+                                      const Observation& obs, bool reserve) {
   const GatheringParams gp = gathering_params();
   std::vector<AgentState> team;
   for (int j : g.members) team.push_back(obs.defenders[j]);
   GatheringPlan plan = plan_gathering(team, from, p_.protected_area.center, gp);
-  if (plan.feasible) return plan;
+  if (plan.feasible || !reserve) return plan;
   // Large teams (ours; issue 10 item 6): the line of all the group's defenders cannot be formed
   // before the swarm arrives, so the largest team whose line can be gathers, at least the net
   // the swarm needs (chords at most the line spacing around ρ_ac + b_d + margin, C20 §III-3)
@@ -108,7 +108,9 @@ void DefenderTeam::take_gathering_plan(DefenderGroup& g, const GatheringPlan& pl
 // (which assigns all defenders in one MILP; here each C2GAP run plans its own line).
 void DefenderTeam::regather(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
                             const char* reason) {
-  const GatheringPlan plan = plan_line(g, s.center, s.radius, obs);
+  // Re-planned lines keep their group whole: on small teams a re-plan near P is often short of
+  // ΔT and still best formed by all (adaptive_attach_20v20 was breached with a reserve there).
+  const GatheringPlan plan = plan_line(g, s.center, s.radius, obs, false);
   take_gathering_plan(g, plan, obs.t);
   // The defenders cross to new slots near the swarm: strung, they would sweep attackers and
   // yank each other, so the strings are cut and attach again at the new slots as on the first

@@ -92,8 +92,10 @@ class DefenderTeam final : public Controller {
   void take_gathering_plan(DefenderGroup& g, const GatheringPlan& plan, double t);
   /// The plan of g's line across the path from `from` (a swarm of radius rho_ac [m]) to P
   /// [T21 Alg. 1]; when the line of all of g's members cannot be formed in time, the plan of the
-  /// largest team whose line can (gathering_members), the others leaving g for the reserve.
-  GatheringPlan plan_line(DefenderGroup& g, Vec2 from, double rho_ac, const Observation& obs);
+  /// largest team whose line can (gathering_members), the others leaving g for the reserve (only
+  /// when `reserve`: the team's first plan).
+  GatheringPlan plan_line(DefenderGroup& g, Vec2 from, double rho_ac, const Observation& obs,
+                          bool reserve);
   /// Re-plans the group's gathering line for its swarm `s` (a split while gathering, a stall).
   void regather(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
                 const char* reason);
