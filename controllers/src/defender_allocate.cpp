@@ -96,11 +96,11 @@ AssignmentChain solve_with_fallback(const AssignmentProblem& problem, const std:
 void DefenderTeam::merge_groups(const Observation& obs) {
   for (std::size_t gi = 0; gi < groups_.size();) {
     DefenderGroup& g = groups_[gi];
-    const int into = g.swarm >= 0 ? tracker_.merged_into(g.swarm) : g.swarm;
-    if (into == g.swarm) {
+    if (!g.swarm || tracker_.merged_into(*g.swarm) == *g.swarm) {
       ++gi;
       continue;
     }
+    const int into = tracker_.merged_into(*g.swarm);
     g.swarm = into;  // its swarm joined `into`
     auto owner = std::find_if(groups_.begin(), groups_.end(), [&](const DefenderGroup& o) {
       return o.id != g.id && o.swarm == into;
@@ -128,10 +128,10 @@ void DefenderTeam::allocate(const Observation& obs) {
   for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
     DefenderGroup& g = groups_[gi];
     // In every phase (a group that gathers re-plans its line per swarm) until its net is closed.
-    if (net_closed(g) || g.swarm < 0) continue;
+    if (net_closed(g) || !g.swarm) continue;
     // The swarms that came out of this group's swarm and no other group has taken (nor was
     // given up for lack of defenders).
-    std::vector<int> desc = tracker_.descendants(g.swarm);
+    std::vector<int> desc = tracker_.descendants(*g.swarm);
     desc.erase(std::remove_if(desc.begin(), desc.end(),
                               [&](int id) {
                                 if (std::count(unassigned_.begin(), unassigned_.end(), id))
@@ -143,8 +143,8 @@ void DefenderTeam::allocate(const Observation& obs) {
                desc.end());
     if (desc.empty()) {
       // Nothing left to herd (every attacker of the swarm is out of play).
-      event(obs.t, SwarmLostEvent{g.id, g.swarm});
-      g.swarm = -1;
+      event(obs.t, SwarmLostEvent{g.id, *g.swarm});
+      g.swarm.reset();
       set_phase(g, Phase::done, obs.t);
       continue;
     }
@@ -277,7 +277,7 @@ void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarms,
     DefenderGroup& g = made[r];
     g.id = r == keep ? parent.id : next_group_id_++;
     start_run(g, parent, r == keep, start, obs);
-    assigned.groups.push_back({g.id, g.swarm, g.members});
+    assigned.groups.push_back({g.id, *g.swarm, g.members});
     divided.children.push_back({g.id, static_cast<int>(g.members.size())});
     if (r == keep) {
       set_phase(g, start, obs.t);

@@ -10,7 +10,7 @@ void DefenderTeam::perceive(const Observation& obs) {
   const bool single = p_.h.method == HerdingMethod::single;
   std::vector<int> frozen;
   for (const DefenderGroup& g : groups_)
-    if (single || net_closed(g)) frozen.push_back(g.swarm);
+    if ((single || net_closed(g)) && g.swarm) frozen.push_back(*g.swarm);
   std::vector<SwarmSplit> splits;
   if (p_.h.sensing_radius || !interceptors_.empty()) {
     Observation sensed = obs;

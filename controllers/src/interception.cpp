@@ -198,7 +198,7 @@ std::vector<InterceptorSource> DefenderTeam::interceptor_sources(
   sources.push_back({std::nullopt, free_, static_cast<int>(free_.size()), false, 0});
   for (const DefenderGroup& g : groups_) {
     const int n = static_cast<int>(g.members.size());
-    if (g.swarm < 0) {
+    if (!g.swarm) {
       sources.push_back({g.id, g.members, n, false, 0});
       continue;
     }

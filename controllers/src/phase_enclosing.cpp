@@ -20,7 +20,7 @@ namespace stringnet {
 void DefenderTeam::regrow_net(DefenderGroup& g, const TrackedSwarm& s, double t) {
   const double needed = net_radius(g, s.radius, t, false);
   if (needed <= g.rho_sn + p_.h.b_d) return;
-  event(t, NetReplannedEvent{g.id, g.swarm, g.enclose_stage, s.radius, g.rho_sn, needed});
+  event(t, NetReplannedEvent{g.id, s.id, g.enclose_stage, s.radius, g.rho_sn, needed});
   g.rho_sn = needed;
 }
 

@@ -76,7 +76,7 @@ void DefenderTeam::regather(DefenderGroup& g, const TrackedSwarm& s, const Obser
   g.regathered = true;
   g.restring = true;
   set_phase(g, Phase::gathering, obs.t);
-  event(obs.t, GatheringReplannedEvent{g.id, g.swarm, reason, plan.center, plan.phi, plan.t_gather,
+  event(obs.t, GatheringReplannedEvent{g.id, s.id, reason, plan.center, plan.phi, plan.t_gather,
                                        plan.lead, plan.feasible, g.members});
 }
 

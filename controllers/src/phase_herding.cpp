@@ -49,26 +49,25 @@ Vec2 DefenderTeam::centre_avoidance(const DefenderGroup& g, Vec2 goal) const {
 // on a virtual centre driven to the closest safe area, tracked with T21 eq 17-18 (s → h).
 void DefenderTeam::control_herding(DefenderGroup& g, const Observation& obs, Commands& cmd) {
   const int n = static_cast<int>(g.members.size());
-  if (g.safe_area < 0 || n == 0) {
+  if (!g.safe_area || n == 0) {
     hold(g, obs, cmd);
     return;
   }
+  const DiscArea& S = p_.safe_areas[static_cast<std::size_t>(*g.safe_area)];
   if (g.phase == Phase::herding) {
     const TrackedSwarm* s = tracker_.find(g.swarm);
     bool all_safe = true;
     if (s)
-      for (int i : s->members)
-        all_safe = all_safe && p_.safe_areas[g.safe_area].contains(obs.attackers[i].r);
+      for (int i : s->members) all_safe = all_safe && S.contains(obs.attackers[i].r);
     if (all_safe) {
       // Done: the net holds where it is, moved in just enough for the whole net (ρ_sn + b_d)
       // to lie inside the safe area, leaving the rest of it to other groups.
-      const DiscArea& S = p_.safe_areas[g.safe_area];
       g.hold_point =
           S.center + saturate(g.r_df - S.center, std::max(0.0, S.radius - g.rho_sn - p_.h.b_d));
       set_phase(g, Phase::done, obs.t);
     }
   }
-  const Vec2 goal = g.phase == Phase::done ? g.hold_point : p_.safe_areas[g.safe_area].center;
+  const Vec2 goal = g.phase == Phase::done ? g.hold_point : S.center;
   // u_df = Ω_ū^h1(−k1(r_df − r_sa) + avoidance) [T21 eq 23], plus damping once in the linear
   // zone of the attraction [code: within 3ρ_sn], the bound ramped up over herd_ramp [code].
   // The avoidance has priority over the attraction (T21 eq 23 saturates their sum, where the

@@ -40,7 +40,7 @@ void DefenderTeam::check_stall(DefenderGroup& g, const Observation& obs) {
     return;
   }
   if (obs.t - g.progress_t < p_.h.stall_window) return;
-  event(obs.t, StallEvent{g.id, g.swarm, g.phase, *g.progress_best, g.progress_t});
+  event(obs.t, StallEvent{g.id, s->id, g.phase, *g.progress_best, g.progress_t});
   regather(g, *s, obs, "stall");
 }
 

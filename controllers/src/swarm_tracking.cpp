@@ -52,7 +52,8 @@ Vec2 hull_centroid(const std::vector<Vec2>& pts_in) {
 
 SwarmTracker::SwarmTracker(SwarmTrackingParams p) : params_(p) {}
 
-const TrackedSwarm* SwarmTracker::find(int id) const {
+const TrackedSwarm* SwarmTracker::find(std::optional<int> id) const {
+  if (!id) return nullptr;
   for (const TrackedSwarm& s : swarms_)
     if (s.id == id) return &s;
   return nullptr;

@@ -8,7 +8,8 @@ namespace stringnet::render {
 
 namespace {
 
-const SwarmSnapshot* find_swarm(const Snapshot& snapshot, int id) {
+const SwarmSnapshot* find_swarm(const Snapshot& snapshot, std::optional<int> id) {
+  if (!id) return nullptr;
   for (const SwarmSnapshot& w : snapshot.swarms)
     if (w.id == id) return &w;
   return nullptr;

@@ -250,7 +250,7 @@ Snapshot snapshot_at(const std::vector<LoggedState>& states, double t) {
     double best = 0.0;
     for (const SwarmSnapshot& sw : snap.swarms) {
       const double d = distance(sw.center, g.formation_center);
-      if (g.phase != Phase::gathering && (g.swarm < 0 || d < best)) {
+      if (g.phase != Phase::gathering && (!g.swarm || d < best)) {
         g.swarm = sw.id;
         best = d;
       }

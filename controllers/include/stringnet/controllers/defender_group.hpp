@@ -22,7 +22,7 @@ struct DefenderGroup {
   int id = 0;
   Phase phase = Phase::gathering;
   std::vector<int> members;  // defender ids in Open-StringNet order: member l takes slot l
-  int swarm = -1;            // assigned swarm id (-1: none)
+  std::optional<int> swarm;  // assigned swarm id (none: no swarm)
   // Virtual formation centre r_df with the agents' dynamics [T21 eq 13], and heading φ. While
   // gathering: the line's centre and heading, at rest (nothing moves them until seeking).
   Vec2 r_df, v_df;
@@ -38,13 +38,13 @@ struct DefenderGroup {
   std::optional<double> progress_best;  // [m] (none: not measured yet)
   double progress_t = 0.0;              // [s]
   // Enclosing / herding.
-  int enclose_stage = 1;    // 1: semicircle (Open-StringNet), 2: circle (Closed-StringNet)
-  double rho_sn = 0.0;      // ρ_sn,k [m]
-  double phi_e = 0.0;       // θ^{e*}_df,k: φ at the start of enclosing [rad]
-  bool closed = false;      // closing string attached
-  int safe_area = -1;       // ς(k)
-  double herd_start = 0.0;  // [s]
-  Vec2 hold_point;          // where a done group's net holds [m]
+  int enclose_stage = 1;         // 1: semicircle (Open-StringNet), 2: circle (Closed-StringNet)
+  double rho_sn = 0.0;           // ρ_sn,k [m]
+  double phi_e = 0.0;            // θ^{e*}_df,k: φ at the start of enclosing [rad]
+  bool closed = false;           // closing string attached
+  std::optional<int> safe_area;  // ς(k) (none: not chosen yet)
+  double herd_start = 0.0;       // [s]
+  Vec2 hold_point;               // where a done group's net holds [m]
   std::vector<PhaseStart> timeline;
 };
 

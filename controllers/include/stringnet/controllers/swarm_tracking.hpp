@@ -79,7 +79,8 @@ class SwarmTracker {
   int merged_into(int id) const;
   /// The current (non-empty) swarms, ordered by id.
   const std::vector<TrackedSwarm>& swarms() const { return swarms_; }
-  const TrackedSwarm* find(int id) const;
+  /// The current swarm `id`; nullptr when there is none (or no id).
+  const TrackedSwarm* find(std::optional<int> id) const;
   /// The current swarms that descend from `id` (itself included when it still exists).
   std::vector<int> descendants(int id) const;
   /// ρ̄_ac,k for a swarm of `size` attackers [C20 §IV-A].

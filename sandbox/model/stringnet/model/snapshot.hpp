@@ -42,7 +42,7 @@ struct GroupSnapshot {
   int id = 0;
   Phase phase = Phase::gathering;
   std::vector<int> defenders;  // in Open-StringNet order
-  int swarm = -1;              // assigned swarm id
+  std::optional<int> swarm;    // assigned swarm id (none: no swarm)
   bool closed = false;         // Closed-StringNet formed
   Vec2 formation_center;       // r_df [m]
 };
