@@ -81,7 +81,7 @@ GatheringPlan DefenderTeam::plan_line(DefenderGroup& g, Vec2 from, double rho_ac
   }
   std::sort(free_.begin(), free_.end());
   g.members = members;
-  event(obs.t, ReserveEvent{g.id, g.swarm, static_cast<int>(team.size()),
+  event(obs.t, ReserveEvent{g.id, *g.swarm, static_cast<int>(team.size()),
                             static_cast<int>(members.size()), plan.lead});
   return plan_gathering(states, from, p_.protected_area.center, gp);
 }
