@@ -311,12 +311,14 @@ TEST_CASE("large teams: the largest team whose line is formed in time gathers (i
   // 120 defenders within 1.2 km of P, a swarm 1.1 km out: the line of all of them is 4.5 km
   // long and its end slots are out of reach before the swarm arrives.
   std::vector<AgentState> d;
+  d.reserve(120);
   for (int j = 0; j < 120; ++j)
     d.push_back({{uniform(g, -1200, 1200), uniform(g, -1000, 1200)}, {}});
   const Vec2 acom{100.0, 1300.0};
   const double hi = distance(acom, P) - gp.protected_radius;
   auto lead_of = [&](const std::vector<int>& ids) {
     std::vector<AgentState> s;
+    s.reserve(ids.size());
     for (int j : ids) s.push_back(d[j]);
     return gathering_at(hi, s, acom, P, gp).lead;
   };
@@ -332,11 +334,11 @@ TEST_CASE("large teams: the largest team whose line is formed in time gathers (i
   // In time at the point nearest P, so the bisection of T21 Alg. 1 finds a feasible plan.
   CHECK(lead_of(team) >= gp.margin);
   std::vector<AgentState> chosen;
+  chosen.reserve(team.size());
   for (int j : team) chosen.push_back(d[j]);
   CHECK(plan_gathering(chosen, acom, P, gp).feasible);
   // The next larger team (the n + 1 nearest its own line) is not in time: n is the largest of
   // the bisection's bracket.
-  std::vector<double> dist(d.size());
   const Vec2 e = (P - acom) / distance(P, acom);
   const Vec2 c = acom + hi * e;
   const Vec2 half = (0.5 * n * gp.spacing) * Vec2{-e.y, e.x};
@@ -349,7 +351,7 @@ TEST_CASE("large teams: the largest team whose line is formed in time gathers (i
   };
   std::stable_sort(order.begin(), order.end(),
                    [&](int a, int b) { return seg_dist(d[a].r) < seg_dist(d[b].r); });
-  order.resize(static_cast<std::size_t>(n + 1));
+  order.resize(static_cast<std::size_t>(n) + 1);
   CHECK(lead_of(order) < gp.margin);
 
   // A team in time at n_max is returned whole; with no team in time, the n_min nearest.
