@@ -62,10 +62,16 @@ TEST_CASE("usage errors are bad input (exit 2)", "[cli]") {
 
 TEST_CASE("validate accepts the fixture and the shipped scenarios", "[cli]") {
   CHECK(run_cli("validate " + kMinimal).status == 0);
-  for (const char* s : {"paper_18v18", "reference_8v6"})
-    CHECK(run_cli("validate " + std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/" + s +
-                  ".json")
-              .status == 0);
+  // Every file under assets/scenarios (a new one is validated without being listed here).
+  int shipped = 0;
+  for (const auto& e :
+       fs::directory_iterator(fs::path(STRINGNET_SOURCE_DIR) / "assets" / "scenarios")) {
+    if (e.path().extension() != ".json") continue;
+    INFO(e.path().string());
+    CHECK(run_cli("validate " + e.path().string()).status == 0);
+    ++shipped;
+  }
+  CHECK(shipped >= 6);  // paper_18v18, reference_8v6, large_300v300 and the three barrier ones
 }
 
 TEST_CASE("a scenario without a required key is bad input naming the key", "[cli]") {
