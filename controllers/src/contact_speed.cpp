@@ -213,9 +213,7 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
         hi{std::max(a.x, b.x), std::max(a.y, b.y)};
     for (const int i : attackers_.query(lo - box, hi + box)) {
       const Vec2 p = obs.attackers[static_cast<std::size_t>(i)].r;
-      // Outside the chord's box widened by the range, it is farther than the range from the chord.
-      if (p.x < lo.x - box.x || p.x > hi.x + box.x || p.y < lo.y - box.y || p.y > hi.y + box.y)
-        continue;
+      if (outside_segment_box(p, a, b, range)) continue;
       const double lambda = std::clamp(segment_param(p, a, b), 0.0, 1.0);
       add_contact(obs, i, l.a, l.b, a + lambda * (b - a), lambda, rod_reach, margin);
     }

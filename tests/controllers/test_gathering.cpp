@@ -253,17 +253,27 @@ TEST_CASE("slot assignment for 18 defenders is a crossing-free permutation", "[c
   }
 }
 
-TEST_CASE("gathering bisection returns a lead within 0.5 s of the margin [T21 Alg. 1]",
-          "[controllers]") {
-  std::mt19937_64 g(5);
-  const Vec2 P{0, 200};
+namespace {
+
+// The paper's agents (ū_d = 22.14, C_D = 0.2, v̄_a = 6, ρ_P = 45) planning at 0.95 ū_d, ΔT = 16 s.
+GatheringParams paper_gathering(double spacing) {
   GatheringParams gp;
-  gp.spacing = 39.9;
+  gp.spacing = spacing;
   gp.u_max = 0.95 * 22.14;
   gp.drag = 0.2;
   gp.attacker_speed = 6.0;
   gp.margin = 16.0;
   gp.protected_radius = 45.0;
+  return gp;
+}
+
+}  // namespace
+
+TEST_CASE("gathering bisection returns a lead within 0.5 s of the margin [T21 Alg. 1]",
+          "[controllers]") {
+  std::mt19937_64 g(5);
+  const Vec2 P{0, 200};
+  const GatheringParams gp = paper_gathering(39.9);
   for (int trial = 0; trial < 6; ++trial) {
     const int n = trial % 2 == 0 ? 6 : 18;
     std::vector<AgentState> d;
@@ -301,13 +311,7 @@ TEST_CASE("large teams: the largest team whose line is formed in time gathers (i
           "[controllers]") {
   std::mt19937_64 g(11);
   const Vec2 P{0, 200};
-  GatheringParams gp;
-  gp.spacing = 38.0;
-  gp.u_max = 0.95 * 22.14;
-  gp.drag = 0.2;
-  gp.attacker_speed = 6.0;
-  gp.margin = 16.0;
-  gp.protected_radius = 45.0;
+  const GatheringParams gp = paper_gathering(38.0);
   // 120 defenders within 1.2 km of P, a swarm 1.1 km out: the line of all of them is 4.5 km
   // long and its end slots are out of reach before the swarm arrives.
   std::vector<AgentState> d;
