@@ -117,7 +117,7 @@ void DefenderTeam::merge_groups(const Observation& obs) {
     const int keep_id = h.id;
     groups_.erase(groups_.begin() + static_cast<std::ptrdiff_t>(gi));
     for (DefenderGroup& k : groups_)
-      if (k.id == keep_id) regather(k, *tracker_.find(into), obs, "merge");
+      if (k.id == keep_id) renet(k, *tracker_.find(into), obs, "merge");
     gi = 0;
   }
 }
@@ -292,8 +292,10 @@ void DefenderTeam::split_group(std::size_t gi, const std::vector<int>& swarms,
   event(obs.t, std::move(divided));
   if (start != Phase::gathering) return;
   for (DefenderGroup& g : groups_)
-    if (g.id == parent.id || g.id >= first_fresh)
-      regather(g, *tracker_.find(g.swarm), obs, "split");
+    if (g.id == parent.id || g.id >= first_fresh) {
+      const TrackedSwarm& s = *tracker_.find(g.swarm);
+      regather(g, s, plan_line(g, s.center, s.radius, obs, false), obs, "split");
+    }
 }
 
 }  // namespace stringnet

@@ -106,11 +106,11 @@ void DefenderTeam::take_gathering_plan(DefenderGroup& g, const GatheringPlan& pl
 // path to P, planned as the first one [T21 Alg. 1] from the swarm's centre and the group's
 // defenders, one formation per swarm as in the multi-cluster gathering [T23 Alg. 1, eq 8-9]
 // (which assigns all defenders in one MILP; here each C2GAP run plans its own line).
-void DefenderTeam::regather(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
-                            const char* reason) {
-  // Re-planned lines keep their group whole: on small teams a re-plan near P is often short of
-  // ΔT and still best formed by all (adaptive_attach_20v20 was breached with a reserve there).
-  const GatheringPlan plan = plan_line(g, s.center, s.radius, obs, false);
+// Re-planned lines keep their group whole (plan_line without the reserve): on small teams a
+// re-plan near P is often short of ΔT and still best formed by all (adaptive_attach_20v20 was
+// breached with a reserve there).
+void DefenderTeam::regather(DefenderGroup& g, const TrackedSwarm& s, const GatheringPlan& plan,
+                            const Observation& obs, const char* reason) {
   take_gathering_plan(g, plan, obs.t);
   // The defenders cross to new slots near the swarm: strung, they would sweep attackers and
   // yank each other, so the strings are cut and attach again at the new slots as on the first

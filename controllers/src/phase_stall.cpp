@@ -1,6 +1,7 @@
 // Stall rule (ours; issue 10 items 1 and 4): a seeking or enclosing group that makes no progress
-// towards its swarm over herding.stall_window re-gathers in front of it. docs/method.md "Stall
-// rule" gives the measure and the measured effect.
+// towards its swarm over herding.stall_window re-gathers in front of it, or encloses it from where
+// it is when that line cannot be formed in time (renet). docs/method.md "Stall rule" gives the
+// measure and the measured effect.
 #include <vector>
 #include "defender_common.hpp"
 #include "stringnet/controllers/formations.hpp"
@@ -41,7 +42,7 @@ void DefenderTeam::check_stall(DefenderGroup& g, const Observation& obs) {
   }
   if (obs.t - g.progress_t < p_.h.stall_window) return;
   event(obs.t, StallEvent{g.id, s->id, g.phase, *g.progress_best, g.progress_t});
-  regather(g, *s, obs, "stall");
+  renet(g, *s, obs, "stall");
 }
 
 }  // namespace stringnet

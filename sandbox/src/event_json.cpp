@@ -103,6 +103,11 @@ json fields(const GatheringReplannedEvent& e) {
           {"lead", e.lead},          {"feasible", e.feasible}, {"members", e.members}};
 }
 
+json fields(const EncloseInPlaceEvent& e) {
+  return {{"group", e.group}, {"swarm", e.swarm},   {"reason", e.reason},
+          {"lead", e.lead},   {"rho_sn", e.rho_sn}, {"members", e.members}};
+}
+
 json fields(const SwarmMergeEvent& e) { return {{"kept", e.kept}, {"absorbed", e.absorbed}}; }
 
 json fields(const GroupMergeEvent& e) {

@@ -505,6 +505,19 @@ Scenario two_swarms(Vec2 a, Vec2 b) {
   return sc;
 }
 
+/// two_swarms' patches each fly to `meet` (both arrive together, on top of each other), then at P;
+/// they stop as `scripted` does.
+std::function<Vec2(double, int, const PlainWorld&)> meet_then_p(const Scenario& sc, Vec2 meet) {
+  const double v_a = std::sqrt(sc.attackers.u_max / sc.drag);
+  const double t_meet = distance(meet, sc.attackers.positions[0]) / v_a;
+  return [&sc, meet, v_a, t_meet](double t, int i, const PlainWorld& pw) {
+    const Vec2 start = sc.attackers.positions[i < 6 ? 0 : 6];
+    const Vec2 cruise =
+        t < t_meet ? v_a * unit(meet - start) : v_a * unit(sc.protected_area.center - meet);
+    return scripted(t, i, pw, cruise, 80.0);
+  };
+}
+
 }  // namespace
 
 TEST_CASE("two swarms at t = 0: one gathering line and one closed net each", "[controllers]") {
@@ -536,16 +549,7 @@ TEST_CASE("two swarms at t = 0: one gathering line and one closed net each", "[c
 TEST_CASE("two swarms that meet merge, and so do their groups", "[controllers]") {
   const Scenario sc = two_swarms({-200, 1100}, {200, 1100});
   PlainWorld w(sc);
-  const double v_a = std::sqrt(sc.attackers.u_max / sc.drag);
-  const Vec2 meet{0, 900};
-  // Each patch flies to the meeting point (both arrive together, on top of each other), then at P.
-  const double t_meet = distance(meet, sc.attackers.positions[0]) / v_a;
-  w.attacker_velocity = [&](double t, int i, const PlainWorld& pw) {
-    const Vec2 start = sc.attackers.positions[i < 6 ? 0 : 6];
-    const Vec2 cruise =
-        t < t_meet ? v_a * unit(meet - start) : v_a * unit(sc.protected_area.center - meet);
-    return scripted(t, i, pw, cruise, 80.0);
-  };
+  w.attacker_velocity = meet_then_p(sc, {0, 900});
   DefenderTeam team(sc);
   EventLog ev;
   REQUIRE(run_until_closed(w, team, ev, 800.0));
@@ -561,6 +565,57 @@ TEST_CASE("two swarms that meet merge, and so do their groups", "[controllers]")
   CHECK(replanned);
   REQUIRE(team.group_states().size() == 1);
   CHECK(team.group_states().front().members.size() == 12);
+  for (int i = 0; i < 12; ++i) CHECK(w.enclosed(i));
+  CHECK(w.max_u <= sc.defenders.u_max + 1e-9);
+}
+
+TEST_CASE("two swarms that merge too near P for a new line are enclosed in place",
+          "[controllers]") {
+  // The two patches meet 200 m from P's centre: the merged swarm's line would have T_lead < ΔT
+  // (docs/method.md "Merged swarms near P"); the joined group encloses it where it is instead.
+  const Scenario sc = two_swarms({-250, 600}, {250, 600});
+  PlainWorld w(sc);
+  w.attacker_velocity = meet_then_p(sc, {0, 400});
+  DefenderTeam team(sc);
+  EventLog ev;
+  std::optional<EncloseInPlaceEvent> in_place;
+  bool regathered_merge = false;
+  for (int k = 0; k < 40000 && !in_place; ++k) {
+    w.step(team);
+    team.drain_events(ev);
+    for (const Event& e : ev) {
+      if (const auto* p = std::get_if<EncloseInPlaceEvent>(&e.data)) in_place = *p;
+      if (const auto* r = std::get_if<GatheringReplannedEvent>(&e.data))
+        regathered_merge = regathered_merge || r->reason == "merge";
+    }
+    ev.clear();
+  }
+  REQUIRE(in_place);
+  CHECK(!regathered_merge);
+  CHECK(in_place->reason == "merge");
+  CHECK(in_place->lead < sc.herding.gather_margin);  // the line could not be formed in time
+  REQUIRE(team.group_states().size() == 1);
+  const DefenderGroup& g = team.group_states().front();
+  CHECK(g.phase == Phase::enclosing);
+  CHECK(g.members.size() == 12);
+  CHECK(g.members == in_place->members);
+  const TrackedSwarm* s = team.tracker().find(g.swarm);
+  REQUIRE(s);
+  // The semicircle opens away from P: θ^e is the bearing of the swarm from P ...
+  const Vec2 away = s->center - sc.protected_area.center;
+  CHECK(std::abs(wrap_angle(g.phi_e - std::atan2(away.y, away.x))) < 1e-9);
+  // ... and the members take the slots in the order of their bearings round the swarm from θ^e.
+  double last = -1.0;
+  for (int j : g.members) {
+    const Vec2 d = w.obs.defenders[j].r - s->center;
+    double a = wrap_angle(std::atan2(d.y, d.x) - g.phi_e);
+    if (a < 0.0) a += 2.0 * std::acos(-1.0);
+    CHECK(a >= last);
+    last = a;
+  }
+  CHECK(std::abs(g.rho_sn - (s->radius + sc.herding.b_d + sc.herding.net_margin)) < 1e-9);
+  // The net then closes round all 12 attackers.
+  REQUIRE(run_until_closed(w, team, ev, 800.0));
   for (int i = 0; i < 12; ++i) CHECK(w.enclosed(i));
   CHECK(w.max_u <= sc.defenders.u_max + 1e-9);
 }

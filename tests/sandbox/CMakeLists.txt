@@ -74,11 +74,12 @@ stringnet_scenario_test(enclose_recover_24v24 ${CMAKE_CURRENT_SOURCE_DIR}/fixtur
 stringnet_scenario_test(split_gathering_12v12 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/split_gathering_12v12.json
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --ratios-below-one --splits 4+8 --events gathering_replanned=split)
-# Stall rule (docs/method.md): diverging parts; a group that does not gain on its part re-gathers.
+# Stall rule (docs/method.md): diverging parts; a group that does not gain on its part stalls and,
+# its new line too late to be formed (docs/method.md "Merged swarms near P"), encloses it in place.
 stringnet_scenario_test(stall_23v23 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/stall_23v23.json
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --ratios-below-one --splits 4+7+12,5+7
-              --events gathering_replanned=split,stall,gathering_replanned=stall)
+              --events gathering_replanned=split,stall,enclose_in_place=stall)
 # Strays (docs/method.md, Interception): one attacker and a pair break away from the paper's
 # swarm while the defenders gather; three defenders leave the line's ends and capture them, the
 # other 15 attackers are herded by the net of the remaining 15 defenders.
@@ -94,12 +95,24 @@ stringnet_scenario_test(reference_8v6_adaptive ${SCENARIOS}/reference_8v6.json
   RUN_ARGS "--attackers adaptive"
   EXPECT_ARGS --attacker-splits 4+4)
 # The attach rule's contact part (docs/method.md "Speed bounds in contact"): the adaptive attackers
-# split by themselves (10 + 10, then 5 + 5 twice); a herding net re-attaches a string, only where
-# the contact speed rule already holds for it. Herded with every invariant (without the rule that
-# string attached next to an attacker and pushed it to 1.22 v̄_a).
+# split by themselves. Before "Merged swarms near P" (10 + 10, then 5 + 5 twice) a herding net
+# re-attached a string, only where the contact speed rule already held for it (without the rule
+# that string attached next to an attacker and pushed it to 1.22 v̄_a). Since then the parts
+# (10 + 10) merge near P and the joined group encloses them in place: no re-attach while herding
+# (the attach rule's own test is in tests/controllers/test_contact_speed.cpp). Herded with every
+# invariant.
 stringnet_scenario_test(adaptive_attach_20v20 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/adaptive_attach_20v20.json
   CHECK_ARGS "--require-herded"
-  EXPECT_ARGS --outcome herded --ratios-below-one --attacker-splits 10+10,5+5,5+5)
+  EXPECT_ARGS --outcome herded --ratios-below-one --attacker-splits 10+10
+              --events enclose_in_place=merge)
+# Merged swarms near P (docs/method.md "Merged swarms near P"): the adaptive attackers split 8 + 8,
+# the parts converge in front of P and the two groups merge when the merged swarm's gathering line
+# cannot be formed in time; the joined group encloses it where it is (before the rule it
+# re-gathered that line and was breached while seeking). Herded with every invariant.
+stringnet_scenario_test(merge_near_p_16v16 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/merge_near_p_16v16.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --attacker-splits 8+8
+              --events group_merge,enclose_in_place=merge)
 # The contact speed rule (docs/method.md "Speed bounds in contact"): strings sweep into attackers
 # in about 900 ticks while the nets seek and enclose; every speed stays within 1.02 v̄ (it was
 # 1.37 v̄_a without the rule), no crossing, herded.

@@ -96,14 +96,23 @@ class DefenderTeam final : public Controller {
   /// when `reserve`: the team's first plan).
   GatheringPlan plan_line(DefenderGroup& g, Vec2 from, double rho_ac, const Observation& obs,
                           bool reserve);
-  /// Re-plans the group's gathering line for its swarm `s` (a split while gathering, a stall).
-  void regather(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
-                const char* reason);
-  /// Merge rule: the group of a swarm merged into another joins that swarm's group (one line,
-  /// re-gathered), or takes the merged swarm on when no group has it.
+  /// Takes `plan` (plan_line for its swarm `s`) as the group's re-planned gathering line (a split
+  /// while gathering, a merge, a stall).
+  void regather(DefenderGroup& g, const TrackedSwarm& s, const GatheringPlan& plan,
+                const Observation& obs, const char* reason);
+  /// A merged or stalled group's new net for its swarm `s`: the re-planned gathering line when it
+  /// can be formed in time, else enclose_in_place (docs/method.md "Merged swarms near P").
+  void renet(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs, const char* reason);
+  /// Encloses `s` from where g's defenders are: the semicircle opening away from P, the members
+  /// in the order of their bearings round the swarm; `lead` is the line's T_lead it replaces [s].
+  void enclose_in_place(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
+                        const char* reason, double lead);
+  /// Merge rule: the group of a swarm merged into another joins that swarm's group (one new net,
+  /// renet), or takes the merged swarm on when no group has it.
   void merge_groups(const Observation& obs);
   /// Stall rule: a seeking or enclosing group whose progress measure has not improved by b_d
-  /// over herding.stall_window re-gathers in front of its swarm (phase_stall.cpp).
+  /// over herding.stall_window re-gathers in front of its swarm, or encloses it in place (renet;
+  /// phase_stall.cpp).
   void check_stall(DefenderGroup& g, const Observation& obs);
   /// The stall rule's progress measure [m]: seeking, the distance from the defenders' mean
   /// position to the swarm's centre; enclosing, the end defenders' distances to their slots.

@@ -164,8 +164,21 @@ struct GatheringReplannedEvent {
   std::vector<int> members;  // defender per slot
 };
 
+/// A group that had to re-plan its net for a merged swarm or after a stall, when the gathering
+/// line for it could not be formed in time, encloses the swarm from where its defenders are
+/// (docs/method.md "Merged swarms near P"): reason "merge" or "stall".
+struct EncloseInPlaceEvent {
+  static constexpr const char* type = "enclose_in_place";
+  int group = 0;
+  int swarm = -1;
+  std::string reason;
+  double lead = 0.0;         // T_lead of the line it did not gather [s]
+  double rho_sn = 0.0;       // ρ_sn of the net [m]
+  std::vector<int> members;  // defender per slot
+};
+
 /// A seeking or enclosing group made no progress over the stall window (docs/method.md "Stall
-/// rule"); it re-gathers (a gathering_replanned event follows).
+/// rule"); it re-gathers (a gathering_replanned or enclose_in_place event follows).
 struct StallEvent {
   static constexpr const char* type = "stall";
   int group = 0;
@@ -259,10 +272,10 @@ using EventData =
     std::variant<PhaseEvent, GatheringPlanEvent, GatheringTimeoutEvent, SwarmSplitEvent,
                  SwarmLostEvent, SwarmUnassignedEvent, SolverFallbackEvent, AssignmentEvent,
                  GroupSplitEvent, EnclosingStageEvent, NetRadiusLimitedEvent, NetReplannedEvent,
-                 GatheringReplannedEvent, StallEvent, SwarmMergeEvent, GroupMergeEvent,
-                 InterceptEvent, ReserveEvent, AttackerSplitEvent, StringAttachEvent,
-                 StringCutEvent, StringBreakEvent, StringCrossedEvent, BreachEvent, CaptureEvent,
-                 HerdedEvent>;
+                 GatheringReplannedEvent, EncloseInPlaceEvent, StallEvent, SwarmMergeEvent,
+                 GroupMergeEvent, InterceptEvent, ReserveEvent, AttackerSplitEvent,
+                 StringAttachEvent, StringCutEvent, StringBreakEvent, StringCrossedEvent,
+                 BreachEvent, CaptureEvent, HerdedEvent>;
 
 struct Event {
   double t = 0.0;  // [s]
