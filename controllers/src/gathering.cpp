@@ -320,64 +320,100 @@ bool segments_cross(Vec2 a1, Vec2 a2, Vec2 b1, Vec2 b2) {
   return ((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0));
 }
 
+namespace {
+
+/// The state of uncross_slots: the slots, which rows moved from the crossing-free base, and the
+/// bounding boxes of the paths.
+class Uncrossing {
+ public:
+  Uncrossing(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
+             std::vector<int>& slot, const std::vector<int>& crossing_free_base)
+      : starts_(starts),
+        goals_(goals),
+        slot_(slot),
+        n_(static_cast<int>(slot.size())),
+        moved_(n_, 1),
+        lo_(n_),
+        hi_(n_) {
+    for (int j = 0; j < n_; ++j) {
+      if (!crossing_free_base.empty()) moved_[j] = slot[j] != crossing_free_base[j] ? 1 : 0;
+      if (moved_[j]) moved_rows_.push_back(j);
+      bound(j);
+    }
+  }
+
+  /// One pass over the pairs (j, k), j < k, in the order of a test of all of them, skipping the
+  /// pairs of two rows that both keep their base paths; returns whether a pair was swapped.
+  bool pass() {
+    bool changed = false;
+    for (int j = 0; j < n_; ++j) {
+      int k = j + 1;
+      if (!moved_[j]) {  // only the moved rows after j, until row j itself moves
+        auto m = std::upper_bound(moved_rows_.begin(), moved_rows_.end(), j);
+        for (; m != moved_rows_.end() && !moved_[j]; ++m) {
+          k = *m;
+          changed |= test(j, k);
+        }
+        if (!moved_[j]) continue;
+        ++k;  // row j moved at the pair (j, k): every later row is tested
+      }
+      for (; k < n_; ++k) changed |= test(j, k);
+    }
+    return changed;
+  }
+
+  std::int64_t swaps() const { return swaps_; }
+
+ private:
+  void bound(int j) {
+    const Vec2 a = starts_[j], b = goals_[slot_[j]];
+    lo_[j] = {std::min(a.x, b.x), std::min(a.y, b.y)};
+    hi_[j] = {std::max(a.x, b.x), std::max(a.y, b.y)};
+  }
+  void mark(int j) {
+    if (moved_[j]) return;
+    moved_[j] = 1;
+    moved_rows_.insert(std::lower_bound(moved_rows_.begin(), moved_rows_.end(), j), j);
+  }
+  /// Swaps the slots of rows j and k when their paths cross properly. A proper crossing lies
+  /// inside both bounding boxes, so disjoint boxes do not cross (the same test as
+  /// segments_cross, in fewer operations).
+  bool test(int j, int k) {
+    if (hi_[j].x < lo_[k].x || hi_[k].x < lo_[j].x || hi_[j].y < lo_[k].y || hi_[k].y < lo_[j].y)
+      return false;
+    if (!segments_cross(starts_[j], goals_[slot_[j]], starts_[k], goals_[slot_[k]])) return false;
+    std::swap(slot_[j], slot_[k]);
+    bound(j);
+    bound(k);
+    ++swaps_;
+    mark(j);
+    mark(k);
+    return true;
+  }
+
+  const std::vector<Vec2>& starts_;
+  const std::vector<Vec2>& goals_;
+  std::vector<int>& slot_;
+  int n_;
+  std::vector<char> moved_;      // row j's path is not its path in the base
+  std::vector<int> moved_rows_;  // ascending
+  std::vector<Vec2> lo_, hi_;    // bounding boxes of the paths
+  std::int64_t swaps_ = 0;
+};
+
+}  // namespace
+
 bool uncross_slots(const std::vector<Vec2>& starts, const std::vector<Vec2>& goals,
                    std::vector<int>& slot, const std::vector<int>& crossing_free_base) {
   // Each swap strictly shortens the total distance (for a proper crossing at X:
-  // |aB| + |bA| < |aX| + |XB| + |bX| + |XA| = |aA| + |bB|), so the loop ends.
-  const int n = static_cast<int>(slot.size());
-  // moved[j]: row j's path is not its path in the base. Two rows that keep their base paths do
-  // not cross, so a pair is tested only when one of its rows moved; the pairs are visited in the
-  // same order as a test of all of them, so the swaps are the same.
-  std::vector<char> moved(n, 1);
-  std::vector<int> moved_rows;  // ascending
-  for (int j = 0; j < n; ++j) {
-    if (!crossing_free_base.empty()) moved[j] = slot[j] != crossing_free_base[j] ? 1 : 0;
-    if (moved[j]) moved_rows.push_back(j);
-  }
-  auto mark = [&](int j) {
-    if (moved[j]) return;
-    moved[j] = 1;
-    moved_rows.insert(std::lower_bound(moved_rows.begin(), moved_rows.end(), j), j);
-  };
+  // |aB| + |bA| < |aX| + |XB| + |bX| + |XA| = |aA| + |bB|), so the loop ends. Two rows that
+  // keep their base paths do not cross, so a pair is tested only when one of its rows moved; the
+  // pairs are visited in the same order as a test of all of them, so the swaps are the same.
+  const std::int64_t n = static_cast<std::int64_t>(slot.size());
+  const std::int64_t max_swaps = 4 * n * n * n + 16;
+  Uncrossing u(starts, goals, slot, crossing_free_base);
   bool changed = true;
-  std::int64_t guard = 0;
-  const std::int64_t max_swaps = 4 * std::int64_t{n} * n * n + 16;
-  // Bounding boxes of the paths: a proper crossing lies inside both, so disjoint boxes do not
-  // cross (the test below is the same as the one of segments_cross, in fewer operations).
-  std::vector<Vec2> lo(n), hi(n);
-  auto bound = [&](int j) {
-    const Vec2 a = starts[j], b = goals[slot[j]];
-    lo[j] = {std::min(a.x, b.x), std::min(a.y, b.y)};
-    hi[j] = {std::max(a.x, b.x), std::max(a.y, b.y)};
-  };
-  for (int j = 0; j < n; ++j) bound(j);
-  auto test = [&](int j, int k) {
-    if (hi[j].x < lo[k].x || hi[k].x < lo[j].x || hi[j].y < lo[k].y || hi[k].y < lo[j].y) return;
-    if (!segments_cross(starts[j], goals[slot[j]], starts[k], goals[slot[k]])) return;
-    std::swap(slot[j], slot[k]);
-    bound(j);
-    bound(k);
-    changed = true;
-    ++guard;
-    mark(j);
-    mark(k);
-  };
-  while (changed && guard < max_swaps) {
-    changed = false;
-    for (int j = 0; j < n; ++j) {
-      int k = j + 1;
-      if (!moved[j]) {  // only the moved rows after j, until row j itself moves
-        auto m = std::upper_bound(moved_rows.begin(), moved_rows.end(), j);
-        for (; m != moved_rows.end() && !moved[j]; ++m) {
-          k = *m;
-          test(j, k);
-        }
-        if (!moved[j]) continue;
-        ++k;  // row j moved at the pair (j, k): every later row is tested
-      }
-      for (; k < n; ++k) test(j, k);
-    }
-  }
+  while (changed && u.swaps() < max_swaps) changed = u.pass();
   return !changed;
 }
 

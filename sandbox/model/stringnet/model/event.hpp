@@ -142,7 +142,7 @@ struct NetRadiusLimitedEvent {
 struct NetReplannedEvent {
   static constexpr const char* type = "net_replanned";
   int group = 0;
-  int swarm = -1;
+  int swarm = 0;
   int stage = 1;              // the enclosing stage (1 semicircle, 2 circle)
   double swarm_radius = 0.0;  // ρ_ac [m]
   double from = 0.0;          // ρ_sn before [m]
@@ -154,7 +154,7 @@ struct NetReplannedEvent {
 struct GatheringReplannedEvent {
   static constexpr const char* type = "gathering_replanned";
   int group = 0;
-  int swarm = -1;
+  int swarm = 0;
   std::string reason;
   Vec2 center;            // r_df of the new line [m]
   double phi = 0.0;       // its heading [rad]
@@ -169,7 +169,7 @@ struct GatheringReplannedEvent {
 struct StallEvent {
   static constexpr const char* type = "stall";
   int group = 0;
-  int swarm = -1;
+  int swarm = 0;
   Phase phase = Phase::seeking;
   double progress = 0.0;  // the best progress measure over the window [m]
   double since = 0.0;     // when it was reached [s]
@@ -243,7 +243,7 @@ struct CaptureEvent {
 struct ReserveEvent {
   static constexpr const char* type = "reserve";
   int group = 0;
-  int swarm = -1;
+  int swarm = 0;
   int from = 0;       // the group's defenders before
   int to = 0;         // the defenders of its line
   double lead = 0.0;  // T_lead of the line of all `from` at the point nearest P [s]
