@@ -508,8 +508,13 @@ void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
       AttackerPair pr;
       pr.i = i;
       pr.j = j;
-      pr.dist = norm(delta);
       pr.same_group = group_of[i] == group_of[j];
+      // σ = 0 at R ≥ the pair's range. R = norm(delta) = √(norm2(delta)) rounded; a norm2 above
+      // range²·(1 + 1e-12) gives R > range whatever the roundings (each a few 1e-16), so those
+      // pairs are dropped before the square root, as σ = 0 would drop them after it.
+      const double range = pr.same_group ? p_.neighbour_range : p_.split_gap;
+      if (norm2(delta) > range * range * (1.0 + 1e-12)) continue;
+      pr.dist = norm(delta);
       if (pr.same_group) {
         // Separation (the repulsive side of W, below the nominal spacing) and alignment,
         // σ-blended over the neighbour range [T21 eq (8)].

@@ -40,14 +40,16 @@ class SpatialGrid {
   }
   /// Inserts item `id`; the ids must be inserted in ascending order.
   void insert(int id, Vec2 lo, Vec2 hi) {
-    ids_.push_back(id);
     const Cell a = cell_of(lo), b = cell_of(hi);
-    lo_ = {std::min(lo_.x, a.x), std::min(lo_.y, a.y)};
-    hi_ = {std::max(hi_.x, b.x), std::max(hi_.y, b.y)};
+    add_item(id, a, b);
     for (std::int64_t cx = a.x; cx <= b.x; ++cx)
       for (std::int64_t cy = a.y; cy <= b.y; ++cy) entries_.push_back(Entry{{cx, cy}, id});
   }
-  void insert(int id, Vec2 p) { insert(id, p, p); }
+  void insert(int id, Vec2 p) {
+    const Cell c = cell_of(p);
+    add_item(id, c, c);
+    entries_.push_back(Entry{c, id});
+  }
   /// Fills the buckets; call after the inserts and before the queries.
   void finish() {
     if (ids_.size() <= kAllItems) return;
@@ -68,8 +70,13 @@ class SpatialGrid {
     for (const Entry& e : entries_) ++start_[bucket(e.cell) + 1];
     for (std::size_t b = 0; b < buckets; ++b) start_[b + 1] += start_[b];
     sorted_.resize(entries_.size());
+    sorted_ids_.resize(entries_.size());
     fill_.assign(start_.begin(), start_.end() - 1);
-    for (const Entry& e : entries_) sorted_[fill_[bucket(e.cell)]++] = e;
+    for (const Entry& e : entries_) {
+      const std::size_t at = fill_[bucket(e.cell)]++;
+      sorted_[at] = e;
+      sorted_ids_[at] = e.id;
+    }
   }
   /// The candidates for the box [lo, hi] in cell order (valid until the next query or reset).
   const std::vector<int>& candidates(Vec2 lo, Vec2 hi) {
@@ -83,13 +90,14 @@ class SpatialGrid {
     for (std::int64_t cx = x0; cx <= x1; ++cx) {
       if (dense_) {  // the column's cells y0..y1 are one run of entries
         const std::size_t e0 = start_[bucket({cx, y0})], e1 = start_[bucket({cx, y1}) + 1];
-        for (std::size_t e = e0; e < e1; ++e) out.push_back(sorted_[e].id);
+        out.insert(out.end(), sorted_ids_.begin() + static_cast<std::ptrdiff_t>(e0),
+                   sorted_ids_.begin() + static_cast<std::ptrdiff_t>(e1));
         continue;
       }
       for (std::int64_t cy = y0; cy <= y1; ++cy) {
         const std::size_t k = bucket({cx, cy});
         for (std::size_t e = start_[k]; e < start_[k + 1]; ++e)
-          if (sorted_[e].cell.x == cx && sorted_[e].cell.y == cy) out.push_back(sorted_[e].id);
+          if (sorted_[e].cell.x == cx && sorted_[e].cell.y == cy) out.push_back(sorted_ids_[e]);
       }
     }
     return out;
@@ -121,6 +129,12 @@ class SpatialGrid {
     return static_cast<std::int64_t>(c >= -kMaxCell ? std::min(c, kMaxCell) : -kMaxCell);
   }
   Cell cell_of(Vec2 p) const { return {index(p.x), index(p.y)}; }
+  /// Records item `id`, whose box covers the cells a..b, in the extent.
+  void add_item(int id, Cell a, Cell b) {
+    ids_.push_back(id);
+    lo_ = {std::min(lo_.x, a.x), std::min(lo_.y, a.y)};
+    hi_ = {std::max(hi_.x, b.x), std::max(hi_.y, b.y)};
+  }
   std::size_t bucket(Cell c) const {
     if (dense_) return static_cast<std::size_t>((c.x - lo_.x) * ny_ + (c.y - lo_.y));
     const std::uint64_t h = static_cast<std::uint64_t>(c.x) * 0x9E3779B97F4A7C15ULL ^
@@ -130,6 +144,7 @@ class SpatialGrid {
   double cell_ = 1.0;
   std::vector<Entry> entries_;      // in insertion order
   std::vector<Entry> sorted_;       // by bucket, ascending ids within one
+  std::vector<int> sorted_ids_;     // sorted_[e].id (a run of ids scans 4 bytes per entry)
   std::vector<std::size_t> start_;  // sorted_[start_[b], start_[b + 1]) is bucket b
   std::vector<std::size_t> fill_;   // counting sort's cursors
   bool dense_ = false;              // a bucket per cell of the extent (else hashed cells)
