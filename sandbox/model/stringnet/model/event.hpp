@@ -170,7 +170,7 @@ struct GatheringReplannedEvent {
 struct EncloseInPlaceEvent {
   static constexpr const char* type = "enclose_in_place";
   int group = 0;
-  int swarm = -1;
+  int swarm = 0;
   std::string reason;
   double lead = 0.0;         // T_lead of the line it did not gather [s]
   double rho_sn = 0.0;       // ρ_sn of the net [m]
