@@ -105,15 +105,50 @@ std::vector<InterceptorAssignment> assign_interceptors(std::vector<StrayAttacker
 
 // --- the defender team's interception ------------------------------------------------------
 
+std::vector<int> unclustered_members(const std::vector<Vec2>& r, double linkage, int min_pts,
+                                     double radius, double radius_bound) {
+  const int n = static_cast<int>(r.size());
+  // The candidates of a member's links: the grid's cells around it, within the linkage with a
+  // margin over the rounding of √ (≥ 0: N_d ≥ 3, m_pts ≥ 2), so the exact test below decides.
+  const double reach = linkage * (1.0 + 1e-9) + 1e-9;
+  SpatialGrid grid;
+  grid.reset(reach);
+  for (int k = 0; k < n; ++k) grid.insert(k, r[k]);
+  grid.finish();
+  std::vector<int> comp(n, -1);
+  std::vector<int> sizes;
+  for (int k = 0; k < n; ++k) {
+    if (comp[k] >= 0) continue;
+    const int c = static_cast<int>(sizes.size());
+    sizes.push_back(0);
+    std::vector<int> stack{k};
+    comp[k] = c;
+    while (!stack.empty()) {
+      const int q = stack.back();
+      stack.pop_back();
+      ++sizes[c];
+      for (const int m : grid.query(r[q] - Vec2{reach, reach}, r[q] + Vec2{reach, reach}))
+        if (comp[m] < 0 && distance(r[q], r[m]) <= linkage) {
+          comp[m] = c;
+          stack.push_back(m);
+        }
+    }
+  }
+  std::vector<int> strays;
+  const bool clustered =
+      std::any_of(sizes.begin(), sizes.end(), [&](int z) { return z >= min_pts; });
+  if (!clustered && n >= min_pts && !(radius > radius_bound)) return strays;
+  for (int k = 0; k < n; ++k)
+    if (!clustered || sizes[comp[k]] < min_pts) strays.push_back(k);
+  return strays;
+}
+
 std::vector<int> DefenderTeam::stray_attackers(const Observation& obs) const {
   std::vector<int> strays;
   const int min_pts = p_.h.dbscan_min_pts;
   const double linkage =
       p_.num_attackers >= 2 ? dbscan_eps(p_.R_s, p_.num_defenders, p_.num_attackers, min_pts) : 0.0;
-  // The candidates of a member's links: the grid's cells around it, within the linkage with a
-  // margin over the rounding of √ (≥ 0: N_d ≥ 3, m_pts ≥ 2), so the exact test below decides.
-  const double reach = linkage * (1.0 + 1e-9) + 1e-9;
-  SpatialGrid grid;
+  std::vector<Vec2> pts;
   std::vector<Vec2> poly;
   for (const TrackedSwarm& s : tracker_.swarms()) {
     const DefenderGroup* holder = nullptr;
@@ -126,37 +161,12 @@ std::vector<int> DefenderTeam::stray_attackers(const Observation& obs) const {
         if (!inside_polygon(obs.attackers[i].r, poly)) strays.push_back(i);
       continue;
     }
-    // Not held: single-link components of the members at ε_nb (positions); the members of a
-    // component of fewer than m_pts are DBSCAN noise whatever their velocities (the velocity
-    // term of DBSCAN's metric only lengthens distances) [C20 §IV-A; T23's unclustered attackers].
-    const int n = s.size();
-    if (n < min_pts + 1) continue;
-    grid.reset(reach);
-    for (int k = 0; k < n; ++k) grid.insert(k, obs.attackers[s.members[k]].r);
-    grid.finish();
-    std::vector<int> comp(n, -1);
-    std::vector<int> sizes;
-    for (int k = 0; k < n; ++k) {
-      if (comp[k] >= 0) continue;
-      const int c = static_cast<int>(sizes.size());
-      sizes.push_back(0);
-      std::vector<int> stack{k};
-      comp[k] = c;
-      while (!stack.empty()) {
-        const int q = stack.back();
-        stack.pop_back();
-        ++sizes[c];
-        const Vec2 r = obs.attackers[s.members[q]].r;
-        for (const int m : grid.query(r - Vec2{reach, reach}, r + Vec2{reach, reach}))
-          if (comp[m] < 0 && distance(r, obs.attackers[s.members[m]].r) <= linkage) {
-            comp[m] = c;
-            stack.push_back(m);
-          }
-      }
-    }
-    if (std::none_of(sizes.begin(), sizes.end(), [&](int z) { return z >= min_pts; })) continue;
-    for (int k = 0; k < n; ++k)
-      if (sizes[comp[k]] < min_pts) strays.push_back(s.members[k]);
+    // Not held: DBSCAN's noise, or every member of a swarm that has dissolved.
+    pts.clear();
+    for (int i : s.members) pts.push_back(obs.attackers[i].r);
+    for (int k :
+         unclustered_members(pts, linkage, min_pts, s.radius, tracker_.radius_bound(s.size())))
+      strays.push_back(s.members[k]);
   }
   std::sort(strays.begin(), strays.end());
   return strays;
@@ -203,11 +213,16 @@ std::vector<InterceptorSource> DefenderTeam::interceptor_sources(
       continue;
     }
     const TrackedSwarm* s = tracker_.find(g.swarm);
-    if (g.phase == Phase::gathering || !s) continue;
+    if (!s) continue;
     // The net its swarm needs without the strays (ρ_sn = ρ_ac + b_d + margin, as net_radius).
     std::vector<Vec2> core;
     for (int i : s->members)
       if (!std::binary_search(strays.begin(), strays.end(), i)) core.push_back(obs.attackers[i].r);
+    if (core.empty()) {  // every member is a stray: nothing left to net, any member can go
+      sources.push_back({g.id, g.members, n, false, 0});
+      continue;
+    }
+    if (g.phase == Phase::gathering) continue;
     const Vec2 c = hull_centroid(core);
     double rho_ac = 0.0;
     for (Vec2 r : core) rho_ac = std::max(rho_ac, distance(r, c));
@@ -230,6 +245,12 @@ void DefenderTeam::take_interceptor(double t, const InterceptorAssignment& a) {
       // The net's radius within what its remaining chords allow (as net_radius).
       const int n = static_cast<int>(g.members.size());
       if (n >= 3) g.rho_sn = std::min(g.rho_sn, p_.spacing / (2.0 * std::sin(pi / n)));
+      // Fewer than 3 hold no net (only a group whose swarm dissolved into strays gives that
+      // many): it drops its swarm, and its members are free for the next strays.
+      if (n < 3 && g.swarm) {
+        g.swarm.reset();
+        set_phase(g, Phase::done, t);
+      }
     }
   }
   interceptors_.push_back({a.defender, a.attacker});

@@ -118,3 +118,26 @@ TEST_CASE("free defenders are used before a group's spares", "[controllers][inte
   const std::vector<AgentState> away{{{600, 0}, {50, 0}}};
   CHECK(assign_interceptors({{0, 5.0}}, sources, defenders, away, 10.0).empty());
 }
+
+TEST_CASE("a swarm's strays: DBSCAN noise, or every member once it has dissolved",
+          "[controllers][interception]") {
+  const double eps = 14.0;  // the linkage ε_nb [m]
+  using V = std::vector<int>;
+  // A clustered swarm: a chain of 4 at 10 m (one component) and a lone member 50 m off it.
+  const std::vector<Vec2> cluster_and_one{{0, 0}, {10, 0}, {20, 0}, {30, 0}, {80, 0}};
+  CHECK(unclustered_members(cluster_and_one, eps, 3, 45.0, 60.0) == V{4});
+  // Still only the noise when the swarm is wider than its bound: the cluster keeps its net.
+  CHECK(unclustered_members(cluster_and_one, eps, 3, 45.0, 20.0) == V{4});
+  // Dissolved: two pairs and a single, no component of m_pts = 3. Within its radius bound it is
+  // kept whole (no stray); beyond it every member is a stray.
+  const std::vector<Vec2> pairs{{0, 0}, {10, 0}, {60, 0}, {70, 0}, {35, 50}};
+  CHECK(unclustered_members(pairs, eps, 3, 40.0, 45.0).empty());
+  CHECK(unclustered_members(pairs, eps, 3, 40.0, 35.0) == V{0, 1, 2, 3, 4});
+  // The bound is strict: a radius equal to it keeps the swarm whole.
+  CHECK(unclustered_members(pairs, eps, 3, 35.0, 35.0).empty());
+  // Fewer than m_pts members is never a cluster [C20 §IV-A]: strays whatever the radius.
+  CHECK(unclustered_members({{0, 0}, {5, 0}}, eps, 3, 2.5, 7.0) == V{0, 1});
+  CHECK(unclustered_members({{0, 0}}, eps, 3, 0.0, 0.0) == V{0});
+  // Exactly m_pts linked: one cluster, no stray.
+  CHECK(unclustered_members({{0, 0}, {14, 0}, {28, 0}}, eps, 3, 14.0, 14.0).empty());
+}

@@ -85,6 +85,13 @@ stringnet_scenario_test(stall_23v23 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/stall_2
 stringnet_scenario_test(strays_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/strays_18v18.json
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --ratios-below-one --captured 3 --nets 15)
+# A swarm that dissolves (docs/method.md "Runs that are not herded"): a part of 4 is identified
+# and given a group of 4, then falls apart into 1 + 2 + 1 heading different ways. With no cluster
+# of m_pts left and wider than its radius bound, all four are strays: captured (at main the group
+# chased them with a net that never closed and attacker 13 reached P at 270 s).
+stringnet_scenario_test(dissolve_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/dissolve_18v18.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --captured 4 --nets 14)
 # The adaptive attackers (docs/method.md "Adaptive attackers") against the StringNet defenders on
 # the authors' configuration: they split by themselves (4 + 4 at 69 s); every invariant of
 # check_run holds (no crossing, speeds within 1.02 v̄), whatever the outcome. (Before the contact

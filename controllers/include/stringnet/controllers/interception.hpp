@@ -55,6 +55,17 @@ std::vector<InterceptorAssignment> assign_interceptors(std::vector<StrayAttacker
                                                        const std::vector<AgentState>& attackers,
                                                        double v_d);
 
+/// The strays among the positions r of one swarm that no closed net holds (indices into r): its
+/// single-link components at `linkage` (ε_nb) are DBSCAN's clusters and noise whatever the
+/// velocities (the velocity term of DBSCAN's metric only lengthens distances) [C20 §IV-A].
+/// When some component has at least min_pts members, the members of the smaller components are
+/// strays (T23's unclustered attackers). When none has, DBSCAN finds no cluster in the swarm, and
+/// every member is a stray when the swarm has fewer than min_pts members (C20's clusters have at
+/// least m_pts) or is wider than its radius bound ρ̄_ac,k (it has dissolved: no net of its size
+/// holds it, C20 §IV-A); a swarm within its bound is kept whole.
+std::vector<int> unclustered_members(const std::vector<Vec2>& r, double linkage, int min_pts,
+                                     double radius, double radius_bound);
+
 /// The fewest defenders (at least 3) whose circular net of radius rho has chords
 /// 2ρ sin(π/m) ≤ chord_max (C20 §III-3: the Closed-StringNet on a circle of ρ_sn).
 int defenders_for_net(double rho, double chord_max);
