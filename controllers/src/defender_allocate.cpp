@@ -129,14 +129,18 @@ void DefenderTeam::allocate(const Observation& obs) {
     DefenderGroup& g = groups_[gi];
     // In every phase (a group that gathers re-plans its line per swarm) until its net is closed.
     if (net_closed(g) || !g.swarm) continue;
-    // The swarms that came out of this group's swarm, not through a swarm another group has
-    // taken (a split of that swarm is that group's), nor given up for lack of defenders.
-    std::vector<int> taken;
-    for (const DefenderGroup& o : groups_)
-      if (o.id != g.id && o.swarm) taken.push_back(*o.swarm);
-    std::vector<int> desc = tracker_.descendants(*g.swarm, taken);
-    std::erase_if(desc,
-                  [&](int id) { return std::count(unassigned_.begin(), unassigned_.end(), id); });
+    // The swarms that came out of this group's swarm and no other group has taken (nor was
+    // given up for lack of defenders).
+    std::vector<int> desc = tracker_.descendants(*g.swarm);
+    desc.erase(std::remove_if(desc.begin(), desc.end(),
+                              [&](int id) {
+                                if (std::count(unassigned_.begin(), unassigned_.end(), id))
+                                  return true;
+                                for (const DefenderGroup& o : groups_)
+                                  if (o.id != g.id && o.swarm == id) return true;
+                                return false;
+                              }),
+               desc.end());
     if (desc.empty()) {
       // Nothing left to herd (every attacker of the swarm is out of play).
       event(obs.t, SwarmLostEvent{g.id, *g.swarm});

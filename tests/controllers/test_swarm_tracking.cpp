@@ -80,29 +80,6 @@ TEST_CASE("a split is found, ids stay stable, the larger child keeps the id", "[
   CHECK(of[1] == 0);
 }
 
-TEST_CASE("descendants stop at a swarm another group owns (a split of it is that group's)",
-          "[controllers]") {
-  const int na = 18;
-  SwarmTracker tr(params(na));
-  auto a = patch(na, {0, 1000}, {0, -6});
-  tr.update(obs_of(a));
-  // 6 attackers of the outer ring leave 300 m to the right: swarm 1.
-  for (int i = 7; i < 13; ++i) a[i].r += Vec2{300, 0};
-  REQUIRE(tr.update(obs_of(a)).size() == 1);
-  REQUIRE(tr.find(1));
-  REQUIRE(tr.find(1)->size() == 6);
-  // Then half of swarm 1 leaves 150 m further: swarm 2, a child of 1, a grandchild of 0.
-  for (int i = 7; i < 10; ++i) a[i].r += Vec2{150, 0};
-  const auto splits = tr.update(obs_of(a));
-  REQUIRE(splits.size() == 1);
-  CHECK(splits[0].parent == 1);
-  CHECK(tr.descendants(0) == std::vector<int>{0, 1, 2});
-  // With swarm 1 owned by another group, its child is not swarm 0's group's to split.
-  CHECK(tr.descendants(0, {1}) == std::vector<int>{0});
-  CHECK(tr.descendants(1, {0}) == std::vector<int>{1, 2});
-  CHECK(tr.descendants(1, {2}) == std::vector<int>{1});
-}
-
 TEST_CASE("noise joins the nearest cluster, inactive attackers are dropped, frozen swarms stay",
           "[controllers]") {
   const int na = 12;

@@ -83,9 +83,8 @@ class SwarmTracker {
   const std::vector<TrackedSwarm>& swarms() const { return swarms_; }
   /// The current swarm `id`; nullptr when there is none (or no id).
   const TrackedSwarm* find(std::optional<int> id) const;
-  /// The current swarms that descend from `id` (itself included when it still exists), not
-  /// through a swarm in `stop` (those and their descendants are excluded).
-  std::vector<int> descendants(int id, const std::vector<int>& stop = {}) const;
+  /// The current swarms that descend from `id` (itself included when it still exists).
+  std::vector<int> descendants(int id) const;
   /// ρ̄_ac,k for a swarm of `size` attackers [C20 §IV-A].
   double radius_bound(int size) const;
   /// Swarm id per attacker (-1 for attackers out of play).
