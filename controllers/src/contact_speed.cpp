@@ -42,6 +42,13 @@ double contact_margin(const ContactSpeedParams& p) {
   return (closing * closing - p.v_a * p.v_a) / (2.0 * p.u_d) + closing * p.dt;
 }
 
+double disc_brake(double u_d, double drag, double w) { return u_d - drag * w * w; }
+
+double disc_margin(const ContactSpeedParams& p) {
+  const double closing = p.v_d + p.v_a;
+  return closing * closing / (2.0 * disc_brake(p.u_d, p.drag, p.v_a)) + closing * p.dt;
+}
+
 double taut_margin(const ContactSpeedParams& p) {
   const double separating = 2.0 * p.v_d;
   return separating * separating / (2.0 * p.u_d) + separating * p.dt;
@@ -135,13 +142,14 @@ double contact_pinch_bound(double c, double s_other, double v_max) {
          std::sqrt(std::max(0.0, (1.0 - c * c) * (v_max * v_max - s_other * s_other)));
 }
 
-void ContactSpeedRule::limit(const Observation& obs, int j, const Contact& c, double b) {
+void ContactSpeedRule::limit(const Observation& obs, int j, const Contact& c, double b,
+                             double u_brake) {
   const AgentState& me = obs.defenders[static_cast<std::size_t>(j)];
   const AgentState& att = obs.attackers[static_cast<std::size_t>(c.attacker)];
   const double w = std::max(0.0, -dot(att.v, c.n));  // the attacker's own closing speed
   // The gap left after the tick of latency, closing at the defender's and the attacker's speeds.
   const double gap = c.gap - p_.dt * std::max(0.0, dot(me.v, c.n) + w);
-  limits_.push_back({j, {c.n, contact_approach_bound(b, gap, w, p_.u_d)}});
+  limits_.push_back({j, {c.n, contact_approach_bound(b, gap, w, u_brake)}});
 }
 
 void ContactSpeedRule::add_contact(const Observation& obs, int attacker, int a, int b, Vec2 q,
@@ -185,9 +193,11 @@ void ContactSpeedRule::add_defender_pairs(const Observation& obs) {
 }
 
 void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defenders) {
-  const double margin = contact_margin(p_);
-  const double disc_reach = p_.rho_d + p_.rho_a, rod_reach = p_.thickness + p_.rho_a;
-  const double range = margin + std::max(disc_reach, rod_reach);
+  const double margin = contact_margin(p_), give_way = disc_margin(p_);
+  // A disc comes to rest kDefenderStopGap short of an attacker's surface, as of a defender's.
+  const double disc_reach = p_.rho_d + p_.rho_a + kDefenderStopGap,
+               rod_reach = p_.thickness + p_.rho_a;
+  const double range = std::max(give_way + disc_reach, margin + rod_reach);
   attackers_.reset(range);
   for (std::size_t i = 0; i < obs.attackers.size(); ++i)
     if (obs.attacker_active.empty() || obs.attacker_active[i])
@@ -199,12 +209,12 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
   // Far beyond the margin (with a slack over rounding, so that add_contact's exact test decides
   // every case near it) a disc is skipped without a square root (a small team's grid lists every
   // attacker).
-  const double far = (disc_reach + margin) * (1.0 + 1e-9) + 1e-9;
+  const double far = (disc_reach + give_way) * (1.0 + 1e-9) + 1e-9;
   for (std::size_t j = 0; j < obs.defenders.size(); ++j) {
     const Vec2 r = obs.defenders[j].r;
     for (const int i : attackers_.query(r - box, r + box))
       if (norm2(obs.attackers[static_cast<std::size_t>(i)].r - r) <= far * far)
-        add_contact(obs, i, static_cast<int>(j), -1, r, 0.0, disc_reach, margin);
+        add_contact(obs, i, static_cast<int>(j), -1, r, 0.0, disc_reach, give_way);
   }
   for (const StringLink& l : obs.strings) {
     const Vec2 a = obs.defenders[static_cast<std::size_t>(l.a)].r;
@@ -232,11 +242,14 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
       for (std::size_t o = k0; o < k1; ++o)
         if (o != k)
           b = std::min(b, contact_pinch_bound(dot(c.n, contacts_[o].n), contacts_[o].s, v_cap));
-      // A disc does not push: its contact is Δ_d^a ≥ 1, which a run must never reach (the
-      // pusher's thrust along n ends at the attacker's surface). A string pushes within b.
-      b = c.b >= 0 ? std::max(b, 0.0) : 0.0;
-      limit(obs, c.a, c, b);
-      if (c.b >= 0) limit(obs, c.b, c, b);
+      if (c.b >= 0) {  // a string pushes within b
+        b = std::max(b, 0.0);
+        limit(obs, c.a, c, b, p_.u_d);
+        limit(obs, c.b, c, b, p_.u_d);
+      } else {  // a disc does not push, and moves away from an attacker closing on it
+        const double w = std::max(0.0, -dot(att.v, c.n));
+        limit(obs, c.a, c, -w, disc_brake(p_.u_d, p_.drag, w));
+      }
     }
     k0 = k1;
   }

@@ -149,10 +149,10 @@ TEST_CASE("the rule on a defender disc and on a string", "[controllers][contact]
   CHECK(u[0].x < 0.0);   // brakes
   CHECK(u[1].x == u_d);  // 40 m away: untouched
   // A disc does not push (push bound 0): following an attacker that flies away at 6 m/s, 0.1 m
-  // from its surface, at 1.8 m/s, the defender's speed towards it after the tick is the approach
-  // bound at b = 0, sqrt(2ū_d g) for the gap g left after the tick (with the push bound κ v̄_a
-  // of a string it would not bind).
-  obs = two_defenders_one_attacker({1.1, 0.0}, {6.0, 0.0});
+  // from its surface less the stop gap, at 1.8 m/s, the defender's speed towards it after the
+  // tick is the approach bound at b = 0, sqrt(2ū_d g) for the gap g left after the tick (with
+  // the push bound κ v̄_a of a string it would not bind).
+  obs = two_defenders_one_attacker({1.1 + kDefenderStopGap, 0.0}, {6.0, 0.0});
   obs.defenders[0].v = {1.8, 0.0};
   u = {{u_d, 0.0}, {u_d, 0.0}};
   rule.apply(obs, u);
@@ -209,6 +209,50 @@ TEST_CASE("the rule on a defender disc and on a string", "[controllers][contact]
   u = {{u_d, 0.0}, {u_d, 0.0}};
   rule.apply(obs, u);
   CHECK(u[0].x == u_d);
+}
+
+TEST_CASE("a disc gives way to an attacker closing on it", "[controllers][contact]") {
+  const ContactSpeedParams p = params();
+  ContactSpeedRule rule(p);
+  // The brake: ū_d less the drag C_D w² of moving away at w.
+  const double w = 4.0, u_b = disc_brake(p.u_d, p.drag, w);
+  CHECK(u_b == Approx(p.u_d - p.drag * w * w).margin(1e-12));
+  // The disc's margin: beyond it the bound sqrt(2ū_b g) − w is at least v̄_d for w ≤ v̄_a.
+  const double closing = p.v_d + p.v_a, m = disc_margin(p);
+  const double u_b_max = disc_brake(p.u_d, p.drag, p.v_a);
+  CHECK(m == Approx(closing * closing / (2.0 * u_b_max) + closing * p.dt).margin(1e-12));
+  CHECK(contact_approach_bound(-p.v_a, m - closing * p.dt, p.v_a, u_b_max) ==
+        Approx(p.v_d).margin(1e-9));
+  CHECK(contact_approach_bound(-w, m - closing * p.dt, w, u_b) > p.v_d);
+  // Defender 0 at rest, asked for nothing; an attacker 0.45 m from its surface less the stop gap
+  // closing at w = 4 m/s: after the tick the defender moves towards it at sqrt(2ū_b g) − w (< 0:
+  // away), g the gap left after the tick, where a bound of 0 would leave it standing to be hit.
+  Observation obs = two_defenders_one_attacker({1.45 + kDefenderStopGap, 0.0}, {-w, 0.0});
+  obs.defenders[0].v = {};
+  std::vector<Vec2> u = {{}, {}};
+  rule.apply(obs, u);
+  const double g = 0.45 - p.dt * w, bound = std::sqrt(2.0 * u_b * g) - w;
+  CHECK(bound < 0.0);
+  CHECK(p.dt * u[0].x == Approx(bound).margin(1e-9));
+  // Point masses (v̇ = u − C_D‖v‖v, semi-implicit Euler at dt as Box2D): the attacker flies at the
+  // defender at w from 6 m; the defender, asked to stay, gives way and their discs never touch: it
+  // keeps about kDefenderStopGap from the attacker's surface.
+  obs = two_defenders_one_attacker({7.0, 0.0}, {-w, 0.0});
+  obs.defenders[0].v = {};
+  double closest = 7.0;
+  for (int k = 0; k < 500; ++k) {
+    u = {{}, {}};
+    rule.apply(obs, u);
+    for (std::size_t j = 0; j < 2; ++j) {
+      AgentState& d = obs.defenders[j];
+      d.v += p.dt * (u[j] - p.drag * norm(d.v) * d.v);
+      d.r += p.dt * d.v;
+    }
+    obs.attackers[0].r += p.dt * obs.attackers[0].v;
+    closest = std::min(closest, distance(obs.attackers[0].r, obs.defenders[0].r));
+  }
+  CHECK(closest > p.rho_a + p.rho_d + 0.9 * kDefenderStopGap);
+  CHECK(obs.defenders[0].v.x == Approx(-w).margin(0.05));  // moving away at the attacker's w
 }
 
 TEST_CASE("a string attaches only when the rule already holds for it", "[controllers][contact]") {

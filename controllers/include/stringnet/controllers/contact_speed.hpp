@@ -60,13 +60,26 @@ double contact_pinch_bound(double c, double s_other, double v_max);
 /// the gap closes at up to v̄_d + v̄_a before the command acts.
 double contact_margin(const ContactSpeedParams& p);
 
+/// A disc gives way (docs/method.md "Invariants of herded runs"): a defender's disc touching an
+/// attacker is the broken invariant Δ_d^a ≥ 1, and an attacker closing at w runs into a disc that
+/// only stops. So the disc's bound is contact_approach_bound(−w, g, w, ū_b) = sqrt(2ū_b g) − w:
+/// at the attacker's surface it moves away at w. Moving away at up to w its drag C_D w² acts
+/// towards the attacker [T21 eq 1-3], so it brakes the closing at ū_b = ū_d − C_D w² [m/s²].
+double disc_brake(double u_d, double drag, double w);
+
+/// The distance from an attacker's surface [m] beyond which a disc's bound never binds:
+/// sqrt(2 disc_brake(w) g) − w reaches v̄_d there for every w ≤ v̄_a (the largest at w = v̄_a),
+/// plus the tick of latency.
+double disc_margin(const ContactSpeedParams& p);
+
 /// The slack below max_length [m] beyond which the taut-string part never binds: two ends
 /// separating at up to 2v̄_d brake it at ū_d (one end alone), plus one tick of latency.
 double taut_margin(const ContactSpeedParams& p);
 
 /// The gap [m] between two defenders' discs at which the pair part of the rule brings their
-/// approach to rest: a margin over Box2D's contact slop (5 mm) and over the speed a tick of
-/// rounding leaves, far below the pair's avoidance band (herding.avoid_distance).
+/// approach to rest, and between a defender's disc and an attacker's at which the disc's part
+/// does: a margin over Box2D's contact slop (5 mm) and over the speed a tick of rounding leaves,
+/// far below the pair's avoidance band (herding.avoid_distance).
 inline constexpr double kDefenderStopGap = 0.25;
 
 /// The share of ū_d each defender of a pair is assumed to brake with: the rest is the reserve
@@ -115,9 +128,10 @@ bool meets_limits(Vec2 u, Vec2 v, std::span<const SpeedLimit> limits, const Cont
 /// The rule on a team's commands: for every defender, every attacker in play within the margin
 /// of its disc or of one of its strings (the segment to a neighbour; the chord's points move at
 /// (1 − λ)v_a + λv_b, so bounding both ends bounds every point), with the push bound lowered by
-/// the pinch bound for every other contact on the same attacker (at κ v̄_a); a disc's push bound is
-/// 0 (a defender touching an attacker is a broken invariant, Δ_d^a ≥ 1: it may follow an attacker
-/// but not drive into it). Attackers are found
+/// the pinch bound for every other contact on the same attacker (at κ v̄_a); a disc does not push
+/// and gives way (a defender touching an attacker is a broken invariant, Δ_d^a ≥ 1: it may follow
+/// an attacker but not drive into it, and moves away from one closing on it, disc_brake, coming
+/// to rest kDefenderStopGap short of its surface). Attackers are found
 /// through a grid (linear cost). And for every string near taut: an inextensible string at its
 /// limit passes one end's thrust to the other, whose speed then exceeds v̄_d (docs/method.md); each
 /// end keeps the chord's growth rate (v_self − v_other)·e at most contact_approach_bound(0, slack,
@@ -149,8 +163,9 @@ class ContactSpeedRule {
   /// the radii [m].
   void add_contact(const Observation& obs, int attacker, int a, int b, Vec2 q, double lambda,
                    double reach, double margin);
-  /// Adds defender j's limit for contact c: the approach bound at push bound b.
-  void limit(const Observation& obs, int j, const Contact& c, double b);
+  /// Adds defender j's limit for contact c: the approach bound at push bound b, braking at
+  /// u_brake [m/s²].
+  void limit(const Observation& obs, int j, const Contact& c, double b, double u_brake);
   /// Adds the pair limits of every two defenders within defender_pair_margin.
   void add_defender_pairs(const Observation& obs);
   ContactSpeedParams p_;
