@@ -107,11 +107,16 @@ std::vector<InterceptorAssignment> assign_interceptors(std::vector<StrayAttacker
 
 std::vector<int> unclustered_members(const std::vector<Vec2>& r, double linkage, int min_pts,
                                      double radius, double radius_bound) {
+  SpatialGrid grid;
+  return unclustered_members(r, linkage, min_pts, radius, radius_bound, grid);
+}
+
+std::vector<int> unclustered_members(const std::vector<Vec2>& r, double linkage, int min_pts,
+                                     double radius, double radius_bound, SpatialGrid& grid) {
   const int n = static_cast<int>(r.size());
   // The candidates of a member's links: the grid's cells around it, within the linkage with a
   // margin over the rounding of √ (≥ 0: N_d ≥ 3, m_pts ≥ 2), so the exact test below decides.
   const double reach = linkage * (1.0 + 1e-9) + 1e-9;
-  SpatialGrid grid;
   grid.reset(reach);
   for (int k = 0; k < n; ++k) grid.insert(k, r[k]);
   grid.finish();
@@ -143,7 +148,7 @@ std::vector<int> unclustered_members(const std::vector<Vec2>& r, double linkage,
   return strays;
 }
 
-std::vector<int> DefenderTeam::stray_attackers(const Observation& obs) const {
+std::vector<int> DefenderTeam::stray_attackers(const Observation& obs) {
   std::vector<int> strays;
   const int min_pts = p_.h.dbscan_min_pts;
   const double linkage =
@@ -164,8 +169,8 @@ std::vector<int> DefenderTeam::stray_attackers(const Observation& obs) const {
     // Not held: DBSCAN's noise, or every member of a swarm that has dissolved.
     pts.clear();
     for (int i : s.members) pts.push_back(obs.attackers[i].r);
-    for (int k :
-         unclustered_members(pts, linkage, min_pts, s.radius, tracker_.radius_bound(s.size())))
+    for (int k : unclustered_members(pts, linkage, min_pts, s.radius,
+                                     tracker_.radius_bound(s.size()), stray_grid_))
       strays.push_back(s.members[k]);
   }
   std::sort(strays.begin(), strays.end());

@@ -26,6 +26,7 @@
 #include "stringnet/controllers/contact_speed.hpp"
 #include "stringnet/controllers/controller.hpp"
 #include "stringnet/controllers/defender_group.hpp"
+#include "stringnet/controllers/formations.hpp"
 #include "stringnet/controllers/gathering.hpp"
 #include "stringnet/controllers/interception.hpp"
 #include "stringnet/controllers/potentials.hpp"
@@ -124,11 +125,22 @@ class DefenderTeam final : public Controller {
   void control_gathering(DefenderGroup& g, const Observation& obs, Commands& cmd);
   void control_seeking(DefenderGroup& g, const Observation& obs, Commands& cmd);
   void control_enclosing(DefenderGroup& g, const Observation& obs, Commands& cmd);
+  // control_enclosing's stages (phase_enclosing.cpp) [C20 §III-3].
+  /// Stage 1 → 2 when both end defenders are within b_d of their semicircle slots.
+  void advance_enclose_stage(DefenderGroup& g, const Observation& obs, const FormationFrame& f);
+  /// Stage 2: attaches the closing string once both ends are at their slots; true when the net
+  /// is closed and every member within b_d of its slot (StringNet achieved).
+  bool close_net(DefenderGroup& g, const Observation& obs, Commands& cmd, const FormationFrame& f);
+  /// Enters herding from the swarm's centre, towards the closest safe area.
+  void start_herding(DefenderGroup& g, const TrackedSwarm& s, double t);
+  /// The members track their slots of the current stage (T21 eq 17-18) and string their neighbours.
+  void track_enclosing_slots(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
+                             Commands& cmd, const FormationFrame& f);
   void control_herding(DefenderGroup& g, const Observation& obs, Commands& cmd);
   // Interception (interception.cpp, docs/method.md "Interception").
   /// The strays: attackers of a swarm held in a closed net that are outside it; members of a
   /// swarm's single-link components at ε_nb with fewer than m_pts attackers.
-  std::vector<int> stray_attackers(const Observation& obs) const;
+  std::vector<int> stray_attackers(const Observation& obs);
   /// Frees the interceptors whose stray is out of play; assigns the strays that have none.
   void allocate_interceptors(const Observation& obs);
   /// Frees the interceptors whose stray is out of play (captured or breached).
@@ -197,6 +209,7 @@ class DefenderTeam final : public Controller {
   std::vector<int> owner_;                   // per defender: the id of its group this tick, or -1
   std::vector<StringLink> allowed_;          // the strings the groups keep this tick, sorted
   SpatialGrid defender_grid_, string_grid_;  // collision_term's candidates (a string by its box)
+  SpatialGrid stray_grid_;                   // unclustered_members' links, reused (stray_attackers)
   // The contact speed rule: the last word on every command (docs/method.md "Speed bounds in
   // contact").
   ContactSpeedRule contact_;

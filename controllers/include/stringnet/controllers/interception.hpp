@@ -14,6 +14,8 @@
 
 namespace stringnet {
 
+class SpatialGrid;
+
 /// The time a defender at r_d flying at speed v_d needs to meet an attacker at r_a moving at the
 /// constant velocity v_a: the smallest τ ≥ 0 with ‖r_a + v_a τ − r_d‖ = v_d τ (the time-optimal
 /// bounded-speed intercept, acceleration phase neglected); +∞ when the attacker outruns it.
@@ -65,6 +67,9 @@ std::vector<InterceptorAssignment> assign_interceptors(std::vector<StrayAttacker
 /// holds it, C20 §IV-A); a swarm within its bound is kept whole.
 std::vector<int> unclustered_members(const std::vector<Vec2>& r, double linkage, int min_pts,
                                      double radius, double radius_bound);
+/// The same, on a caller's grid (reused from tick to tick: no allocation once it has grown).
+std::vector<int> unclustered_members(const std::vector<Vec2>& r, double linkage, int min_pts,
+                                     double radius, double radius_bound, SpatialGrid& grid);
 
 /// The fewest defenders (at least 3) whose circular net of radius rho has chords
 /// 2ρ sin(π/m) ≤ chord_max (C20 §III-3: the Closed-StringNet on a circle of ρ_sn).
