@@ -242,8 +242,6 @@ Row collect(const Child& c, int status) {
   }
 }
 
-// ---------------------------------------------------------------------------------- progress
-
 // --------------------------------------------------------------------------------- outputs
 
 std::vector<std::string> header_of(const std::vector<std::string>& keys) {
@@ -278,26 +276,26 @@ struct SweepArgs {
   bool resume = false, keep_runs = false;
 };
 
-int do_sweep(const SweepArgs& a, const std::string& command_line) {
-  if (a.scenario.empty() == a.family.empty())
-    throw InputError("command line", "sweep", "give a SCENARIO or --family FAMILY (one of them)");
-  const std::vector<std::uint64_t> seeds = sweep::parse_seeds(a.seeds);
-  int shard = 0, shards = 1;
-  if (!a.shard.empty()) {
-    const auto slash = a.shard.find('/');
-    try {
-      if (slash == std::string::npos) throw std::invalid_argument("no /");
-      std::size_t p1 = 0, p2 = 0;
-      shard = std::stoi(a.shard.substr(0, slash), &p1);
-      shards = std::stoi(a.shard.substr(slash + 1), &p2);
-      if (p1 != slash || p2 != a.shard.size() - slash - 1 || shards < 1 || shard < 0 ||
-          shard >= shards)
-        throw std::invalid_argument("range");
-    } catch (const std::exception&) {
-      throw InputError("command line", "--shard",
-                       "must be I/N with 0 <= I < N, got \"" + a.shard + "\"");
-    }
+/// `--shard I/N` as (I, N); (0, 1) when not given.
+std::pair<int, int> parse_shard(const std::string& text) {
+  if (text.empty()) return {0, 1};
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no /");
+    std::size_t p1 = 0, p2 = 0;
+    const int shard = std::stoi(text.substr(0, slash), &p1);
+    const int shards = std::stoi(text.substr(slash + 1), &p2);
+    if (p1 != slash || p2 != text.size() - slash - 1 || shards < 1 || shard < 0 || shard >= shards)
+      throw std::invalid_argument("range");
+    return {shard, shards};
+  } catch (const std::exception&) {
+    throw InputError("command line", "--shard",
+                     "must be I/N with 0 <= I < N, got \"" + text + "\"");
   }
+}
+
+/// The swept axes: every --set, then --compare (two values) as the last axis.
+std::vector<sweep::Axis> sweep_axes(const SweepArgs& a) {
   std::vector<std::string> sets = a.sets;
   if (!a.compare.empty()) {
     const auto axes = sweep::parse_axes({a.compare});
@@ -305,105 +303,131 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
       throw InputError("command line", "--compare", "must be key=v1,v2 (two values)");
     sets.push_back(a.compare);
   }
-  const std::vector<sweep::Axis> axes = sweep::parse_axes(sets);
-  std::vector<std::string> keys;
-  keys.reserve(axes.size());
-  for (const auto& ax : axes) keys.push_back(ax.key);
+  return sweep::parse_axes(sets);
+}
 
-  // The documents of every row, validated before anything runs.
+/// Every row of a sweep, its documents validated before anything runs.
+struct SweepPlan {
+  std::string name, source;
+  std::optional<std::string> family;  // the family's name, for a family sweep
+  std::vector<Job> jobs;              // this shard's rows
+  std::size_t rows_total = 0;         // the rows of every shard
+  bool random_input = false;          // whether the seeds change the runs
+};
+
+SweepPlan plan_sweep(const SweepArgs& a, const std::vector<sweep::Axis>& axes,
+                     const std::vector<std::uint64_t>& seeds, std::pair<int, int> shard) {
+  SweepPlan plan;
   std::optional<Family> family;
   json base_doc;
-  std::string name;
   if (!a.family.empty()) {
     family = load_family_file(a.family);
-    name = family->name;
+    plan.name = family->name;
+    plan.family = family->name;
   } else {
     auto [scenario, doc] = load_scenario_document(a.scenario);
     base_doc = std::move(doc);
-    name = scenario.name;
+    plan.name = scenario.name;
   }
-  const std::string source = family ? a.family : a.scenario;
-  std::vector<Job> jobs;
-  std::size_t index = 0;
-  bool random_input = family.has_value();  // a scenario is random only through position_jitter
+  plan.source = family ? a.family : a.scenario;
+  plan.random_input = family.has_value();  // a scenario is random only through position_jitter
   for (const auto& combo : sweep::combinations(axes))
     for (std::uint64_t seed : seeds) {
       Job j;
-      j.index = index++;
+      j.index = plan.rows_total++;
       j.seed = seed;
       j.settings = combo;
       j.doc = family ? generate_scenario(*family, static_cast<std::uint64_t>(seed)) : base_doc;
       j.doc["seed"] = seed;
       for (const auto& [k, v] : combo)
-        apply_override(j.doc, std::string(k).append("=").append(v), source);
-      j.scenario = scenario_from_json(j.doc, source);
-      random_input = random_input || j.scenario.attackers.position_jitter > 0 ||
-                     j.scenario.defenders.position_jitter > 0;
-      if (sweep::in_shard(j.index, shard, shards)) jobs.push_back(std::move(j));
+        apply_override(j.doc, std::string(k).append("=").append(v), plan.source);
+      j.scenario = scenario_from_json(j.doc, plan.source);
+      plan.random_input = plan.random_input || j.scenario.attackers.position_jitter > 0 ||
+                          j.scenario.defenders.position_jitter > 0;
+      if (sweep::in_shard(j.index, shard.first, shard.second)) plan.jobs.push_back(std::move(j));
     }
+  return plan;
+}
 
-  if (!random_input && seeds.size() > 1)
-    std::fprintf(stderr,
-                 "sweep: warning: %s has no random input (no position_jitter; its split plan is "
-                 "fixed): every seed gives the same run\n",
-                 source.c_str());
-
-  // results.csv: the rows done (with --resume) are kept; the others run.
-  fs::create_directories(a.out);
-  const std::string csv_path = a.out + "/results.csv";
-  const std::vector<std::string> header = header_of(keys);
+/// Starts results.csv: with --resume keeps its complete rows and returns their keys; else an
+/// empty file with the header.
+std::set<std::string> start_results(const std::string& csv_path,
+                                    const std::vector<std::string>& header,
+                                    const std::vector<std::string>& keys, bool resume) {
   std::set<std::string> done_keys;
-  if (a.resume && fs::exists(csv_path)) {
-    const auto [old_header, rows] = sweep::read_csv(read_text(csv_path), csv_path);
-    if (old_header != header)
-      throw InputError(csv_path, "header",
-                       "does not match this sweep's columns (other --set keys?): cannot resume");
-    for (const Row& r : rows) done_keys.insert(sweep::row_key(r, keys));
-    // Rewrite the complete rows only (drops a line cut short by an interrupted write).
-    std::string text = sweep::csv_line(header) + "\n";
-    for (const Row& r : rows) text += sweep::csv_row(header, r) + "\n";
-    write_file_atomic(csv_path, text);
-  } else {
+  if (!resume || !fs::exists(csv_path)) {
     write_file_atomic(csv_path, sweep::csv_line(header) + "\n");
+    return done_keys;
   }
-  json meta = {{"name", name},
-               {"family", family ? json(family->name) : json(nullptr)},
-               {"source", source},
-               {"keys", keys},
-               {"compare", a.compare},
-               {"seeds", a.seeds},
-               {"rows_total", index},
-               {"shard", a.shard.empty() ? json(nullptr) : json(a.shard)},
-               {"command_line", command_line}};
-  write_file_atomic(a.out + "/sweep.json", meta.dump(2) + "\n");
+  const auto [old_header, rows] = sweep::read_csv(read_text(csv_path), csv_path);
+  if (old_header != header)
+    throw InputError(csv_path, "header",
+                     "does not match this sweep's columns (other --set keys?): cannot resume");
+  for (const Row& r : rows) done_keys.insert(sweep::row_key(r, keys));
+  // Rewrite the complete rows only (drops a line cut short by an interrupted write).
+  std::string text = sweep::csv_line(header) + "\n";
+  for (const Row& r : rows) text += sweep::csv_row(header, r) + "\n";
+  write_file_atomic(csv_path, text);
+  return done_keys;
+}
 
-  std::vector<const Job*> todo;
-  for (const Job& j : jobs) {
-    Row r;
-    r["seed"] = std::to_string(j.seed);
-    for (const auto& [k, v] : j.settings) r[k] = v;
-    if (!done_keys.count(sweep::row_key(r, keys))) todo.push_back(&j);
+/// A job's key columns (seed and swept settings), as in its row.
+Row key_row(const Job& j) {
+  Row r;
+  r["seed"] = std::to_string(j.seed);
+  for (const auto& [k, v] : j.settings) r[k] = v;
+  return r;
+}
+
+/// SIGINT and SIGTERM set g_interrupted while it lives; the old handlers come back after.
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    struct sigaction sa {};
+    sa.sa_handler = on_sigint;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+    g_interrupted = 0;
   }
-  if (a.resume)
-    std::fprintf(stderr, "sweep: %zu of %zu rows done, %zu to run\n", jobs.size() - todo.size(),
-                 jobs.size(), todo.size());
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+  ~InterruptGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
 
-  std::FILE* csv = std::fopen(csv_path.c_str(), "a");
-  if (!csv) throw InputError(csv_path, "", "cannot open for writing");
-  struct sigaction sa {};
-  sa.sa_handler = on_sigint;
-  sigemptyset(&sa.sa_mask);
-  struct sigaction old_int {
-  }, old_term{};
-  sigaction(SIGINT, &sa, &old_int);
-  sigaction(SIGTERM, &sa, &old_term);
-  g_interrupted = 0;
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
 
+struct RunTally {
+  std::size_t finished = 0;
+  int errors = 0;
+  bool interrupted = false;
+};
+
+/// The row of a finished child: its figures, its keys, feasibility and wall time.
+Row finish_row(const Child& c, int status) {
+  Row r = collect(c, status);
+  for (const auto& [k, v] : key_row(*c.job)) r[k] = v;
+  r["feasible"] = feasibility(c.job->scenario).feasible ? "1" : "0";
+  r["wall_s"] =
+      fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - c.start).count(), 3);
+  return r;
+}
+
+/// Runs `todo` as child processes, `a.jobs` at a time, appending each finished row to `csv`
+/// (flushed); on SIGINT/SIGTERM stops the children still running (their rows are not written).
+RunTally run_jobs(const std::vector<const Job*>& todo, const SweepArgs& a,
+                  const std::vector<std::string>& header, std::FILE* csv) {
+  const InterruptGuard guard;
+  RunTally tally;
   ProgressLine progress("sweep", "runs", static_cast<double>(todo.size()), 0.0);
   const auto t_start = std::chrono::steady_clock::now();
   std::map<pid_t, Child> running;
-  std::size_t next = 0, finished = 0;
-  int errors = 0;
+  std::size_t next = 0;
   const std::size_t parallel = static_cast<std::size_t>(std::max(1, a.jobs));
   const std::string work = a.out + "/runs";
   while (!g_interrupted && (next < todo.size() || !running.empty())) {
@@ -425,13 +449,8 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
     if (it == running.end()) continue;
     const Child c = it->second;
     running.erase(it);
-    Row r = collect(c, status);
-    r["seed"] = std::to_string(c.job->seed);
-    for (const auto& [k, v] : c.job->settings) r[k] = v;
-    r["feasible"] = feasibility(c.job->scenario).feasible ? "1" : "0";
-    r["wall_s"] =
-        fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - c.start).count(), 3);
-    errors += r["outcome"] == "error";
+    Row r = finish_row(c, status);
+    tally.errors += r["outcome"] == "error";
     std::fputs((sweep::csv_row(header, r) + "\n").c_str(), csv);
     std::fflush(csv);
     if (!a.keep_runs) fs::remove_all(c.dir);
@@ -439,16 +458,16 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
     for (const auto& [k, v] : c.job->settings) what.append(" ").append(k).append("=").append(v);
     const double minutes =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count() / 60.0;
-    ++finished;
+    ++tally.finished;
     char rate[32];
     std::snprintf(rate, sizeof rate, "%.1f runs/min",
-                  minutes > 0 ? static_cast<double>(finished) / minutes : 0.0);
-    progress.update(static_cast<double>(finished),
+                  minutes > 0 ? static_cast<double>(tally.finished) / minutes : 0.0);
+    progress.update(static_cast<double>(tally.finished),
                     std::string(rate) + "  last: " + what + " " + r["outcome"] +
                         (r["cause"].empty() ? "" : " (" + r["cause"] + ")"));
   }
-  const bool interrupted = g_interrupted;
-  if (interrupted) {
+  tally.interrupted = g_interrupted;
+  if (tally.interrupted) {
     // Stop the children still running; their rows are not written (--resume runs them).
     for (const auto& [pid, c] : running) kill(-pid, SIGTERM);  // the child's process group
     for (const auto& [pid, c] : running) {
@@ -458,16 +477,59 @@ int do_sweep(const SweepArgs& a, const std::string& command_line) {
     }
   }
   progress.finish();
-  std::fclose(csv);
-  sigaction(SIGINT, &old_int, nullptr);
-  sigaction(SIGTERM, &old_term, nullptr);
   std::error_code ec;
   if (!a.keep_runs) fs::remove(work, ec);  // only when empty
+  return tally;
+}
+
+int do_sweep(const SweepArgs& a, const std::string& command_line) {
+  if (a.scenario.empty() == a.family.empty())
+    throw InputError("command line", "sweep", "give a SCENARIO or --family FAMILY (one of them)");
+  const std::vector<std::uint64_t> seeds = sweep::parse_seeds(a.seeds);
+  const std::pair<int, int> shard = parse_shard(a.shard);
+  const std::vector<sweep::Axis> axes = sweep_axes(a);
+  std::vector<std::string> keys;
+  keys.reserve(axes.size());
+  for (const auto& ax : axes) keys.push_back(ax.key);
+  const SweepPlan plan = plan_sweep(a, axes, seeds, shard);
+  if (!plan.random_input && seeds.size() > 1)
+    std::fprintf(stderr,
+                 "sweep: warning: %s has no random input (no position_jitter; its split plan is "
+                 "fixed): every seed gives the same run\n",
+                 plan.source.c_str());
+
+  // results.csv: the rows done (with --resume) are kept; the others run.
+  fs::create_directories(a.out);
+  const std::string csv_path = a.out + "/results.csv";
+  const std::vector<std::string> header = header_of(keys);
+  const std::set<std::string> done_keys = start_results(csv_path, header, keys, a.resume);
+  const json meta = {{"name", plan.name},
+                     {"family", plan.family ? json(*plan.family) : json(nullptr)},
+                     {"source", plan.source},
+                     {"keys", keys},
+                     {"compare", a.compare},
+                     {"seeds", a.seeds},
+                     {"rows_total", plan.rows_total},
+                     {"shard", a.shard.empty() ? json(nullptr) : json(a.shard)},
+                     {"command_line", command_line}};
+  write_file_atomic(a.out + "/sweep.json", meta.dump(2) + "\n");
+  std::vector<const Job*> todo;
+  for (const Job& j : plan.jobs)
+    if (!done_keys.count(sweep::row_key(key_row(j), keys))) todo.push_back(&j);
+  if (a.resume)
+    std::fprintf(stderr, "sweep: %zu of %zu rows done, %zu to run\n",
+                 plan.jobs.size() - todo.size(), plan.jobs.size(), todo.size());
+
+  std::FILE* csv = std::fopen(csv_path.c_str(), "a");
+  if (!csv) throw InputError(csv_path, "", "cannot open for writing");
+  const RunTally tally = run_jobs(todo, a, header, csv);
+  std::fclose(csv);
   write_summary(a.out);
   std::fprintf(stderr, "sweep: %s%zu runs (%d errors) -> %s/results.csv, summary.json\n",
-               interrupted ? "interrupted after " : "", finished, errors, a.out.c_str());
-  if (interrupted) return 130;
-  return errors ? 1 : 0;
+               tally.interrupted ? "interrupted after " : "", tally.finished, tally.errors,
+               a.out.c_str());
+  if (tally.interrupted) return 130;
+  return tally.errors ? 1 : 0;
 }
 
 int do_merge(const std::vector<std::string>& dirs, const std::string& out) {
