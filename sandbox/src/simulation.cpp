@@ -349,10 +349,15 @@ void Simulation::note_tension(StringLink l, double tension, double t) {
 }
 
 void Simulation::check_invariants(const Observation& before) {
+  check_speeds();
+  check_distances();
+  check_strings(before);
+}
+
+void Simulation::check_speeds() {
   const int na = scenario_.num_attackers(), nd = scenario_.num_defenders();
   const double vbar_a = terminal_speed(scenario_.attackers.u_max, scenario_.drag);
   const double vbar_d = terminal_speed(scenario_.defenders.u_max, scenario_.drag);
-  const double ra = scenario_.attackers.radius, rd = scenario_.defenders.radius;
   for (int i = 0; i < na; ++i) {
     const AgentState& s = obs_.attackers[i];
     figures_.max_speed_ratio_attacker =
@@ -366,6 +371,11 @@ void Simulation::check_invariants(const Observation& before) {
     figures_.max_u_defender =
         std::max(figures_.max_u_defender, norm(world_.control(first_defender_ + j)));
   }
+}
+
+void Simulation::check_distances() {
+  const int na = scenario_.num_attackers();
+  const double ra = scenario_.attackers.radius, rd = scenario_.defenders.radius;
   // Critical distance ratios (contact distance / smallest distance), from squared distances.
   // Captured attackers are inert and out of play (no contacts): closest2 skips them as
   // non-finite positions.
@@ -381,6 +391,25 @@ void Simulation::check_invariants(const Observation& before) {
   figures_.ratio_dd = std::max(figures_.ratio_dd, 2 * rd / std::sqrt(min_dd2_));
   figures_.ratio_da = std::max(figures_.ratio_da, (ra + rd) / std::sqrt(min_da2_));
   figures_.ratio_aa = std::max(figures_.ratio_aa, 2 * ra / std::sqrt(min_aa2_));
+}
+
+double Simulation::index_crossing_candidates(const Observation& before) {
+  const int na = scenario_.num_attackers();
+  double moved = 0.0;  // the largest step of an attacker [m]; ∞ when a position is not finite
+  all_attackers_.resize(static_cast<std::size_t>(na));
+  crossing_grid_.reset(scenario_.strings.max_length > 0.0 ? scenario_.strings.max_length : 1.0);
+  for (int i = 0; i < na; ++i) {
+    const Vec2 p0 = before.attackers[i].r, p1 = obs_.attackers[i].r;
+    all_attackers_[static_cast<std::size_t>(i)] = i;
+    moved = is_finite(p0) && is_finite(p1) ? std::max(moved, distance(p0, p1))
+                                           : std::numeric_limits<double>::infinity();
+    crossing_grid_.insert(i, p0);
+  }
+  crossing_grid_.finish();
+  return moved;
+}
+
+void Simulation::check_strings(const Observation& before) {
   // Strings: longest chord, and crossings: an attacker that changes side of a string present
   // before and after the step, inside its span at both times (as tools/check_run.py judges).
   for (std::size_t k = 0; k < obs_.strings.size(); ++k)
@@ -388,19 +417,7 @@ void Simulation::check_invariants(const Observation& before) {
   const bool chord = chord_is_barrier(scenario_.strings.model);
   // The crossing test's candidates: the attackers (by their positions before the step) within
   // crossing_reach of a string, in ascending id; all of them when that is not bounded.
-  double moved = 0.0;  // the largest step of an attacker [m]; ∞ when a position is not finite
-  if (chord && !obs_.strings.empty()) {
-    all_attackers_.resize(static_cast<std::size_t>(na));
-    crossing_grid_.reset(scenario_.strings.max_length > 0.0 ? scenario_.strings.max_length : 1.0);
-    for (int i = 0; i < na; ++i) {
-      const Vec2 p0 = before.attackers[i].r, p1 = obs_.attackers[i].r;
-      all_attackers_[static_cast<std::size_t>(i)] = i;
-      moved = is_finite(p0) && is_finite(p1) ? std::max(moved, distance(p0, p1))
-                                             : std::numeric_limits<double>::infinity();
-      crossing_grid_.insert(i, p0);
-    }
-    crossing_grid_.finish();
-  }
+  const double moved = chord && !obs_.strings.empty() ? index_crossing_candidates(before) : 0.0;
   for (const StringLink& l : obs_.strings) {
     const Vec2 a1 = obs_.defenders[l.a].r, b1 = obs_.defenders[l.b].r;
     figures_.max_string_length = std::max(figures_.max_string_length, distance(a1, b1));

@@ -140,7 +140,13 @@ class Simulation {
   bool stop_if_nonfinite(const char* stage, const char* what, const std::vector<Vec2>& attackers,
                          const std::vector<Vec2>& defenders);
   bool nonfinite_state();
+  /// The invariant figures of this tick (`before`: the observation before the step).
   void check_invariants(const Observation& before);
+  void check_speeds();                            // ‖v‖/v̄ and ‖u‖ per team
+  void check_distances();                         // the critical ratios Δ_d^d, Δ_d^a, Δ_a^a
+  void check_strings(const Observation& before);  // longest chord, tensions, crossings
+  /// Fills crossing_grid_ with the attackers' positions before the step; the largest step [m].
+  double index_crossing_candidates(const Observation& before);
   /// Raises the pair's peak tension to `tension` [N] at time t [s] when it is larger.
   void note_tension(StringLink l, double tension, double t);
   void decide_outcome();
