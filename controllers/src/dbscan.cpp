@@ -210,17 +210,12 @@ Grid<State> build_grid(const std::vector<ClusterPoint>& points, double eps) {
   return g;
 }
 
+/// 1. Core pass: |N(p)| ≥ m_pts, own cell first (most likely neighbours), early exit.
 template <class State>
-ClusterResult dbscan_grid(const std::vector<ClusterPoint>& points, const DbscanParams& params) {
-  const std::size_t n = points.size();
+std::vector<std::uint8_t> core_points(const Grid<State>& g, const DbscanParams& params) {
   const double eps2 = params.eps * params.eps;
-  const double phi = params.phi;
-  const Grid<State> g = build_grid<State>(points, params.eps);
   const auto& x = g.x;
-  const std::size_t num_cells = g.cells.size();
-
-  // 1. Core pass: |N(p)| ≥ m_pts, own cell first (most likely neighbours), early exit.
-  std::vector<std::uint8_t> core(n, 0);
+  std::vector<std::uint8_t> core(x.size(), 0);
   for (const Cell& c : g.cells) {
     const Range ranges[5] = {
         c.own, {c.row[1].begin, c.own.begin}, {c.own.end, c.row[1].end}, c.row[0], c.row[2]};
@@ -228,14 +223,23 @@ ClusterResult dbscan_grid(const std::vector<ClusterPoint>& points, const DbscanP
       int count = 0;
       for (const Range& r : ranges)
         for (std::uint32_t j = r.begin; j < r.end && count < params.min_pts; ++j)
-          count += is_neighbour(x[i], x[j], eps2, phi) ? 1 : 0;
+          count += is_neighbour(x[i], x[j], eps2, params.phi) ? 1 : 0;
       core[i] = count >= params.min_pts ? 1 : 0;
     }
   }
+  return core;
+}
 
-  // 2. Union-find over core–core neighbour pairs.
+/// 2. Union-find over core–core neighbour pairs: the clusters' core sets.
+template <class State>
+DisjointSets join_cores(const Grid<State>& g, const std::vector<std::uint8_t>& core,
+                        const DbscanParams& params) {
+  const double eps2 = params.eps * params.eps;
+  const double phi = params.phi;
+  const auto& x = g.x;
+  const std::size_t num_cells = g.cells.size();
   // 2a. Within each cell, stopping once the cell's core points form one set.
-  DisjointSets sets(n);
+  DisjointSets sets(x.size());
   std::vector<std::uint32_t> rep(num_cells, kNone);  // a core point of the cell
   std::vector<std::uint8_t> uniform(num_cells, 0);   // the cell's core points are one set
   for (std::size_t ci = 0; ci < num_cells; ++ci) {
@@ -300,9 +304,17 @@ ClusterResult dbscan_grid(const std::vector<ClusterPoint>& points, const DbscanP
       k = g.cells[above].own.end;
     }
   }
+  return sets;
+}
 
-  // 3. Border pass: the lowest-index core neighbour of each non-core point.
-  std::vector<std::uint32_t> anchor(n, kNone);  // the core point whose cluster a point joins
+/// 3. Border pass: the core point whose cluster each point joins (itself for a core point; for a
+/// border point its lowest-index core neighbour; kNone for noise).
+template <class State>
+std::vector<std::uint32_t> anchors(const Grid<State>& g, const std::vector<std::uint8_t>& core,
+                                   const DbscanParams& params) {
+  const double eps2 = params.eps * params.eps;
+  const auto& x = g.x;
+  std::vector<std::uint32_t> anchor(x.size(), kNone);
   for (const Cell& c : g.cells) {
     for (std::uint32_t i = c.own.begin; i < c.own.end; ++i) {
       if (core[i]) {
@@ -312,19 +324,26 @@ ClusterResult dbscan_grid(const std::vector<ClusterPoint>& points, const DbscanP
       std::uint32_t best_orig = kNone;
       for (const Range& r : c.row)
         for (std::uint32_t j = r.begin; j < r.end; ++j)
-          if (core[j] && g.orig[j] < best_orig && is_neighbour(x[i], x[j], eps2, phi)) {
+          if (core[j] && g.orig[j] < best_orig && is_neighbour(x[i], x[j], eps2, params.phi)) {
             best_orig = g.orig[j];
             anchor[i] = j;
           }
     }
   }
+  return anchor;
+}
 
-  // 4. Labels: clusters numbered in increasing order of their smallest member index.
+/// 4. Labels: clusters numbered in increasing order of their smallest member index (`orig`: the
+/// original index of each cell-sorted point).
+ClusterResult cluster_labels(const std::vector<std::uint32_t>& orig,
+                             const std::vector<std::uint8_t>& core,
+                             std::vector<std::uint32_t> anchor, DisjointSets& sets) {
+  const std::size_t n = orig.size();
   std::vector<std::uint32_t> first_member(n, kNone);  // per root, the smallest original index
   for (std::size_t k = 0; k < n; ++k) {
     if (anchor[k] == kNone) continue;
     anchor[k] = sets.find(anchor[k]);
-    first_member[anchor[k]] = std::min(first_member[anchor[k]], g.orig[k]);
+    first_member[anchor[k]] = std::min(first_member[anchor[k]], orig[k]);
   }
   std::vector<std::pair<std::uint32_t, std::uint32_t>> clusters;  // (smallest member, root)
   for (std::size_t k = 0; k < n; ++k)
@@ -339,11 +358,19 @@ ClusterResult dbscan_grid(const std::vector<ClusterPoint>& points, const DbscanP
   out.core.assign(n, false);
   out.num_clusters = static_cast<int>(clusters.size());
   for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t i = g.orig[k];
+    const std::uint32_t i = orig[k];
     out.core[i] = core[k] != 0;
     if (anchor[k] != kNone) out.label[i] = static_cast<int>(number[anchor[k]]);
   }
   return out;
+}
+
+template <class State>
+ClusterResult dbscan_grid(const std::vector<ClusterPoint>& points, const DbscanParams& params) {
+  const Grid<State> g = build_grid<State>(points, params.eps);
+  const std::vector<std::uint8_t> core = core_points(g, params);
+  DisjointSets sets = join_cores(g, core, params);
+  return cluster_labels(g.orig, core, anchors(g, core, params), sets);
 }
 
 bool valid_eps(double eps) { return eps > 0.0 && std::isfinite(eps * eps); }
