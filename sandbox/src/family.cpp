@@ -251,23 +251,20 @@ Family load_family_file(const std::string& path) {
   return family_from_json(read_json_file(path), path);
 }
 
-json generate_scenario(const Family& f, std::uint64_t seed) {
-  // One stream per drawn quantity, so that a change to one distribution leaves the others' draws.
-  const std::string prefix = "family/" + f.name + "/";
-  auto stream = [&](const char* what) { return random_stream(seed, prefix + what); };
-  json doc = f.base;
-  doc["name"] = f.name + "_" + std::to_string(seed);
-  doc["seed"] = seed;
-  const Vec2 P{doc["protected_area"]["center"][0].get<double>(),
-               doc["protected_area"]["center"][1].get<double>()};
+namespace {
 
-  // Attackers: swarm sizes as even as possible, each a hexagonal pack.
-  std::mt19937_64 ga = stream("attackers");
+/// The attackers at t = 0: swarms of sizes as even as possible, each a hexagonal pack.
+struct DrawnAttackers {
+  std::vector<Vec2> positions;
+  std::vector<std::vector<int>> swarms;  // attacker ids per swarm
+};
+
+DrawnAttackers draw_attackers(const Family& f, Vec2 P, std::mt19937_64& ga) {
+  DrawnAttackers out;
   const int na = draw(ga, f.attackers);
   const int k_swarms = std::min(na, draw(ga, f.swarms));
   const double bearing0 = draw(ga, f.attacker_bearing);
-  std::vector<std::vector<int>> swarms;
-  std::vector<Vec2> centres, positions;
+  std::vector<Vec2> centres;
   for (int k = 0; k < k_swarms; ++k) {
     const int n = na / k_swarms + (k < na % k_swarms ? 1 : 0);
     const double rk = pack_radius(n, f.attacker_spacing);
@@ -277,25 +274,24 @@ json generate_scenario(const Family& f, std::uint64_t seed) {
       c = at_bearing(P, draw(ga, f.attacker_distance), bearing);
       bool clear = true;
       for (std::size_t j = 0; j < centres.size(); ++j)
-        clear =
-            clear && distance(c, centres[j]) >
-                         rk + pack_radius(static_cast<int>(swarms[j].size()), f.attacker_spacing) +
-                             kSwarmGap;
+        clear = clear &&
+                distance(c, centres[j]) >
+                    rk + pack_radius(static_cast<int>(out.swarms[j].size()), f.attacker_spacing) +
+                        kSwarmGap;
       if (clear) break;
     }
     centres.push_back(c);
-    swarms.emplace_back();
+    out.swarms.emplace_back();
     for (Vec2 p : hex_pack(c, n, f.attacker_spacing)) {
-      swarms.back().push_back(static_cast<int>(positions.size()));
-      positions.push_back(p);
+      out.swarms.back().push_back(static_cast<int>(out.positions.size()));
+      out.positions.push_back(p);
     }
   }
-  json& A = doc["attackers"];
-  A["positions"] = json::array();
-  for (Vec2 p : positions) A["positions"].push_back(point(p));
+  return out;
+}
 
-  // Defenders: uniform in the annulus around P, redrawn when closer than min_separation.
-  std::mt19937_64 gd = stream("defenders");
+/// The defenders: uniform in the annulus around P, redrawn when closer than min_separation.
+std::vector<Vec2> draw_defenders(const Family& f, Vec2 P, int na, std::mt19937_64& gd) {
   const double ratio = f.defenders_equal ? 1.0 : draw(gd, f.defender_ratio);
   const int nd = std::max(3, static_cast<int>(std::lround(ratio * na)));
   std::vector<Vec2> defenders;
@@ -312,22 +308,48 @@ json generate_scenario(const Family& f, std::uint64_t seed) {
     }
     defenders.push_back(p);
   }
-  doc["defenders"]["positions"] = json::array();
-  for (Vec2 p : defenders) doc["defenders"]["positions"].push_back(point(p));
+  return defenders;
+}
 
-  // Split plan: the swarms at t = 0 first, then entries on random current parts.
-  std::mt19937_64 gs = stream("splits");
+/// One split entry's parts: `swarm` sliced along a random direction (coherent slices, the
+/// attackers furthest along it first), each part sorted by id.
+std::vector<std::vector<int>> draw_parts(const Family& f, const std::vector<int>& swarm,
+                                         const std::vector<Vec2>& positions, std::mt19937_64& gs) {
+  const double th = 2.0 * std::numbers::pi * uniform01(gs);
+  const Vec2 dir{std::cos(th), std::sin(th)};
+  std::vector<int> order = swarm;
+  std::stable_sort(order.begin(), order.end(), [&](int i, int j) {
+    return dot(positions[static_cast<std::size_t>(i)], dir) >
+           dot(positions[static_cast<std::size_t>(j)], dir);
+  });
+  const int n_parts = draw(gs, f.parts);
+  std::vector<std::vector<int>> into;
+  std::size_t used = 0;
+  for (int p = 0; p + 1 < n_parts; ++p) {
+    const std::size_t left = order.size() - used;
+    if (left < 2) break;
+    const std::size_t size =
+        std::min<std::size_t>(static_cast<std::size_t>(draw(gs, f.part_size)), left - 1);
+    into.emplace_back(order.begin() + static_cast<std::ptrdiff_t>(used),
+                      order.begin() + static_cast<std::ptrdiff_t>(used + size));
+    used += size;
+  }
+  into.emplace_back(order.begin() + static_cast<std::ptrdiff_t>(used), order.end());
+  for (auto& part : into) std::sort(part.begin(), part.end());
+  return into;
+}
+
+/// The split plan: the swarms at t = 0 first, then entries on random current parts.
+json draw_split_plan(const Family& f, const DrawnAttackers& a, std::mt19937_64& gs) {
+  const int na = static_cast<int>(a.positions.size());
   json plan = json::array();
-  std::vector<std::vector<int>> parts = swarms;
-  auto all_ids = [&] {
-    std::vector<int> ids(static_cast<std::size_t>(na));
-    for (int i = 0; i < na; ++i) ids[static_cast<std::size_t>(i)] = i;
-    return ids;
-  };
-  if (k_swarms > 1)
-    plan.push_back({{"trigger", {{"time", 0.0}}}, {"swarm", all_ids()}, {"into", swarms}});
+  std::vector<std::vector<int>> parts = a.swarms;
+  std::vector<int> all_ids(static_cast<std::size_t>(na));
+  for (int i = 0; i < na; ++i) all_ids[static_cast<std::size_t>(i)] = i;
+  if (a.swarms.size() > 1)
+    plan.push_back({{"trigger", {{"time", 0.0}}}, {"swarm", all_ids}, {"into", a.swarms}});
   else
-    parts = {all_ids()};
+    parts = {all_ids};
   const int n_splits = draw(gs, f.splits);
   for (int e = 0; e < n_splits; ++e) {
     std::vector<std::size_t> eligible;
@@ -335,29 +357,8 @@ json generate_scenario(const Family& f, std::uint64_t seed) {
       if (parts[k].size() >= 2) eligible.push_back(k);
     if (eligible.empty()) break;
     const std::size_t k = pick(gs, eligible);
-    std::vector<int> swarm = parts[k];
-    // The parts cut off are the attackers furthest along a random direction (coherent slices).
-    const double th = 2.0 * std::numbers::pi * uniform01(gs);
-    const Vec2 dir{std::cos(th), std::sin(th)};
-    std::vector<int> order = swarm;
-    std::stable_sort(order.begin(), order.end(), [&](int i, int j) {
-      return dot(positions[static_cast<std::size_t>(i)], dir) >
-             dot(positions[static_cast<std::size_t>(j)], dir);
-    });
-    const int n_parts = draw(gs, f.parts);
-    std::vector<std::vector<int>> into;
-    std::size_t used = 0;
-    for (int p = 0; p + 1 < n_parts; ++p) {
-      const std::size_t left = order.size() - used;
-      if (left < 2) break;
-      const std::size_t size =
-          std::min<std::size_t>(static_cast<std::size_t>(draw(gs, f.part_size)), left - 1);
-      into.emplace_back(order.begin() + static_cast<std::ptrdiff_t>(used),
-                        order.begin() + static_cast<std::ptrdiff_t>(used + size));
-      used += size;
-    }
-    into.emplace_back(order.begin() + static_cast<std::ptrdiff_t>(used), order.end());
-    for (auto& part : into) std::sort(part.begin(), part.end());
+    const std::vector<int> swarm = parts[k];
+    std::vector<std::vector<int>> into = draw_parts(f, swarm, a.positions, gs);
     const bool by_time = uniform01(gs) < f.time_trigger_share;
     json trigger = by_time ? json{{"time", rounded(draw(gs, f.split_time))}}
                            : json{{"nearest_defender_within", rounded(draw(gs, f.split_distance))}};
@@ -365,17 +366,46 @@ json generate_scenario(const Family& f, std::uint64_t seed) {
     parts.erase(parts.begin() + static_cast<std::ptrdiff_t>(k));
     for (auto& part : into) parts.push_back(std::move(part));
   }
-  A["split_plan"] = plan;
+  return plan;
+}
 
-  // Safe areas, strings, solver.
-  std::mt19937_64 gz = stream("safe_areas");
+json draw_safe_areas(const Family& f, Vec2 P, std::mt19937_64& gz) {
   const int n_safe = draw(gz, f.safe_areas);
-  doc["safe_areas"] = json::array();
+  json areas = json::array();
   for (int m = 0; m < n_safe; ++m) {
     const Vec2 c = at_bearing(P, draw(gz, f.safe_distance), draw(gz, f.safe_bearing));
-    doc["safe_areas"].push_back(
-        {{"center", point(c)}, {"radius", rounded(draw(gz, f.safe_radius))}});
+    areas.push_back({{"center", point(c)}, {"radius", rounded(draw(gz, f.safe_radius))}});
   }
+  return areas;
+}
+
+json points_json(const std::vector<Vec2>& points) {
+  json out = json::array();
+  for (Vec2 p : points) out.push_back(point(p));
+  return out;
+}
+
+}  // namespace
+
+json generate_scenario(const Family& f, std::uint64_t seed) {
+  // One stream per drawn quantity, so that a change to one distribution leaves the others' draws.
+  const std::string prefix = "family/" + f.name + "/";
+  auto stream = [&](const char* what) { return random_stream(seed, prefix + what); };
+  json doc = f.base;
+  doc["name"] = f.name + "_" + std::to_string(seed);
+  doc["seed"] = seed;
+  const Vec2 P{doc["protected_area"]["center"][0].get<double>(),
+               doc["protected_area"]["center"][1].get<double>()};
+  std::mt19937_64 ga = stream("attackers");
+  const DrawnAttackers attackers = draw_attackers(f, P, ga);
+  doc["attackers"]["positions"] = points_json(attackers.positions);
+  std::mt19937_64 gd = stream("defenders");
+  const int na = static_cast<int>(attackers.positions.size());
+  doc["defenders"]["positions"] = points_json(draw_defenders(f, P, na, gd));
+  std::mt19937_64 gs = stream("splits");
+  doc["attackers"]["split_plan"] = draw_split_plan(f, attackers, gs);
+  std::mt19937_64 gz = stream("safe_areas");
+  doc["safe_areas"] = draw_safe_areas(f, P, gz);
   std::mt19937_64 gt = stream("strings");
   doc["strings"]["max_length"] = rounded(draw(gt, f.string_length));
   doc["strings"]["model"] = pick(gt, f.barrier_models);
