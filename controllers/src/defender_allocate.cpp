@@ -129,16 +129,19 @@ void DefenderTeam::allocate(const Observation& obs) {
     DefenderGroup& g = groups_[gi];
     // In every phase (a group that gathers re-plans its line per swarm) until its net is closed.
     if (net_closed(g) || !g.swarm) continue;
-    // The swarms that came out of this group's swarm and no other group has taken (nor was
-    // given up for lack of defenders).
-    std::vector<int> desc = tracker_.descendants(*g.swarm);
+    // The swarms that came out of this group's swarm, not through a swarm another group owns
+    // (a part split off from another group's swarm is that group's, even when that swarm had
+    // itself split from this group's), nor given up for lack of defenders.
+    std::vector<int> owned_elsewhere;
+    for (const DefenderGroup& o : groups_)
+      if (o.id != g.id && o.swarm) owned_elsewhere.push_back(*o.swarm);
+    std::vector<int> desc = tracker_.descendants(*g.swarm, owned_elsewhere);
     desc.erase(std::remove_if(desc.begin(), desc.end(),
                               [&](int id) {
-                                if (std::count(unassigned_.begin(), unassigned_.end(), id))
-                                  return true;
-                                for (const DefenderGroup& o : groups_)
-                                  if (o.id != g.id && o.swarm == id) return true;
-                                return false;
+                                return std::count(unassigned_.begin(), unassigned_.end(), id) +
+                                           std::count(owned_elsewhere.begin(),
+                                                      owned_elsewhere.end(), id) >
+                                       0;
                               }),
                desc.end());
     if (desc.empty()) {

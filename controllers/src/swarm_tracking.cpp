@@ -59,11 +59,12 @@ const TrackedSwarm* SwarmTracker::find(std::optional<int> id) const {
   return nullptr;
 }
 
-std::vector<int> SwarmTracker::descendants(int id) const {
+std::vector<int> SwarmTracker::descendants(int id, const std::vector<int>& stop) const {
   std::vector<int> out;
   for (const TrackedSwarm& s : swarms_) {
     int a = s.id;
-    while (a >= 0 && a != id) a = parent_of_[a];
+    while (a >= 0 && a != id && std::find(stop.begin(), stop.end(), a) == stop.end())
+      a = parent_of_[a];
     if (a == id) out.push_back(s.id);
   }
   return out;

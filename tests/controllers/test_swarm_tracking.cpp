@@ -80,6 +80,31 @@ TEST_CASE("a split is found, ids stay stable, the larger child keeps the id", "[
   CHECK(of[1] == 0);
 }
 
+TEST_CASE("descendants stop at the swarms other groups own", "[controllers]") {
+  // Swarm 0 splits into 0 and 1; then 1 splits into 1 and 2. A group that owns 1 owns 2 as well:
+  // the group of 0 must not take 2 (docs/method.md "Runs that are not herded").
+  const int na = 15;
+  SwarmTracker tr(params(na));
+  auto a = patch(na, {0, 1000}, {0, -6});
+  tr.update(obs_of(a));
+  // Attackers 9..14 leave as a compact patch 300 m to the right: swarm 1.
+  const auto right = patch(6, {300, 1000}, {0, -6});
+  for (int k = 0; k < 6; ++k) a[9 + k] = right[k];
+  REQUIRE(tr.update(obs_of(a)).size() == 1);
+  REQUIRE(tr.find(1)->members == std::vector<int>{9, 10, 11, 12, 13, 14});
+  // Then 12..14 leave swarm 1 for 700 m to the right: swarm 2, split from 1.
+  const auto far = patch(3, {700, 1000}, {0, -6});
+  for (int k = 0; k < 3; ++k) a[12 + k] = far[k];
+  const auto splits = tr.update(obs_of(a));
+  REQUIRE(splits.size() == 1);
+  REQUIRE(splits[0].parent == 1);
+  CHECK(splits[0].children == std::vector<int>{1, 2});
+  CHECK(tr.descendants(0) == std::vector<int>{0, 1, 2});
+  CHECK(tr.descendants(0, {1}) == std::vector<int>{0});
+  CHECK(tr.descendants(1, {0}) == std::vector<int>{1, 2});
+  CHECK(tr.descendants(0, {2}) == std::vector<int>{0, 1});
+}
+
 TEST_CASE("noise joins the nearest cluster, inactive attackers are dropped, frozen swarms stay",
           "[controllers]") {
   const int na = 12;

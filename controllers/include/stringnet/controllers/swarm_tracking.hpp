@@ -83,8 +83,9 @@ class SwarmTracker {
   const std::vector<TrackedSwarm>& swarms() const { return swarms_; }
   /// The current swarm `id`; nullptr when there is none (or no id).
   const TrackedSwarm* find(std::optional<int> id) const;
-  /// The current swarms that descend from `id` (itself included when it still exists).
-  std::vector<int> descendants(int id) const;
+  /// The current swarms that descend from `id` (itself included when it still exists) by a line
+  /// that passes through none of `stop` (swarms other groups own: what split from them is theirs).
+  std::vector<int> descendants(int id, const std::vector<int>& stop = {}) const;
   /// ρ̄_ac,k for a swarm of `size` attackers [C20 §IV-A].
   double radius_bound(int size) const;
   /// Swarm id per attacker (-1 for attackers out of play).
