@@ -60,6 +60,24 @@ AvoidanceBand repulsion_band(double r_contact, double range, double band, double
 
 }  // namespace
 
+double pair_brake_demand(double R, double w, double R_stop, double u_bar) {
+  if (w <= 0.0) return 0.0;
+  const double gap = R - R_stop;
+  if (gap <= 0.0) return u_bar;
+  return std::min(u_bar, w * w / (2.0 * gap));
+}
+
+Vec2 saturate_with_brake(Vec2 u, Vec2 b, double u_bar) {
+  const Vec2 plain = saturate(u, u_bar);
+  const double demand = norm(b);
+  if (demand == 0.0) return plain;
+  const Vec2 n = b / demand;
+  if (dot(plain, n) >= demand) return plain;
+  const Vec2 across = u - dot(u, n) * n;
+  const double room = std::sqrt(std::max(0.0, u_bar * u_bar - demand * demand));
+  return demand * n + saturate(across, room);
+}
+
 AttackerSwarm::AttackerSwarm(const Scenario& scenario)
     : p_(scenario.attackers),
       goal_(scenario.protected_area),
@@ -566,9 +584,27 @@ Vec2 AttackerSwarm::control(std::size_t i, const Observation& obs, const Terms& 
   add_strings(r, v, obs, t, u);
   // Drag compensation, then the saturation Ω_ū_a [T21 eq (6); C19 eq (12)].
   u += drag_ * norm(v) * v;
-  u = saturate(u, p_.u_max);
+  u = pair_braking_ ? saturate_with_brake(u, brake_demand(i, obs), p_.u_max)
+                    : saturate(u, p_.u_max);
   assert(is_finite(u));
   return is_finite(u) ? u : Vec2{};
+}
+
+// The pair braking's demand on attacker i: Σ a_ij ê_ij over the attackers j closing on it whose
+// stop before R_lo∞ needs a_ij ≥ kBrakeShare ū_a (pair_brake_demand), ê_ij from j to i, the sum
+// clipped at ū_a.
+Vec2 AttackerSwarm::brake_demand(std::size_t i, const Observation& obs) const {
+  const Vec2 r = obs.attackers[i].r, v = obs.attackers[i].v;
+  Vec2 b;
+  for (std::size_t m = neighbour_start_[i]; m < neighbour_start_[i + 1]; ++m) {
+    const AttackerPair& pr = pairs_[neighbours_[m]];
+    const std::size_t j = pr.i == i ? pr.j : pr.i;
+    const Vec2 e = away(r - obs.attackers[j].r, pr.dist, j > i ? Vec2{-1.0, 0.0} : Vec2{1.0, 0.0});
+    const double closing = -dot(v - obs.attackers[j].v, e);
+    const double a = pair_brake_demand(pr.dist, closing, p_.attacker_min_distance, p_.u_max);
+    if (a >= kBrakeShare * p_.u_max) b += a * e;
+  }
+  return saturate(b, p_.u_max);
 }
 
 void AttackerSwarm::add_goal(std::size_t i, const Observation& obs, const Terms& t, Vec2& u) {

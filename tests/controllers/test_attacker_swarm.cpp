@@ -564,3 +564,65 @@ TEST_CASE("malformed plans and parameters are rejected with the field named", "[
   s.attackers.string_min_distance = s.attackers.string_repulsion_range;
   CHECK_THROWS_WITH(AttackerSwarm(s), Catch::Contains("attackers.string_min_distance"));
 }
+
+// The adaptive attackers' pair braking (docs/method.md "Pair braking").
+TEST_CASE("pair braking: the demand against its formula", "[attacker_swarm][pair_braking]") {
+  const double u = 7.2, R_stop = 3.0;
+  // a = w²/(2(R − R_stop)): w = 6 m/s at R = 10 m.
+  CHECK(pair_brake_demand(10.0, 6.0, R_stop, u) == Approx(36.0 / 14.0).epsilon(1e-12));
+  // Braking at a from R with w reaches w = 0 exactly at R_stop: w² − 2a(R − R_stop) = 0.
+  const double a = pair_brake_demand(12.0, 9.0, R_stop, u);
+  CHECK(81.0 - 2.0 * a * (12.0 - R_stop) == Approx(0.0).margin(1e-12));
+  CHECK(pair_brake_demand(10.0, 0.0, R_stop, u) == 0.0);  // not closing
+  CHECK(pair_brake_demand(2.0, -1.0, R_stop, u) == 0.0);  // moving apart, even inside R_stop
+  CHECK(pair_brake_demand(2.9, 0.1, R_stop, u) == u);     // closing inside R_stop: all of ū
+  CHECK(pair_brake_demand(4.0, 12.0, R_stop, u) == u);    // w²/(2g) = 72 is clipped at ū
+}
+
+TEST_CASE("pair braking: the saturation gives the demand priority",
+          "[attacker_swarm][pair_braking]") {
+  const double u_bar = 7.2;
+  // No demand, or a command already braking enough: the plain saturation Ω_ū.
+  CHECK(norm(saturate_with_brake({10.0, 0.0}, {}, u_bar) - Vec2{u_bar, 0.0}) < 1e-12);
+  CHECK(norm(saturate_with_brake({5.0, 1.0}, {3.0, 0.0}, u_bar) - Vec2{5.0, 1.0}) < 1e-12);
+  // The other terms push towards the other attacker: the part along b̂ becomes ‖b‖ ...
+  const Vec2 a = saturate_with_brake({-7.2, 0.0}, {3.6, 0.0}, u_bar);
+  CHECK(norm(a - Vec2{3.6, 0.0}) < 1e-12);
+  // ... and the part across b̂ is kept when it fits, else shortened to sqrt(ū² − ‖b‖²).
+  const Vec2 b = saturate_with_brake({-8.0, -5.0}, {0.0, 4.0}, u_bar);  // b̂ = +y
+  CHECK(b.y == Approx(4.0));
+  CHECK(b.x == Approx(-std::sqrt(u_bar * u_bar - 16.0)));
+  CHECK(norm(b) == Approx(u_bar));
+  // Ω_ū(u) meets a demand below its own part along b̂ after the clip: unchanged.
+  const Vec2 c = saturate_with_brake({20.0, 20.0}, {0.0, 1.0}, u_bar);
+  CHECK(norm(c - saturate(Vec2{20.0, 20.0}, u_bar)) < 1e-12);
+}
+
+TEST_CASE("pair braking: two split parts flying through each other keep R_lo of W apart",
+          "[attacker_swarm][pair_braking]") {
+  // Two parts of 8 (blocks 8 m apart), 100 m apart across the axis to P, each steering for a
+  // waypoint beyond the other: they meet head-on at 2 v_c (the split parts of the adaptive
+  // attackers converging in front of P, docs/method.md "Pair braking").
+  Scenario s = paper_like();
+  s.attackers.positions = block({-50.0, 1000.0}, 8, 8.0);
+  for (Vec2 p : block({50.0, 1000.0}, 8, 8.0)) s.attackers.positions.push_back(p);
+  auto closest = [&](bool braking) {
+    World w(s);
+    AttackerSwarm swarm(s);
+    if (braking) swarm.enable_pair_braking();
+    swarm.split_towards(0, {ids(0, 8), ids(8, 16)}, {{400.0, 1000.0}, {-400.0, 1000.0}}, w.obs);
+    double m = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 4000; ++k) {
+      w.step(swarm);
+      for (std::size_t i = 0; i < 8; ++i)
+        for (std::size_t j = 8; j < 16; ++j)
+          m = std::min(m, distance(w.obs.attackers[i].r, w.obs.attackers[j].r));
+    }
+    CHECK(w.max_u <= s.attackers.u_max * (1.0 + 1e-12));
+    return m;
+  };
+  const double with = closest(true), without = closest(false);
+  WARN("closest across the parts: with " << with << " m, without " << without << " m");
+  CHECK(with >= 0.95 * s.attackers.attacker_min_distance);
+  CHECK(without < 2.0 * s.attackers.radius);  // the papers' saturation lets them touch
+}

@@ -112,6 +112,12 @@ stringnet_scenario_test(adaptive_attach_20v20 ${CMAKE_CURRENT_SOURCE_DIR}/fixtur
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --ratios-below-one --attacker-splits 10+10
               --events enclose_in_place=merge)
+# Pair braking (docs/method.md "Pair braking"): the adaptive attackers split 9 + 9, the parts meet
+# head-on in front of P and fly through each other; before the rule attackers of the two parts
+# touched (Δ_a^a 1.06). Herded with every invariant.
+stringnet_scenario_test(parts_meet_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/parts_meet_18v18.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --attacker-splits 9+9)
 # Merged swarms near P (docs/method.md "Merged swarms near P"): the adaptive attackers split 8 + 8,
 # the parts converge in front of P and the two groups merge when the merged swarm's gathering line
 # cannot be formed in time; the joined group encloses it where it is (before the rule it

@@ -43,6 +43,17 @@
 
 namespace stringnet {
 
+/// The pair braking of the adaptive attackers (docs/method.md "Pair braking"): the deceleration
+/// along ê (away from the other attacker) that stops a closing speed w > 0 before the distance R
+/// falls to R_stop, a = w²/(2(R − R_stop)), by one attacker alone; ū when R ≤ R_stop, 0 when the
+/// pair is not closing (w ≤ 0) [m/s²]. At most ū.
+double pair_brake_demand(double R, double w, double R_stop, double u_bar);
+
+/// The saturation Ω_ū with a braking demand b (‖b‖ ≤ ū) given priority: Ω_ū(u) when its part
+/// along b̂ is at least ‖b‖ (b = 0 included); otherwise the command with part ‖b‖ along b̂ and u's
+/// part across b̂, shortened to sqrt(ū² − ‖b‖²) [m/s²].
+Vec2 saturate_with_brake(Vec2 u, Vec2 b, double u_bar);
+
 /// The attacker swarm controller. Deterministic (no random numbers); its whole memory is the
 /// split-plan progress and the sub-swarms, copied by clone().
 class AttackerSwarm final : public Controller {
@@ -68,6 +79,10 @@ class AttackerSwarm final : public Controller {
   };
 
   explicit AttackerSwarm(const Scenario& scenario);
+
+  /// Turns on the pair braking (pair_brake_demand, saturate_with_brake): the law of the adaptive
+  /// attackers (attacker_adaptive.hpp); the `swarm` attackers keep the papers' saturation.
+  void enable_pair_braking() { pair_braking_ = true; }
 
   /// Writes cmd.u_attackers[i] (‖u‖ ≤ ū_a) for every attacker; fires the split-plan entries whose
   /// trigger holds (events for drain_events).
@@ -126,11 +141,18 @@ class AttackerSwarm final : public Controller {
   void add_strings(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, Vec2& u);
   int find_group(std::pair<int, int> key) const;
 
-  AttackerParams p_;    // the model's parameters (positions and split plan included)
-  DiscArea goal_;       // P
-  double drag_ = 0.2;   // C_D [1/m]
-  double v_bar_ = 6.0;  // v̄_a = sqrt(ū_a / C_D) [m/s]
-  int n_ = 0;           // N_a
+  /// Of the pair braking: a pair counts once its demand reaches this share of ū_a (slower
+  /// approaches are left to the pair terms), and the stop distance is R_lo∞ of W between
+  /// attackers (`attacker_min_distance`), where the papers' barrier is infinite.
+  static constexpr double kBrakeShare = 0.5;
+  Vec2 brake_demand(std::size_t i, const Observation& obs) const;
+
+  bool pair_braking_ = false;  // the adaptive attackers' pair braking (enable_pair_braking)
+  AttackerParams p_;           // the model's parameters (positions and split plan included)
+  DiscArea goal_;              // P
+  double drag_ = 0.2;          // C_D [1/m]
+  double v_bar_ = 6.0;         // v̄_a = sqrt(ū_a / C_D) [m/s]
+  int n_ = 0;                  // N_a
   std::vector<int> sub_swarm_of_;
   std::vector<SubSwarm> swarms_;
   std::vector<Mode> modes_;
