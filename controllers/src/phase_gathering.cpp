@@ -42,7 +42,8 @@ void DefenderTeam::start_gathering(const Observation& obs) {
   plan_ = plan_line(g, acom, rho_ac, obs, true);
   // A large team (its line of all could not be formed in time): the C20 radius bound grows with
   // N_d, so the swarms are identified once whatever their radius (docs/method.md "Large teams").
-  if (static_cast<int>(g.members.size()) < p_.num_defenders) tracker_.request_identification();
+  large_team_ = static_cast<int>(g.members.size()) < p_.num_defenders;
+  if (large_team_) tracker_.request_identification();
   take_gathering_plan(g, plan_, obs.t);
   event(obs.t, PhaseEvent{g.id, std::nullopt, Phase::gathering});
   g.timeline.front().t = obs.t;
@@ -57,13 +58,19 @@ GatheringPlan DefenderTeam::plan_line(DefenderGroup& g, Vec2 from, double rho_ac
   std::vector<AgentState> team;
   for (int j : g.members) team.push_back(obs.defenders[j]);
   GatheringPlan plan = plan_gathering(team, from, p_.protected_area.center, gp);
-  if (plan.feasible || !reserve) return plan;
+  const int n_net = defenders_for_net(rho_ac + p_.h.b_d + p_.h.net_margin, p_.spacing);
+  // Large teams' re-plans (ours; issue 10 item 6): once the first line was a part of the team,
+  // a re-planned line (split, merge, stall) holds at most kLineNets nets' worth of its swarm
+  // too. C20's one defender per attacker puts 50 defenders round a part of radius 20 m: their
+  // circle's chords (6 m) are within the defenders' avoidance distance and the 1.9 km line
+  // folds into loops of taut strings on the way in, so that net never closes.
+  const bool over = large_team_ && static_cast<int>(team.size()) > kLineNets * n_net;
+  if (!over && (plan.feasible || !reserve)) return plan;
   // Large teams (ours; issue 10 item 6): the line of all the group's defenders cannot be formed
   // before the swarm arrives, so the largest team whose line can be gathers, at least the net
   // the swarm needs (chords at most the line spacing around ρ_ac + b_d + margin, C20 §III-3)
   // and at most kLineNets such nets; the others join the reserve (free_: they brake and
   // intercept strays).
-  const int n_net = defenders_for_net(rho_ac + p_.h.b_d + p_.h.net_margin, p_.spacing);
   const std::vector<int> chosen =
       gathering_members(team, from, p_.protected_area.center, gp, n_net, kLineNets * n_net);
   if (chosen.size() == team.size()) return plan;

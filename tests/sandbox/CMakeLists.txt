@@ -32,7 +32,7 @@ endforeach()
 # Whole scenarios (scenario_test.py): run, then the independent check of the logs
 # (tools/check_run.py), then the scenario's own expectations.
 function(stringnet_scenario_test name scenario)
-  cmake_parse_arguments(S "" "TIMEOUT" "RUN_ARGS;CHECK_ARGS;EXPECT_ARGS" ${ARGN})
+  cmake_parse_arguments(S "" "TIMEOUT" "RUN_ARGS;CHECK_ARGS;EXPECT_ARGS;LABELS" ${ARGN})
   add_test(NAME scenario.${name}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenario_test.py
             --stringnet $<TARGET_FILE:stringnet> --check-run ${CHECK_RUN}
@@ -41,7 +41,10 @@ function(stringnet_scenario_test name scenario)
   if(NOT S_TIMEOUT)
     set(S_TIMEOUT 900)
   endif()
-  set_tests_properties(scenario.${name} PROPERTIES LABELS "scenario;slow" TIMEOUT ${S_TIMEOUT})
+  # LABELS: more labels; `large` (minutes of a run even in Release) keeps a test out of the
+  # sanitizer run (.ci/run).
+  set(labels scenario slow ${S_LABELS})
+  set_tests_properties(scenario.${name} PROPERTIES LABELS "${labels}" TIMEOUT ${S_TIMEOUT})
 endfunction()
 
 stringnet_scenario_test(plain_minimal ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/minimal.json
@@ -135,6 +138,14 @@ stringnet_scenario_test(groups_pass_20v20 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/g
 # The paper run with the rope barrier model (chains of links, 4 substeps, the default link
 # damping): herded, speeds within v̄, nobody in P (a rope bends, so check_run judges crossings of
 # rope runs by breaches).
+# Large teams' re-planned lines (docs/method.md "Large teams"): the five lines of the split at
+# 0.02 s hold 21 each (3 nets' worth of a swarm of 60, the rest in reserve) and three of them have
+# closed their nets by 360 s, with every invariant (at main the lines of 50 never closed). Not run
+# to the end: the run is still breached (a defender trapped in another group's net).
+stringnet_scenario_test(large_300v300_360s ${SCENARIOS}/large_300v300.json
+  RUN_ARGS "--t-max 360 --no-render"
+  EXPECT_ARGS --outcome timeout --nets 21,21,21
+  LABELS large)
 stringnet_scenario_test(paper_18v18_rope ${SCENARIOS}/paper_18v18.json
   RUN_ARGS "--set strings.model=rope --set world.substeps=4"
   CHECK_ARGS "--require-herded"

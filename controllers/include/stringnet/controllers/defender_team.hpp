@@ -199,6 +199,7 @@ class DefenderTeam final : public Controller {
   std::vector<DefenderGroup> groups_;
   GatheringPlan plan_;
   bool planned_ = false;
+  bool large_team_ = false;      // the first line was formed by a part of the team (plan_line)
   std::vector<int> unassigned_;  // swarms no group could take (fewer than 3 defenders each)
   std::vector<Interceptor> interceptors_;  // in the order they were assigned
   std::vector<int> free_;                  // defenders out of the groups, with no stray (brake)
