@@ -154,6 +154,7 @@ void DefenderTeam::allocate(const Observation& obs) {
     }
     split_group(gi, desc, obs);
   }
+  trap_defenders(obs);
   for (DefenderGroup& g : groups_) check_stall(g, obs);
   allocate_interceptors(obs);
 }

@@ -103,6 +103,7 @@ void DefenderTeam::act(const Observation& obs, Commands& cmd) {
       assert(owner_[static_cast<std::size_t>(j)] < 0 && "a defender in two groups");
       owner_[static_cast<std::size_t>(j)] = g.id;
     }
+  for (const Rider& r : riders_) owner_[static_cast<std::size_t>(r.defender)] = r.group;
   index_neighbours(obs);
   for (DefenderGroup& g : groups_) {
     switch (g.phase) {
@@ -114,6 +115,7 @@ void DefenderTeam::act(const Observation& obs, Commands& cmd) {
     }
   }
   control_interceptors(obs, cmd);
+  control_riders(obs, cmd);
   contact_.apply(obs, cmd.u_defenders);  // every phase's commands, finished
   // Strings: a group keeps the strings between its line neighbours and, once closing, the one
   // between its two ends. Anything else (strings between runs after a split) is cut.

@@ -240,26 +240,95 @@ std::vector<InterceptorSource> DefenderTeam::interceptor_sources(
   return sources;
 }
 
+void DefenderTeam::leave_group(DefenderGroup& g, int j, double t) {
+  std::erase(g.members, j);
+  // The net's radius within what its remaining chords allow (as net_radius).
+  const int n = static_cast<int>(g.members.size());
+  if (n >= 3) g.rho_sn = std::min(g.rho_sn, p_.spacing / (2.0 * std::sin(pi / n)));
+  // Fewer than 3 hold no net (only a group whose swarm dissolved into strays gives that
+  // many): it drops its swarm, and its members are free for the next strays.
+  if (n < 3 && g.swarm) {
+    g.swarm.reset();
+    set_phase(g, Phase::done, t);
+  }
+}
+
 void DefenderTeam::take_interceptor(double t, const InterceptorAssignment& a) {
   if (!a.group) {
     std::erase(free_, a.defender);
   } else {
-    for (DefenderGroup& g : groups_) {
-      if (g.id != *a.group) continue;
-      std::erase(g.members, a.defender);
-      // The net's radius within what its remaining chords allow (as net_radius).
-      const int n = static_cast<int>(g.members.size());
-      if (n >= 3) g.rho_sn = std::min(g.rho_sn, p_.spacing / (2.0 * std::sin(pi / n)));
-      // Fewer than 3 hold no net (only a group whose swarm dissolved into strays gives that
-      // many): it drops its swarm, and its members are free for the next strays.
-      if (n < 3 && g.swarm) {
-        g.swarm.reset();
-        set_phase(g, Phase::done, t);
-      }
-    }
+    for (DefenderGroup& g : groups_)
+      if (g.id == *a.group) leave_group(g, a.defender, t);
   }
   interceptors_.push_back({a.defender, a.attacker});
   event(t, InterceptEvent{a.attacker, a.defender, a.group, a.t_intercept});
+}
+
+// Trapped defenders (ours; issue 10 item 6, docs/method.md "Large teams"): a defender of a group
+// whose net is open (or a free one) inside another group's closed net cannot reach its own slots
+// (the strings hold it in), and that net's members, keeping the other-group band round it,
+// cannot reach theirs: neither net is achieved [C20 §III-3]. It leaves its group (or the free
+// defenders) and rides with the net that holds it, as one of that net's own for the avoidance,
+// until the net opens or is gone; then it is free. A closed net inside another holds its swarm
+// and is left alone.
+void DefenderTeam::trap_defenders(const Observation& obs) {
+  auto holder = [&](int id) -> const DefenderGroup* {
+    for (const DefenderGroup& g : groups_)
+      if (g.id == id && net_closed(g) && g.members.size() >= 3) return &g;
+    return nullptr;
+  };
+  std::erase_if(riders_, [&](const Rider& r) {
+    if (holder(r.group)) return false;
+    free_.push_back(r.defender);
+    return true;
+  });
+  std::vector<Vec2> poly;
+  for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
+    if (!holder(groups_[gi].id)) continue;
+    const int id = groups_[gi].id;
+    net_polygon(groups_[gi].members, obs.defenders, poly);
+    auto inside = [&](int j) { return inside_polygon(obs.defenders[j].r, poly); };
+    for (DefenderGroup& h : groups_) {
+      if (h.id == id || net_closed(h)) continue;  // a closed net inside holds its own swarm
+      const std::vector<int> held = [&] {
+        std::vector<int> out;
+        for (int j : h.members)
+          if (inside(j)) out.push_back(j);
+        return out;
+      }();
+      for (int j : held) {
+        leave_group(h, j, obs.t);
+        riders_.push_back({j, id});
+        event(obs.t, TrappedEvent{j, h.id, id});
+      }
+    }
+    const std::vector<int> held_free = [&] {
+      std::vector<int> out;
+      for (int j : free_)
+        if (inside(j)) out.push_back(j);
+      return out;
+    }();
+    for (int j : held_free) {
+      std::erase(free_, j);
+      riders_.push_back({j, id});
+      event(obs.t, TrappedEvent{j, std::nullopt, id});
+    }
+  }
+}
+
+void DefenderTeam::control_riders(const Observation& obs, Commands& cmd) {
+  for (const Rider& r : riders_) {
+    for (const DefenderGroup& g : groups_) {
+      if (g.id != r.group) continue;
+      const AgentState& d = obs.defenders[r.defender];
+      const TrackedSwarm* s = tracker_.find(g.swarm);
+      // The net's velocity (its swarm's, as the net's slots move, C20 §III-3) and the own-group
+      // avoidance of the net's members.
+      const Vec2 v_net = s ? s->velocity : g.v_df;
+      const Vec2 col = saturate(collision_term(g, r.defender, obs, nullptr), p_.u_d);
+      cmd.u_defenders[r.defender] = col + cruise_control(v_net, d.v, p_.drag, p_.u_d - norm(col));
+    }
+  }
 }
 
 void DefenderTeam::control_interceptors(const Observation& obs, Commands& cmd) {

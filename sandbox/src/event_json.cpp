@@ -97,6 +97,10 @@ json fields(const ReserveEvent& e) {
   return {{"group", e.group}, {"swarm", e.swarm}, {"from", e.from}, {"to", e.to}, {"lead", e.lead}};
 }
 
+json fields(const TrappedEvent& e) {
+  return {{"defender", e.defender}, {"from", e.from ? json(*e.from) : json()}, {"group", e.group}};
+}
+
 json fields(const GatheringReplannedEvent& e) {
   return {{"group", e.group},        {"swarm", e.swarm},       {"reason", e.reason},
           {"center", vec(e.center)}, {"phi", e.phi},           {"t_gather", e.t_gather},

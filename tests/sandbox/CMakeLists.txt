@@ -138,14 +138,17 @@ stringnet_scenario_test(groups_pass_20v20 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/g
 # The paper run with the rope barrier model (chains of links, 4 substeps, the default link
 # damping): herded, speeds within v̄, nobody in P (a rope bends, so check_run judges crossings of
 # rope runs by breaches).
-# Large teams' re-planned lines (docs/method.md "Large teams"): the five lines of the split at
-# 0.02 s hold 21 each (3 nets' worth of a swarm of 60, the rest in reserve) and three of them have
-# closed their nets by 360 s, with every invariant (at main the lines of 50 never closed). Not run
-# to the end: the run is still breached (a defender trapped in another group's net).
-stringnet_scenario_test(large_300v300_360s ${SCENARIOS}/large_300v300.json
-  RUN_ARGS "--t-max 360 --no-render"
-  EXPECT_ARGS --outcome timeout --nets 21,21,21
-  LABELS large)
+# Large teams (docs/method.md "Large teams"): five swarms of 60 against 300 defenders. The
+# re-planned lines of the split at 0.02 s hold 21 each (3 nets' worth, the rest in reserve; at
+# main the lines of 50 never closed) and defenders trapped in another group's closed net ride
+# with it (at the first rule alone group 0's defender 79 was held in group 4's net and swarm 0
+# reached P): herded with every invariant. About 3.5 minutes of wall here, label `large`.
+stringnet_scenario_test(large_300v300 ${SCENARIOS}/large_300v300.json
+  RUN_ARGS "--no-render"
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --events trapped,reserve
+  LABELS large
+  TIMEOUT 1800)
 stringnet_scenario_test(paper_18v18_rope ${SCENARIOS}/paper_18v18.json
   RUN_ARGS "--set strings.model=rope --set world.substeps=4"
   CHECK_ARGS "--require-herded"

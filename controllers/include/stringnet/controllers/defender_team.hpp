@@ -152,6 +152,14 @@ class DefenderTeam final : public Controller {
   void take_interceptor(double t, const InterceptorAssignment& a);
   /// Interceptors pursue and request the capture; free defenders brake.
   void control_interceptors(const Observation& obs, Commands& cmd);
+  /// Trapped defenders (docs/method.md "Large teams"): a defender of a group whose net is open,
+  /// or a free one, inside another group's closed net leaves its group and rides with that net
+  /// until it opens (a `trapped` event).
+  void trap_defenders(const Observation& obs);
+  /// Removes member j from g (an interceptor or a trapped defender): the net's radius within its
+  /// remaining chords; a group left with fewer than 3 drops its swarm.
+  void leave_group(DefenderGroup& g, int j, double t);
+  void control_riders(const Observation& obs, Commands& cmd);
   void hold(DefenderGroup& g, const Observation& obs, Commands& cmd);
 
   /// u_col: avoidance of other defenders, other groups' nets and (optionally) the swarm's
@@ -203,6 +211,11 @@ class DefenderTeam final : public Controller {
   std::vector<int> unassigned_;  // swarms no group could take (fewer than 3 defenders each)
   std::vector<Interceptor> interceptors_;  // in the order they were assigned
   std::vector<int> free_;                  // defenders out of the groups, with no stray (brake)
+  struct Rider {
+    int defender = 0;
+    int group = 0;  // the group whose closed net holds it
+  };
+  std::vector<Rider> riders_;  // defenders inside another group's closed net (trap_defenders)
   int next_group_id_ = 1;
   EventLog events_;
   // Working memory of act(), rewritten each tick before it is read (kept so that a tick does

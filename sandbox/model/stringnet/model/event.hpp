@@ -253,6 +253,13 @@ struct CaptureEvent {
 
 /// A group's line of all its defenders could not be formed in time: only `to` of its `from`
 /// defenders gather, the others join the reserve (docs/method.md "Large teams").
+struct TrappedEvent {
+  static constexpr const char* type = "trapped";
+  int defender = 0;
+  std::optional<int> from;  // the group it left, or none when it was free
+  int group = 0;            // the group whose closed net holds it
+};
+
 struct ReserveEvent {
   static constexpr const char* type = "reserve";
   int group = 0;
@@ -273,7 +280,7 @@ using EventData =
                  SwarmLostEvent, SwarmUnassignedEvent, SolverFallbackEvent, AssignmentEvent,
                  GroupSplitEvent, EnclosingStageEvent, NetRadiusLimitedEvent, NetReplannedEvent,
                  GatheringReplannedEvent, EncloseInPlaceEvent, StallEvent, SwarmMergeEvent,
-                 GroupMergeEvent, InterceptEvent, ReserveEvent, AttackerSplitEvent,
+                 GroupMergeEvent, InterceptEvent, ReserveEvent, TrappedEvent, AttackerSplitEvent,
                  StringAttachEvent, StringCutEvent, StringBreakEvent, StringCrossedEvent,
                  BreachEvent, CaptureEvent, HerdedEvent>;
 
