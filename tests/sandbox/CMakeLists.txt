@@ -32,7 +32,7 @@ endforeach()
 # Whole scenarios (scenario_test.py): run, then the independent check of the logs
 # (tools/check_run.py), then the scenario's own expectations.
 function(stringnet_scenario_test name scenario)
-  cmake_parse_arguments(S "" "TIMEOUT" "RUN_ARGS;CHECK_ARGS;EXPECT_ARGS" ${ARGN})
+  cmake_parse_arguments(S "" "TIMEOUT" "RUN_ARGS;CHECK_ARGS;EXPECT_ARGS;LABELS" ${ARGN})
   add_test(NAME scenario.${name}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scenario_test.py
             --stringnet $<TARGET_FILE:stringnet> --check-run ${CHECK_RUN}
@@ -41,7 +41,10 @@ function(stringnet_scenario_test name scenario)
   if(NOT S_TIMEOUT)
     set(S_TIMEOUT 900)
   endif()
-  set_tests_properties(scenario.${name} PROPERTIES LABELS "scenario;slow" TIMEOUT ${S_TIMEOUT})
+  # LABELS: more labels; `large` (minutes of a run even in Release) keeps a test out of the
+  # sanitizer run (.ci/run).
+  set(labels scenario slow ${S_LABELS})
+  set_tests_properties(scenario.${name} PROPERTIES LABELS "${labels}" TIMEOUT ${S_TIMEOUT})
 endfunction()
 
 stringnet_scenario_test(plain_minimal ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/minimal.json
@@ -141,6 +144,17 @@ stringnet_scenario_test(groups_pass_20v20 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/g
 # The paper run with the rope barrier model (chains of links, 4 substeps, the default link
 # damping): herded, speeds within v̄, nobody in P (a rope bends, so check_run judges crossings of
 # rope runs by breaches).
+# Large teams (docs/method.md "Large teams"): five swarms of 60 against 300 defenders. The
+# re-planned lines of the split at 0.02 s hold 21 each (3 nets' worth, the rest in reserve; at
+# main the lines of 50 never closed) and defenders trapped in another group's closed net ride
+# with it (at the first rule alone group 0's defender 79 was held in group 4's net and swarm 0
+# reached P): herded with every invariant. About 3.5 minutes of wall here, label `large`.
+stringnet_scenario_test(large_300v300 ${SCENARIOS}/large_300v300.json
+  RUN_ARGS "--no-render"
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --events trapped,reserve
+  LABELS large
+  TIMEOUT 1800)
 stringnet_scenario_test(paper_18v18_rope ${SCENARIOS}/paper_18v18.json
   RUN_ARGS "--set strings.model=rope --set world.substeps=4"
   CHECK_ARGS "--require-herded"
