@@ -21,10 +21,13 @@ ContactSpeedParams contact_speed_params(const Scenario& s) {
   p.rho_a = s.attackers.radius;
   p.rho_d = s.defenders.radius;
   p.thickness = s.strings.thickness;
-  p.max_length =
-      s.strings.max_length * (s.strings.model == BarrierModel::rope ? s.strings.rope_slack : 1.0);
+  const bool rope = s.strings.model == BarrierModel::rope;
+  p.max_length = s.strings.max_length * (rope ? s.strings.rope_slack : 1.0);
+  if (rope) p.taut_tension = rope_taut_tension(s.defenders.mass, p.u_d);
   return p;
 }
+
+double rope_taut_tension(double mass_d, double u_d) { return kRopeTautShare * mass_d * u_d; }
 
 double contact_push_bound(double v_a, double v_t) {
   constexpr double k = kContactSpeedShare;
@@ -164,6 +167,37 @@ void ContactSpeedRule::add_contact(const Observation& obs, int attacker, int a, 
   contacts_.push_back(Contact{attacker, a, b, n, d - reach, dot(v, n)});
 }
 
+void ContactSpeedRule::add_path_contacts(const Observation& obs, const StringLink& l,
+                                         std::span<const Vec2> path, Vec2 box, double reach,
+                                         double margin) {
+  Vec2 lo = path[0], hi = path[0];
+  double total = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    lo = {std::min(lo.x, path[k].x), std::min(lo.y, path[k].y)};
+    hi = {std::max(hi.x, path[k].x), std::max(hi.y, path[k].y)};
+    total += distance(path[k - 1], path[k]);
+  }
+  for (const int i : attackers_.query(lo - box, hi + box)) {
+    const Vec2 p = obs.attackers[static_cast<std::size_t>(i)].r;
+    // The path's point nearest the attacker, and its share λ of the length from a: the point is
+    // taken to move at (1 − λ)v_a + λv_b, as the chord's (its ends drag it).
+    Vec2 q = path[0];
+    double best = std::numeric_limits<double>::infinity(), along = 0.0, lambda = 0.0;
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      const double len = distance(path[k - 1], path[k]);
+      const double t = std::clamp(segment_param(p, path[k - 1], path[k]), 0.0, 1.0);
+      const Vec2 c = path[k - 1] + t * (path[k] - path[k - 1]);
+      if (norm2(p - c) < best) {
+        best = norm2(p - c);
+        q = c;
+        lambda = total > 0.0 ? (along + t * len) / total : 0.0;
+      }
+      along += len;
+    }
+    add_contact(obs, i, l.a, l.b, q, lambda, reach, margin);
+  }
+}
+
 void ContactSpeedRule::add_defender_pairs(const Observation& obs) {
   const double contact = 2.0 * p_.rho_d + kDefenderStopGap;
   const double range = 2.0 * p_.rho_d + defender_pair_margin(p_);
@@ -216,7 +250,12 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
       if (norm2(obs.attackers[static_cast<std::size_t>(i)].r - r) <= far * far)
         add_contact(obs, i, static_cast<int>(j), -1, r, 0.0, disc_reach, give_way);
   }
-  for (const StringLink& l : obs.strings) {
+  for (std::size_t k = 0; k < obs.strings.size(); ++k) {
+    const StringLink& l = obs.strings[k];
+    if (k < obs.string_paths.size() && obs.string_paths[k].size() > 2) {
+      add_path_contacts(obs, l, obs.string_paths[k], box, rod_reach, margin);
+      continue;
+    }
     const Vec2 a = obs.defenders[static_cast<std::size_t>(l.a)].r;
     const Vec2 b = obs.defenders[static_cast<std::size_t>(l.b)].r;
     const Vec2 lo{std::min(a.x, b.x), std::min(a.y, b.y)},
@@ -254,11 +293,16 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
     k0 = k1;
   }
   const double taut = taut_margin(p_);
-  for (const StringLink& l : obs.strings) {
+  for (std::size_t k = 0; k < obs.strings.size(); ++k) {
+    const StringLink& l = obs.strings[k];
     const Vec2 a = obs.defenders[static_cast<std::size_t>(l.a)].r;
     const Vec2 b = obs.defenders[static_cast<std::size_t>(l.b)].r;
-    // Taut: e from a to b; the chord grows at (v_b − v_a)·e.
-    const double L = distance(a, b), slack = p_.max_length - L;
+    // Taut: e from a to b; the chord grows at (v_b − v_a)·e. A rope pulling at taut_tension is
+    // at its limit whatever its chord (no slack left).
+    const double L = distance(a, b);
+    const bool pulling =
+        k < obs.string_tensions.size() && obs.string_tensions[k] >= p_.taut_tension;
+    const double slack = pulling ? 0.0 : p_.max_length - L;
     if (slack >= taut || L < 1e-9) continue;
     const Vec2 e = (b - a) / L;
     const AgentState &da = obs.defenders[static_cast<std::size_t>(l.a)],

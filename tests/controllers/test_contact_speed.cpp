@@ -344,6 +344,70 @@ TEST_CASE("the ends of a near-taut string stop separating", "[controllers][conta
   CHECK(u[1].x == p.u_d);
 }
 
+TEST_CASE("a rope's sag is a contact where its path is, not its chord", "[controllers][contact]") {
+  const ContactSpeedParams p = params();
+  // A rope between defenders 20 m apart on x sagging 12 m below its chord, both ends moving at
+  // 8 m/s in −y and thrusting on; an attacker at rest 0.6 m below the sag's lowest point (gap
+  // 0.6 m − thickness − ρ_a), 13.2 m from the chord: beyond the chord's margin.
+  Observation obs;
+  obs.dt = p.dt;
+  obs.defenders = {{{0.0, 0.0}, {0.0, -8.0}}, {{20.0, 0.0}, {0.0, -8.0}}};
+  obs.attackers = {{{10.0, -12.6 - p.thickness - p.rho_a}, {0.0, 0.0}}};
+  obs.strings = {make_link(0, 1)};
+  ContactSpeedRule rule(p);
+  std::vector<Vec2> u = {{0.0, -p.u_d}, {0.0, -p.u_d}};
+  rule.apply(obs, u);  // the chord: untouched
+  CHECK(u[0].y == -p.u_d);
+  CHECK(u[1].y == -p.u_d);
+  // The path: each end's speed along n = −y is held to the approach bound at the gap after
+  // the tick of latency.
+  obs.string_paths = {{{0.0, 0.0}, {5.0, -6.0}, {10.0, -12.0}, {15.0, -6.0}, {20.0, 0.0}}};
+  const double gap = 0.6 - p.dt * 8.0;
+  const double bound = contact_approach_bound(contact_push_bound(p.v_a, 0.0), gap, 0.0, p.u_d);
+  REQUIRE(bound < 8.0);
+  u = {{0.0, -p.u_d}, {0.0, -p.u_d}};
+  rule.apply(obs, u);
+  for (const Vec2 c : u) {
+    CHECK(std::abs(c.y) < p.u_d);  // not saturated: the bound is met exactly
+    CHECK(8.0 + p.dt * (-c.y - p.drag * 64.0) == Approx(bound).margin(1e-9));
+  }
+}
+
+TEST_CASE("a rope pulling at its taut tension stops separating whatever its chord",
+          "[controllers][contact]") {
+  ContactSpeedParams p = params();
+  p.taut_tension = rope_taut_tension(1.0, p.u_d);
+  CHECK(p.taut_tension == Approx(0.25 * p.u_d));
+  // A rope bowed by its motion: chord 30 m of 44 m (slack beyond the taut margin), the
+  // ends separating at 0.2 m/s and thrusting apart.
+  Observation obs;
+  obs.dt = p.dt;
+  obs.defenders = {{{0.0, 0.0}, {0.0, 0.0}}, {{30.0, 0.0}, {0.2, 0.0}}};
+  obs.strings = {make_link(0, 1)};
+  REQUIRE(p.max_length - 30.0 > taut_margin(p));
+  ContactSpeedRule rule(p);
+  // Below the taut tension (or with no tension sensed) the chord decides: untouched.
+  for (const std::vector<double>& t : {std::vector<double>{}, {0.99 * p.taut_tension}}) {
+    obs.string_tensions = t;
+    std::vector<Vec2> u = {{-p.u_d, 0.0}, {p.u_d, 0.0}};
+    rule.apply(obs, u);
+    CHECK(u[0].x == -p.u_d);
+    CHECK(u[1].x == p.u_d);
+  }
+  // Pulling at it: no slack left, each end held so that the chord stops growing after the tick
+  // (1 brakes to 0's speed, 0 keeps up with 1's).
+  obs.string_tensions = {p.taut_tension};
+  std::vector<Vec2> u = {{-p.u_d, 0.0}, {p.u_d, 0.0}};
+  rule.apply(obs, u);
+  CHECK(0.2 + p.dt * (u[1].x - p.drag * 0.04) == Approx(0.0).margin(1e-9));
+  CHECK(p.dt * u[0].x == Approx(0.2).margin(1e-9));
+  // Without a taut tension (ideal strings: infinite) the tension is ignored.
+  ContactSpeedRule ideal(params());
+  u = {{-p.u_d, 0.0}, {p.u_d, 0.0}};
+  ideal.apply(obs, u);
+  CHECK(u[1].x == p.u_d);
+}
+
 // Two defenders on x, 0 at the origin and 1 at distance d, both thrusting at each other at ū_d,
 // integrated with the Euler step the rule assumes (v̇ = u − C_D‖v‖v [T21 eq 1-3]); returns the
 // smallest distance between their centres.

@@ -139,6 +139,12 @@ stringnet_scenario_test(paper_18v18_rope ${SCENARIOS}/paper_18v18.json
   RUN_ARGS "--set strings.model=rope --set world.substeps=4"
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --nets 5,6,7)
+# Ropes in the contact speed rule (docs/method.md "Speed bounds in contact", "Ropes"): a rope
+# sagging 13 m off its chord drags an attacker at 1.098 v̄_a when the rule sees only the chord;
+# with the rope's path sensed, herded with every speed within 1.02 v̄.
+stringnet_scenario_test(rope_sag_16v16 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/rope_sag_16v16.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --min-string-contacts 200)
 
 # Mutation test (tests/sandbox/mutation_test.py): 1000 mutated copies of the shipped scenarios
 # and the fixture through `validate` and a 2-second `run`; each exits 0 or 2 within 10 s.

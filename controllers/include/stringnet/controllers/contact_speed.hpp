@@ -4,6 +4,7 @@
 // attacker faster than the attacker can be pushed within its speed bound v̄_a, and no two
 // defenders close on each other faster than they can brake to rest before their discs touch.
 // Applied to the finished commands of every defender, in every phase.
+#include <limits>
 #include <span>
 #include <utility>
 #include <vector>
@@ -29,6 +30,9 @@ struct ContactSpeedParams {
   double rho_d = 0.0;       // defender radius [m]
   double thickness = 0.0;   // the string rod's radius [m]
   double max_length = 0.0;  // the chord at which a string is taut: R̄_s (a rope: R̄_s·slack) [m]
+  /// The tension [N] from which a string counts as taut whatever its chord (a rope: a share of
+  /// a defender's thrust, rope_taut_tension; infinite: the chord alone decides).
+  double taut_tension = std::numeric_limits<double>::infinity();
 };
 ContactSpeedParams contact_speed_params(const Scenario& s);
 
@@ -86,6 +90,17 @@ inline constexpr double kDefenderStopGap = 0.25;
 /// against a taut string pulling it with its neighbour's thrust until the neighbour's own limit
 /// brakes it, and against the other defender's limits that it cannot meet.
 inline constexpr double kPairBrakeShare = 0.5;
+
+/// The share of a defender's thrust m_d ū_d from which a rope's tension makes it taut
+/// (docs/method.md "Speed bounds in contact", "Ropes"). A rope is never quite straight (its
+/// links' damping against its motion, waves left from earlier jerks), so it pulls its ends while
+/// its chord is still short of R̄_s·slack, where the chord alone sees slack. Half of the reserve
+/// 1 − kPairBrakeShare that the pair part keeps against a pulling string; the other half for the
+/// tick of latency and the links' momentum.
+inline constexpr double kRopeTautShare = 0.5 * (1.0 - kPairBrakeShare);
+
+/// The tension [N] at which a rope counts as taut: kRopeTautShare m_d ū_d.
+double rope_taut_tension(double mass_d, double u_d);
 
 /// The distance between two defenders' surfaces [m] beyond which the pair part never binds:
 /// each one's bound contact_approach_bound(0, g/2, 0, ū_d) = sqrt(ū_d g) reaches v̄_d at
@@ -163,6 +178,11 @@ class ContactSpeedRule {
   /// the radii [m].
   void add_contact(const Observation& obs, int attacker, int a, int b, Vec2 q, double lambda,
                    double reach, double margin);
+  /// Lists the contacts of the attackers within `margin` of a rope's path (its polyline, from
+  /// the string's end a to b; docs/method.md "Speed bounds in contact", "Ropes"): with each one's
+  /// nearest point of the path.
+  void add_path_contacts(const Observation& obs, const StringLink& l, std::span<const Vec2> path,
+                         Vec2 box, double reach, double margin);
   /// Adds defender j's limit for contact c: the approach bound at push bound b, braking at
   /// u_brake [m/s²].
   void limit(const Observation& obs, int j, const Contact& c, double b, double u_brake);

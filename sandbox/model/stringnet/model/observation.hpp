@@ -29,11 +29,15 @@ inline StringLink make_link(int i, int j) { return i < j ? StringLink{i, j} : St
 /// The observation handed to every controller each tick (sensed by the central system around P:
 /// every attacker's position and velocity, the defenders' own states, the attached strings).
 struct Observation {
-  double t = 0.0;                     // simulated time [s]
-  double dt = 0.0;                    // tick length [s]
-  std::vector<AgentState> attackers;  // by attacker id
-  std::vector<AgentState> defenders;  // by defender id
-  std::vector<StringLink> strings;    // attached strings, sorted
+  double t = 0.0;                       // simulated time [s]
+  double dt = 0.0;                      // tick length [s]
+  std::vector<AgentState> attackers;    // by attacker id
+  std::vector<AgentState> defenders;    // by defender id
+  std::vector<StringLink> strings;      // attached strings, sorted
+  std::vector<double> string_tensions;  // [N] each string's tension after the last step, as in
+                                        // `strings` (sensed at its ends; may be empty)
+  std::vector<std::vector<Vec2>> string_paths;  // [m] a rope's polyline from a to b (its joint
+                                                // points), as in `strings`; empty: the chord
   std::vector<bool> attacker_active;  // false once an attacker is out of play (breached or
                                       // captured)
 };
