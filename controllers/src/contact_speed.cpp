@@ -226,7 +226,32 @@ void ContactSpeedRule::add_defender_pairs(const Observation& obs) {
   }
 }
 
+namespace {
+
+/// Calls f(k0, k1) for each run [k0, k1) of equal key(v[k]) in v (sorted by that key).
+template <class T, class Key, class F>
+void for_each_run(const std::vector<T>& v, Key key, F f) {
+  for (std::size_t k0 = 0; k0 < v.size();) {
+    std::size_t k1 = k0;
+    while (k1 < v.size() && key(v[k1]) == key(v[k0])) ++k1;
+    f(k0, k1);
+    k0 = k1;
+  }
+}
+
+}  // namespace
+
 void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defenders) {
+  contacts_.clear();
+  limits_.clear();
+  find_contacts(obs);
+  add_contact_limits(obs);
+  add_taut_limits(obs);
+  add_defender_pairs(obs);
+  enforce_limits(obs, u_defenders);
+}
+
+void ContactSpeedRule::find_contacts(const Observation& obs) {
   const double margin = contact_margin(p_), give_way = disc_margin(p_);
   // A disc comes to rest kDefenderStopGap short of an attacker's surface, as of a defender's.
   const double disc_reach = p_.rho_d + p_.rho_a + kDefenderStopGap,
@@ -238,8 +263,6 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
       attackers_.insert(static_cast<int>(i), obs.attackers[i].r);
   attackers_.finish();
   const Vec2 box{range, range};  // the grid lists only the attackers in play
-  contacts_.clear();
-  limits_.clear();
   // Far beyond the margin (with a slack over rounding, so that add_contact's exact test decides
   // every case near it) a disc is skipped without a square root (a small team's grid lists every
   // attacker).
@@ -267,31 +290,36 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
       add_contact(obs, i, l.a, l.b, a + lambda * (b - a), lambda, rod_reach, margin);
     }
   }
+}
+
+void ContactSpeedRule::add_contact_limits(const Observation& obs) {
   // Per attacker, in the order found: each contact's bound, lowered for every other contact.
   std::stable_sort(contacts_.begin(), contacts_.end(),
                    [](const Contact& x, const Contact& y) { return x.attacker < y.attacker; });
   const double v_cap = kContactSpeedShare * p_.v_a;
-  for (std::size_t k0 = 0; k0 < contacts_.size();) {
-    std::size_t k1 = k0;
-    while (k1 < contacts_.size() && contacts_[k1].attacker == contacts_[k0].attacker) ++k1;
-    const AgentState& att = obs.attackers[static_cast<std::size_t>(contacts_[k0].attacker)];
-    for (std::size_t k = k0; k < k1; ++k) {
-      const Contact& c = contacts_[k];
-      double b = contact_push_bound(p_.v_a, std::abs(cross(att.v, c.n)));
-      for (std::size_t o = k0; o < k1; ++o)
-        if (o != k)
-          b = std::min(b, contact_pinch_bound(dot(c.n, contacts_[o].n), contacts_[o].s, v_cap));
-      if (c.b >= 0) {  // a string pushes within b
-        b = std::max(b, 0.0);
-        limit(obs, c.a, c, b, p_.u_d);
-        limit(obs, c.b, c, b, p_.u_d);
-      } else {  // a disc does not push, and moves away from an attacker closing on it
-        const double w = std::max(0.0, -dot(att.v, c.n));
-        limit(obs, c.a, c, -w, disc_brake(p_.u_d, p_.drag, w));
-      }
-    }
-    k0 = k1;
-  }
+  for_each_run(
+      contacts_, [](const Contact& c) { return c.attacker; },
+      [&](std::size_t k0, std::size_t k1) {
+        const AgentState& att = obs.attackers[static_cast<std::size_t>(contacts_[k0].attacker)];
+        for (std::size_t k = k0; k < k1; ++k) {
+          const Contact& c = contacts_[k];
+          double b = contact_push_bound(p_.v_a, std::abs(cross(att.v, c.n)));
+          for (std::size_t o = k0; o < k1; ++o)
+            if (o != k)
+              b = std::min(b, contact_pinch_bound(dot(c.n, contacts_[o].n), contacts_[o].s, v_cap));
+          if (c.b >= 0) {  // a string pushes within b
+            b = std::max(b, 0.0);
+            limit(obs, c.a, c, b, p_.u_d);
+            limit(obs, c.b, c, b, p_.u_d);
+          } else {  // a disc does not push, and moves away from an attacker closing on it
+            const double w = std::max(0.0, -dot(att.v, c.n));
+            limit(obs, c.a, c, -w, disc_brake(p_.u_d, p_.drag, w));
+          }
+        }
+      });
+}
+
+void ContactSpeedRule::add_taut_limits(const Observation& obs) {
   const double taut = taut_margin(p_);
   for (std::size_t k = 0; k < obs.strings.size(); ++k) {
     const StringLink& l = obs.strings[k];
@@ -313,26 +341,28 @@ void ContactSpeedRule::apply(const Observation& obs, std::vector<Vec2>& u_defend
     limits_.push_back({l.b, {e, dot(da.v, e) + rate, true}});
     limits_.push_back({l.a, {-e, -dot(db.v, e) + rate, true}});
   }
-  add_defender_pairs(obs);
-  // Per defender, every limit at once.
+}
+
+void ContactSpeedRule::enforce_limits(const Observation& obs, std::vector<Vec2>& u_defenders) {
+  // Per defender, every limit at once; the yielding ones (taut strings) are dropped when the
+  // defender cannot meet them all.
   std::stable_sort(limits_.begin(), limits_.end(),
                    [](const auto& x, const auto& y) { return x.first < y.first; });
-  for (std::size_t k0 = 0; k0 < limits_.size();) {
-    std::size_t k1 = k0;
-    while (k1 < limits_.size() && limits_[k1].first == limits_[k0].first) ++k1;
-    one_.clear();
-    firm_.clear();
-    for (std::size_t k = k0; k < k1; ++k) {
-      one_.push_back(limits_[k].second);
-      if (!limits_[k].second.yields) firm_.push_back(limits_[k].second);
-    }
-    const std::size_t j = static_cast<std::size_t>(limits_[k0].first);
-    const Vec2 v = obs.defenders[j].v, asked = u_defenders[j];
-    u_defenders[j] = limit_speeds(asked, v, one_, p_);
-    if (firm_.size() < one_.size() && !meets_limits(u_defenders[j], v, firm_, p_))
-      u_defenders[j] = limit_speeds(asked, v, firm_, p_);
-    k0 = k1;
-  }
+  for_each_run(
+      limits_, [](const auto& l) { return l.first; },
+      [&](std::size_t k0, std::size_t k1) {
+        one_.clear();
+        firm_.clear();
+        for (std::size_t k = k0; k < k1; ++k) {
+          one_.push_back(limits_[k].second);
+          if (!limits_[k].second.yields) firm_.push_back(limits_[k].second);
+        }
+        const std::size_t j = static_cast<std::size_t>(limits_[k0].first);
+        const Vec2 v = obs.defenders[j].v, asked = u_defenders[j];
+        u_defenders[j] = limit_speeds(asked, v, one_, p_);
+        if (firm_.size() < one_.size() && !meets_limits(u_defenders[j], v, firm_, p_))
+          u_defenders[j] = limit_speeds(asked, v, firm_, p_);
+      });
 }
 
 }  // namespace stringnet

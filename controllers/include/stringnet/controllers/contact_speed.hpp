@@ -186,8 +186,15 @@ class ContactSpeedRule {
   /// Adds defender j's limit for contact c: the approach bound at push bound b, braking at
   /// u_brake [m/s²].
   void limit(const Observation& obs, int j, const Contact& c, double b, double u_brake);
+  /// apply's stages, in order: the contacts of this tick (discs, chords, rope paths); each
+  /// contact's limits (push, pinch, give-way); the taut strings' limits; the defender pairs'
+  /// limits; every defender's limits met together on its command.
+  void find_contacts(const Observation& obs);
+  void add_contact_limits(const Observation& obs);
+  void add_taut_limits(const Observation& obs);
   /// Adds the pair limits of every two defenders within defender_pair_margin.
   void add_defender_pairs(const Observation& obs);
+  void enforce_limits(const Observation& obs, std::vector<Vec2>& u_defenders);
   ContactSpeedParams p_;
   SpatialGrid attackers_, defenders_;
   // This tick's, rewritten by apply() (kept so that a tick does not allocate).
