@@ -590,16 +590,24 @@ Vec2 AttackerSwarm::control(std::size_t i, const Observation& obs, const Terms& 
   return is_finite(u) ? u : Vec2{};
 }
 
+// Attacker i's pair partner j and ê_ij from j to i (a fixed direction by id order when they
+// coincide, opposite for the two).
+std::pair<std::size_t, Vec2> AttackerSwarm::other_of_pair(std::size_t i, const AttackerPair& pr,
+                                                          const Observation& obs) {
+  const std::size_t j = pr.i == i ? pr.j : pr.i;
+  return {j, away(obs.attackers[i].r - obs.attackers[j].r, pr.dist,
+                  j > i ? Vec2{-1.0, 0.0} : Vec2{1.0, 0.0})};
+}
+
 // The pair braking's demand on attacker i: Σ a_ij ê_ij over the attackers j closing on it whose
 // stop before R_lo∞ needs a_ij ≥ kBrakeShare ū_a (pair_brake_demand), ê_ij from j to i, the sum
 // clipped at ū_a.
 Vec2 AttackerSwarm::brake_demand(std::size_t i, const Observation& obs) const {
-  const Vec2 r = obs.attackers[i].r, v = obs.attackers[i].v;
+  const Vec2 v = obs.attackers[i].v;
   Vec2 b;
   for (std::size_t m = neighbour_start_[i]; m < neighbour_start_[i + 1]; ++m) {
     const AttackerPair& pr = pairs_[neighbours_[m]];
-    const std::size_t j = pr.i == i ? pr.j : pr.i;
-    const Vec2 e = away(r - obs.attackers[j].r, pr.dist, j > i ? Vec2{-1.0, 0.0} : Vec2{1.0, 0.0});
+    const auto [j, e] = other_of_pair(i, pr, obs);
     const double closing = -dot(v - obs.attackers[j].v, e);
     const double a = pair_brake_demand(pr.dist, closing, p_.attacker_min_distance, p_.u_max);
     if (a >= kBrakeShare * p_.u_max) b += a * e;
@@ -631,11 +639,10 @@ void AttackerSwarm::add_goal(std::size_t i, const Observation& obs, const Terms&
 // Other attackers: flocking within the group, repulsion only across groups (the pair
 // coefficients of pair_attackers, in increasing order of j).
 void AttackerSwarm::add_attackers(std::size_t i, const Observation& obs, Vec2& u) const {
-  const Vec2 r = obs.attackers[i].r, v = obs.attackers[i].v;
+  const Vec2 v = obs.attackers[i].v;
   for (std::size_t m = neighbour_start_[i]; m < neighbour_start_[i + 1]; ++m) {
     const AttackerPair& pr = pairs_[neighbours_[m]];
-    const std::size_t j = pr.i == i ? pr.j : pr.i;
-    const Vec2 e = away(r - obs.attackers[j].r, pr.dist, j > i ? Vec2{-1.0, 0.0} : Vec2{1.0, 0.0});
+    const auto [j, e] = other_of_pair(i, pr, obs);
     if (pr.same_group)
       u += pr.sigma * (-p_.alignment_gain * (v - obs.attackers[j].v) - pr.c * e);
     else

@@ -183,6 +183,9 @@ class AttackerSwarm final : public Controller {
     double c = 0.0;            // the coefficient of ê: μ_a min(W′, 0), times σ across groups
     bool same_group = false;   // same flock group (flocking) or not (repulsion only)
   };
+  /// Attacker i's partner j in pr and ê_ij (from j to i), as the pair terms and the braking use it.
+  static std::pair<std::size_t, Vec2> other_of_pair(std::size_t i, const AttackerPair& pr,
+                                                    const Observation& obs);
   std::vector<AttackerPair> pairs_;           // attacker pairs with a non-zero term
   std::vector<std::size_t> neighbour_start_;  // per attacker: its first entry in neighbours_
   std::vector<std::size_t> neighbours_;       // pair indices, per attacker by increasing other id
