@@ -181,50 +181,87 @@ void AttackerSwarm::fire_split_plan(const Observation& obs) {
   }
 }
 
-void AttackerSwarm::split(int entry, int parent, const Observation& obs) {
-  const SplitPlanEntry& plan = p_.split_plan[static_cast<std::size_t>(entry)];
-  const std::size_t m = plan.into.size();
-  const int nd = static_cast<int>(obs.defenders.size());
-  auto positions_of = [&](const std::vector<int>& ids) {
-    std::vector<Vec2> pts;
-    for (int i : ids)
-      if (is_active(obs, i)) pts.push_back(obs.attackers[static_cast<std::size_t>(i)].r);
-    if (pts.empty())
-      for (int i : ids) pts.push_back(obs.attackers[static_cast<std::size_t>(i)].r);
-    return pts;
-  };
+std::vector<Vec2> AttackerSwarm::member_positions(const std::vector<int>& ids,
+                                                  const Observation& obs) const {
+  // The active members' positions, or all of them when none is active.
+  std::vector<Vec2> pts;
+  for (int i : ids)
+    if (is_active(obs, i)) pts.push_back(obs.attackers[static_cast<std::size_t>(i)].r);
+  if (pts.empty())
+    for (int i : ids) pts.push_back(obs.attackers[static_cast<std::size_t>(i)].r);
+  return pts;
+}
 
-  // The approach axis: from the parent's centre c_S to P; n̂ points to its left.
-  const Vec2 c_parent = centroid(positions_of(swarms_[static_cast<std::size_t>(parent)].members));
-  Vec2 axis = unit(goal_.center - c_parent);
-  if (norm2(axis) == 0.0) axis = kFallbackAxis;
-  const Vec2 left = perp(axis);
-
+std::vector<bool> AttackerSwarm::seen_defenders(int parent, const Observation& obs) const {
   // The defenders the parent swarm sees (its members share what they sense): those within the
   // sensing radius of a member, the two ends of every string within it, and, since a seen barrier
   // is seen to continue, every defender joined to a seen one by strings.
-  std::vector<bool> seen_defender(obs.defenders.size(), false);
+  const int nd = static_cast<int>(obs.defenders.size());
+  std::vector<bool> seen(obs.defenders.size(), false);
   for (int i : swarms_[static_cast<std::size_t>(parent)].members) {
     if (!is_active(obs, i)) continue;
     const Vec2 r = obs.attackers[static_cast<std::size_t>(i)].r;
     for (std::size_t j = 0; j < obs.defenders.size(); ++j)
-      if (distance(r, obs.defenders[j].r) <= p_.sensing_radius) seen_defender[j] = true;
+      if (distance(r, obs.defenders[j].r) <= p_.sensing_radius) seen[j] = true;
     for (const StringLink& l : obs.strings) {
       if (l.a < 0 || l.b < 0 || l.a >= nd || l.b >= nd) continue;
       const Vec2 q = closest_point_on_segment(r, obs.defenders[l.a].r, obs.defenders[l.b].r);
-      if (distance(r, q) <= p_.sensing_radius) seen_defender[l.a] = seen_defender[l.b] = true;
+      if (distance(r, q) <= p_.sensing_radius) seen[l.a] = seen[l.b] = true;
     }
   }
   for (bool grew = true; grew;) {
     grew = false;
     for (const StringLink& l : obs.strings) {
       if (l.a < 0 || l.b < 0 || l.a >= nd || l.b >= nd) continue;
-      if (seen_defender[l.a] != seen_defender[l.b]) {
-        seen_defender[l.a] = seen_defender[l.b] = true;
+      if (seen[l.a] != seen[l.b]) {
+        seen[l.a] = seen[l.b] = true;
         grew = true;
       }
     }
   }
+  return seen;
+}
+
+Vec2 AttackerSwarm::detour_waypoint(const SplitFrame& f, Vec2 centre, double lambda, int side,
+                                    const std::vector<bool>& seen, const Observation& obs) const {
+  // Coordinates along the axis (a) and to the side the part goes (s' = side·lateral).
+  const double sd = side;
+  const double a_part = dot(centre - f.c_parent, f.axis);
+  const double s_part = sd * dot(centre - f.c_parent, f.left);
+  // Of the seen defenders ahead of the part, the one farthest out on its side is the end of the
+  // defender line it sees.
+  bool any = false;
+  double s_end = 0.0, a_end = 0.0;
+  for (std::size_t j = 0; j < obs.defenders.size(); ++j) {
+    const Vec2 rel = obs.defenders[j].r - f.c_parent;
+    const double a_d = dot(rel, f.axis);
+    const double s_d = sd * dot(rel, f.left);
+    if (!seen[j] || a_d <= a_part) continue;
+    if (!any || s_d > s_end) {
+      any = true;
+      s_end = s_d;
+      a_end = a_d;
+    }
+  }
+  // split_lateral_offset (scaled by |λ|) beyond the end of the line it sees, alongside that end;
+  // with no defender in sight, as far ahead as to the side.
+  const double offset = std::abs(lambda) * p_.split_lateral_offset;
+  const double s_way = (any ? std::max(s_end, s_part) : s_part) + offset;
+  const double a_way = any ? a_end : a_part + offset;
+  return f.c_parent + a_way * f.axis + (sd * s_way) * f.left;
+}
+
+void AttackerSwarm::split(int entry, int parent, const Observation& obs) {
+  const SplitPlanEntry& plan = p_.split_plan[static_cast<std::size_t>(entry)];
+  const std::size_t m = plan.into.size();
+
+  // The approach axis: from the parent's centre c_S to P; n̂ points to its left.
+  SplitFrame f;
+  f.c_parent = centroid(member_positions(swarms_[static_cast<std::size_t>(parent)].members, obs));
+  f.axis = unit(goal_.center - f.c_parent);
+  if (norm2(f.axis) == 0.0) f.axis = kFallbackAxis;
+  f.left = perp(f.axis);
+  const std::vector<bool> seen = seen_defenders(parent, obs);
 
   // Rank the parts by the lateral coordinate of their centres: the leftmost goes left, the
   // rightmost right; with m parts, part of rank q gets the side weight λ = (2q − (m − 1))/(m − 1)
@@ -232,8 +269,8 @@ void AttackerSwarm::split(int entry, int parent, const Observation& obs) {
   std::vector<Vec2> centres(m);
   std::vector<double> lateral(m);
   for (std::size_t q = 0; q < m; ++q) {
-    centres[q] = centroid(positions_of(plan.into[q]));
-    lateral[q] = dot(centres[q] - c_parent, left);
+    centres[q] = centroid(member_positions(plan.into[q], obs));
+    lateral[q] = dot(centres[q] - f.c_parent, f.left);
   }
   std::vector<std::size_t> order(m);
   std::iota(order.begin(), order.end(), 0);
@@ -252,31 +289,7 @@ void AttackerSwarm::split(int entry, int parent, const Observation& obs) {
                                       static_cast<double>(m - 1);
     part.side = side_of(lambda);
     if (part.side == 0) continue;
-    // Coordinates along the axis (a) and to the side the part goes (s' = side·lateral).
-    const double side = part.side;
-    const double a_part = dot(centres[q] - c_parent, axis);
-    const double s_part = side * lateral[q];
-    // Of the seen defenders ahead of the part, the one farthest out on its side is the end of
-    // the defender line it sees.
-    bool seen = false;
-    double s_end = 0.0, a_end = 0.0;
-    for (std::size_t j = 0; j < obs.defenders.size(); ++j) {
-      const Vec2 rel = obs.defenders[j].r - c_parent;
-      const double a_d = dot(rel, axis);
-      const double s_d = side * dot(rel, left);
-      if (!seen_defender[j] || a_d <= a_part) continue;
-      if (!seen || s_d > s_end) {
-        seen = true;
-        s_end = s_d;
-        a_end = a_d;
-      }
-    }
-    // The waypoint: split_lateral_offset (scaled by |λ|) beyond the end of the line it sees,
-    // alongside that end; with no defender in sight, as far ahead as to the side.
-    const double offset = std::abs(lambda) * p_.split_lateral_offset;
-    const double s_way = (seen ? std::max(s_end, s_part) : s_part) + offset;
-    const double a_way = seen ? a_end : a_part + offset;
-    part.waypoint = c_parent + a_way * axis + (side * s_way) * left;
+    part.waypoint = detour_waypoint(f, centres[q], lambda, part.side, seen, obs);
     part.detour_direction = unit(part.waypoint - centres[q]);
     part.detour = norm2(part.detour_direction) > 0.0;
   }

@@ -112,6 +112,15 @@ class AttackerSwarm final : public Controller {
  private:
   void fire_split_plan(const Observation& obs);
   void split(int entry, int parent, const Observation& obs);
+  /// The stages of split(): the frame of a split (the parent's centre c_S, the approach axis to
+  /// P and n̂ to its left), the defenders the parent sees, a side part's detour waypoint.
+  struct SplitFrame {
+    Vec2 c_parent, axis, left;
+  };
+  std::vector<Vec2> member_positions(const std::vector<int>& ids, const Observation& obs) const;
+  std::vector<bool> seen_defenders(int parent, const Observation& obs) const;
+  Vec2 detour_waypoint(const SplitFrame& f, Vec2 centre, double lambda, int side,
+                       const std::vector<bool>& seen, const Observation& obs) const;
   void commit_split(int entry, int parent, std::vector<SubSwarm> parts, SplitTrigger::Kind trigger,
                     double t);
   bool trigger_holds(const SplitPlanEntry& e, int swarm, const Observation& obs) const;
