@@ -30,6 +30,7 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 namespace stringnet {
 namespace {
@@ -96,116 +97,141 @@ class DisjointSets {
   std::vector<std::uint32_t> parent_;
 };
 
-/// The grid: points sorted by cell (cy, cx), the occupied cells in that order.
-template <class State>
-struct Grid {
-  std::vector<State> x;                // states, cell-sorted
+/// The cell index of the grid: points sorted by cell (cy, cx), the occupied cells in that order.
+struct CellIndex {
   std::vector<std::uint32_t> orig;     // original index of each sorted point
   std::vector<std::uint32_t> cell_of;  // cell of each sorted point
   std::vector<Cell> cells;             // occupied cells, in (cy, cx) order
 };
 
+/// The grid: the cell index and the points' states, cell-sorted.
 template <class State>
-Grid<State> build_grid(const std::vector<ClusterPoint>& points, double eps) {
+struct Grid : CellIndex {
+  std::vector<State> x;
+};
+
+/// Each point's cell (cx, cy) and the cells' bounding box.
+struct CellCoordinates {
+  std::vector<std::int64_t> cx, cy;
+  std::int64_t cx_min = std::numeric_limits<std::int64_t>::max(), cy_min = cx_min;
+  std::int64_t cx_max = std::numeric_limits<std::int64_t>::min(), cy_max = cx_max;
+};
+
+CellCoordinates cell_coordinates(const std::vector<ClusterPoint>& points, double eps) {
   const std::size_t n = points.size();
   double max_abs = 0.0;
   for (const auto& p : points) max_abs = std::max({max_abs, std::abs(p.r.x), std::abs(p.r.y)});
   // Cell side h: ε(1 + 2⁻¹⁰) (the margin absorbs the rounding of x/h), enlarged for huge
   // coordinates so that |x/h| < 2⁴⁰ (exact candidates still; only more of them per cell).
   const double h = std::max(eps * (1.0 + 0x1p-10), max_abs * 0x1p-40);
-  std::vector<std::int64_t> cx(n), cy(n);
-  std::int64_t cx_min = std::numeric_limits<std::int64_t>::max(), cy_min = cx_min;
-  std::int64_t cx_max = std::numeric_limits<std::int64_t>::min(), cy_max = cx_max;
+  CellCoordinates c;
+  c.cx.resize(n);
+  c.cy.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    cx[i] = static_cast<std::int64_t>(std::floor(points[i].r.x / h));
-    cy[i] = static_cast<std::int64_t>(std::floor(points[i].r.y / h));
-    cx_min = std::min(cx_min, cx[i]);
-    cx_max = std::max(cx_max, cx[i]);
-    cy_min = std::min(cy_min, cy[i]);
-    cy_max = std::max(cy_max, cy[i]);
+    c.cx[i] = static_cast<std::int64_t>(std::floor(points[i].r.x / h));
+    c.cy[i] = static_cast<std::int64_t>(std::floor(points[i].r.y / h));
+    c.cx_min = std::min(c.cx_min, c.cx[i]);
+    c.cx_max = std::max(c.cx_max, c.cx[i]);
+    c.cy_min = std::min(c.cy_min, c.cy[i]);
+    c.cy_max = std::max(c.cy_max, c.cy[i]);
   }
+  return c;
+}
 
+/// Dense bounding box (w × rows cells): counting sort by cell id (cy − cy_min)·W + (cx − cx_min),
+/// stable, and the row ranges read off the cell offsets (cells of one row are consecutive ids).
+void index_dense(CellIndex& g, CellCoordinates c, std::size_t w, std::size_t rows) {
+  const std::size_t n = c.cx.size();
+  std::vector<std::uint32_t> id(n);
+  std::vector<std::uint32_t> start(w * rows + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    id[i] = static_cast<std::uint32_t>(static_cast<std::size_t>(c.cy[i] - c.cy_min) * w +
+                                       static_cast<std::size_t>(c.cx[i] - c.cx_min));
+    ++start[id[i] + 1];
+  }
+  c = {};  // the coordinates are no longer needed
+  for (std::size_t k = 0; k < w * rows; ++k) start[k + 1] += start[k];
+  {
+    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) g.orig[next[id[i]]++] = static_cast<std::uint32_t>(i);
+  }
+  for (std::size_t y = 0; y < rows; ++y) {
+    for (std::size_t x = 0; x < w; ++x) {
+      const std::size_t k = y * w + x;
+      if (start[k] == start[k + 1]) continue;
+      Cell cell;
+      cell.own = {start[k], start[k + 1]};
+      const std::size_t x0 = x > 0 ? x - 1 : 0, x1 = std::min(x + 1, w - 1);
+      for (int dy = -1; dy <= 1; ++dy) {
+        if ((dy < 0 && y == 0) || (dy > 0 && y + 1 == rows)) continue;  // empty range
+        const std::size_t row = static_cast<std::size_t>(static_cast<std::int64_t>(y) + dy) * w;
+        cell.row[dy + 1] = {start[row + x0], start[row + x1 + 1]};
+      }
+      for (std::uint32_t p = cell.own.begin; p < cell.own.end; ++p)
+        g.cell_of[p] = static_cast<std::uint32_t>(g.cells.size());
+      g.cells.push_back(cell);
+    }
+  }
+}
+
+/// Sparse: comparison sort by (cy, cx, index), then the row ranges by one monotone pointer per dy
+/// (the keys (cy + dy, cx − 1) are non-decreasing in (cy, cx) order).
+void index_sparse(CellIndex& g, const CellCoordinates& c) {
+  const std::size_t n = c.cx.size();
+  const std::vector<std::int64_t>& cx = c.cx;
+  const std::vector<std::int64_t>& cy = c.cy;
+  std::iota(g.orig.begin(), g.orig.end(), std::uint32_t{0});
+  std::sort(g.orig.begin(), g.orig.end(), [&](std::uint32_t a, std::uint32_t b) {
+    if (cy[a] != cy[b]) return cy[a] < cy[b];
+    if (cx[a] != cx[b]) return cx[a] < cx[b];
+    return a < b;
+  });
+  std::vector<std::int64_t> ccx, ccy;  // cell coordinates of the occupied cells
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = g.orig[k];
+    if (k == 0 || cx[i] != ccx.back() || cy[i] != ccy.back()) {
+      Cell cell;
+      cell.own.begin = static_cast<std::uint32_t>(k);
+      g.cells.push_back(cell);
+      ccx.push_back(cx[i]);
+      ccy.push_back(cy[i]);
+    }
+    g.cells.back().own.end = static_cast<std::uint32_t>(k + 1);
+    g.cell_of[k] = static_cast<std::uint32_t>(g.cells.size() - 1);
+  }
+  const std::size_t m = g.cells.size();
+  auto less = [&](std::size_t k, std::int64_t y, std::int64_t x) {
+    return ccy[k] < y || (ccy[k] == y && ccx[k] < x);
+  };
+  for (int dy = -1; dy <= 1; ++dy) {
+    std::size_t p = 0;
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::int64_t y = ccy[k] + dy;
+      while (p < m && less(p, y, ccx[k] - 1)) ++p;
+      std::size_t q = p;
+      while (q < m && less(q, y, ccx[k] + 2)) ++q;
+      Range& r = g.cells[k].row[dy + 1];
+      r.begin = p < m ? g.cells[p].own.begin : static_cast<std::uint32_t>(n);
+      r.end = q > p ? g.cells[q - 1].own.end : r.begin;
+    }
+  }
+}
+
+template <class State>
+Grid<State> build_grid(const std::vector<ClusterPoint>& points, double eps) {
+  const std::size_t n = points.size();
   Grid<State> g;
+  if (n == 0) return g;  // no cells (and no bounding box to measure)
+  CellCoordinates c = cell_coordinates(points, eps);
   g.orig.resize(n);
   g.x.resize(n);
   g.cell_of.resize(n);
-  const double width = static_cast<double>(cx_max - cx_min) + 1.0;
-  const double height = static_cast<double>(cy_max - cy_min) + 1.0;
-  if (n > 0 && width * height <= 4.0 * static_cast<double>(n) + 1024.0) {
-    // Dense bounding box: counting sort by cell id (cy − cy_min)·W + (cx − cx_min), stable, and
-    // the row ranges read off the cell offsets (cells of one row are consecutive ids).
-    const auto w = static_cast<std::size_t>(width);
-    const auto rows = static_cast<std::size_t>(height);
-    std::vector<std::uint32_t> id(n);
-    std::vector<std::uint32_t> start(w * rows + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      id[i] = static_cast<std::uint32_t>(static_cast<std::size_t>(cy[i] - cy_min) * w +
-                                         static_cast<std::size_t>(cx[i] - cx_min));
-      ++start[id[i] + 1];
-    }
-    cx = {};
-    cy = {};
-    for (std::size_t c = 0; c < w * rows; ++c) start[c + 1] += start[c];
-    {
-      std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
-      for (std::size_t i = 0; i < n; ++i) g.orig[next[id[i]]++] = static_cast<std::uint32_t>(i);
-    }
-    for (std::size_t y = 0; y < rows; ++y) {
-      for (std::size_t x = 0; x < w; ++x) {
-        const std::size_t c = y * w + x;
-        if (start[c] == start[c + 1]) continue;
-        Cell cell;
-        cell.own = {start[c], start[c + 1]};
-        const std::size_t x0 = x > 0 ? x - 1 : 0, x1 = std::min(x + 1, w - 1);
-        for (int dy = -1; dy <= 1; ++dy) {
-          if ((dy < 0 && y == 0) || (dy > 0 && y + 1 == rows)) continue;  // empty range
-          const std::size_t row = static_cast<std::size_t>(static_cast<std::int64_t>(y) + dy) * w;
-          cell.row[dy + 1] = {start[row + x0], start[row + x1 + 1]};
-        }
-        for (std::uint32_t k = cell.own.begin; k < cell.own.end; ++k)
-          g.cell_of[k] = static_cast<std::uint32_t>(g.cells.size());
-        g.cells.push_back(cell);
-      }
-    }
-  } else {
-    // Sparse: comparison sort by (cy, cx, index), then the row ranges by one monotone pointer
-    // per dy (the keys (cy + dy, cx − 1) are non-decreasing in (cy, cx) order).
-    std::iota(g.orig.begin(), g.orig.end(), std::uint32_t{0});
-    std::sort(g.orig.begin(), g.orig.end(), [&](std::uint32_t a, std::uint32_t b) {
-      if (cy[a] != cy[b]) return cy[a] < cy[b];
-      if (cx[a] != cx[b]) return cx[a] < cx[b];
-      return a < b;
-    });
-    std::vector<std::int64_t> ccx, ccy;  // cell coordinates of the occupied cells
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t i = g.orig[k];
-      if (k == 0 || cx[i] != ccx.back() || cy[i] != ccy.back()) {
-        Cell c;
-        c.own.begin = static_cast<std::uint32_t>(k);
-        g.cells.push_back(c);
-        ccx.push_back(cx[i]);
-        ccy.push_back(cy[i]);
-      }
-      g.cells.back().own.end = static_cast<std::uint32_t>(k + 1);
-      g.cell_of[k] = static_cast<std::uint32_t>(g.cells.size() - 1);
-    }
-    const std::size_t m = g.cells.size();
-    auto less = [&](std::size_t c, std::int64_t y, std::int64_t x) {
-      return ccy[c] < y || (ccy[c] == y && ccx[c] < x);
-    };
-    for (int dy = -1; dy <= 1; ++dy) {
-      std::size_t p = 0;
-      for (std::size_t c = 0; c < m; ++c) {
-        const std::int64_t y = ccy[c] + dy;
-        while (p < m && less(p, y, ccx[c] - 1)) ++p;
-        std::size_t q = p;
-        while (q < m && less(q, y, ccx[c] + 2)) ++q;
-        Range& r = g.cells[c].row[dy + 1];
-        r.begin = p < m ? g.cells[p].own.begin : static_cast<std::uint32_t>(n);
-        r.end = q > p ? g.cells[q - 1].own.end : r.begin;
-      }
-    }
-  }
+  const double width = static_cast<double>(c.cx_max - c.cx_min) + 1.0;
+  const double height = static_cast<double>(c.cy_max - c.cy_min) + 1.0;
+  if (width * height <= 4.0 * static_cast<double>(n) + 1024.0)
+    index_dense(g, std::move(c), static_cast<std::size_t>(width), static_cast<std::size_t>(height));
+  else
+    index_sparse(g, c);
   for (std::size_t k = 0; k < n; ++k) load(g.x[k], points[g.orig[k]]);
   return g;
 }
