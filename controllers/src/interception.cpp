@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numeric>
 
 #include "defender_common.hpp"
@@ -158,7 +159,7 @@ std::vector<int> DefenderTeam::stray_attackers(const Observation& obs) {
   for (const TrackedSwarm& s : tracker_.swarms()) {
     const DefenderGroup* holder = nullptr;
     for (const DefenderGroup& g : groups_)
-      if (g.swarm == s.id && net_closed(g) && g.members.size() >= 3) holder = &g;
+      if (g.swarm == s.id && net_holds(g)) holder = &g;
     if (holder) {
       // Held in a closed net: the members outside it are strays (the net cannot take them in).
       net_polygon(holder->members, obs.defenders, poly);
@@ -274,7 +275,7 @@ void DefenderTeam::take_interceptor(double t, const InterceptorAssignment& a) {
 void DefenderTeam::trap_defenders(const Observation& obs) {
   auto holder = [&](int id) -> const DefenderGroup* {
     for (const DefenderGroup& g : groups_)
-      if (g.id == id && net_closed(g) && g.members.size() >= 3) return &g;
+      if (g.id == id && net_holds(g)) return &g;
     return nullptr;
   };
   std::erase_if(riders_, [&](const Rider& r) {
@@ -290,24 +291,16 @@ void DefenderTeam::trap_defenders(const Observation& obs) {
     auto inside = [&](int j) { return inside_polygon(obs.defenders[j].r, poly); };
     for (DefenderGroup& h : groups_) {
       if (h.id == id || net_closed(h)) continue;  // a closed net inside holds its own swarm
-      const std::vector<int> held = [&] {
-        std::vector<int> out;
-        for (int j : h.members)
-          if (inside(j)) out.push_back(j);
-        return out;
-      }();
+      std::vector<int> held;
+      std::copy_if(h.members.begin(), h.members.end(), std::back_inserter(held), inside);
       for (int j : held) {
         leave_group(h, j, obs.t);
         riders_.push_back({j, id});
         event(obs.t, TrappedEvent{j, h.id, id});
       }
     }
-    const std::vector<int> held_free = [&] {
-      std::vector<int> out;
-      for (int j : free_)
-        if (inside(j)) out.push_back(j);
-      return out;
-    }();
+    std::vector<int> held_free;
+    std::copy_if(free_.begin(), free_.end(), std::back_inserter(held_free), inside);
     for (int j : held_free) {
       std::erase(free_, j);
       riders_.push_back({j, id});

@@ -54,6 +54,10 @@ inline bool net_closed(const DefenderGroup& g) {
   return g.closed || phase_holds_closed_net(g.phase);
 }
 
+/// A closed net that encloses an area (a polygon of 3 defenders or more): it holds the attackers
+/// inside it and traps the defenders of other groups inside it.
+inline bool net_holds(const DefenderGroup& g) { return net_closed(g) && g.members.size() >= 3; }
+
 /// The team's parameters, copied from the scenario (the team does not refer to it after
 /// construction) and derived from it by defender_team_params(); no field has a default of its own.
 struct DefenderTeamParams {
