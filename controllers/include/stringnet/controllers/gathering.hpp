@@ -24,8 +24,8 @@
 
 namespace stringnet {
 
-/// True when the closed segments [a1, a2] and [b1, b2] intersect (touching and collinear overlap
-/// count as crossing).
+/// True when the segments [a1, a2] and [b1, b2] cross properly: each one's end points lie strictly
+/// on opposite sides of the other (touching at an end point and collinear overlap do not count).
 bool segments_cross(Vec2 a1, Vec2 a2, Vec2 b1, Vec2 b2);
 
 /// Swaps the slots of pairs whose straight paths starts[j] → goals[slot[j]] cross properly, in
