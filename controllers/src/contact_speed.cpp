@@ -139,6 +139,14 @@ bool chord_may_attach(const Observation& obs, int a, int b, const ContactSpeedPa
   return true;
 }
 
+double contact_impact_bound(double b, double v_n) {
+  return v_n >= b ? b : std::max(0.0, 0.5 * (b + v_n));
+}
+
+double contact_solver_lead(double v_n, double s, double gap) {
+  return gap <= 0.0 ? std::max(0.0, v_n - s) : 0.0;
+}
+
 double contact_pinch_bound(double c, double s_other, double v_max) {
   if (v_max * c >= s_other) return v_max;  // at v_max alone the other contact is not reached
   return s_other * c +
@@ -276,7 +284,9 @@ void ContactSpeedRule::find_contacts(const Observation& obs) {
   for (std::size_t k = 0; k < obs.strings.size(); ++k) {
     const StringLink& l = obs.strings[k];
     if (k < obs.string_paths.size() && obs.string_paths[k].size() > 2) {
+      const std::size_t first = contacts_.size();
       add_path_contacts(obs, l, obs.string_paths[k], box, rod_reach, margin);
+      for (std::size_t m = first; m < contacts_.size(); ++m) contacts_[m].path = true;
       continue;
     }
     const Vec2 a = obs.defenders[static_cast<std::size_t>(l.a)].r;
@@ -308,7 +318,14 @@ void ContactSpeedRule::add_contact_limits(const Observation& obs) {
             if (o != k)
               b = std::min(b, contact_pinch_bound(dot(c.n, contacts_[o].n), contacts_[o].s, v_cap));
           if (c.b >= 0) {  // a string pushes within b
+            // The rod's solver lead: an attacker it touches moves ahead of the chord by the
+            // lead, so the chord pushes at b less it; before the touch, the chord meets the
+            // attacker within the impact bound of b.
+            const double v_n = dot(att.v, c.n);
             b = std::max(b, 0.0);
+            if (!c.path)
+              b = c.gap > 0.0 ? contact_impact_bound(b, v_n)
+                              : std::max(b - contact_solver_lead(v_n, c.s, c.gap), 0.0);
             limit(obs, c.a, c, b, p_.u_d);
             limit(obs, c.b, c, b, p_.u_d);
           } else {  // a disc does not push, and moves away from an attacker closing on it

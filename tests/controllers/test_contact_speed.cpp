@@ -165,19 +165,21 @@ TEST_CASE("the rule on a defender disc and on a string", "[controllers][contact]
   u = {{u_d, 0.0}, {u_d, 0.0}};
   rule.apply(obs, u);
   CHECK(u[0].x == u_d);
-  // With the string 0–1 (x = 0, y in [0, 40]) swept at 7 m/s into an attacker 1 m ahead of its
-  // middle: both ends are held to the approach bound along +x.
+  // With the string 0–1 (x = 0, y in [0, 40]) swept at 5 m/s into an attacker 1 m ahead of its
+  // middle: both ends are held to the approach bound along +x, at the impact bound (the
+  // attacker at rest: half the push bound) at contact.
   obs = two_defenders_one_attacker({1.0, 20.0}, {0.0, 0.0});
-  obs.defenders[0].v = obs.defenders[1].v = {7.0, 0.0};
+  obs.defenders[0].v = obs.defenders[1].v = {5.0, 0.0};
   obs.strings = {make_link(0, 1)};
   u = {{u_d, 0.0}, {u_d, 0.0}};
   rule.apply(obs, u);
-  const double gap = 1.0 - (p.thickness + p.rho_a) - p.dt * 7.0;
-  const double v_max = contact_approach_bound(kContactSpeedShare * p.v_a, gap, 0.0, p.u_d);
-  CHECK(v_max < 7.0);
+  const double gap = 1.0 - (p.thickness + p.rho_a) - p.dt * 5.0;
+  const double v_max = contact_approach_bound(contact_impact_bound(kContactSpeedShare * p.v_a, 0.0),
+                                              gap, 0.0, p.u_d);
+  CHECK(v_max < 5.0);
   for (int j = 0; j < 2; ++j) {
     INFO("end " << j);
-    CHECK(7.0 + p.dt * (u[j].x - p.drag * 7.0 * 7.0) == Approx(v_max).margin(1e-9));
+    CHECK(5.0 + p.dt * (u[j].x - p.drag * 5.0 * 5.0) == Approx(v_max).margin(1e-9));
   }
   // At 10 m/s the same bound needs more than ū_d: both ends brake with all of it.
   obs.defenders[0].v = obs.defenders[1].v = {10.0, 0.0};
@@ -209,6 +211,52 @@ TEST_CASE("the rule on a defender disc and on a string", "[controllers][contact]
   u = {{u_d, 0.0}, {u_d, 0.0}};
   rule.apply(obs, u);
   CHECK(u[0].x == u_d);
+}
+
+TEST_CASE("the impact bound and the solver's lead", "[controllers][contact]") {
+  // Elastic worst case: the attacker leaves at 2s − v_n, so s ≤ (b + v_n)/2.
+  CHECK(contact_impact_bound(6.0, 0.0) == Approx(3.0));
+  CHECK(contact_impact_bound(6.0, 4.0) == Approx(5.0));
+  CHECK(contact_impact_bound(6.0, 7.0) == Approx(6.0));   // flying away faster than b
+  CHECK(contact_impact_bound(2.0, -5.0) == Approx(0.0));  // never below 0
+  for (const double v_n : {-1.0, 0.0, 2.5, 5.9}) {
+    INFO("v_n " << v_n);
+    const double s = contact_impact_bound(6.0, v_n);
+    CHECK(2.0 * s - v_n == Approx(6.0));  // an elastic answer leaves it exactly at b
+  }
+  // The lead counts only while the attacker touches the string, and only ahead of the chord.
+  CHECK(contact_solver_lead(5.3, 5.1, -0.01) == Approx(0.2));
+  CHECK(contact_solver_lead(5.3, 5.1, 0.0) == Approx(0.2));
+  CHECK(contact_solver_lead(4.9, 5.1, -0.01) == 0.0);
+  CHECK(contact_solver_lead(5.3, 5.1, 0.01) == 0.0);
+}
+
+TEST_CASE("a string brakes by the lead of an attacker running ahead of its chord",
+          "[controllers][contact]") {
+  // String 0–1 on x = 0 pushing along +x at 5 m/s; the attacker touches it (gap −0.01 m) at
+  // its middle, moving at 5.2 m/s along +x (its rod carried it 0.2 m/s ahead of the chord)
+  // and 3 m/s along the string. The push bound is sqrt(κ²v̄_a² − 3²); each end's normal speed
+  // after the tick is that bound less the lead 0.2 m/s (without the lead it would be the bound).
+  const ContactSpeedParams p = params();
+  const double u_d = p.u_d;
+  Observation obs = two_defenders_one_attacker({p.thickness + p.rho_a - 0.01, 20.0}, {5.2, 3.0});
+  obs.defenders[0].v = obs.defenders[1].v = {5.0, 0.0};
+  obs.strings = {make_link(0, 1)};
+  std::vector<Vec2> u = {{u_d, 0.0}, {u_d, 0.0}};
+  ContactSpeedRule rule(p);
+  rule.apply(obs, u);
+  const double b = contact_push_bound(p.v_a, 3.0) - 0.2;
+  REQUIRE(b < 5.0 + p.dt * (u_d - p.drag * 25.0));  // the rule binds
+  for (int j = 0; j < 2; ++j) {
+    INFO("end " << j);
+    CHECK(5.0 + p.dt * (u[j].x - p.drag * 5.0 * 5.0) == Approx(b).margin(1e-9));
+  }
+  // The attacker on the chord's speed (no lead): the ends may reach the push bound itself.
+  obs.attackers[0].v = {5.0, 3.0};
+  u = {{u_d, 0.0}, {u_d, 0.0}};
+  rule.apply(obs, u);
+  CHECK(5.0 + p.dt * (u[0].x - p.drag * 5.0 * 5.0) ==
+        Approx(contact_push_bound(p.v_a, 3.0)).margin(1e-9));
 }
 
 TEST_CASE("a disc gives way to an attacker closing on it", "[controllers][contact]") {

@@ -51,6 +51,26 @@ double contact_push_bound(double v_a, double v_t);
 /// v = sqrt((b + w)² + 2ū_d g) − w (= b at contact). Drag only helps the brake.
 double contact_approach_bound(double b, double gap, double w, double u_d);
 
+/// How much faster [m/s] an attacker touching a string (gap ≤ 0 [m]) moves along the contact
+/// normal, v_n, than the chord's point, s (interpolated from the string's ends): max(0, v_n − s),
+/// and 0 when it does not touch. The attacker moves with the collision rod, not with the chord:
+/// Box2D's iterative solver (8 velocity iterations, warm-started) resolves the light rod's joints
+/// to its defenders only partly, so the rod's push lags the one the ends' motion asks for and
+/// carries a braking string's attacker ahead of the chord for several ticks (docs/method.md
+/// "Speed bounds in contact", "The solver's lead"). The lead persists from tick to tick, so the
+/// string's push bound is lowered by it.
+double contact_solver_lead(double v_n, double s, double gap);
+
+/// The largest speed [m/s] at which a string may meet an attacker moving at v_n [m/s] along the
+/// contact normal so that the attacker leaves the contact at no more than b [m/s] along it, when
+/// the contact answers as an elastic one: v_n' = 2s − v_n ≤ b, so s ≤ (b + v_n)/2 (b itself when
+/// v_n ≥ b, and never below 0: a string at rest returns at most the attacker's own speed). Box2D
+/// gives no restitution here, but its iterative solve of the light rod and its joints hands a
+/// closing speed on over several ticks and overshoots: after an impact at closing speed c the
+/// attacker ran ahead of the chord by up to c (docs/method.md "Speed bounds in contact", "The
+/// solver's lead").
+double contact_impact_bound(double b, double v_n);
+
 /// The largest normal speed [m/s] of a pusher whose contact normal makes cos θ = c with that of
 /// another contact on the same attacker, pushing at s_other along its own normal, so that the
 /// attacker's least velocity meeting both, v·n ≥ s and v·n_o ≥ s_other, stays within v_max: the
@@ -172,6 +192,9 @@ class ContactSpeedRule {
     Vec2 n;      // unit normal from the disc or chord towards the attacker
     double gap;  // between the surfaces [m]
     double s;    // the pusher's point's speed along n [m/s]
+    /// A rope's contact on its path: its links are not the ideal string's rod, so the rod's
+    /// solver lead and impact bound (contact_solver_lead, contact_impact_bound) are not applied.
+    bool path = false;
   };
   /// Lists the contact of the attacker with the disc of a (b = −1) or with the chord a–b at its
   /// point q = a + λ(b − a), when within `margin` (contact_margin) [m]; `reach` is the sum of
