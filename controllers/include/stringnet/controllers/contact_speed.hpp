@@ -163,7 +163,10 @@ bool meets_limits(Vec2 u, Vec2 v, std::span<const SpeedLimit> limits, const Cont
 /// The rule on a team's commands: for every defender, every attacker in play within the margin
 /// of its disc or of one of its strings (the segment to a neighbour; the chord's points move at
 /// (1 − λ)v_a + λv_b, so bounding both ends bounds every point), with the push bound lowered by
-/// the pinch bound for every other contact on the same attacker (at κ v̄_a); a disc does not push
+/// the pinch bound for every other contact on the same attacker (at κ v̄_a) and, for an ideal or
+/// elastic string (not a rope's path), by the attacker's lead over the chord while it touches
+/// (contact_solver_lead) or to the impact bound before it does (contact_impact_bound);
+/// a disc does not push
 /// and gives way (a defender touching an attacker is a broken invariant, Δ_d^a ≥ 1: it may follow
 /// an attacker but not drive into it, and moves away from one closing on it, disc_brake, coming
 /// to rest kDefenderStopGap short of its surface). Attackers are found
