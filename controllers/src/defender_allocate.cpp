@@ -9,6 +9,7 @@
 #include <vector>
 #include "defender_common.hpp"
 #include "stringnet/controllers/c2gap.hpp"
+#include "stringnet/controllers/net_geometry.hpp"
 #include "stringnet/controllers/solver_registry.hpp"
 #include "stringnet/model/names.hpp"
 
@@ -122,6 +123,52 @@ void DefenderTeam::merge_groups(const Observation& obs) {
   }
 }
 
+// A swarm held in another group's net (ours; issue 10 items 5 and 7). The adaptive attackers'
+// parts converge in front of P at the split gap R_gap (20 m, beyond the merge rule's overlap), and
+// the net that closes round one of them often closes round both. The other group then goes on
+// enclosing, re-gathering or herding a swarm that is already held: its slots lie on or inside the
+// holding net, whose own slots, centred on the holder's swarm alone, are never all reached (the
+// net is not achieved, C20 §III-3), and its net squeezes or drags the held attackers through the
+// holder's strings. A swarm whose every attacker is inside a closed net's polygon is held by
+// that net [C20 §III-3], so it joins that net's swarm (the tracker then freezes the union and
+// the net's slots follow its centre and radius); the group that had it has nothing left to
+// net: it is dissolved, its defenders free (those inside the net ride with it, trap_defenders).
+// A swarm with a closed net of its own is left alone (nested nets hold their own swarms).
+void DefenderTeam::take_held_swarms(const Observation& obs) {
+  std::vector<Vec2> poly;
+  for (bool again = true; again;) {
+    again = false;
+    for (const DefenderGroup& h : groups_) {
+      if (!net_holds(h) || !h.swarm || !tracker_.find(h.swarm)) continue;
+      net_polygon(h.members, obs.defenders, poly);
+      for (const TrackedSwarm& s : tracker_.swarms()) {
+        if (s.id == *h.swarm || s.members.empty()) continue;
+        const auto owner = std::find_if(groups_.begin(), groups_.end(),
+                                        [&](const DefenderGroup& o) { return o.swarm == s.id; });
+        if (owner != groups_.end() && net_closed(*owner)) continue;
+        const bool held = std::all_of(s.members.begin(), s.members.end(), [&](int i) {
+          return inside_polygon(obs.attackers[static_cast<std::size_t>(i)].r, poly);
+        });
+        if (!held) continue;
+        SwarmHeldEvent e{h.id, *h.swarm, s.id, std::nullopt, {}};
+        if (owner != groups_.end()) {
+          e.released = owner->id;
+          e.freed = owner->members;
+          free_.insert(free_.end(), owner->members.begin(), owner->members.end());
+        }
+        const int kept = *h.swarm, absorbed = s.id;
+        // The erase moves h and the swarms are re-measured: neither is read after this.
+        if (owner != groups_.end()) groups_.erase(owner);
+        tracker_.absorb(kept, absorbed, obs);
+        event(obs.t, std::move(e));
+        again = true;
+        break;
+      }
+      if (again) break;
+    }
+  }
+}
+
 void DefenderTeam::allocate(const Observation& obs) {
   if (!planned_) return;  // the first gathering plan takes every defender (act)
   merge_groups(obs);
@@ -157,6 +204,8 @@ void DefenderTeam::allocate(const Observation& obs) {
     }
     split_group(gi, desc, obs);
   }
+  // After the splits, so that a part outside the net goes to a group of its own first.
+  take_held_swarms(obs);
   trap_defenders(obs);
   for (DefenderGroup& g : groups_) check_stall(g, obs);
   allocate_interceptors(obs);

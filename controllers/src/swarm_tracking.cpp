@@ -269,6 +269,22 @@ int SwarmTracker::merged_into(int id) const {
   return id;
 }
 
+void SwarmTracker::absorb(int kept, int absorbed, const Observation& obs) {
+  auto at = [&](int id) {
+    return std::find_if(swarms_.begin(), swarms_.end(),
+                        [&](const TrackedSwarm& s) { return s.id == id; });
+  };
+  const auto k = at(kept);
+  const auto a = at(absorbed);
+  if (kept == absorbed || k == swarms_.end() || a == swarms_.end()) return;
+  k->members.insert(k->members.end(), a->members.begin(), a->members.end());
+  std::sort(k->members.begin(), k->members.end());
+  k->compact_radius.reset();  // a new swarm: its compact radius starts now
+  measure(*k, obs);
+  merged_into_[static_cast<std::size_t>(absorbed)] = kept;
+  swarms_.erase(a);
+}
+
 void SwarmTracker::merge(std::vector<TrackedSwarm>& swarms, const Observation& obs,
                          const std::vector<int>& frozen) {
   merges_.clear();

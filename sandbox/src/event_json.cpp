@@ -101,6 +101,14 @@ json fields(const TrappedEvent& e) {
   return {{"defender", e.defender}, {"from", e.from ? json(*e.from) : json()}, {"group", e.group}};
 }
 
+json fields(const SwarmHeldEvent& e) {
+  return {{"group", e.group},
+          {"swarm", e.swarm},
+          {"absorbed", e.absorbed},
+          {"released", e.released ? json(*e.released) : json()},
+          {"freed", e.freed}};
+}
+
 json fields(const GatheringReplannedEvent& e) {
   return {{"group", e.group},        {"swarm", e.swarm},       {"reason", e.reason},
           {"center", vec(e.center)}, {"phi", e.phi},           {"t_gather", e.t_gather},

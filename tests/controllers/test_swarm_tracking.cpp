@@ -239,3 +239,38 @@ TEST_CASE("an identification on request tells swarms apart inside the radius bou
   for (int i = 0; i < 60; ++i) b[i].r += Vec2{i % 2 == 0 ? -10.0 : 10.0, 0};
   CHECK(one.update(obs_of(b)).empty());
 }
+
+TEST_CASE("absorb joins a held swarm to the holder's, whatever the union's radius",
+          "[controllers]") {
+  // docs/method.md "A swarm held in another group's net": two parts of 10 at the split gap, one
+  // net round both; the defenders join the second to the first.
+  const int na = 20;
+  SwarmTracker tr(params(na));
+  std::vector<AgentState> x = patch(10, {-400, 1000}, {0, -6});
+  for (const AgentState& s : patch(10, {400, 1000}, {0, -6})) x.push_back(s);
+  tr.update(obs_of(x));
+  REQUIRE(tr.swarms().size() == 2);
+  // 800 m apart: a union far over its radius bound, which the merge rule would refuse.
+  tr.absorb(1, 0, obs_of(x));
+  REQUIRE(tr.swarms().size() == 1);
+  const TrackedSwarm& s = tr.swarms()[0];
+  CHECK(s.id == 1);
+  CHECK(s.size() == 20);
+  CHECK(s.radius > tr.radius_bound(20));
+  std::vector<Vec2> all;
+  all.reserve(x.size());
+  for (const AgentState& a : x) all.push_back(a.r);
+  const Vec2 c = hull_centroid(all);  // measured afresh: the union's hull
+  CHECK(s.center.x == Approx(c.x));
+  CHECK(s.center.y == Approx(c.y));
+  CHECK(tr.merged_into(0) == 1);
+  CHECK(tr.merges().empty());  // not one of the update's merges
+  // Frozen, the union is not split again.
+  CHECK(tr.update(obs_of(x), {1}).empty());
+  CHECK(tr.swarms().size() == 1);
+  // An unknown id or the swarm itself changes nothing.
+  tr.absorb(1, 7, obs_of(x));
+  tr.absorb(1, 1, obs_of(x));
+  CHECK(tr.swarms().size() == 1);
+  CHECK(tr.find(1)->size() == 20);
+}

@@ -129,6 +129,14 @@ stringnet_scenario_test(merge_near_p_16v16 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --ratios-below-one --attacker-splits 8+8
               --events group_merge,enclose_in_place=merge)
+# A swarm held in another group's net (docs/method.md "A swarm held in another group's net"): the
+# adaptive attackers split 10 + 10, the parts converge 20-25 m apart and group 1's net closes round
+# both; swarm 0 joins group 1's swarm and group 0 is dissolved (before the rule group 0 went on
+# enclosing swarm 0 inside that net, and the net, centred on swarm 1 alone, was never achieved:
+# a timeout). Herded with every invariant.
+stringnet_scenario_test(held_parts_20v20 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/held_parts_20v20.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --attacker-splits 10+10 --events swarm_held)
 # The contact speed rule (docs/method.md "Speed bounds in contact"): strings sweep into attackers
 # in about 900 ticks while the nets seek and enclose; every speed stays within 1.02 v̄ (it was
 # 1.37 v̄_a without the rule), no crossing, herded.

@@ -111,6 +111,10 @@ class DefenderTeam final : public Controller {
   /// Merge rule: the group of a swarm merged into another joins that swarm's group (one new net,
   /// renet), or takes the merged swarm on when no group has it.
   void merge_groups(const Observation& obs);
+  /// A swarm held in another group's closed net (every one of its attackers inside that net's
+  /// polygon, no closed net of its own) joins that net's swarm; the group that had it gives up
+  /// and its defenders are free (docs/method.md "A swarm held in another group's net").
+  void take_held_swarms(const Observation& obs);
   /// Stall rule: a seeking or enclosing group whose progress measure has not improved by b_d
   /// over herding.stall_window re-gathers in front of its swarm, or encloses it in place (renet;
   /// phase_stall.cpp).

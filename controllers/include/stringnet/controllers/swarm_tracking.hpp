@@ -75,6 +75,11 @@ class SwarmTracker {
   /// swarms (merges()). Returns the splits.
   std::vector<SwarmSplit> update(const Observation& obs, const std::vector<int>& frozen = {});
 
+  /// Joins swarm `absorbed` to swarm `kept` (which keeps its id), whatever the union's radius:
+  /// a closed net holds both (docs/method.md "A swarm held in another group's net"). Its members
+  /// are measured from `obs`; the compact radius starts afresh, as at a merge. Not recorded in
+  /// merges() (those are the update's); merged_into(absorbed) gives `kept`.
+  void absorb(int kept, int absorbed, const Observation& obs);
   /// The merges of the last update, in order.
   const std::vector<SwarmMerge>& merges() const { return merges_; }
   /// The current swarm that `id` was merged into (following merges), `id` if it was not merged.

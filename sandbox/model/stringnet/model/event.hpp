@@ -251,8 +251,8 @@ struct CaptureEvent {
   int defender = 0;
 };
 
-/// A group's line of all its defenders could not be formed in time: only `to` of its `from`
-/// defenders gather, the others join the reserve (docs/method.md "Large teams").
+/// A defender inside another group's closed net left its group (or the free defenders) to ride
+/// with that net (docs/method.md "Large teams").
 struct TrappedEvent {
   static constexpr const char* type = "trapped";
   int defender = 0;
@@ -260,6 +260,21 @@ struct TrappedEvent {
   int group = 0;            // the group whose closed net holds it
 };
 
+/// A swarm held in another group's closed net became that group's: `absorbed` joined `swarm`
+/// (the swarm of `group`, whose net holds it); the group that had `absorbed` (`released`, none
+/// when no group had it) gave up and its defenders are free (`freed`), docs/method.md "A swarm
+/// held in another group's net".
+struct SwarmHeldEvent {
+  static constexpr const char* type = "swarm_held";
+  int group = 0;
+  int swarm = 0;
+  int absorbed = 0;
+  std::optional<int> released;
+  std::vector<int> freed;
+};
+
+/// A group's line of all its defenders could not be formed in time: only `to` of its `from`
+/// defenders gather, the others join the reserve (docs/method.md "Large teams").
 struct ReserveEvent {
   static constexpr const char* type = "reserve";
   int group = 0;
@@ -280,9 +295,9 @@ using EventData =
                  SwarmLostEvent, SwarmUnassignedEvent, SolverFallbackEvent, AssignmentEvent,
                  GroupSplitEvent, EnclosingStageEvent, NetRadiusLimitedEvent, NetReplannedEvent,
                  GatheringReplannedEvent, EncloseInPlaceEvent, StallEvent, SwarmMergeEvent,
-                 GroupMergeEvent, InterceptEvent, ReserveEvent, TrappedEvent, AttackerSplitEvent,
-                 StringAttachEvent, StringCutEvent, StringBreakEvent, StringCrossedEvent,
-                 BreachEvent, CaptureEvent, HerdedEvent>;
+                 GroupMergeEvent, InterceptEvent, ReserveEvent, TrappedEvent, SwarmHeldEvent,
+                 AttackerSplitEvent, StringAttachEvent, StringCutEvent, StringBreakEvent,
+                 StringCrossedEvent, BreachEvent, CaptureEvent, HerdedEvent>;
 
 struct Event {
   double t = 0.0;  // [s]
