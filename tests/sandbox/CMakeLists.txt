@@ -174,13 +174,14 @@ stringnet_scenario_test(rope_sag_16v16 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/rope
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --min-string-contacts 200)
 
-# The rod's solver lead (docs/method.md "Speed bounds in contact", "The solver's lead"; adaptive
-# dev seed 192): strings meeting and pushing attackers; with the push bound alone Box2D's lagging
-# solve of the collision rod carried an attacker to 1.041 v̄_a; with the impact bound and the lead,
-# herded with every invariant (every speed within 1.02 v̄).
-stringnet_scenario_test(impact_push_19v19 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/impact_push_19v19.json
+# The rod's solver lead (docs/method.md "Speed bounds in contact", "The solver's lead"; singles
+# dev seed 189): strings meeting and pushing attackers; with the push bound alone Box2D's lagging
+# solve of the collision rod carried an attacker to 1.028 v̄_a; with the impact bound and the lead,
+# herded with every invariant (every speed within 1.02 v̄). (The first fixture, adaptive dev seed
+# 192, no longer has a string contact since "A swarm held in another group's net".)
+stringnet_scenario_test(impact_push_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/impact_push_18v18.json
   CHECK_ARGS "--require-herded"
-  EXPECT_ARGS --outcome herded --min-string-contacts 4000)
+  EXPECT_ARGS --outcome herded --min-string-contacts 250)
 
 # Mutation test (tests/sandbox/mutation_test.py): 1000 mutated copies of the shipped scenarios
 # and the fixture through `validate` and a 2-second `run`; each exits 0 or 2 within 10 s.
