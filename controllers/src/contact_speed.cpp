@@ -158,13 +158,17 @@ void ContactSpeedRule::limit(const Observation& obs, int j, const Contact& c, do
   const AgentState& me = obs.defenders[static_cast<std::size_t>(j)];
   const AgentState& att = obs.attackers[static_cast<std::size_t>(c.attacker)];
   const double w = std::max(0.0, -dot(att.v, c.n));  // the attacker's own closing speed
-  // The gap left after the tick of latency, closing at the defender's and the attacker's speeds.
-  const double gap = c.gap - p_.dt * std::max(0.0, dot(me.v, c.n) + w);
-  limits_.push_back({j, {c.n, contact_approach_bound(b, gap, w, u_brake)}});
+  // A rope's point moves at its ends' interpolation plus its own (sensed) velocity; its part
+  // towards the attacker is not the ends' to brake, so it comes off their bound.
+  const double own = std::max(0.0, c.own);
+  // The gap left after the tick of latency, closing at the defender's (plus the rope point's
+  // own) and the attacker's speeds.
+  const double gap = c.gap - p_.dt * std::max(0.0, dot(me.v, c.n) + own + w);
+  limits_.push_back({j, {c.n, contact_approach_bound(b, gap, w, u_brake) - own}});
 }
 
 void ContactSpeedRule::add_contact(const Observation& obs, int attacker, int a, int b, Vec2 q,
-                                   double lambda, double reach, double margin) {
+                                   double lambda, double reach, double margin, Vec2 own) {
   const AgentState& att = obs.attackers[static_cast<std::size_t>(attacker)];
   const Vec2 rel = att.r - q;
   const double d = norm(rel);
@@ -172,11 +176,14 @@ void ContactSpeedRule::add_contact(const Observation& obs, int attacker, int a, 
   const Vec2 n = rel / d;  // from the disc or string towards the attacker
   Vec2 v = obs.defenders[static_cast<std::size_t>(a)].v;  // the pusher's point
   if (b >= 0) v = (1.0 - lambda) * v + lambda * obs.defenders[static_cast<std::size_t>(b)].v;
-  contacts_.push_back(Contact{attacker, a, b, n, d - reach, dot(v, n)});
+  Contact c{attacker, a, b, n, d - reach, dot(v + own, n)};
+  c.own = dot(own, n);
+  contacts_.push_back(c);
 }
 
 void ContactSpeedRule::add_path_contacts(const Observation& obs, const StringLink& l,
-                                         std::span<const Vec2> path, Vec2 box, double reach,
+                                         std::span<const Vec2> path,
+                                         std::span<const Vec2> velocities, Vec2 box, double reach,
                                          double margin) {
   Vec2 lo = path[0], hi = path[0];
   double total = 0.0;
@@ -185,24 +192,38 @@ void ContactSpeedRule::add_path_contacts(const Observation& obs, const StringLin
     hi = {std::max(hi.x, path[k].x), std::max(hi.y, path[k].y)};
     total += distance(path[k - 1], path[k]);
   }
+  const bool sensed = velocities.size() == path.size();
+  const Vec2 va = obs.defenders[static_cast<std::size_t>(l.a)].v,
+             vb = obs.defenders[static_cast<std::size_t>(l.b)].v;
   for (const int i : attackers_.query(lo - box, hi + box)) {
     const Vec2 p = obs.attackers[static_cast<std::size_t>(i)].r;
-    // The path's point nearest the attacker, and its share λ of the length from a: the point is
-    // taken to move at (1 − λ)v_a + λv_b, as the chord's (its ends drag it).
-    Vec2 q = path[0];
-    double best = std::numeric_limits<double>::infinity(), along = 0.0, lambda = 0.0;
+    // A contact at every local minimum of the distance along the path (a rope folded round an
+    // attacker, in a corner or a hairpin with the attacker between its legs, touches it at more
+    // than one point): a segment's nearest point inside it, or a joint point nearest on both of
+    // its segments (the path's ends on their one). The point is at the share λ of the path's
+    // length from a; it moves at the ends' (1 − λ)v_a + λv_b plus its own velocity, sensed at
+    // the joint points (without it, at the ends' alone, as the chord's).
+    near_.clear();
+    double along = 0.0;
+    auto point = [&](std::size_t k, double t, double len) {  // on segment path[k−1], path[k]
+      const double lambda = total > 0.0 ? (along + t * len) / total : 0.0;
+      const Vec2 own = sensed ? velocities[k - 1] + t * (velocities[k] - velocities[k - 1]) -
+                                    ((1.0 - lambda) * va + lambda * vb)
+                              : Vec2{};
+      near_.push_back({path[k - 1] + t * (path[k] - path[k - 1]), own, lambda});
+    };
+    double t_prev = 1.0;  // the previous segment's parameter (before the first: its joint counts)
     for (std::size_t k = 1; k < path.size(); ++k) {
       const double len = distance(path[k - 1], path[k]);
-      const double t = std::clamp(segment_param(p, path[k - 1], path[k]), 0.0, 1.0);
-      const Vec2 c = path[k - 1] + t * (path[k] - path[k - 1]);
-      if (norm2(p - c) < best) {
-        best = norm2(p - c);
-        q = c;
-        lambda = total > 0.0 ? (along + t * len) / total : 0.0;
-      }
+      const double t = segment_param(p, path[k - 1], path[k]);
+      if (t_prev >= 1.0 && t <= 0.0) point(k, 0.0, len);  // the joint path[k − 1]
+      if (t > 0.0 && t < 1.0) point(k, t, len);
+      if (k + 1 == path.size() && t >= 1.0) point(k, 1.0, len);  // the end b
+      t_prev = t;
       along += len;
     }
-    add_contact(obs, i, l.a, l.b, q, lambda, reach, margin);
+    for (const PathPoint& n : near_)
+      add_contact(obs, i, l.a, l.b, n.q, n.lambda, reach, margin, n.own);
   }
 }
 
@@ -285,7 +306,10 @@ void ContactSpeedRule::find_contacts(const Observation& obs) {
     const StringLink& l = obs.strings[k];
     if (k < obs.string_paths.size() && obs.string_paths[k].size() > 2) {
       const std::size_t first = contacts_.size();
-      add_path_contacts(obs, l, obs.string_paths[k], box, rod_reach, margin);
+      const std::span<const Vec2> vel = k < obs.string_path_velocities.size()
+                                            ? std::span<const Vec2>(obs.string_path_velocities[k])
+                                            : std::span<const Vec2>();
+      add_path_contacts(obs, l, obs.string_paths[k], vel, box, rod_reach, margin);
       for (std::size_t m = first; m < contacts_.size(); ++m) contacts_[m].path = true;
       continue;
     }

@@ -309,4 +309,21 @@ std::vector<Vec2> rope_polyline(const String& s) {
   return p;
 }
 
+// The velocities of the rope's joint points, as rope_polyline's points: each link's velocity at
+// its end points, consecutive links' averaged.
+std::vector<Vec2> rope_polyline_velocities(const String& s) {
+  const float half = static_cast<float>(0.5 * s.link_length);
+  auto at = [](const b2Body* link, b2Vec2 local) {
+    return from_b2(link->GetLinearVelocityFromLocalPoint(local));
+  };
+  std::vector<Vec2> v;
+  v.reserve(s.links.size() + 1);
+  v.push_back(at(s.links.front(), b2Vec2(-half, 0.0f)));
+  for (std::size_t k = 0; k + 1 < s.links.size(); ++k)
+    v.push_back(0.5 *
+                (at(s.links[k], b2Vec2(half, 0.0f)) + at(s.links[k + 1], b2Vec2(-half, 0.0f))));
+  v.push_back(at(s.links.back(), b2Vec2(half, 0.0f)));
+  return v;
+}
+
 }  // namespace stringnet::physics::detail

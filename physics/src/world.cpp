@@ -246,6 +246,16 @@ std::vector<Vec2> World::string_polyline(int string_id) const {
   return {};
 }
 
+std::vector<Vec2> World::string_polyline_velocities(int string_id) const {
+  const detail::String& s = impl_->string(string_id);
+  switch (s.def.model) {
+    case BarrierModel::ideal:
+    case BarrierModel::elastic: return {velocity(s.def.a), velocity(s.def.b)};
+    case BarrierModel::rope: return detail::rope_polyline_velocities(s);
+  }
+  return {};
+}
+
 double World::string_length(int string_id) const {
   const detail::String& s = impl_->string(string_id);
   if (s.def.model != BarrierModel::rope) return string_chord(string_id);  // a 2-point polyline

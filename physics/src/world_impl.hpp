@@ -97,5 +97,6 @@ void update_capsule(Impl& w, String& s);
 /// elastic), the largest joint force along the chain (rope).
 double string_tension(const Impl& w, const String& s);
 std::vector<Vec2> rope_polyline(const String& s);
+std::vector<Vec2> rope_polyline_velocities(const String& s);
 
 }  // namespace stringnet::physics::detail

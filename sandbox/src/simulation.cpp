@@ -203,6 +203,7 @@ void Simulation::observe() {
   obs_.strings.clear();
   obs_.string_tensions.clear();
   obs_.string_paths.clear();
+  obs_.string_path_velocities.clear();
   loads_.clear();
   const bool rope = scenario_.strings.model == BarrierModel::rope;
   for (const auto& [link, id] : string_ids_) {  // map: sorted
@@ -211,7 +212,10 @@ void Simulation::observe() {
     obs_.string_tensions.push_back(loads_.back().tension);
     // A rope's links lie off its chord (it sags by up to half its length): the defenders sense
     // where it is (docs/method.md "Speed bounds in contact", "Ropes").
-    if (rope) obs_.string_paths.push_back(world_.string_polyline(id));
+    if (rope) {
+      obs_.string_paths.push_back(world_.string_polyline(id));
+      obs_.string_path_velocities.push_back(world_.string_polyline_velocities(id));
+    }
   }
   obs_.attacker_active.resize(na);
   for (int i = 0; i < na; ++i) obs_.attacker_active[i] = !breached_[i] && !captured_[i];

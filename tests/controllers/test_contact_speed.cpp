@@ -421,6 +421,76 @@ TEST_CASE("a rope's sag is a contact where its path is, not its chord", "[contro
   }
 }
 
+TEST_CASE("a rope's point moving faster than its ends lowers their bound by its own speed",
+          "[controllers][contact]") {
+  const ContactSpeedParams p = params();
+  // The sag of the test above, both ends moving at 6 m/s in −y and thrusting on: at the ends'
+  // speed alone the sag's lowest point is within the approach bound (untouched). Its lowest point
+  // swinging at 6 + 2 m/s (the rope's own motion, sensed at its joint points): each end's bound
+  // is the approach bound less the point's 2 m/s beyond the ends, the gap after the tick closing
+  // at the point's speed.
+  const double v = 6.0, own = 2.0;
+  Observation obs;
+  obs.dt = p.dt;
+  obs.defenders = {{{0.0, 0.0}, {0.0, -v}}, {{20.0, 0.0}, {0.0, -v}}};
+  obs.attackers = {{{10.0, -12.6 - p.thickness - p.rho_a}, {0.0, 0.0}}};
+  obs.strings = {make_link(0, 1)};
+  obs.string_paths = {{{0.0, 0.0}, {5.0, -6.0}, {10.0, -12.0}, {15.0, -6.0}, {20.0, 0.0}}};
+  ContactSpeedRule rule(p);
+  std::vector<Vec2> u = {{0.0, -p.u_d}, {0.0, -p.u_d}};
+  rule.apply(obs, u);  // no velocities sensed: the ends' alone
+  CHECK(u[0].y == -p.u_d);
+  CHECK(u[1].y == -p.u_d);
+  obs.string_path_velocities = {
+      {{0.0, -v}, {0.0, -v - 0.5 * own}, {0.0, -v - own}, {0.0, -v - 0.5 * own}, {0.0, -v}}};
+  const double gap = 0.6 - p.dt * (v + own);
+  const double bound =
+      contact_approach_bound(contact_push_bound(p.v_a, 0.0), gap, 0.0, p.u_d) - own;
+  REQUIRE(bound < v);
+  rule.apply(obs, u);
+  for (const Vec2 c : u) {
+    CHECK(std::abs(c.y) < p.u_d);  // not saturated: the bound is met exactly
+    CHECK(v + p.dt * (-c.y - p.drag * v * v) == Approx(bound).margin(1e-9));
+  }
+  // The point lagging its ends (at 6 − 2 m/s): the ends' bound is not raised (untouched).
+  for (std::vector<Vec2>& path : obs.string_path_velocities)
+    for (Vec2& w : path) w.y = -2.0 * v - w.y;  // mirrored about the ends' −6 m/s
+  u = {{0.0, -p.u_d}, {0.0, -p.u_d}};
+  rule.apply(obs, u);
+  CHECK(u[0].y == -p.u_d);
+  CHECK(u[1].y == -p.u_d);
+}
+
+TEST_CASE("a rope folded round an attacker is a contact at each of its nearest points",
+          "[controllers][contact]") {
+  const ContactSpeedParams p = params();
+  // A hairpin along x, its legs 1.4 m apart (y = ±0.7) from x = 10 to its tip at x = 20 and its
+  // ends at (0, ±8) (beyond each other's pair margin); an attacker between the legs at x = 10
+  // flying along them at 5 m/s: both legs touch it (gap 0.7 − thickness − ρ_a).
+  // The ends move at 4 m/s in +y and thrust on: the lower leg pushes the attacker along +y, and
+  // each end's speed along +y is held to the approach bound at that gap (the push bound for the
+  // attacker's 5 m/s across the normal). The upper leg, the nearest point (the only contact
+  // before), has its normal along −y and does not hold them.
+  const double v = 4.0;
+  Observation obs;
+  obs.dt = p.dt;
+  obs.defenders = {{{0.0, 8.0}, {0.0, v}}, {{0.0, -8.0}, {0.0, v}}};
+  obs.attackers = {{{10.0, 0.0}, {5.0, 0.0}}};
+  obs.strings = {make_link(0, 1)};
+  // From a along the upper leg (a hair nearer the attacker) to the tip, back along the lower leg
+  // to b.
+  obs.string_paths = {
+      {{0.0, 8.0}, {10.0, 0.699}, {20.0, 0.7}, {20.0, -0.7}, {10.0, -0.7}, {0.0, -8.0}}};
+  const double gap = 0.7 - p.thickness - p.rho_a - p.dt * v;
+  const double bound = contact_approach_bound(contact_push_bound(p.v_a, 5.0), gap, 0.0, p.u_d);
+  REQUIRE(bound < v + p.dt * (p.u_d - p.drag * v * v));
+  REQUIRE(bound > v - p.dt * (p.u_d + p.drag * v * v));
+  ContactSpeedRule rule(p);
+  std::vector<Vec2> u = {{0.0, p.u_d}, {0.0, p.u_d}};
+  rule.apply(obs, u);
+  for (const Vec2 c : u) CHECK(v + p.dt * (c.y - p.drag * v * v) == Approx(bound).margin(1e-9));
+}
+
 TEST_CASE("a rope pulling at its taut tension stops separating whatever its chord",
           "[controllers][contact]") {
   ContactSpeedParams p = params();

@@ -173,6 +173,13 @@ stringnet_scenario_test(paper_18v18_rope ${SCENARIOS}/paper_18v18.json
 stringnet_scenario_test(rope_sag_16v16 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/rope_sag_16v16.json
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --min-string-contacts 200)
+# Rope dev seed 90 (docs/method.md "Ropes", the whip): a hairpin rope swinging round its ends
+# drives the attacker in its bight at 1.135 v̄_a when its points are taken to move at its ends'
+# velocity; with its links' velocities sensed (and a contact at each of its nearest points),
+# herded with every speed within 1.02 v̄.
+stringnet_scenario_test(rope_whip_19v19 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/rope_whip_19v19.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --min-string-contacts 200)
 
 # The rod's solver lead (docs/method.md "Speed bounds in contact", "The solver's lead"; adaptive
 # dev seed 192): strings meeting and pushing attackers; with the push bound alone Box2D's lagging

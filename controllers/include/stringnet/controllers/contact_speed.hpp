@@ -162,7 +162,9 @@ bool meets_limits(Vec2 u, Vec2 v, std::span<const SpeedLimit> limits, const Cont
 
 /// The rule on a team's commands: for every defender, every attacker in play within the margin
 /// of its disc or of one of its strings (the segment to a neighbour; the chord's points move at
-/// (1 − λ)v_a + λv_b, so bounding both ends bounds every point), with the push bound lowered by
+/// (1 − λ)v_a + λv_b, so bounding both ends bounds every point; a rope: every local minimum of
+/// the distance along its path, its point moving at that plus its sensed own velocity, whose
+/// part towards the attacker comes off both ends' bound), with the push bound lowered by
 /// the pinch bound for every other contact on the same attacker (at κ v̄_a) and, for an ideal or
 /// elastic string (not a rope's path), by the attacker's lead over the chord while it touches
 /// (contact_solver_lead) or to the impact bound before it does (contact_impact_bound);
@@ -198,19 +200,22 @@ class ContactSpeedRule {
     /// A rope's contact on its path: its links are not the ideal string's rod, so the rod's
     /// solver lead and impact bound (contact_solver_lead, contact_impact_bound) are not applied.
     bool path = false;
+    double own = 0.0;  // a rope's point's speed along n beyond its ends' interpolation [m/s]
   };
   /// Lists the contact of the attacker with the disc of a (b = −1) or with the chord a–b at its
   /// point q = a + λ(b − a), when within `margin` (contact_margin) [m]; `reach` is the sum of
-  /// the radii [m].
+  /// the radii [m]. A rope's point q moves at (1 − λ)v_a + λv_b plus `own` [m/s] (its links'
+  /// motion beyond its ends', sensed).
   void add_contact(const Observation& obs, int attacker, int a, int b, Vec2 q, double lambda,
-                   double reach, double margin);
+                   double reach, double margin, Vec2 own = {});
   /// Lists the contacts of the attackers within `margin` of a rope's path (its polyline, from
-  /// the string's end a to b; docs/method.md "Speed bounds in contact", "Ropes"): with each one's
-  /// nearest point of the path.
+  /// the string's end a to b, and its points' velocities, or none; docs/method.md "Speed bounds
+  /// in contact", "Ropes"): one at every local minimum of the distance along the path.
   void add_path_contacts(const Observation& obs, const StringLink& l, std::span<const Vec2> path,
-                         Vec2 box, double reach, double margin);
+                         std::span<const Vec2> velocities, Vec2 box, double reach, double margin);
   /// Adds defender j's limit for contact c: the approach bound at push bound b, braking at
-  /// u_brake [m/s²].
+  /// u_brake [m/s²], less the rope point's own speed towards the attacker (c.own > 0), which its
+  /// ends do not brake.
   void limit(const Observation& obs, int j, const Contact& c, double b, double u_brake);
   /// apply's stages, in order: the contacts of this tick (discs, chords, rope paths); each
   /// contact's limits (push, pinch, give-way); the taut strings' limits; the defender pairs'
@@ -228,6 +233,11 @@ class ContactSpeedRule {
   std::vector<std::pair<int, SpeedLimit>> limits_;  // by defender
   std::vector<SpeedLimit> one_;                     // one defender's limits
   std::vector<SpeedLimit> firm_;                    // ... those that do not yield
+  struct PathPoint {
+    Vec2 q, own;  // a point of a rope's path nearest an attacker, its own velocity [m, m/s]
+    double lambda;
+  };
+  std::vector<PathPoint> near_;  // one attacker's, along a rope's path
 };
 
 }  // namespace stringnet

@@ -117,6 +117,9 @@ class World {
   /// Polyline of the barrier (2 points for `ideal`: the two defender centres; links + 1 for
   /// `rope`: the joint points, from end a to end b) [m].
   std::vector<Vec2> string_polyline(int string_id) const;
+  /// Velocities of string_polyline's points [m/s]: the two defenders' (ideal, elastic), the
+  /// links' at their joint points (rope).
+  std::vector<Vec2> string_polyline_velocities(int string_id) const;
   /// Length of the string [m]: the chord (ideal, elastic), the polyline's length (rope, its
   /// stretch included).
   double string_length(int string_id) const;

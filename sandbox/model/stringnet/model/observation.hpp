@@ -38,6 +38,9 @@ struct Observation {
                                         // `strings` (sensed at its ends; may be empty)
   std::vector<std::vector<Vec2>> string_paths;  // [m] a rope's polyline from a to b (its joint
                                                 // points), as in `strings`; empty: the chord
+  std::vector<std::vector<Vec2>> string_path_velocities;  // [m/s] the velocities of
+                                                          // string_paths' points (a rope's links
+                                                          // at its joint points), as in `strings`
   std::vector<bool> attacker_active;  // false once an attacker is out of play (breached or
                                       // captured)
 };
