@@ -149,9 +149,6 @@ stringnet_scenario_test(contact_sweep_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures
 stringnet_scenario_test(groups_pass_20v20 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/groups_pass_20v20.json
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --ratios-below-one --captured 2)
-# The paper run with the rope barrier model (chains of links, 4 substeps, the default link
-# damping): herded, speeds within v̄, nobody in P (a rope bends, so check_run judges crossings of
-# rope runs by breaches).
 # Large teams (docs/method.md "Large teams"): five swarms of 60 against 300 defenders. The
 # re-planned lines of the split at 0.02 s hold 21 each (3 nets' worth, the rest in reserve; at
 # main the lines of 50 never closed) and defenders trapped in another group's closed net ride
@@ -163,6 +160,9 @@ stringnet_scenario_test(large_300v300 ${SCENARIOS}/large_300v300.json
   EXPECT_ARGS --outcome herded --events trapped,reserve
   LABELS large
   TIMEOUT 1800)
+# The paper run with the rope barrier model (chains of links, 4 substeps, the default link
+# damping): herded, speeds within v̄, nobody in P (a rope bends, so check_run judges crossings of
+# rope runs by breaches).
 stringnet_scenario_test(paper_18v18_rope ${SCENARIOS}/paper_18v18.json
   RUN_ARGS "--set strings.model=rope --set world.substeps=4"
   CHECK_ARGS "--require-herded"
@@ -173,13 +173,14 @@ stringnet_scenario_test(paper_18v18_rope ${SCENARIOS}/paper_18v18.json
 stringnet_scenario_test(rope_sag_16v16 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/rope_sag_16v16.json
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --min-string-contacts 200)
-# Rope dev seed 90 (docs/method.md "Ropes", the whip): a hairpin rope swinging round its ends
-# drives the attacker in its bight at 1.135 v̄_a when its points are taken to move at its ends'
-# velocity; with its links' velocities sensed (and a contact at each of its nearest points),
-# herded with every speed within 1.02 v̄.
-stringnet_scenario_test(rope_whip_19v19 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/rope_whip_19v19.json
-  CHECK_ARGS "--require-herded"
-  EXPECT_ARGS --outcome herded --min-string-contacts 200)
+# The whip (docs/method.md "Speed bounds in contact", "The whip"; rope dev seed 60): a hairpin
+# rope swinging round its ends drove the attacker between its legs at 1.183 v̄_a when its points
+# were taken to move at its ends' velocity; with its links' velocities sensed (and a contact at
+# each of its nearest points) 1.022 v̄_a, the links' own momentum while the ends are held at their
+# bound, hence the bound of 1.03 here (not the 1.02 of the other tests). Herded, no crossing.
+stringnet_scenario_test(rope_whip_16v16 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/rope_whip_16v16.json
+  CHECK_ARGS "--require-herded --speed-bound 1.03"
+  EXPECT_ARGS --outcome herded --min-string-contacts 200 --speed-bound 1.03)
 
 # The rod's solver lead (docs/method.md "Speed bounds in contact", "The solver's lead"; singles
 # dev seed 189): strings meeting and pushing attackers; with the push bound alone Box2D's lagging

@@ -8,6 +8,7 @@ usage: scenario_test.py --stringnet EXE --check-run check_run.py --scenario S.js
                         type=reason also matches the event's reason)
                         [--captured N] [--attacker-splits "4+4"]
                         [--min-string-contacts N]   (ticks with an attacker touching a string)
+                        [--speed-bound X]   (largest ‖v‖/v̄ of either team, default 1.02)
                         [--seeds A..B --jitter M]   (a sweep of jittered runs instead of one run)
 Exits 0 when every expectation holds; prints what failed otherwise.
 """
@@ -79,12 +80,13 @@ def check_single(args, scenario, out_dir, failures):
         failures.append(f"{summary['string_crossings']} string crossings")
     if summary.get("nonfinite_states", 0) != 0:
         failures.append("non-finite states")
-    # Controls within ū and speeds within v̄ (2%) for both teams (v̄ = sqrt(ū/C_D), T21 eq (1)-(3)).
+    # Controls within ū and speeds within v̄ (2%, or --speed-bound) for both teams
+    # (v̄ = sqrt(ū/C_D), T21 eq (1)-(3)).
     for team in ("attacker", "defender"):
         u_max = scenario[team + "s"]["u_max"]
         if summary["max_control"][team] > u_max:
             failures.append(f"{team} control {summary['max_control'][team]} above u_max {u_max}")
-        if summary["max_speed_ratio"][team] > 1.02:
+        if summary["max_speed_ratio"][team] > args.speed_bound:
             failures.append(f"{team} speed {summary['max_speed_ratio'][team]:.4f} v_bar")
     if args.ratios_below_one:
         for k, v in summary["critical_ratios"].items():
@@ -188,6 +190,8 @@ def main():
     ap.add_argument("--nets")
     ap.add_argument("--events")
     ap.add_argument("--captured", type=int, help="attackers captured (summary attackers.captured)")
+    ap.add_argument("--speed-bound", type=float, default=1.02,
+                    help="largest ‖v‖/v̄ allowed for either team (default 1.02)")
     ap.add_argument("--min-string-contacts", type=int,
                     help="ticks with an attacker touching a string (contacts.csv), at least")
     ap.add_argument("--closest-safe", action="store_true")
