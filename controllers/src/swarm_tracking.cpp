@@ -269,6 +269,16 @@ int SwarmTracker::merged_into(int id) const {
   return id;
 }
 
+TrackedSwarm SwarmTracker::joined(const TrackedSwarm& kept, const TrackedSwarm& gone,
+                                  const Observation& obs) const {
+  TrackedSwarm m = kept;
+  m.members.insert(m.members.end(), gone.members.begin(), gone.members.end());
+  std::sort(m.members.begin(), m.members.end());
+  m.compact_radius.reset();  // a new swarm: its compact radius starts now
+  measure(m, obs);
+  return m;
+}
+
 void SwarmTracker::absorb(int kept, int absorbed, const Observation& obs) {
   auto at = [&](int id) {
     return std::find_if(swarms_.begin(), swarms_.end(),
@@ -277,10 +287,7 @@ void SwarmTracker::absorb(int kept, int absorbed, const Observation& obs) {
   const auto k = at(kept);
   const auto a = at(absorbed);
   if (kept == absorbed || k == swarms_.end() || a == swarms_.end()) return;
-  k->members.insert(k->members.end(), a->members.begin(), a->members.end());
-  std::sort(k->members.begin(), k->members.end());
-  k->compact_radius.reset();  // a new swarm: its compact radius starts now
-  measure(*k, obs);
+  *k = joined(*k, *a, obs);
   merged_into_[static_cast<std::size_t>(absorbed)] = kept;
   swarms_.erase(a);
 }
@@ -303,12 +310,8 @@ void SwarmTracker::merge(std::vector<TrackedSwarm>& swarms, const Observation& o
             distance(x.center, y.center) >= x.radius + y.radius - gap)
           continue;
         const bool x_keeps = x.size() > y.size() || (x.size() == y.size() && x.id < y.id);
-        TrackedSwarm m = x_keeps ? x : y;
         const TrackedSwarm& gone = x_keeps ? y : x;
-        m.members.insert(m.members.end(), gone.members.begin(), gone.members.end());
-        std::sort(m.members.begin(), m.members.end());
-        m.compact_radius.reset();  // a new swarm: its compact radius starts now
-        measure(m, obs);
+        TrackedSwarm m = joined(x_keeps ? x : y, gone, obs);
         if (m.radius > radius_bound(m.size())) continue;
         merges_.push_back({m.id, gone.id});
         merged_into_[gone.id] = m.id;

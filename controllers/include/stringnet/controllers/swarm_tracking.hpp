@@ -114,6 +114,9 @@ class SwarmTracker {
   SwarmSplit split_swarm(const TrackedSwarm& s, const std::vector<std::vector<int>>& parts,
                          const Observation& obs, std::vector<TrackedSwarm>& next);
   void measure(TrackedSwarm& s, const Observation& obs) const;
+  /// The union of two swarms: `kept`'s id, both's members, measured afresh (a merge, an absorb).
+  TrackedSwarm joined(const TrackedSwarm& kept, const TrackedSwarm& gone,
+                      const Observation& obs) const;
   std::vector<std::vector<int>> cluster(const TrackedSwarm& s, const Observation& obs) const;
   /// True when the parts' discs (hull centroid, radius) are pairwise more than ε_nb apart.
   bool disjoint(const std::vector<std::vector<int>>& parts, const Observation& obs) const;
