@@ -147,17 +147,25 @@ int AttackerSwarm::find_swarm(const std::vector<int>& sorted_ids) const {
   return -1;
 }
 
-bool AttackerSwarm::trigger_holds(const SplitPlanEntry& e, int swarm,
-                                  const Observation& obs) const {
+bool AttackerSwarm::trigger_holds(const SplitPlanEntry& e, int swarm, const Observation& obs) {
   switch (e.trigger.kind) {
     case SplitTrigger::Kind::time: return obs.t >= e.trigger.value - kTimeTolerance;
     case SplitTrigger::Kind::sensed: return false;  // not a plan trigger
     case SplitTrigger::Kind::nearest_defender_within: {
+      // Whether a defender is within the distance of an active member. Such a defender is in
+      // the grid's cells of the box around the member (with a margin over the rounding), so
+      // the exact test below sees every one a pass over all defenders would.
       const double d2 = e.trigger.value * e.trigger.value;
+      const double reach = e.trigger.value * (1.0 + 1e-9) + 1e-9;
+      trigger_grid_.reset(reach);
+      for (std::size_t j = 0; j < obs.defenders.size(); ++j)
+        trigger_grid_.insert(static_cast<int>(j), obs.defenders[j].r);
+      trigger_grid_.finish();
       for (int i : swarms_[static_cast<std::size_t>(swarm)].members) {
         if (!is_active(obs, i)) continue;
-        for (const AgentState& d : obs.defenders)
-          if (norm2(d.r - obs.attackers[static_cast<std::size_t>(i)].r) <= d2) return true;
+        const Vec2 r = obs.attackers[static_cast<std::size_t>(i)].r;
+        for (const int j : trigger_grid_.candidates(r - Vec2{reach, reach}, r + Vec2{reach, reach}))
+          if (norm2(obs.defenders[static_cast<std::size_t>(j)].r - r) <= d2) return true;
       }
       return false;
     }
@@ -517,8 +525,9 @@ void AttackerSwarm::index_neighbours(const Observation& obs, const Terms& t) {
 
 // Attacker pairs: R, σ(R) and the W′ coefficient are the same seen from either attacker (only ê
 // changes sign), so they are evaluated once per pair i < j within reach; pairs with σ = 0 add
-// nothing and are dropped. Per attacker, its pairs are listed in increasing order of the other:
-// the grid's candidates come cell by cell, so the pairs kept for i are sorted by j.
+// nothing and are dropped. The grid's candidates come cell by cell: those that pass the range
+// cull are sorted by j (as ids, before any term is evaluated), so each attacker's pairs are
+// listed in increasing order of the other.
 void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
   const std::size_t n = static_cast<std::size_t>(n_);
   const std::vector<bool>& out = out_;
@@ -526,31 +535,41 @@ void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
   const double reach = t.reach, nu_a = t.nu_a;
   const LogBarrierPotential& w_flock = t.w_flock;
   const LogBarrierPotential& w_gap = t.w_gap;
+  // Within a group only W's repulsive side is used, min(W′, 0): above R̆_a W′ > 0 and the term
+  // is zero. W′ is evaluated where its sign could round either way, below R̆_a (1 + 1e-9): there
+  // X = (w2 − w1 R)/(R − w0) is below 1 by about 1e-9, far beyond its rounding (a few 1e-16).
+  const double flock_repulsive_below = w_flock.rest() * (1.0 + 1e-9);
   pairs_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     if (out[i]) continue;
     const Vec2 r = obs.attackers[i].r;
-    const std::size_t first = pairs_.size();
+    near_.clear();
     for (const int c : attacker_grid_.candidates(r - Vec2{reach, reach}, r + Vec2{reach, reach})) {
       const std::size_t j = static_cast<std::size_t>(c);
       if (j <= i || out[j]) continue;
       const Vec2 delta = r - obs.attackers[j].r;
       if (std::abs(delta.x) >= reach || std::abs(delta.y) >= reach) continue;
-      AttackerPair pr;
-      pr.i = i;
-      pr.j = j;
-      pr.same_group = group_of[i] == group_of[j];
+      const bool same_group = group_of[i] == group_of[j];
       // σ = 0 at R ≥ the pair's range. R = norm(delta) = √(norm2(delta)) rounded; a norm2 above
       // range²·(1 + 1e-12) gives R > range whatever the roundings (each a few 1e-16), so those
       // pairs are dropped before the square root, as σ = 0 would drop them after it.
-      const double range = pr.same_group ? p_.neighbour_range : p_.split_gap;
+      const double range = same_group ? p_.neighbour_range : p_.split_gap;
       if (norm2(delta) > range * range * (1.0 + 1e-12)) continue;
-      pr.dist = norm(delta);
+      near_.push_back(NearAttacker{j, norm(delta), same_group});
+    }
+    std::sort(near_.begin(), near_.end(),
+              [](const NearAttacker& a, const NearAttacker& b) { return a.j < b.j; });
+    for (const NearAttacker& q : near_) {
+      AttackerPair pr;
+      pr.i = i;
+      pr.j = q.j;
+      pr.same_group = q.same_group;
+      pr.dist = q.dist;
       if (pr.same_group) {
         // Separation (the repulsive side of W, below the nominal spacing) and alignment,
         // σ-blended over the neighbour range [T21 eq (8)].
         pr.sigma = blend(pr.dist, p_.neighbour_range - p_.neighbour_band, p_.neighbour_range);
-        if (pr.sigma > 0.0)
+        if (pr.sigma > 0.0 && pr.dist < flock_repulsive_below)
           pr.c = p_.separation_gain * std::min(w_flock.clipped_derivative(pr.dist, nu_a), 0.0);
       } else {
         pr.sigma = blend(pr.dist, p_.split_gap - p_.neighbour_band, p_.split_gap);
@@ -560,8 +579,6 @@ void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
       }
       if (pr.sigma > 0.0) pairs_.push_back(pr);
     }
-    std::sort(pairs_.begin() + static_cast<std::ptrdiff_t>(first), pairs_.end(),
-              [](const AttackerPair& a, const AttackerPair& b) { return a.j < b.j; });
   }
   // The pairs are in (i, j) order, so filling the lists in that order sorts each by the other.
   neighbour_start_.assign(n + 1, 0);

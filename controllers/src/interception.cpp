@@ -121,19 +121,22 @@ std::vector<int> unclustered_members(const std::vector<Vec2>& r, double linkage,
   grid.reset(reach);
   for (int k = 0; k < n; ++k) grid.insert(k, r[k]);
   grid.finish();
+  // The components are the same sets whatever order the links are followed in, so the grid's
+  // candidates are walked in cell order (a point is listed once).
   std::vector<int> comp(n, -1);
   std::vector<int> sizes;
+  std::vector<int> stack;
   for (int k = 0; k < n; ++k) {
     if (comp[k] >= 0) continue;
     const int c = static_cast<int>(sizes.size());
     sizes.push_back(0);
-    std::vector<int> stack{k};
+    stack.assign(1, k);
     comp[k] = c;
     while (!stack.empty()) {
       const int q = stack.back();
       stack.pop_back();
       ++sizes[c];
-      for (const int m : grid.query(r[q] - Vec2{reach, reach}, r[q] + Vec2{reach, reach}))
+      for (const int m : grid.candidates(r[q] - Vec2{reach, reach}, r[q] + Vec2{reach, reach}))
         if (comp[m] < 0 && distance(r[q], r[m]) <= linkage) {
           comp[m] = c;
           stack.push_back(m);

@@ -123,7 +123,7 @@ class AttackerSwarm final : public Controller {
                        const std::vector<bool>& seen, const Observation& obs) const;
   void commit_split(int entry, int parent, std::vector<SubSwarm> parts, SplitTrigger::Kind trigger,
                     double t);
-  bool trigger_holds(const SplitPlanEntry& e, int swarm, const Observation& obs) const;
+  bool trigger_holds(const SplitPlanEntry& e, int swarm, const Observation& obs);
   int find_swarm(const std::vector<int>& sorted_ids) const;
   bool is_active(const Observation& obs, int i) const;
 
@@ -196,12 +196,19 @@ class AttackerSwarm final : public Controller {
   static std::pair<std::size_t, Vec2> other_of_pair(std::size_t i, const AttackerPair& pr,
                                                     const Observation& obs);
   std::vector<AttackerPair> pairs_;           // attacker pairs with a non-zero term
+  struct NearAttacker {
+    std::size_t j = 0;
+    double dist = 0.0;  // R = ‖r_i − r_j‖ [m]
+    bool same_group = false;
+  };
+  std::vector<NearAttacker> near_;            // pair_attackers: one attacker's partners in reach
   std::vector<std::size_t> neighbour_start_;  // per attacker: its first entry in neighbours_
   std::vector<std::size_t> neighbours_;       // pair indices, per attacker by increasing other id
   std::vector<std::size_t> neighbour_fill_;
   // The candidates of the neighbour terms: attackers (cells of the pair reach), defenders and
   // strings (cells of their cull ranges; a string by its bounding box), rebuilt every tick.
   SpatialGrid attacker_grid_, defender_grid_, string_grid_;
+  SpatialGrid trigger_grid_;  // trigger_holds: the defenders, cells of the trigger distance
 };
 
 }  // namespace stringnet
