@@ -195,7 +195,7 @@ class AttackerSwarm final : public Controller {
   /// Attacker i's partner j in pr and ê_ij (from j to i), as the pair terms and the braking use it.
   static std::pair<std::size_t, Vec2> other_of_pair(std::size_t i, const AttackerPair& pr,
                                                     const Observation& obs);
-  std::vector<AttackerPair> pairs_;           // attacker pairs with a non-zero term
+  std::vector<AttackerPair> pairs_;  // attacker pairs with a non-zero term
   struct NearAttacker {
     std::size_t j = 0;
     double dist = 0.0;  // R = ‖r_i − r_j‖ [m]
