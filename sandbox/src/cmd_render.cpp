@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -266,10 +267,10 @@ Snapshot snapshot_at(const std::vector<LoggedState>& states, double t) {
 struct RenderArgs {
   std::string run_dir;
   std::string out;
-  int width = 0, height = 0;
-  double fps = 0.0;
-  double video_speed = 0.0;
-  std::string view;
+  std::optional<int> width, height;  // none: the scenario's
+  std::optional<double> fps;
+  std::optional<double> video_speed;
+  std::optional<std::string> view;
 };
 
 int do_render(const RenderArgs& a) {
@@ -282,15 +283,15 @@ int do_render(const RenderArgs& a) {
       throw InputError(scenario_path.string(), "",
                        "is missing (a run folder written by `stringnet run` has it)");
     Scenario scenario = load_scenario_file(scenario_path.string());
-    if (a.video_speed > 0 || !a.view.empty()) {
+    if (a.video_speed || a.view) {
       std::ifstream in(scenario_path);
       nlohmann::json doc = nlohmann::json::parse(in);  // valid: load_scenario_file parsed it
       apply_video_options(doc, a.video_speed, a.view);
       scenario = scenario_from_json(doc, scenario_path.string());
     }
-    const int width = a.width > 0 ? a.width : scenario.render.width;
-    const int height = a.height > 0 ? a.height : scenario.render.height;
-    const double fps = a.fps > 0 ? a.fps : scenario.render.fps;
+    const int width = a.width.value_or(scenario.render.width);
+    const int height = a.height.value_or(scenario.render.height);
+    const double fps = a.fps.value_or(scenario.render.fps);
     try {
       render::check_frame_size(width, height);
     } catch (const std::invalid_argument& e) {
@@ -355,7 +356,8 @@ void register_render(CLI::App& app, int& status) {
   sub->callback([args, &status] { status = do_render(*args); });
 }
 
-void add_video_options(CLI::App& sub, double& speed, std::string& view) {
+void add_video_options(CLI::App& sub, std::optional<double>& speed,
+                       std::optional<std::string>& view) {
   sub.add_option("--video-speed", speed,
                  "Simulated seconds per second of video.mp4 (default: the scenario's "
                  "render.video_speed, 10)")
@@ -367,9 +369,11 @@ void add_video_options(CLI::App& sub, double& speed, std::string& view) {
       ->check(CLI::IsMember({"follow", "fixed", "groups"}));
 }
 
-void apply_video_options(nlohmann::json& doc, double speed, const std::string& view) {
-  if (speed > 0) doc["render"]["video_speed"] = speed;
-  if (!view.empty()) doc["render"]["view"] = view;
+bool apply_video_options(nlohmann::json& doc, const std::optional<double>& speed,
+                         const std::optional<std::string>& view) {
+  if (speed) doc["render"]["video_speed"] = *speed;
+  if (view) doc["render"]["view"] = *view;
+  return speed || view;
 }
 
 }  // namespace stringnet::cli

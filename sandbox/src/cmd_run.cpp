@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "stringnet/controllers/registry.hpp"
 #include "stringnet/sandbox/cli.hpp"
@@ -36,13 +37,14 @@ struct RunArgs {
   std::string scenario;
   std::string out;
   bool render = false, no_render = false;
-  int width = 0, height = 0;
-  double fps = 0;
-  double video_speed = 0;
-  std::string view;
-  std::string seed;  // exact decimal digits (parse_seed)
-  double t_max = -1;
-  int log_every = -1;
+  // Overrides of the scenario's values (none: the scenario's).
+  std::optional<int> width, height;
+  std::optional<double> fps;
+  std::optional<double> video_speed;
+  std::optional<std::string> view;
+  std::optional<std::string> seed;  // exact decimal digits (parse_seed)
+  std::optional<double> t_max;
+  std::optional<int> log_every;
   bool profile = false, quiet = false;
   std::string controllers, defenders, attackers;  // registered names ("": the scenario's)
   std::vector<std::string> sets;                  // key=value overrides
@@ -95,14 +97,13 @@ void refuse_overwriting_input(const std::string& scenario_path, const std::strin
 int do_run(const RunArgs& a, const std::string& command_line) {
   try {
     auto [scenario, doc] = load_scenario_document(a.scenario);
-    if (!a.seed.empty()) doc["seed"] = parse_seed(a.seed, "--seed");
-    if (a.t_max > 0) doc["time"]["t_max"] = a.t_max;
-    if (a.log_every > 0) doc["time"]["log_every"] = a.log_every;
-    apply_video_options(doc, a.video_speed, a.view);
+    if (a.seed) doc["seed"] = parse_seed(*a.seed, "--seed");
+    if (a.t_max) doc["time"]["t_max"] = *a.t_max;
+    if (a.log_every) doc["time"]["log_every"] = *a.log_every;
+    const bool video = apply_video_options(doc, a.video_speed, a.view);
     for (const std::string& kv : a.sets) apply_override(doc, kv, a.scenario);
     const bool chosen = choose_controllers(a, doc);
-    if (!a.seed.empty() || a.t_max > 0 || a.log_every > 0 || a.video_speed > 0 || !a.view.empty() ||
-        !a.sets.empty() || chosen)
+    if (a.seed || a.t_max || a.log_every || video || !a.sets.empty() || chosen)
       scenario = scenario_from_json(doc, a.scenario);
     // Test hook of the sweep's error rows (docs/evaluation.md): abort when the seed matches.
     if (const char* abort_seed = std::getenv("STRINGNET_ABORT_SEED");
@@ -112,9 +113,9 @@ int do_run(const RunArgs& a, const std::string& command_line) {
     opt.out_dir = a.out.empty() ? "out/" + folder_name(scenario.name) : a.out;
     refuse_overwriting_input(a.scenario, opt.out_dir);
     opt.render = a.render || (scenario.render.enabled && !a.no_render);
-    opt.width = a.width > 0 ? a.width : scenario.render.width;
-    opt.height = a.height > 0 ? a.height : scenario.render.height;
-    opt.fps = a.fps > 0 ? a.fps : scenario.render.fps;
+    opt.width = a.width.value_or(scenario.render.width);
+    opt.height = a.height.value_or(scenario.render.height);
+    opt.fps = a.fps.value_or(scenario.render.fps);
     check_frame_limits(opt.width, opt.height, opt.fps, "command line",
                        {"--width", "--height", "--fps"});
     if (opt.width % 2 || opt.height % 2)

@@ -4,15 +4,18 @@
 #include <CLI/CLI.hpp>
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 namespace stringnet::cli {
 
-/// `--video-speed X` and `--view follow|fixed|groups` (run and render), into `speed` (0: the
-/// scenario's) and `view` ("": the scenario's).
-void add_video_options(CLI::App& sub, double& speed, std::string& view);
-/// Writes the options given into the scenario document's render block.
-void apply_video_options(nlohmann::json& doc, double speed, const std::string& view);
+/// `--video-speed X` and `--view follow|fixed|groups` (run and render), into `speed` and `view`
+/// (none: the scenario's).
+void add_video_options(CLI::App& sub, std::optional<double>& speed,
+                       std::optional<std::string>& view);
+/// Writes the options given into the scenario document's render block; true when one was given.
+bool apply_video_options(nlohmann::json& doc, const std::optional<double>& speed,
+                         const std::optional<std::string>& view);
 
 /// The command line of this process, as typed (set by main; written into run manifests).
 std::string& invocation();
