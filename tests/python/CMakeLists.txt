@@ -1,5 +1,6 @@
 # The Python tests (pytest under Debian's python3, docs/python.md). Each file is one CTest test;
-# it is reported as skipped (exit 77) when the module is not built or pytest is missing.
+# it is reported as skipped (exit 77) when the module is not built, pytest is missing, or a test in
+# it was skipped (no OSMesa, no matplotlib) and none failed (run_pytest.sh, conftest.py).
 set(python_tests test_simulation test_controls test_render test_errors test_env)
 foreach(t ${python_tests})
   add_test(NAME python.${t}

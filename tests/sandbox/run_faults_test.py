@@ -11,7 +11,8 @@ CASE is one of
            a rendering run dies with it
   tmpfs    a run into a 64 KiB tmpfs: exit 1 naming the file and "No space left on device", no
            crash; needs root and mount (else exit 77: skipped)
-Exit 0 when every check holds, 1 otherwise, 77 when the case cannot run here.
+Exit 0 when every check holds, 1 otherwise, 77 (skipped) when nothing failed but the case or a
+part of it cannot run here (the ffmpeg parts of signals and kill9 without ffmpeg or OSMesa).
 """
 import argparse
 import csv
@@ -29,6 +30,7 @@ SKIP = 77
 # decided for hours of simulated time: a run that only ends by a signal.
 LONG = ["--controllers", "plain", "--set", "attackers.u_max=0.0002", "--t-max", "100000"]
 failures = []
+skipped = []  # parts that cannot run here: the case exits 77 when nothing failed
 
 
 def check(cond, what):
@@ -119,17 +121,35 @@ def ffmpeg_alive(pids):
 
 def start_video_run(args, out):
     """A rendering run (1801 frames, about 4 s of encoding here) and the ffmpeg it starts, or
-    None when none was seen (no OSMesa or no ffmpeg)."""
+    None when that part cannot run here (no ffmpeg on PATH, or a build without OSMesa: the case
+    is then reported as skipped) or no ffmpeg was seen (a failure)."""
+    if not shutil.which("ffmpeg"):
+        skipped.append("no ffmpeg on PATH: the ffmpeg part is not checked")
+        return None
     shutil.rmtree(out, ignore_errors=True)
     cmd = [args.stringnet, "run", args.scenario, "--out", out, "--quiet", "--controllers", "plain",
            "--t-max", "60", "--render", "--fps", "30", "--width", "640", "--height", "360"]
     p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     found = []
-    if shutil.which("ffmpeg") and wait_for(
-            lambda: p.poll() is None and found.extend(ffmpeg_children(p.pid)) or found, 120):
+
+    def ended_or_seen():
+        if p.poll() is not None:
+            return True
+        found.extend(ffmpeg_children(p.pid))
+        return bool(found)
+
+    if wait_for(ended_or_seen, 120) and found:
         return p, found
-    p.communicate()
-    print("note: no ffmpeg was started (no ffmpeg or no OSMesa): the ffmpeg part is not checked")
+    _, err = p.communicate()
+    try:
+        with open(os.path.join(out, "summary.json")) as f:
+            frames = json.load(f)["render"]["frames"]
+    except (OSError, ValueError, KeyError):
+        frames = None
+    if p.returncode == 0 and frames == 0:
+        skipped.append("built without OSMesa (no frames): the ffmpeg part is not checked")
+    else:
+        check(False, f"video: no ffmpeg was seen (exit {p.returncode}, frames {frames}, {err!r})")
     return None
 
 
@@ -219,10 +239,15 @@ def main():
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     rc = {"signals": case_signals, "kill9": case_kill9, "tmpfs": case_tmpfs}[args.case](args)
-    if rc == SKIP:
+    if failures:
+        print(f"{len(failures)} failures")
+        return 1
+    if rc == SKIP or skipped:
+        for why in skipped:
+            print("skipped:", why)
         return SKIP
-    print("ok" if not failures else f"{len(failures)} failures")
-    return 1 if failures else 0
+    print("ok")
+    return 0
 
 
 if __name__ == "__main__":

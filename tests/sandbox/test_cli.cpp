@@ -12,6 +12,7 @@
 
 #include "run_cli.hpp"
 #include "sandbox_files.hpp"
+#include "skip.hpp"
 
 namespace fs = std::filesystem;
 
@@ -177,18 +178,15 @@ TEST_CASE("run --render: one video timing, and frames of a controller without ph
   const auto doc = nlohmann::json::parse(sc);
   CHECK(doc["render"]["view"] == "groups");  // recorded, so that `render` re-renders it alike
   CHECK(doc["render"]["video_speed"] == 4.0);
-  if (frames == 0) {
-    WARN("built without OSMesa: no frames to file");
-    return;
-  }
+  CHECK(run_cli("run " + kMinimal + " --t-max 1 --view wide").status == 2);
+  CHECK(run_cli("run " + kMinimal + " --t-max 1 --video-speed -1").status == 2);
+  if (frames == 0) STRINGNET_SKIP("built without OSMesa: no frames to file");
   CHECK(frames == 5);
   int in_run = 0;
   for (const auto& e : fs::directory_iterator(out / "frames" / "0-run"))
     in_run += e.is_regular_file();
   CHECK(in_run == frames);
   CHECK(fs::is_empty(out / "frames" / "1-gathering"));
-  CHECK(run_cli("run " + kMinimal + " --t-max 1 --view wide").status == 2);
-  CHECK(run_cli("run " + kMinimal + " --t-max 1 --video-speed -1").status == 2);
 }
 
 TEST_CASE("cluster and assign follow the command-line contract", "[cli]") {
