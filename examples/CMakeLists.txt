@@ -1,6 +1,7 @@
-# Small programs on the public API; each also runs as a CTest smoke test. The four "how to add"
-# examples of docs/architecture.md: custom_controller (a controller registered by name),
-# custom_solver (an assignment solver registered by name), custom_output (an output sink).
+# Small programs on the public API; each also runs as a CTest smoke test. The three "how to add"
+# examples of docs/architecture.md (a barrier model, the fourth, has none): custom_controller (a
+# controller registered by name), custom_solver (an assignment solver registered by name),
+# custom_output (an output sink).
 function(stringnet_add_example name)
   cmake_parse_arguments(E "" "" "LIBS;ARGS" ${ARGN})
   add_executable(${name} ${name}.cpp)

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Random herding scenarios inside the scope of issue 10 (docs/method.md, "Random scenarios").
+"""Random herding scenarios inside the project's scope (docs/method.md, "Random scenarios").
 
 usage: random_scenarios.py SEED OUT.json
 One scenario per seed (Python's random.Random(SEED), so a seed always gives the same file):

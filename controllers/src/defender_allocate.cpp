@@ -123,7 +123,7 @@ void DefenderTeam::merge_groups(const Observation& obs) {
   }
 }
 
-// A swarm held in another group's net (ours; issue 10 items 5 and 7). The adaptive attackers'
+// A swarm held in another group's net (ours). The adaptive attackers'
 // parts converge in front of P at the split gap R_gap (20 m, beyond the merge rule's overlap), and
 // the net that closes round one of them often closes round both. The other group then goes on
 // enclosing, re-gathering or herding a swarm that is already held: its slots lie on or inside the

@@ -1,4 +1,4 @@
-// Merged swarms near P (ours; issue 10 items 2 and 5): a group that needs a new net for its
+// Merged swarms near P (ours): a group that needs a new net for its
 // swarm (two groups merged, or it stalled) gathers a new line only when that line can be formed
 // before the swarm arrives; otherwise it encloses the swarm from where its defenders are.
 // docs/method.md "Merged swarms near P" gives the rule, why, and its measured effect.

@@ -268,7 +268,7 @@ void DefenderTeam::take_interceptor(double t, const InterceptorAssignment& a) {
   event(t, InterceptEvent{a.attacker, a.defender, a.group, a.t_intercept});
 }
 
-// Trapped defenders (ours; issue 10 item 6, docs/method.md "Large teams"): a defender of a group
+// Trapped defenders (ours; docs/method.md "Large teams"): a defender of a group
 // whose net is open (or a free one) inside another group's closed net cannot reach its own slots
 // (the strings hold it in), and that net's members, keeping the other-group band round it,
 // cannot reach theirs: neither net is achieved [C20 §III-3]. It leaves its group (or the free

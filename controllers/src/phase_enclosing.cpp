@@ -10,7 +10,7 @@ namespace stringnet {
 // Enclosing [C20 §III-3]: stage 1 the semicircle ξ = r̂_ac + ρ_sn ô(φ_e + π/2 + π(l−1)/(n−1)),
 // stage 2 the circle ξ = r̂_ac + ρ_sn ô(φ_e + π(2l−1)/n), both moving with the swarm (η = v_ac);
 // tracked with T21 eq 17-18 (C20 keeps the finite-time law here).
-// Enclosure re-plan (ours, issue 10 item 4): while the net is open, ρ_sn follows the swarm's
+// Enclosure re-plan (ours): while the net is open, ρ_sn follows the swarm's
 // current radius. C20 fixes ρ_sn at the start of enclosing; the semicircle then pushes the swarm,
 // attackers slip round its ends and the measured radius grows past ρ_sn: the slots lie inside the
 // swarm's connectivity circle (which the defenders avoid), the net never closes, or closes with

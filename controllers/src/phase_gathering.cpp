@@ -59,14 +59,14 @@ GatheringPlan DefenderTeam::plan_line(DefenderGroup& g, Vec2 from, double rho_ac
   for (int j : g.members) team.push_back(obs.defenders[j]);
   GatheringPlan plan = plan_gathering(team, from, p_.protected_area.center, gp);
   const int n_net = defenders_for_net(rho_ac + p_.h.b_d + p_.h.net_margin, p_.spacing);
-  // Large teams' re-plans (ours; issue 10 item 6): once the first line was a part of the team,
+  // Large teams' re-plans (ours): once the first line was a part of the team,
   // a re-planned line (split, merge, stall) holds at most kLineNets nets' worth of its swarm
   // too. C20's one defender per attacker puts 50 defenders round a part of radius 20 m: their
   // circle's chords (6 m) are within the defenders' avoidance distance and the 1.9 km line
   // folds into loops of taut strings on the way in, so that net never closes.
   const bool over = large_team_ && static_cast<int>(team.size()) > kLineNets * n_net;
   if (!over && (plan.feasible || !reserve)) return plan;
-  // Large teams (ours; issue 10 item 6): the line of all the group's defenders cannot be formed
+  // Large teams (ours): the line of all the group's defenders cannot be formed
   // before the swarm arrives, so the largest team whose line can be gathers, at least the net
   // the swarm needs (chords at most the line spacing around ρ_ac + b_d + margin, C20 §III-3)
   // and at most kLineNets such nets; the others join the reserve (free_: they brake and
@@ -109,7 +109,7 @@ void DefenderTeam::take_gathering_plan(DefenderGroup& g, const GatheringPlan& pl
   g.gather_deadline = t + plan.t_gather + p_.h.gather_margin;
 }
 
-// Re-planned gathering (ours; issue 10 items 1 and 4): the group's own line across its swarm's
+// Re-planned gathering (ours): the group's own line across its swarm's
 // path to P, planned as the first one [T21 Alg. 1] from the swarm's centre and the group's
 // defenders, one formation per swarm as in the multi-cluster gathering [T23 Alg. 1, eq 8-9]
 // (which assigns all defenders in one MILP; here each C2GAP run plans its own line).

@@ -1,4 +1,4 @@
-// Stall rule (ours; issue 10 items 1 and 4): a seeking or enclosing group that makes no progress
+// Stall rule (ours): a seeking or enclosing group that makes no progress
 // towards its swarm over herding.stall_window re-gathers in front of it, or encloses it from where
 // it is when that line cannot be formed in time (renet). docs/method.md "Stall rule" gives the
 // measure and the measured effect.

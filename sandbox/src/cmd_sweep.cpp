@@ -91,7 +91,7 @@ std::string number_text(const json& object, const char* key, int digits) {
   return it != object.end() && it->is_number() ? fixed(it->get<double>(), digits) : "";
 }
 
-/// Whether a run kept every invariant asked of a herding run (issue 10 "Show"; the same bounds
+/// Whether a run kept every invariant the project asks of a herding run (the same bounds
 /// as tools/check_run.py): no string crossed; every critical distance ratio Δ below 1 (no two
 /// agents in contact; a null ratio is two discs at one point); no agent above 1.02 v̄ (a 2 %
 /// margin for the speed bound v̄ = sqrt(ū/C_D) in contact, docs/method.md "Speed bounds in

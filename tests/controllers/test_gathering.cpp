@@ -307,7 +307,7 @@ TEST_CASE("gathering plan: infeasible when the attackers are too close", "[contr
   CHECK(plan.gamma == Approx(200.0 - gp.protected_radius));
 }
 
-TEST_CASE("large teams: the largest team whose line is formed in time gathers (issue 10 item 6)",
+TEST_CASE("large teams: the largest team whose line is formed in time gathers (ours)",
           "[controllers]") {
   std::mt19937_64 g(11);
   const Vec2 P{0, 200};

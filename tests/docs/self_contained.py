@@ -5,7 +5,9 @@ Two checks over every text file git knows (tracked, or new and not ignored; outs
 checkout, every file under the root except build folders):
 
 1. No reference to the project's outside notes (the specification, design and style notes, the
-   reference notes on the papers, the MATLAB code and performance, or paths outside the tree).
+   reference notes on the papers, the MATLAB code and performance, or paths outside the tree),
+   nor to a numbered section of one ("§" and an Arabic number, e.g. §9.10: the papers number
+   their sections in Roman numerals, "C20 §IV-A", "[T21 §V-A]", which pass).
    A fact from a paper is cited by the paper (docs/method.md "References"), never by a note.
 2. Every path that names a file of the tree (a word starting with one of the top folders, such
    as tests/sandbox/scenario_test.py, or a bare source-file name such as scenario_test.py) names
@@ -25,6 +27,8 @@ OUTSIDE = re.compile("|".join([
     "papers" + r"\.md", "matlab-" + "reference", "performance-" + "notes", "perf-" + "notes",
     "ecosystem-" + "notes", "style-" + "anchors", r"\bshared/", r"\breference/", "/wo" + "rk/",
 ]))
+# A section of an outside note: "§" and an Arabic number (the papers' sections are Roman).
+NOTE_SECTION = re.compile("\u00a7" + r"\s?\d+(?:\.\d+)*")
 
 TOP = ("docs", "tests", "tools", "scripts", "examples", "assets", "physics", "render",
        "controllers", "sandbox", ".ci")
@@ -69,7 +73,7 @@ def main():
         p = p.rstrip("/.")
         if "*" in p:
             return any(fnmatch.fnmatch(f, p) for f in files)
-        # A program named by its source (examples/barrier_physics for examples/barrier_physics.cpp).
+        # A program named by its source (tools/sweep for tools/sweep.py).
         if p in paths or p + ".cpp" in paths or p + ".py" in paths or p in dirs or p in TOP or os.path.exists(os.path.join(root, p)):
             return True
         # A header named by its folder and file (controllers/dbscan.hpp for
@@ -88,6 +92,9 @@ def main():
         for n, line in enumerate(lines, 1):
             for m in OUTSIDE.finditer(line):
                 findings.append(f"{rel}:{n}: refers to an outside note ({m.group(0)!r})")
+            for m in NOTE_SECTION.finditer(line):
+                findings.append(f"{rel}:{n}: cites a section of an outside note ({m.group(0)!r}):"
+                                " cite the paper (authors, venue, section, equation)")
             for m in TREE_PATH.finditer(line):
                 if not exists(m.group(0)):
                     findings.append(f"{rel}:{n}: no such file or folder: {m.group(0)}")

@@ -99,7 +99,7 @@ GatheringPlan gathering_at(double gamma, const std::vector<AgentState>& defender
 GatheringPlan plan_gathering(const std::vector<AgentState>& defenders, Vec2 acom,
                              Vec2 protected_center, const GatheringParams& p);
 
-/// Large teams (ours; issue 10 item 6): the defenders that gather when a team's line cannot be
+/// Large teams (ours): the defenders that gather when a team's line cannot be
 /// formed in time. The largest n in [n_min, n_max] whose line at the point nearest P
 /// (γ = Γ − ρ_p) gives T_lead ≥ ΔT, found by bisection on n (the bang-bang gathering time grows
 /// with the line's length (n − 1)·spacing); each candidate team is the n defenders nearest the

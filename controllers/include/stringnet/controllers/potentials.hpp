@@ -24,7 +24,8 @@ Vec2 cruise_control(Vec2 v_des, Vec2 v, double drag, double u_max);
 
 /// σ(R) over the doublet (R_lo, R_hi) [T21 eq 5; C19 eq 1]: 1 for R ≤ R_lo, 0 for R ≥ R_hi and the
 /// cubic A R³ + B R² + C R + D in between, with zero slope at both ends. Defined with non-strict
-/// inequalities at the ends (the MATLAB code leaves σ stale at R = R_lo exactly, §9.10).
+/// inequalities at the ends (the strict inequalities of the authors' MATLAB code leave σ stale at
+/// R = R_lo exactly, docs/method.md).
 /// Requires R_lo < R_hi.
 inline double blend(double R, double R_lo, double R_hi);
 
@@ -80,8 +81,8 @@ inline double segment_param(Vec2 p, Vec2 a, Vec2 b) {
 }
 
 /// Closest point of the segment [a, b] to p (vector projection with λ clamped to [0, 1]; the
-/// MATLAB reference used slope–intercept forms that fail on vertical strings, §9.11). Inline: it
-/// runs for every agent–string pair every tick.
+/// slope–intercept form of the authors' MATLAB code, methods/controlAttacker4.m, fails on vertical
+/// strings). Inline: it runs for every agent–string pair every tick.
 inline Vec2 closest_point_on_segment(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 ab = b - a;
   const double L2 = norm2(ab);
