@@ -15,8 +15,8 @@
 #include <string_view>
 #include <thread>
 
+#include "png_writer.hpp"
 #include "stringnet/model/limits.hpp"
-#include "stringnet/render/png_writer.hpp"
 #include "stringnet/render/rasterizer.hpp"
 #include "stringnet/render/scene.hpp"
 

@@ -1,5 +1,5 @@
 // Insets for the nets too small to see (insets.hpp).
-#include "stringnet/render/insets.hpp"
+#include "insets.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Tessellation of a draw list into triangles (mesh.hpp).
-#include "stringnet/render/mesh.hpp"
+#include "mesh.hpp"
 
 #include <algorithm>
 #include <cmath>

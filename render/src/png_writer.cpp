@@ -1,5 +1,5 @@
 // Background PNG writer with a bounded queue (png_writer.hpp).
-#include "stringnet/render/png_writer.hpp"
+#include "png_writer.hpp"
 
 #include <condition_variable>
 #include <deque>

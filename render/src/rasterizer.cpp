@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "mesh.hpp"
 #include "stringnet/render/font.hpp"
-#include "stringnet/render/mesh.hpp"
 
 #if STRINGNET_HAVE_OSMESA
 #include <GL/gl.h>

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "stringnet/render/insets.hpp"
+#include "insets.hpp"
 
 namespace stringnet::render {
 

@@ -7,13 +7,13 @@
 #include <cstdio>
 #include <limits>
 
+#include "crossing_reach.hpp"
 #include "stringnet/controllers/net_geometry.hpp"
 #include "stringnet/controllers/potentials.hpp"
 #include "stringnet/controllers/registry.hpp"
 #include "stringnet/model/attach_rule.hpp"
 #include "stringnet/model/random.hpp"
 #include "stringnet/model/terminal_speed.hpp"
-#include "stringnet/sandbox/crossing_reach.hpp"
 #include "stringnet/sandbox/input_error.hpp"
 
 namespace stringnet {

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "insets.hpp"
+#include "mesh.hpp"
 #include "scenes.hpp"
 #include "stringnet/render/frame_sink.hpp"
-#include "stringnet/render/insets.hpp"
-#include "stringnet/render/mesh.hpp"
 #include "stringnet/render/scene.hpp"
 
 using namespace stringnet;

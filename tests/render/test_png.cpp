@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <random>
 
+#include "png_writer.hpp"
 #include "stringnet/render/png_io.hpp"
-#include "stringnet/render/png_writer.hpp"
 
 using namespace stringnet::render;
 namespace fs = std::filesystem;

@@ -14,6 +14,8 @@ stringnet_add_test(test_sandbox
   LABELS sandbox)
 target_compile_definitions(test_sandbox PRIVATE STRINGNET_EXE="$<TARGET_FILE:stringnet>"
                            STRINGNET_TEST_RUNS="${RUNS}")
+# The internal header it tests (crossing_reach.hpp) is in sandbox/src/.
+target_include_directories(test_sandbox PRIVATE ${PROJECT_SOURCE_DIR}/sandbox/src)
 add_dependencies(test_sandbox stringnet)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sweep.cmake)
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include "crossing_reach.hpp"
 #include "stringnet/controllers/potentials.hpp"
-#include "stringnet/sandbox/crossing_reach.hpp"
 
 using namespace stringnet;
 
