@@ -21,9 +21,10 @@ ContactSpeedParams contact_speed_params(const Scenario& s) {
   p.rho_a = s.attackers.radius;
   p.rho_d = s.defenders.radius;
   p.thickness = s.strings.thickness;
-  const bool rope = s.strings.model == BarrierModel::rope;
-  p.max_length = s.strings.max_length * (rope ? s.strings.rope_slack : 1.0);
-  if (rope) p.taut_tension = rope_taut_tension(s.defenders.mass, p.u_d);
+  // A link chain reaches rope_slack·R̄_s, and pulls (taut) at a chord shorter than that.
+  const bool chain = is_link_chain(s.strings.model);
+  p.max_length = s.strings.max_length * (chain ? s.strings.rope_slack : 1.0);
+  if (chain) p.taut_tension = rope_taut_tension(s.defenders.mass, p.u_d);
   return p;
 }
 

@@ -161,7 +161,7 @@ void update_capsule(Impl& w, String& s) {
   s.segment->SetMassData(&md);
   // SetTransform also refreshes the fixture's broad-phase box from the new end point.
   s.segment->SetTransform(to_b2(ra), static_cast<float>(angle));
-  if (s.def.model != BarrierModel::elastic) return;
+  if (!has_spring(s.def.model)) return;
   // A string pulls, it never pushes: the spring acts beyond L_0 only. Switching it off also
   // drops its accumulated impulse (SetLength), which Box2D would otherwise warm-start with.
   const bool on = length > s.rest_length;
@@ -174,7 +174,7 @@ void update_capsule(Impl& w, String& s) {
 
 double string_tension(const Impl& w, const String& s) {
   const float inv_h = static_cast<float>(1.0 / w.h);
-  if (s.def.model == BarrierModel::rope) {
+  if (is_link_chain(s.def.model)) {
     double t = 0.0;
     for (const b2Joint* j : s.joints)
       t = std::max(t, static_cast<double>(j->GetReactionForce(inv_h).Length()));

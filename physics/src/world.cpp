@@ -258,7 +258,7 @@ std::vector<Vec2> World::string_polyline_velocities(int string_id) const {
 
 double World::string_length(int string_id) const {
   const detail::String& s = impl_->string(string_id);
-  if (s.def.model != BarrierModel::rope) return string_chord(string_id);  // a 2-point polyline
+  if (has_collision_rod(s.def.model)) return string_chord(string_id);  // a 2-point polyline
   const std::vector<Vec2> p = detail::rope_polyline(s);
   double length = 0.0;
   for (std::size_t k = 0; k + 1 < p.size(); ++k) length += distance(p[k], p[k + 1]);
@@ -310,7 +310,7 @@ void World::step() {
   for (int k = 0; k < w.def.substeps; ++k) {
     w.apply_forces();
     for (auto& [id, s] : w.strings)
-      if (s.segment != nullptr) detail::update_capsule(w, s);
+      if (has_collision_rod(s.def.model)) detail::update_capsule(w, s);
     w.world.Step(h, w.def.velocity_iterations, w.def.position_iterations);
     w.gather_contacts();
     w.load_strings();

@@ -858,8 +858,10 @@ void check_strings(const Scenario& s, const std::string& file) {
     throw InputError(file, "strings.attach_distance",
                      "must be <= strings.max_length (" + format_number(st.max_length) + "), got " +
                          format_number(*st.attach_distance));
-  if (st.model == BarrierModel::elastic && st.stiffness <= 0.0)
-    throw InputError(file, "strings.stiffness", "required (> 0) with strings.model \"elastic\"");
+  if (has_spring(st.model) && st.stiffness <= 0.0)
+    throw InputError(
+        file, "strings.stiffness",
+        std::string("required (> 0) with strings.model \"") + name_of(st.model) + "\"");
   if (st.strict_attach_distance > st.max_length)
     throw InputError(file, "strings.strict_attach_distance",
                      "must be <= strings.max_length (" + format_number(st.max_length) + "), got " +

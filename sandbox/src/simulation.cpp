@@ -81,18 +81,6 @@ double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>&
   return m;
 }
 
-/// Is the string's chord its barrier line? A rope bends, so its chord is no barrier line: rope
-/// runs are judged by breaches alone. An elastic string is straight (its collision rod lies on
-/// the chord, as the ideal string's).
-bool chord_is_barrier(BarrierModel m) {
-  switch (m) {
-    case BarrierModel::ideal:
-    case BarrierModel::elastic: return true;
-    case BarrierModel::rope: return false;
-  }
-  return false;
-}
-
 /// Signed side of point p relative to the directed segment a→b (cross product).
 double side(Vec2 a, Vec2 b, Vec2 p) { return cross(b - a, p - a); }
 
@@ -205,14 +193,14 @@ void Simulation::observe() {
   obs_.string_paths.clear();
   obs_.string_path_velocities.clear();
   loads_.clear();
-  const bool rope = scenario_.strings.model == BarrierModel::rope;
+  const bool chain = is_link_chain(scenario_.strings.model);
   for (const auto& [link, id] : string_ids_) {  // map: sorted
     obs_.strings.push_back(link);
     loads_.push_back({world_.string_length(id), world_.string_tension(id)});
     obs_.string_tensions.push_back(loads_.back().tension);
     // A rope's links lie off its chord (it sags by up to half its length): the defenders sense
     // where it is (docs/method.md "Speed bounds in contact", "Ropes").
-    if (rope) {
+    if (chain) {
       obs_.string_paths.push_back(world_.string_polyline(id));
       obs_.string_path_velocities.push_back(world_.string_polyline_velocities(id));
     }
@@ -425,7 +413,9 @@ void Simulation::check_strings(const Observation& before) {
   // before and after the step, inside its span at both times (as tools/check_run.py judges).
   for (std::size_t k = 0; k < obs_.strings.size(); ++k)
     note_tension(obs_.strings[k], loads_[k].tension, obs_.t);
-  const bool chord = chord_is_barrier(scenario_.strings.model);
+  // The chord is the barrier line of a string with a collision rod; a rope's is not (it
+  // bends): rope runs are judged by breaches alone.
+  const bool chord = has_collision_rod(scenario_.strings.model);
   // The crossing test's candidates: the attackers (by their positions before the step) within
   // crossing_reach of a string, in ascending id; all of them when that is not bounded.
   const double moved = chord && !obs_.strings.empty() ? index_crossing_candidates(before) : 0.0;
