@@ -39,6 +39,7 @@
 
 #include "c2gap_solvers.hpp"
 #include "stringnet/controllers/linear_assignment.hpp"
+#include "stringnet/model/names.hpp"
 
 namespace stringnet::c2gap {
 namespace {
@@ -428,7 +429,7 @@ class BranchAndBound {
 
 class ExactSolver final : public AssignmentSolver {
  public:
-  const char* name() const override { return "exact"; }
+  const char* name() const override { return name_of(AssignmentSolverKind::exact); }
 
   Outcome solve(const AssignmentProblem& problem, Budget budget) override {
     const auto t0 = Clock::now();

@@ -37,6 +37,7 @@
 #include <string>
 
 #include "c2gap_solvers.hpp"
+#include "stringnet/model/names.hpp"
 
 namespace stringnet::c2gap {
 namespace {
@@ -220,7 +221,7 @@ class HierarchicalSolver final : public AssignmentSolver {
     options_.max_block = std::max(1, options_.max_block);
   }
   const char* name() const override {
-    return options_.refine ? "hierarchical" : "hierarchical_paper";
+    return options_.refine ? name_of(AssignmentSolverKind::hierarchical) : "hierarchical_paper";
   }
 
   Outcome solve(const AssignmentProblem& problem, Budget budget) override {

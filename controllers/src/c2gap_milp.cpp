@@ -20,13 +20,14 @@
 #include <vector>
 
 #include "c2gap_solvers.hpp"
+#include "stringnet/model/names.hpp"
 
 namespace stringnet::c2gap {
 namespace {
 
 class MilpSolver final : public AssignmentSolver {
  public:
-  const char* name() const override { return "milp"; }
+  const char* name() const override { return name_of(AssignmentSolverKind::milp); }
 
   Outcome solve(const AssignmentProblem& problem, Budget budget) override {
     const auto t0 = Clock::now();

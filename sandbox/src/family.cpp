@@ -10,6 +10,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "stringnet/controllers/solver_registry.hpp"
+#include "stringnet/model/names.hpp"
 #include "stringnet/model/random.hpp"
 #include "stringnet/sandbox/input_file.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
@@ -225,21 +227,35 @@ Family family_from_json(const json& doc, const std::string& file) {
   const Field st = root.child("strings");
   st.keys({"max_length", "model"});
   f.string_length = real_range(st.child("max_length"), 1e-3, 1e6);
-  if (st.child("model").present()) f.barrier_models = choices(st.child("model"), {"ideal", "rope"});
+  // Every model and solver a scenario accepts, by the one name table and the solver registry.
+  if (st.child("model").present()) {
+    std::vector<std::string> models;
+    for (const auto& row : Names<BarrierModel>::table) models.emplace_back(row.name);
+    f.barrier_models = choices(st.child("model"), models);
+  }
 
   const Field h = root.child("herding");
   if (h.present()) {
     h.keys({"assignment"});
     if (h.child("assignment").present())
-      f.solvers = choices(h.child("assignment"), {"exact", "milp", "hierarchical"});
+      f.solvers = choices(h.child("assignment"), assignment_solver_names());
   }
 
   // The base keys are validated in a member (the smallest seed): their errors name the family's
   // "scenario" section.
-  try {
-    scenario_from_json(generate_scenario(f, 0), file);
-  } catch (const InputError& e) {
-    throw InputError(file, "scenario." + e.field(), e.problem() + " (in the member of seed 0)");
+  // The member of seed 0 is validated once with each listed barrier model (a model's own keys,
+  // e.g. strings.stiffness of "elastic", come from the base).
+  for (const std::string& model : f.barrier_models) {
+    json member = generate_scenario(f, 0);
+    const bool drawn = member["strings"]["model"] == model;
+    member["strings"]["model"] = model;
+    try {
+      scenario_from_json(member, file);
+    } catch (const InputError& e) {
+      throw InputError(file, "scenario." + e.field(),
+                       e.problem() + " (in the member of seed 0" +
+                           (drawn ? "" : " with strings.model \"" + model + "\"") + ")");
+    }
   }
   return f;
 }

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stringnet/model/names.hpp"
 #include "stringnet/sandbox/input_error.hpp"
 
 namespace stringnet {
@@ -57,8 +58,8 @@ struct Family {
   RealRange safe_bearing;   // [deg]
   RealRange safe_radius;    // [m]
   RealRange string_length;  // R̄_s [m]
-  std::vector<std::string> barrier_models{"ideal"};
-  std::vector<std::string> solvers{"exact"};
+  std::vector<std::string> barrier_models{name_of(BarrierModel::ideal)};
+  std::vector<std::string> solvers{name_of(AssignmentSolverKind::exact)};
 };
 
 /// Reads and validates a family file. Throws InputError naming the file, the field path and the

@@ -40,8 +40,9 @@ struct Names<HerdingMethod> {
       {{"multi", HerdingMethod::multi}, {"single", HerdingMethod::single}}};
 };
 
+/// The name of `value` in its table (a built-in solver's name() is its row's name).
 template <class E>
-const char* name_of(E value) {
+constexpr const char* name_of(E value) {
   for (const auto& row : Names<E>::table)
     if (row.value == value) return row.name;
   return "?";
