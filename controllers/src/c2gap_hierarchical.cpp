@@ -216,7 +216,7 @@ class HierarchicalSolver final : public AssignmentSolver {
  public:
   explicit HierarchicalSolver(const HierarchicalOptions& options)
       : options_(options), leaf_solver_(make_exact_solver()) {
-    options_.leaf_swarms = std::max(1, options_.leaf_swarms);
+    options_.leaf_swarms = std::max(kMinLeafSwarms, options_.leaf_swarms);
     options_.window_swarms = std::clamp(options_.window_swarms, 1, 12);
     options_.max_block = std::max(1, options_.max_block);
   }

@@ -134,7 +134,7 @@ namespace {
 struct AssignArgs {
   std::string input;
   std::string solver;
-  int leaf_swarms = 4;
+  int leaf_swarms = kDefaultLeafSwarms;
   double budget = 60.0;
   bool stats = false;
 };
@@ -203,7 +203,9 @@ void register_assign(CLI::App& app, int& status) {
       ->required();
   sub->add_option("--solver", args->solver, assignment_solver_names_list())->required();
   sub->add_option("--leaf-swarms", args->leaf_swarms,
-                  "N̲_ac: largest group the hierarchical solver solves exactly (default 4)");
+                  "N̲_ac: largest group the hierarchical solver solves exactly (default " +
+                      std::to_string(kDefaultLeafSwarms) + ", at least " +
+                      std::to_string(kMinLeafSwarms) + ")");
   sub->add_option("--budget", args->budget, "time budget of the solve [s] (default 60)");
   sub->add_flag("--stats", args->stats,
                 "print the result (without the assignment) and the solver on stderr");

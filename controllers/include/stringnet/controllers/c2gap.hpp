@@ -46,12 +46,13 @@ class AssignmentSolver {
 /// Makes a solver by kind; `leaf_swarms` is N̲_ac for the hierarchical one (which is the refined
 /// variant: HierarchicalOptions{} with that leaf_swarms).
 std::unique_ptr<AssignmentSolver> make_assignment_solver(AssignmentSolverKind kind,
-                                                         int leaf_swarms = 4);
+                                                         int leaf_swarms = kDefaultLeafSwarms);
 
 /// Options of the `hierarchical` solver.
 struct HierarchicalOptions {
-  /// N̲_ac: groups of at most this many swarms are leaves, solved optimally (C20 Algorithm 1).
-  int leaf_swarms = 4;
+  /// N̲_ac: groups of at most this many swarms are leaves, solved optimally (C20 Algorithm 1);
+  /// below kMinLeafSwarms the solver takes kMinLeafSwarms.
+  int leaf_swarms = kDefaultLeafSwarms;
   /// Not in the paper (ours): after Algorithm 1, improve its swarm order by a local search that
   /// only accepts moves lowering J: exact re-orderings of windows of `window_swarms` consecutive
   /// runs and moves of blocks of 1..`max_block` consecutive runs to any other place in the line

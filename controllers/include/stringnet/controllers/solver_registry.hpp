@@ -20,7 +20,7 @@ bool register_assignment_solver(const std::string& name, AssignmentSolverFactory
 
 /// The solver registered under `name`; nullptr when unknown.
 std::unique_ptr<AssignmentSolver> make_assignment_solver(const std::string& name,
-                                                         int leaf_swarms = 4);
+                                                         int leaf_swarms = kDefaultLeafSwarms);
 
 /// The registered names, built-ins first (in the order of model/names.hpp).
 std::vector<std::string> assignment_solver_names();

@@ -174,8 +174,11 @@ struct StringParams {
 
 enum class AssignmentSolverKind { exact, milp, hierarchical };
 
-/// Smallest N̲_ac: a leaf of one swarm has no order to choose [ours].
+/// Smallest N̲_ac: a leaf of one swarm has no order to choose [ours]. The scenario file and
+/// `assign --leaf-swarms` reject less; the hierarchical solver raises less to it.
 constexpr int kMinLeafSwarms = 2;
+/// Default N̲_ac, leaf size of the hierarchical solver [ours: the paper does not state its value].
+constexpr int kDefaultLeafSwarms = 4;
 
 /// multi: multi-swarm herding [C20]; single: the single-swarm StringNet baseline [T21], one net
 /// for the whole swarm (no re-identification of swarms, no C2GAP).
@@ -186,10 +189,10 @@ struct HerdingParams {
   HerdingMethod method = HerdingMethod::multi;
   std::string assignment = "exact";  // the C2GAP solver, by registered name (built-ins: the names
                                      // of AssignmentSolverKind, model/names.hpp) [C20 §IV-B]
-  int leaf_swarms = 4;               // N̲_ac, leaf size of the hierarchical solver [ours]
-  double assignment_budget_s = 1.0;  // time budget per assignment solve [s]
-  double dbscan_phi = 0.1;           // φ in M = diag(1,1,φ,φ) [ours; C20 gives φ < 1 only]
-  int dbscan_min_pts = 3;            // m_pts [C20 §IV-A]
+  int leaf_swarms = kDefaultLeafSwarms;  // N̲_ac, leaf size of the hierarchical solver [ours]
+  double assignment_budget_s = 1.0;      // time budget per assignment solve [s]
+  double dbscan_phi = 0.1;               // φ in M = diag(1,1,φ,φ) [ours; C20 gives φ < 1 only]
+  int dbscan_min_pts = 3;                // m_pts [C20 §IV-A]
   std::optional<double> sensing_radius;  // ϱ_d: the central sensing zone around P [m]; unset:
                                          // every attacker is sensed [ours]
   std::optional<double> gather_trigger_radius;  // ϱ_d^a: gathering starts when an attacker is
