@@ -307,8 +307,6 @@ SlotAssignment exhaustive(const Problem& P, const SlotAssignment& incumbent) {
   return out;
 }
 
-double orientation(Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); }
-
 }  // namespace
 
 bool segments_cross(Vec2 a1, Vec2 a2, Vec2 b1, Vec2 b2) {

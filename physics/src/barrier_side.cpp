@@ -12,8 +12,7 @@ BarrierSide barrier_side(const std::vector<Vec2>& p, Vec2 x) {
   double t_best = 0.0;
   for (std::size_t k = 0; k + 1 < p.size(); ++k) {
     const Vec2 e = p[k + 1] - p[k];
-    const double l2 = norm2(e);
-    const double t = l2 > 0.0 ? std::clamp(dot(x - p[k], e) / l2, 0.0, 1.0) : 0.0;
+    const double t = std::clamp(segment_param(x, p[k], p[k + 1]), 0.0, 1.0);
     const double d = distance(x, p[k] + t * e);
     if (d < best.distance) {
       best.distance = d;

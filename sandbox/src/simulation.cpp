@@ -81,9 +81,6 @@ double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>&
   return m;
 }
 
-/// Signed side of point p relative to the directed segment a→b (cross product).
-double side(Vec2 a, Vec2 b, Vec2 p) { return cross(b - a, p - a); }
-
 }  // namespace
 
 const char* outcome_name(Outcome o) {
@@ -432,7 +429,7 @@ void Simulation::check_strings(const Observation& before) {
       // A captured attacker is inert and out of play: strings pass over it.
       if (crossed_[i] || captured_[i]) continue;
       const Vec2 p0 = before.attackers[i].r, p1 = obs_.attackers[i].r;
-      if ((side(a0, b0, p0) >= 0) == (side(a1, b1, p1) >= 0)) continue;
+      if ((orientation(a0, b0, p0) >= 0) == (orientation(a1, b1, p1) >= 0)) continue;
       if (norm2(b0 - a0) == 0.0 || norm2(b1 - a1) == 0.0) continue;  // a chord of no length
       const double l0 = segment_param(p0, a0, b0), l1 = segment_param(p1, a1, b1);
       if (l0 < 0 || l0 > 1 || l1 < 0 || l1 > 1) continue;

@@ -72,24 +72,6 @@ struct AvoidanceBand {
 /// of the relative velocity, so the band never slows down agents that are moving apart.
 inline Vec2 avoidance_term(Vec2 rel_r, Vec2 rel_v, const AvoidanceBand& band);
 
-/// Projection parameter λ of p on the segment a→b, unclamped: the projection is a + λ(b − a)
-/// (0 for a segment of zero length).
-inline double segment_param(Vec2 p, Vec2 a, Vec2 b) {
-  const double l2 = norm2(b - a);
-  return l2 > 0.0 ? dot(p - a, b - a) / l2 : 0.0;
-}
-
-/// Closest point of the segment [a, b] to p (vector projection with λ clamped to [0, 1]; the
-/// MATLAB reference used slope–intercept forms that fail on vertical strings, §9.11). Inline: it
-/// runs for every agent–string pair every tick.
-inline Vec2 closest_point_on_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double L2 = norm2(ab);
-  if (L2 < 1e-24) return a;
-  const double lambda = std::clamp(dot(p - a, ab) / L2, 0.0, 1.0);
-  return a + lambda * ab;
-}
-
 /// True when p is more than `range` away, along x or along y, from the axis-aligned box of the
 /// segment [a, b]: then it is more than `range` from every point of the segment. Lets the loops
 /// over strings skip the projection for terms that vanish beyond a range (pass the range plus a

@@ -1,6 +1,7 @@
 #pragma once
 // A plain 2-D vector of doubles. All positions are in metres, velocities in m/s,
 // accelerations in m/s², angles in radians (counter-clockwise from +x).
+#include <algorithm>
 #include <cmath>
 
 namespace stringnet {
@@ -59,5 +60,30 @@ inline Vec2 saturate(Vec2 g, double u_bar) {
   return n > u_bar ? g * (u_bar / n) : g;
 }
 inline bool is_finite(Vec2 a) { return std::isfinite(a.x) && std::isfinite(a.y); }
+
+/// Orientation of c relative to the directed line a→b: (b − a) × (c − a), > 0 when c is on its
+/// left, < 0 on its right, 0 on it (twice the signed area of the triangle a, b, c).
+constexpr double orientation(Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); }
+
+/// Projection parameter λ of p on the segment a→b, unclamped: the projection is a + λ(b − a)
+/// (0 for a segment of zero length).
+inline double segment_param(Vec2 p, Vec2 a, Vec2 b) {
+  const double l2 = norm2(b - a);
+  return l2 > 0.0 ? dot(p - a, b - a) / l2 : 0.0;
+}
+
+/// Closest point of the segment [a, b] to p (vector projection with λ clamped to [0, 1]; the
+/// MATLAB reference used slope–intercept forms that fail on vertical strings, §9.11). Inline: it
+/// runs for every agent–string pair every tick. Its zero-length test differs from
+/// segment_param's on purpose: a segment shorter than 1e-12 m (L2 < 1e-24) counts as its end a,
+/// where the clamped segment_param would give a point within 1e-12 m of a; the two agree on every
+/// longer segment, and the controllers' results are kept bit for bit.
+inline Vec2 closest_point_on_segment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double L2 = norm2(ab);
+  if (L2 < 1e-24) return a;
+  const double lambda = std::clamp(dot(p - a, ab) / L2, 0.0, 1.0);
+  return a + lambda * ab;
+}
 
 }  // namespace stringnet
