@@ -28,6 +28,7 @@
 #include "stringnet/controllers/registry.hpp"
 #include "stringnet/controllers/solver_registry.hpp"
 #include "stringnet/model/names.hpp"
+#include "stringnet/model/terminal_speed.hpp"
 
 namespace stringnet {
 namespace {
@@ -733,8 +734,8 @@ double fastest_speed(const Scenario& s, std::string& what) {
   const auto consider = [&](double v, const std::string& name) {
     if (v > v_max) v_max = v, what = name;
   };
-  consider(std::sqrt(s.attackers.u_max / s.drag), "the attackers' v̄ = √(ū_a/C_D)");
-  consider(std::sqrt(s.defenders.u_max / s.drag), "the defenders' v̄ = √(ū_d/C_D)");
+  consider(terminal_speed(s.attackers.u_max, s.drag), "the attackers' v̄ = √(ū_a/C_D)");
+  consider(terminal_speed(s.defenders.u_max, s.drag), "the defenders' v̄ = √(ū_d/C_D)");
   for (const Vec2 v : s.attackers.velocities) consider(norm(v), "an attacker's initial speed");
   for (const Vec2 v : s.defenders.velocities) consider(norm(v), "a defender's initial speed");
   return v_max;
