@@ -34,12 +34,13 @@
 
 namespace stringnet::physics {
 
+/// The defaults are the scenario's (model/scenario.hpp), the one place of these numbers.
 struct WorldDef {
-  double dt = 0.01;             // tick length [s]
-  double drag = 0.2;            // C_D [1/m]
-  int substeps = 1;             // Box2D steps per tick, each of dt/substeps
-  int velocity_iterations = 8;  // Box2D solver iterations
-  int position_iterations = 3;
+  double dt = Scenario{}.dt;           // tick length [s]
+  double drag = Scenario{}.drag;       // C_D [1/m]
+  int substeps = Scenario{}.substeps;  // Box2D steps per tick, each of dt/substeps
+  int velocity_iterations = Scenario{}.velocity_iterations;  // Box2D solver iterations
+  int position_iterations = Scenario{}.position_iterations;
 };
 
 struct DiscDef {
@@ -51,22 +52,23 @@ struct DiscDef {
   double u_max = 1.0;   // ū [m/s²]: controls are clamped to this norm
 };
 
+/// The defaults are the scenario's StringParams (model/scenario.hpp).
 struct StringDef {
   int a = -1;  // defender agent ids (World ids, see add_disc)
   int b = -1;
-  double max_length = 40.0;  // R̄_s [m]
-  BarrierModel model = BarrierModel::ideal;
-  double thickness = 0.1;                             // collision radius of the barrier [m]
-  int rope_links = 20;                                // rope only
-  double rope_link_mass = 0.05;                       // [kg], rope only
-  double rope_slack = 1.0;                            // rope length / max_length, rope only
-  double rope_damping = StringParams{}.rope_damping;  // link damping [1/s], rope only
-  double stiffness = 0.0;                             // k [N/m], elastic only (> 0)
-  double damping_ratio = 0.0;                         // ζ of the spring–damper, elastic only
+  double max_length = StringParams{}.max_length;  // R̄_s [m]
+  BarrierModel model = StringParams{}.model;
+  double thickness = StringParams{}.thickness;            // collision radius of the barrier [m]
+  int rope_links = StringParams{}.rope_links;             // rope only
+  double rope_link_mass = StringParams{}.rope_link_mass;  // [kg], rope only
+  double rope_slack = StringParams{}.rope_slack;          // rope length / max_length, rope only
+  double rope_damping = StringParams{}.rope_damping;      // link damping [1/s], rope only
+  double stiffness = StringParams{}.stiffness;            // k [N/m], elastic only (> 0)
+  double damping_ratio = StringParams{}.damping_ratio;    // ζ of the spring–damper, elastic only
   // The string breaks when its tension stays above break_tension [N] for break_duration [s]
-  // (0: the first substep above it).
+  // (0: the first substep above it); StringParams' unset break_tension is infinity here.
   double break_tension = std::numeric_limits<double>::infinity();
-  double break_duration = 0.0;
+  double break_duration = StringParams{}.break_duration;
 };
 
 /// An attacker touching a string barrier during the last step (in any of its substeps); one per
