@@ -159,8 +159,8 @@ class AttackerSwarm final : public Controller {
   bool pair_braking_ = false;  // the adaptive attackers' pair braking (enable_pair_braking)
   AttackerParams p_;           // the model's parameters (positions and split plan included)
   DiscArea goal_;              // P
-  double drag_ = 0.2;          // C_D [1/m]
-  double v_bar_ = 6.0;         // v̄_a = sqrt(ū_a / C_D) [m/s]
+  double drag_;                // C_D [1/m], the scenario's (set by the constructor)
+  double v_bar_;               // v̄_a = terminal_speed(ū_a, C_D) [m/s] (set by the constructor)
   int n_ = 0;                  // N_a
   std::vector<int> sub_swarm_of_;
   std::vector<SubSwarm> swarms_;
