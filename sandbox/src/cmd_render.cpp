@@ -255,9 +255,10 @@ Snapshot snapshot_at(const std::vector<LoggedState>& states, double t) {
         best = d;
       }
     }
-    // A Closed-StringNet: a cycle of n strings among the group's n ≥ 3 defenders; herding
-    // groups are closed by construction [T21 §III-D].
-    g.closed = (n >= 3 && links_within[id] >= n) || phase_holds_closed_net(g.phase);
+    // The net-closed rule (model/phase.hpp). The log does not carry the closing string: it is
+    // taken as attached when the group's n ≥ 3 defenders hold a cycle of n strings among them
+    // (a broken string of a closed net reads as open here).
+    g.closed = net_closed(n >= 3 && links_within[id] >= n, g.phase);
     snap.groups.push_back(g);
   }
   return snap;

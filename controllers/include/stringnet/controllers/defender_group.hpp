@@ -50,9 +50,7 @@ struct DefenderGroup {
 
 /// A group whose net is closed: its closing string is attached, or it herds (or holds) the swarm
 /// in the closed net [T21 §III-D].
-inline bool net_closed(const DefenderGroup& g) {
-  return g.closed || phase_holds_closed_net(g.phase);
-}
+inline bool net_closed(const DefenderGroup& g) { return net_closed(g.closed, g.phase); }
 
 /// A closed net that encloses an area (a polygon of 3 defenders or more): it holds the attackers
 /// inside it and traps the defenders of other groups inside it.

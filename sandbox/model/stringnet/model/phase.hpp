@@ -28,6 +28,12 @@ inline std::optional<Phase> parse_phase(std::string_view s) {
 /// [T21 §III-D].
 inline bool phase_holds_closed_net(Phase p) { return p == Phase::herding || p == Phase::done; }
 
+/// The one net-closed rule: a group's net is closed when its closing string is attached, or when
+/// it herds (or holds) the swarm in the closed net [T21 §III-D].
+inline bool net_closed(bool closing_string_attached, Phase p) {
+  return closing_string_attached || phase_holds_closed_net(p);
+}
+
 /// Frame folder of a phase: 1-gathering, 2-seeking, 3-enclosing, 4-herding (done frames go to 4).
 inline const char* phase_folder(Phase p) {
   switch (p) {
