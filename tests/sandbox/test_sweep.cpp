@@ -5,9 +5,11 @@
 #include <fstream>
 #include <set>
 
+#include "stringnet/controllers/solver_registry.hpp"
 #include "stringnet/model/limits.hpp"
 #include "stringnet/sandbox/family.hpp"
 #include "stringnet/sandbox/feasibility.hpp"
+#include "stringnet/sandbox/input_file.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 #include "stringnet/sandbox/simulation.hpp"
 #include "stringnet/sandbox/sweep.hpp"
@@ -180,6 +182,34 @@ TEST_CASE("the singles family cuts off parts of 1 or 2 attackers", "[family]") {
   }
   CHECK(entries >= 20);
   CHECK(small >= entries);
+}
+
+TEST_CASE("families take every barrier model and every registered solver", "[family]") {
+  register_assignment_solver("family_test_solver", [](int leaf) {
+    return make_assignment_solver(AssignmentSolverKind::exact, leaf);
+  });
+  nlohmann::json doc = read_json_file(kFamilies + "rope.json");
+  doc["strings"]["model"] = {"ideal", "elastic", "rope"};
+  doc["herding"]["assignment"] = {"exact", "family_test_solver"};
+  // "elastic" needs its stiffness in the base: the member of seed 0 is checked with each model.
+  try {
+    family_from_json(doc, "f.json");
+    FAIL("a family with elastic and no strings.stiffness was accepted");
+  } catch (const InputError& e) {
+    CHECK(e.field() == "scenario.strings.stiffness");
+  }
+  doc["scenario"]["strings"]["stiffness"] = 50.0;
+  const Family f = family_from_json(doc, "f.json");
+  std::set<std::string> models, solvers;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const Scenario s = scenario_from_json(generate_scenario(f, seed), "f.json");
+    models.insert(name_of(s.strings.model));
+    solvers.insert(s.herding.assignment);
+  }
+  CHECK(models == std::set<std::string>{"ideal", "elastic", "rope"});
+  CHECK(solvers == std::set<std::string>{"exact", "family_test_solver"});
+  doc["strings"]["model"] = {"wood"};
+  CHECK_THROWS_AS(family_from_json(doc, "f.json"), InputError);
 }
 
 TEST_CASE("feasibility: the paper run is feasible, far defenders are not", "[feasibility]") {
