@@ -312,7 +312,10 @@ TEST_CASE("exact and milp agree on medium instances", "[controllers][c2gap]") {
 
 TEST_CASE("hierarchical handles hundreds of swarms", "[controllers][c2gap]") {
   const AssignmentProblem p = bench::random_instance(900, 250, 2024);
-  for (int leaf : {1, 2, 4, 6}) {
+  // Below kMinLeafSwarms the solver takes kMinLeafSwarms (the file and the CLI reject less).
+  CHECK(paper_solver(kMinLeafSwarms - 1)->solve(p, Budget{30.0}).result.swarm_of_defender ==
+        paper_solver(kMinLeafSwarms)->solve(p, Budget{30.0}).result.swarm_of_defender);
+  for (int leaf : {2, 4, 6}) {
     const auto out =
         make_assignment_solver(AssignmentSolverKind::hierarchical, leaf)->solve(p, Budget{30.0});
     const auto paper = paper_solver(leaf)->solve(p, Budget{30.0});
