@@ -242,20 +242,23 @@ Family family_from_json(const json& doc, const std::string& file) {
   }
 
   // The base keys are validated in a member (the smallest seed): their errors name the family's
-  // "scenario" section.
-  // The member of seed 0 is validated once with each listed barrier model (a model's own keys,
-  // e.g. strings.stiffness of "elastic", come from the base).
-  for (const std::string& model : f.barrier_models) {
-    json member = generate_scenario(f, 0);
-    const bool drawn = member["strings"]["model"] == model;
-    member["strings"]["model"] = model;
+  // "scenario" section. It is validated once more with each other listed barrier model (a
+  // model's own keys, e.g. strings.stiffness of "elastic", come from the base).
+  const json member = generate_scenario(f, 0);
+  const auto validate = [&](const json& m, const std::string& which) {
     try {
-      scenario_from_json(member, file);
+      scenario_from_json(m, file);
     } catch (const InputError& e) {
       throw InputError(file, "scenario." + e.field(),
-                       e.problem() + " (in the member of seed 0" +
-                           (drawn ? "" : " with strings.model \"" + model + "\"") + ")");
+                       e.problem() + " (in the member of seed 0" + which + ")");
     }
+  };
+  validate(member, "");
+  for (const std::string& model : f.barrier_models) {
+    if (member["strings"]["model"] == model) continue;
+    json other = member;
+    other["strings"]["model"] = model;
+    validate(other, " with strings.model \"" + model + "\"");
   }
   return f;
 }
