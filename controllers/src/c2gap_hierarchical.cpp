@@ -37,6 +37,7 @@
 #include <string>
 
 #include "c2gap_solvers.hpp"
+#include "stringnet/model/names.hpp"
 
 namespace stringnet::c2gap {
 namespace {
@@ -215,12 +216,12 @@ class HierarchicalSolver final : public AssignmentSolver {
  public:
   explicit HierarchicalSolver(const HierarchicalOptions& options)
       : options_(options), leaf_solver_(make_exact_solver()) {
-    options_.leaf_swarms = std::max(1, options_.leaf_swarms);
+    options_.leaf_swarms = std::max(kMinLeafSwarms, options_.leaf_swarms);
     options_.window_swarms = std::clamp(options_.window_swarms, 1, 12);
     options_.max_block = std::max(1, options_.max_block);
   }
   const char* name() const override {
-    return options_.refine ? "hierarchical" : "hierarchical_paper";
+    return options_.refine ? name_of(AssignmentSolverKind::hierarchical) : "hierarchical_paper";
   }
 
   Outcome solve(const AssignmentProblem& problem, Budget budget) override {

@@ -28,6 +28,7 @@
 #include "stringnet/controllers/registry.hpp"
 #include "stringnet/controllers/solver_registry.hpp"
 #include "stringnet/model/names.hpp"
+#include "stringnet/model/terminal_speed.hpp"
 
 namespace stringnet {
 namespace {
@@ -733,8 +734,8 @@ double fastest_speed(const Scenario& s, std::string& what) {
   const auto consider = [&](double v, const std::string& name) {
     if (v > v_max) v_max = v, what = name;
   };
-  consider(std::sqrt(s.attackers.u_max / s.drag), "the attackers' v̄ = √(ū_a/C_D)");
-  consider(std::sqrt(s.defenders.u_max / s.drag), "the defenders' v̄ = √(ū_d/C_D)");
+  consider(terminal_speed(s.attackers.u_max, s.drag), "the attackers' v̄ = √(ū_a/C_D)");
+  consider(terminal_speed(s.defenders.u_max, s.drag), "the defenders' v̄ = √(ū_d/C_D)");
   for (const Vec2 v : s.attackers.velocities) consider(norm(v), "an attacker's initial speed");
   for (const Vec2 v : s.defenders.velocities) consider(norm(v), "a defender's initial speed");
   return v_max;
@@ -858,8 +859,10 @@ void check_strings(const Scenario& s, const std::string& file) {
     throw InputError(file, "strings.attach_distance",
                      "must be <= strings.max_length (" + format_number(st.max_length) + "), got " +
                          format_number(*st.attach_distance));
-  if (st.model == BarrierModel::elastic && st.stiffness <= 0.0)
-    throw InputError(file, "strings.stiffness", "required (> 0) with strings.model \"elastic\"");
+  if (has_spring(st.model) && st.stiffness <= 0.0)
+    throw InputError(
+        file, "strings.stiffness",
+        std::string("required (> 0) with strings.model \"") + name_of(st.model) + "\"");
   if (st.strict_attach_distance > st.max_length)
     throw InputError(file, "strings.strict_attach_distance",
                      "must be <= strings.max_length (" + format_number(st.max_length) + "), got " +

@@ -100,6 +100,45 @@ struct DefenderParams {
 
 enum class BarrierModel { ideal, elastic, rope };
 
+// What each barrier model is, physically: every question the code asks about the model is one
+// of these predicates (each a switch without default, so a new model is a compile error here
+// and nowhere else; its name is a row of names.hpp).
+
+/// The barrier is one straight collision rod laid along the chord between the two defenders
+/// (ideal, elastic): the chord is the barrier line and the string's length is the chord. A rope
+/// has no rod: its links are its barrier.
+constexpr bool has_collision_rod(BarrierModel m) {
+  switch (m) {
+    case BarrierModel::ideal:
+    case BarrierModel::elastic: return true;
+    case BarrierModel::rope: return false;
+  }
+  return false;
+}
+
+/// The string is a chain of rigid links (rope): it bends and sags off its chord, its path and
+/// length are the links' polyline, its tension the largest joint reaction, and its ends reach
+/// apart up to the links' total length rope_slack·R̄_s.
+constexpr bool is_link_chain(BarrierModel m) {
+  switch (m) {
+    case BarrierModel::ideal:
+    case BarrierModel::elastic: return false;
+    case BarrierModel::rope: return true;
+  }
+  return false;
+}
+
+/// The string pulls its ends with a spring–damper beyond its rest length (elastic); the other
+/// models pull only at their hard limit.
+constexpr bool has_spring(BarrierModel m) {
+  switch (m) {
+    case BarrierModel::ideal:
+    case BarrierModel::rope: return false;
+    case BarrierModel::elastic: return true;
+  }
+  return false;
+}
+
 /// String-barrier parameters: a string of length ≤ R̄_s joins two defenders [T21 §II].
 struct StringParams {
   double max_length = 40.0;  // R̄_s [m]
@@ -135,8 +174,11 @@ struct StringParams {
 
 enum class AssignmentSolverKind { exact, milp, hierarchical };
 
-/// Smallest N̲_ac: a leaf of one swarm has no order to choose [ours].
+/// Smallest N̲_ac: a leaf of one swarm has no order to choose [ours]. The scenario file and
+/// `assign --leaf-swarms` reject less; the hierarchical solver raises less to it.
 constexpr int kMinLeafSwarms = 2;
+/// Default N̲_ac, leaf size of the hierarchical solver [ours: the paper does not state its value].
+constexpr int kDefaultLeafSwarms = 4;
 
 /// multi: multi-swarm herding [C20]; single: the single-swarm StringNet baseline [T21], one net
 /// for the whole swarm (no re-identification of swarms, no C2GAP).
@@ -147,10 +189,10 @@ struct HerdingParams {
   HerdingMethod method = HerdingMethod::multi;
   std::string assignment = "exact";  // the C2GAP solver, by registered name (built-ins: the names
                                      // of AssignmentSolverKind, model/names.hpp) [C20 §IV-B]
-  int leaf_swarms = 4;               // N̲_ac, leaf size of the hierarchical solver [ours]
-  double assignment_budget_s = 1.0;  // time budget per assignment solve [s]
-  double dbscan_phi = 0.1;           // φ in M = diag(1,1,φ,φ) [ours; C20 gives φ < 1 only]
-  int dbscan_min_pts = 3;            // m_pts [C20 §IV-A]
+  int leaf_swarms = kDefaultLeafSwarms;  // N̲_ac, leaf size of the hierarchical solver [ours]
+  double assignment_budget_s = 1.0;      // time budget per assignment solve [s]
+  double dbscan_phi = 0.1;               // φ in M = diag(1,1,φ,φ) [ours; C20 gives φ < 1 only]
+  int dbscan_min_pts = 3;                // m_pts [C20 §IV-A]
   std::optional<double> sensing_radius;  // ϱ_d: the central sensing zone around P [m]; unset:
                                          // every attacker is sensed [ours]
   std::optional<double> gather_trigger_radius;  // ϱ_d^a: gathering starts when an attacker is
