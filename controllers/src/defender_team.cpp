@@ -180,7 +180,7 @@ void DefenderTeam::fill_snapshot(Snapshot& snap) const {
           a.group = g.id;
           a.phase = g.phase;
         }
-    } else if (a.id >= 0 && a.id < na) {
+    } else if (a.id >= 0 && a.id < na && swarm_of[a.id] >= 0) {
       a.group = swarm_of[a.id];
     }
   }

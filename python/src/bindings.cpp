@@ -88,7 +88,7 @@ py::dict state_dict(const Snapshot& snap) {
     P(i, 0) = a.r.x, P(i, 1) = a.r.y, V(i, 0) = a.v.x, V(i, 1) = a.v.y;
     U(i, 0) = a.u.x, U(i, 1) = a.u.y;
     T(i) = a.team == Team::attacker ? 0 : 1;
-    G(i) = a.group;
+    G(i) = a.group.value_or(-1);
     F(i) = a.phase ? static_cast<std::int8_t>(*a.phase) : std::int8_t{-1};
     n_attackers += a.team == Team::attacker;
   }
@@ -263,7 +263,8 @@ PYBIND11_MODULE(_stringnet, m) {
             return state_dict(snap);
           },
           "The state as numpy arrays: t; positions, velocities, controls (N, 2) [m, m/s, m/s²] "
-          "with attackers first (by id) then defenders; team (0 attacker, 1 defender); group; "
+          "with attackers first (by id) then defenders; team (0 attacker, 1 defender); group (-1 "
+          "none); "
           "phase (0 gathering .. 4 done, -1 none: attackers); strings (M, 2) as rows of positions; "
           "string_lengths [m] and string_tensions [N] (M,).")
       .def(

@@ -58,7 +58,7 @@ Box framing_box(const Scenario& scenario, const Snapshot& snapshot) {
 Box groups_box(const Scenario& scenario, const Snapshot& snapshot) {
   Box box;
   for (const AgentSnapshot& a : snapshot.agents)
-    if (a.team == Team::defender && a.group >= 0) box.add(a.r);
+    if (a.team == Team::defender && a.group) box.add(a.r);
   for (const SwarmSnapshot& w : snapshot.swarms) box.add(DiscArea{w.center, w.radius});
   return box.empty() ? framing_box(scenario, snapshot) : box;
 }

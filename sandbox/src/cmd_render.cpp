@@ -140,7 +140,7 @@ std::vector<LoggedState> read_trajectory(const fs::path& path) {
     a.r = {csv.number(f[3], "x"), csv.number(f[4], "y")};
     a.v = {csv.number(f[5], "vx"), csv.number(f[6], "vy")};
     a.u = {csv.number(f[7], "ux"), csv.number(f[8], "uy")};
-    a.group = csv.integer(f[9], "group");
+    if (const int group = csv.integer(f[9], "group"); group >= 0) a.group = group;
     a.captured = f[10] == std::string_view(kCapturedPhase);
     if (!a.captured && !f[10].empty()) {  // empty: an attacker, or a defender outside a group
       const auto phase = parse_phase(f[10]);
@@ -214,12 +214,12 @@ Snapshot snapshot_at(const std::vector<LoggedState>& states, double t) {
   std::map<int, std::vector<Vec2>> swarm_members;
   std::map<int, GroupSnapshot> groups;
   for (const AgentSnapshot& a : snap.agents) {
-    if (a.group < 0) continue;
+    if (!a.group) continue;
     if (a.team == Team::attacker) {
-      swarm_members[a.group].push_back(a.r);
+      swarm_members[*a.group].push_back(a.r);
     } else {
-      GroupSnapshot& g = groups[a.group];
-      g.id = a.group;
+      GroupSnapshot& g = groups[*a.group];
+      g.id = *a.group;
       g.phase = a.phase.value_or(Phase::gathering);  // a group row carries its phase
       g.defenders.push_back(a.id);
       g.formation_center += a.r;
@@ -236,7 +236,7 @@ Snapshot snapshot_at(const std::vector<LoggedState>& states, double t) {
   }
   std::map<int, int> group_of;
   for (const AgentSnapshot& a : snap.agents)
-    if (a.team == Team::defender && a.group >= 0) group_of[a.id] = a.group;
+    if (a.team == Team::defender && a.group) group_of[a.id] = *a.group;
   std::map<int, int> links_within;
   for (const StringLink& l : snap.strings) {
     const auto ga = group_of.find(l.a), gb = group_of.find(l.b);

@@ -81,7 +81,7 @@ void Recorder::log_state(const Snapshot& snap) {
       put_fixed(out, x, 4);
     }
     out += ',';
-    put_int(out, a.group);
+    put_int(out, a.group.value_or(-1));  // -1: none (docs/outputs.md)
     ((out += ',') += logged_phase(a)) += '\n';
   }
   trajectory_->write(out);

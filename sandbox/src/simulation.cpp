@@ -539,10 +539,10 @@ Snapshot Simulation::snapshot() const {
   s.agents.reserve(na + nd);
   for (int i = 0; i < na; ++i)
     s.agents.push_back({i, Team::attacker, obs_.attackers[i].r, obs_.attackers[i].v,
-                        world_.control(i), -1, std::nullopt});
+                        world_.control(i), std::nullopt, std::nullopt});
   for (int j = 0; j < nd; ++j)
     s.agents.push_back({j, Team::defender, obs_.defenders[j].r, obs_.defenders[j].v,
-                        world_.control(first_defender_ + j), -1, std::nullopt});
+                        world_.control(first_defender_ + j), std::nullopt, std::nullopt});
   s.strings = obs_.strings;
   s.string_loads = loads_;
   attackers_->fill_snapshot(s);

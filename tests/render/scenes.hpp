@@ -40,7 +40,7 @@ inline int add_agent(Snapshot& s, Team team, Vec2 r, Vec2 v, int group, Phase ph
   a.team = team;
   a.r = r;
   a.v = v;
-  a.group = group;
+  if (group >= 0) a.group = group;
   a.phase = phase;
   s.agents.push_back(a);
   return id;

@@ -14,7 +14,8 @@ struct AgentSnapshot {
   int id = 0;
   Team team = Team::attacker;
   Vec2 r, v, u;                // position [m], velocity [m/s], applied control [m/s²]
-  int group = -1;              // defenders: group id; attackers: identified swarm id (-1: none)
+  std::optional<int> group;    // defenders: group id; attackers: identified swarm id (none:
+                               // outside every group, in no identified swarm)
   std::optional<Phase> phase;  // defenders: own group's phase (none outside a group);
                                // attackers: none (a phase is a defender group's)
   bool captured = false;       // attackers: captured (trajectory.csv phase "captured")
