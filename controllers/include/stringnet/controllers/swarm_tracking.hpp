@@ -32,11 +32,11 @@ namespace stringnet {
 
 struct TrackedSwarm {
   int id = 0;
-  int parent = -1;           // the swarm it split from (-1 for the initial swarm)
-  std::vector<int> members;  // attacker ids, ascending
-  Vec2 center;               // r̂_ac,k: centroid of the convex hull of the members [m]
-  Vec2 velocity;             // v_ac,k: mean velocity of the members [m/s]
-  double radius = 0.0;       // ρ_ac,k = max ‖r_ai − r̂_ac,k‖ [m]
+  std::optional<int> parent;  // the swarm it split from (none for the initial swarm)
+  std::vector<int> members;   // attacker ids, ascending
+  Vec2 center;                // r̂_ac,k: centroid of the convex hull of the members [m]
+  Vec2 velocity;              // v_ac,k: mean velocity of the members [m/s]
+  double radius = 0.0;        // ρ_ac,k = max ‖r_ai − r̂_ac,k‖ [m]
   // The smallest ρ_ac,k measured since the swarm was formed (none before its first measure) [m].
   std::optional<double> compact_radius;
   int size() const { return static_cast<int>(members.size()); }
