@@ -263,9 +263,9 @@ PYBIND11_MODULE(_stringnet, m) {
             return state_dict(snap);
           },
           "The state as numpy arrays: t; positions, velocities, controls (N, 2) [m, m/s, m/s²] "
-          "with attackers first (by id) then defenders; team (0 attacker, 1 defender); group (-1 "
-          "none); "
-          "phase (0 gathering .. 4 done, -1 none: attackers); strings (M, 2) as rows of positions; "
+          "with attackers first (by id) then defenders; team (0 attacker, 1 defender); "
+          "group (-1 none); phase (0 gathering .. 4 done, -1 none: attackers); "
+          "strings (M, 2) as rows of positions; "
           "string_lengths [m] and string_tensions [N] (M,).")
       .def(
           "events",

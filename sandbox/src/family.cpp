@@ -228,11 +228,8 @@ Family family_from_json(const json& doc, const std::string& file) {
   st.keys({"max_length", "model"});
   f.string_length = real_range(st.child("max_length"), 1e-3, 1e6);
   // Every model and solver a scenario accepts, by the one name table and the solver registry.
-  if (st.child("model").present()) {
-    std::vector<std::string> models;
-    for (const auto& row : Names<BarrierModel>::table) models.emplace_back(row.name);
-    f.barrier_models = choices(st.child("model"), models);
-  }
+  if (st.child("model").present())
+    f.barrier_models = choices(st.child("model"), names_of<BarrierModel>());
 
   const Field h = root.child("herding");
   if (h.present()) {

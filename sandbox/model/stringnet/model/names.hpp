@@ -3,6 +3,8 @@
 // solver): the loader, the command line, the summary, the events and the docs use these names.
 // Adding a value to one of the enums: add its row here (the row is what makes the name known).
 #include <array>
+#include <string>
+#include <vector>
 
 #include "stringnet/model/scenario.hpp"
 
@@ -46,6 +48,14 @@ constexpr const char* name_of(E value) {
   for (const auto& row : Names<E>::table)
     if (row.value == value) return row.name;
   return "?";
+}
+
+/// Every name of E's table, in table order.
+template <class E>
+std::vector<std::string> names_of() {
+  std::vector<std::string> out;
+  for (const auto& row : Names<E>::table) out.emplace_back(row.name);
+  return out;
 }
 
 }  // namespace stringnet
