@@ -54,6 +54,7 @@ constexpr const char* name_of(E value) {
 template <class E>
 std::vector<std::string> names_of() {
   std::vector<std::string> out;
+  out.reserve(Names<E>::table.size());
   for (const auto& row : Names<E>::table) out.emplace_back(row.name);
   return out;
 }
