@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <numeric>
 
 #include "defender_common.hpp"
@@ -42,6 +43,14 @@ int defenders_for_net(double rho, double chord_max) {
   if (!(chord_max < 2.0 * rho)) return 3;
   const double m = std::ceil(std::numbers::pi / std::asin(chord_max / (2.0 * rho)) - 1e-9);
   return std::max(3, static_cast<int>(std::min(m, 1e9)));
+}
+
+int net_capacity(double rho, double chord_min) {
+  // 2ρ sin(π/m) ≥ chord_min ⇔ m ≤ π / asin(chord_min / 2ρ) (m ≥ 2 on the branch of asin)
+  if (!(chord_min > 0.0)) return std::numeric_limits<int>::max();
+  if (!(chord_min < 2.0 * rho)) return 2;
+  const double m = std::floor(std::numbers::pi / std::asin(chord_min / (2.0 * rho)) + 1e-9);
+  return std::max(2, static_cast<int>(std::min(m, 1e9)));
 }
 
 namespace {

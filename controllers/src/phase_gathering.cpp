@@ -58,21 +58,28 @@ GatheringPlan DefenderTeam::plan_line(DefenderGroup& g, Vec2 from, double rho_ac
   std::vector<AgentState> team;
   for (int j : g.members) team.push_back(obs.defenders[j]);
   GatheringPlan plan = plan_gathering(team, from, p_.protected_area.center, gp);
-  const int n_net = defenders_for_net(rho_ac + p_.h.b_d + p_.h.net_margin, p_.spacing);
+  const double rho_sn = rho_ac + p_.h.b_d + p_.h.net_margin;
+  const int n_net = defenders_for_net(rho_sn, p_.spacing);
+  const int n_fit = net_capacity(rho_sn, avoid_bands().own.R_hi);
   // Large teams' re-plans (ours): once the first line was a part of the team,
   // a re-planned line (split, merge, stall) holds at most kLineNets nets' worth of its swarm
   // too. C20's one defender per attacker puts 50 defenders round a part of radius 20 m: their
   // circle's chords (6 m) are within the defenders' avoidance distance and the 1.9 km line
   // folds into loops of taut strings on the way in, so that net never closes.
-  const bool over = large_team_ && static_cast<int>(team.size()) > kLineNets * n_net;
-  if (!over && (plan.feasible || !reserve)) return plan;
+  const int size = static_cast<int>(team.size());
+  const bool over = large_team_ && size > kLineNets * n_net;
+  // Crowded first lines (ours): a team whose net of all would put neighbouring slots inside
+  // the defenders' own avoidance band (more than n_fit round ρ_sn) is a large team too, even
+  // when its line of all can be formed in time: that net does not close either.
+  const bool crowded = reserve && size > n_fit;
+  if (!over && !crowded && (plan.feasible || !reserve)) return plan;
   // Large teams (ours): the line of all the group's defenders cannot be formed
-  // before the swarm arrives, so the largest team whose line can be gathers, at least the net
-  // the swarm needs (chords at most the line spacing around ρ_ac + b_d + margin, C20 §III-3)
-  // and at most kLineNets such nets; the others join the reserve (free_: they brake and
-  // intercept strays).
-  const std::vector<int> chosen =
-      gathering_members(team, from, p_.protected_area.center, gp, n_net, kLineNets * n_net);
+  // before the swarm arrives (or its net would be crowded), so the largest team whose line
+  // can be gathers, at least the net the swarm needs (chords at most the line spacing around
+  // ρ_ac + b_d + margin, C20 §III-3) and at most kLineNets such nets (and n_fit); the others
+  // join the reserve (free_: they brake and intercept strays).
+  const std::vector<int> chosen = gathering_members(team, from, p_.protected_area.center, gp, n_net,
+                                                    std::min(kLineNets * n_net, n_fit));
   if (chosen.size() == team.size()) return plan;
   std::vector<int> members;
   std::vector<AgentState> states;

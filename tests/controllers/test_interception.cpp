@@ -52,6 +52,21 @@ TEST_CASE("a net of radius rho needs the fewest defenders whose chords fit",
   CHECK(defenders_for_net(100.0, 38.0) == 17);  // 2·100·sin(π/17) = 36.7, sin(π/16)·200 = 39.0
 }
 
+TEST_CASE("a net of radius rho holds the most defenders whose chords keep their distance",
+          "[controllers][interception]") {
+  for (double rho : {12.0, 26.7, 55.0, 333.0}) {
+    const int m = net_capacity(rho, 6.0);
+    CHECK(2.0 * rho * std::sin(M_PI / m) >= 6.0 - 1e-9);
+    CHECK(2.0 * rho * std::sin(M_PI / (m + 1)) < 6.0);
+  }
+  // docs/method.md "Large teams": 57 round the 55 m net of large dev seed 99 (2·55·sin(π/57) =
+  // 6.06 m, sin(π/58)·110 = 5.96 m); 27 round the paper's 26.7 m, above its 18 defenders.
+  CHECK(net_capacity(55.0, 6.0) == 57);
+  CHECK(net_capacity(26.7, 6.0) == 27);
+  CHECK(net_capacity(2.0, 6.0) == 2);  // a chord longer than the diameter: the two ends only
+  CHECK(net_capacity(10.0, 0.0) == std::numeric_limits<int>::max());  // no band: no bound
+}
+
 TEST_CASE("the stray nearest to P is intercepted first", "[controllers][interception]") {
   // One free defender; stray 0 is next to it but far from P, stray 1 far from it but near P.
   const auto attackers = at({{10, 0}, {400, 0}});

@@ -162,6 +162,17 @@ stringnet_scenario_test(large_300v300 ${SCENARIOS}/large_300v300.json
   EXPECT_ARGS --outcome herded --events trapped,reserve
   LABELS large
   TIMEOUT 1800)
+# Crowded first lines (docs/method.md "Large teams"): large dev seed 99, 100 a side, the line of
+# all in time. Before the rule the net of 100 round a swarm of radius 45 m (slots 3.4 m apart,
+# inside the 6 m avoidance band) never closed and an attacker reached P at 531 s; with it 27
+# gather (the rest are the reserve) and the swarm is herded with every invariant. About 40 s of
+# wall here, label `large`.
+stringnet_scenario_test(crowded_100v100 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/crowded_100v100.json
+  RUN_ARGS "--no-render"
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --events reserve
+  LABELS large
+  TIMEOUT 1200)
 # The paper run with the rope barrier model (chains of links, 4 substeps, the default link
 # damping): herded, speeds within v̄, nobody in P (a rope bends, so check_run judges crossings of
 # rope runs by breaches).

@@ -75,4 +75,10 @@ std::vector<int> unclustered_members(const std::vector<Vec2>& r, double linkage,
 /// 2ρ sin(π/m) ≤ chord_max (C20 §III-3: the Closed-StringNet on a circle of ρ_sn).
 int defenders_for_net(double rho, double chord_max);
 
+/// The most defenders (at least 2) whose circular net of radius rho keeps chords
+/// 2ρ sin(π/m) ≥ chord_min: beyond it the neighbours' slots are closer than chord_min (ours;
+/// docs/method.md "Large teams": a net whose slots lie inside the defenders' avoidance band
+/// does not close).
+int net_capacity(double rho, double chord_min);
+
 }  // namespace stringnet
