@@ -1,7 +1,7 @@
-# Small programs on the public API; each also runs as a CTest smoke test. The three "how to add"
-# examples of docs/architecture.md (a barrier model, the fourth, has none): custom_controller (a
-# controller registered by name), custom_solver (an assignment solver registered by name),
-# custom_output (an output sink).
+# Small programs on the public API; each also runs as a CTest smoke test. The four "how to add"
+# examples of docs/architecture.md: custom_controller (a controller registered by name),
+# custom_solver (an assignment solver registered by name), custom_barrier (a barrier model
+# registered by name), custom_output (an output sink).
 function(stringnet_add_example name)
   cmake_parse_arguments(E "" "" "LIBS;ARGS" ${ARGN})
   add_executable(${name} ${name}.cpp)
@@ -17,6 +17,7 @@ stringnet_add_example(barrier_lab LIBS stringnet::sandbox)
 stringnet_add_example(single_swarm LIBS stringnet::sandbox)
 stringnet_add_example(custom_controller LIBS stringnet::sandbox)
 stringnet_add_example(custom_solver LIBS stringnet::sandbox)
+stringnet_add_example(custom_barrier LIBS stringnet::sandbox)
 stringnet_add_example(custom_output LIBS stringnet::sandbox
   ARGS ${PROJECT_SOURCE_DIR}/assets/scenarios/reference_8v6.json 30
        ${PROJECT_BINARY_DIR}/test-runs/custom_output)

@@ -111,13 +111,14 @@ void Impl::finish_contacts() {
 // Tension after the substep; a string above its break tension for its break duration breaks
 // (is destroyed) and is listed in `broken`.
 void Impl::load_strings() {
+  const float inv_h = static_cast<float>(1.0 / h);
   for (auto it = strings.begin(); it != strings.end();) {
     String& s = it->second;
-    s.tension = string_tension(*this, s);
+    s.tension = s.barrier->tension(inv_h);
     s.overload = s.tension > s.def.break_tension ? s.overload + h : 0.0;
     // "for break_duration": the substeps above it add up to the duration (up to rounding)
     if (s.overload > 0.0 && s.overload >= s.def.break_duration - 1e-9 * h) {
-      destroy_string(*this, s);
+      s.barrier->destroy(world);
       broken.push_back({it->first, s.tension});
       it = strings.erase(it);
     } else {
@@ -196,24 +197,16 @@ int World::attach_string(const StringDef& def) {
   detail::String s;
   s.id = id;
   s.def = def;
-  switch (def.model) {
-    case BarrierModel::ideal: detail::build_ideal(w, s); break;
-    case BarrierModel::elastic:
-      assert(def.stiffness > 0.0 && def.damping_ratio >= 0.0);
-      detail::build_elastic(w, s);
-      break;
-    case BarrierModel::rope:
-      assert(def.rope_links >= 1 && def.rope_link_mass > 0.0 && def.rope_slack > 0.0);
-      detail::build_rope(w, s);
-      break;
-  }
+  const BarrierFactory build = detail::barrier_factory(def.model);
+  assert(build && "a string's model is a handle of the barrier-model registry");
+  s.barrier = build(BarrierSite{w.world, w.agent(def.a).body, w.agent(def.b).body, s.def, id});
   w.strings.emplace(id, std::move(s));
   return id;
 }
 
 void World::cut_string(int string_id) {
   detail::Impl& w = *impl_;
-  detail::destroy_string(w, w.string(string_id));
+  w.string(string_id).barrier->destroy(w.world);
   w.strings.erase(string_id);
 }
 
@@ -237,29 +230,15 @@ double World::string_chord(int string_id) const {
 }
 
 std::vector<Vec2> World::string_polyline(int string_id) const {
-  const detail::String& s = impl_->string(string_id);
-  switch (s.def.model) {
-    case BarrierModel::ideal:
-    case BarrierModel::elastic: return {position(s.def.a), position(s.def.b)};
-    case BarrierModel::rope: return detail::rope_polyline(s);
-  }
-  return {};
+  return impl_->string(string_id).barrier->polyline();
 }
 
 std::vector<Vec2> World::string_polyline_velocities(int string_id) const {
-  const detail::String& s = impl_->string(string_id);
-  switch (s.def.model) {
-    case BarrierModel::ideal:
-    case BarrierModel::elastic: return {velocity(s.def.a), velocity(s.def.b)};
-    case BarrierModel::rope: return detail::rope_polyline_velocities(s);
-  }
-  return {};
+  return impl_->string(string_id).barrier->polyline_velocities();
 }
 
 double World::string_length(int string_id) const {
-  const detail::String& s = impl_->string(string_id);
-  if (has_collision_rod(s.def.model)) return string_chord(string_id);  // a 2-point polyline
-  const std::vector<Vec2> p = detail::rope_polyline(s);
+  const std::vector<Vec2> p = string_polyline(string_id);
   double length = 0.0;
   for (std::size_t k = 0; k + 1 < p.size(); ++k) length += distance(p[k], p[k + 1]);
   return length;
@@ -309,8 +288,7 @@ void World::step() {
   const float h = static_cast<float>(w.h);
   for (int k = 0; k < w.def.substeps; ++k) {
     w.apply_forces();
-    for (auto& [id, s] : w.strings)
-      if (has_collision_rod(s.def.model)) detail::update_capsule(w, s);
+    for (auto& [id, s] : w.strings) s.barrier->update();
     w.world.Step(h, w.def.velocity_iterations, w.def.position_iterations);
     w.gather_contacts();
     w.load_strings();
@@ -362,10 +340,8 @@ struct Fnv1a {
 std::uint64_t World::state_hash() const {
   Fnv1a f;
   for (const detail::Agent& a : impl_->agents) f.add(a.body);
-  for (const auto& [id, s] : impl_->strings) {
-    if (s.segment != nullptr) f.add(s.segment);
-    for (const b2Body* link : s.links) f.add(link);
-  }
+  for (const auto& [id, s] : impl_->strings)
+    for (const b2Body* body : s.barrier->bodies()) f.add(body);
   return f.value;
 }
 

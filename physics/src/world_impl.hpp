@@ -1,12 +1,15 @@
 #pragma once
-// Private to physics/: the state behind stringnet::physics::World. Box2D pointers never leave
-// this folder; the public API speaks in agent and string ids.
+// Private to physics/: the state behind stringnet::physics::World. The public API speaks in agent
+// and string ids; Box2D pointers leave this folder only to a barrier model's physics, through
+// the plug-in header stringnet/physics/barrier_model.hpp.
 #include <box2d/box2d.h>
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <vector>
 
+#include "stringnet/physics/barrier_model.hpp"
 #include "stringnet/physics/world.hpp"
 
 namespace stringnet::physics::detail {
@@ -25,8 +28,8 @@ inline std::uintptr_t make_tag(Kind kind, int id) {
 inline Kind tag_kind(std::uintptr_t tag) { return static_cast<Kind>(tag & 3u); }
 inline int tag_id(std::uintptr_t tag) { return static_cast<int>(tag >> 2); }
 
-inline b2Vec2 to_b2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
-inline Vec2 from_b2(b2Vec2 v) { return {static_cast<double>(v.x), static_cast<double>(v.y)}; }
+using physics::from_b2;
+using physics::to_b2;
 
 struct Agent {
   b2Body* body = nullptr;
@@ -40,23 +43,9 @@ struct Agent {
 struct String {
   int id = -1;
   StringDef def;
-  // ideal: the limit ‖r_a − r_b‖ ≤ R̄_s; elastic: also the spring beyond the rest length
-  b2DistanceJoint* limit = nullptr;
-  // ideal, elastic: the collision capsule, a light dynamic rod carrying a two-sided edge of
-  // radius `thickness` from end a to end b, pinned at a and sliding through b
-  b2Body* segment = nullptr;
-  b2EdgeShape* edge = nullptr;  // the segment's shape, owned by its fixture (updated in place)
-  // rope: the links (dynamic bodies, each an edge capsule) from end a to end b, and the
-  // revolute joints from the pin at a through the link joints to the pin at b
-  std::vector<b2Body*> links;
-  std::vector<b2Joint*> joints;
-  double link_length = 0.0;       // ℓ [m]
-  double rest_length = 0.0;       // elastic: L_0, the chord at attach time [m]
-  float spring_stiffness = 0.0f;  // elastic: k [N/m] and c [N·s/m] of the distance joint
-  float spring_damping = 0.0f;
-  bool spring_on = false;  // elastic: the spring acts (chord beyond L_0)
-  double tension = 0.0;    // after the last substep [N]
-  double overload = 0.0;   // how long the tension has stayed above break_tension [s]
+  std::unique_ptr<Barrier> barrier;  // its model's physics (barrier_model.hpp)
+  double tension = 0.0;              // after the last substep [N]
+  double overload = 0.0;             // how long the tension has stayed above break_tension [s]
 };
 
 struct Impl {
@@ -84,19 +73,13 @@ struct Impl {
   void load_strings();
 };
 
-// String barriers (string_barrier.cpp).
-void build_elastic(Impl& w, String& s);
-void build_ideal(Impl& w, String& s);
-void build_rope(Impl& w, String& s);
-void destroy_string(Impl& w, String& s);
-/// Lays an ideal or elastic barrier's rod onto the chord between its defenders (its pose, length
-/// and mass distribution; its velocity is the solver's); switches an elastic string's spring on
-/// beyond its rest length only (a string pulls, it never pushes).
-void update_capsule(Impl& w, String& s);
-/// The tension of a string after the last substep [N]: the distance joint's reaction (ideal,
-/// elastic), the largest joint force along the chain (rope).
-double string_tension(const Impl& w, const String& s);
-std::vector<Vec2> rope_polyline(const String& s);
-std::vector<Vec2> rope_polyline_velocities(const String& s);
+// The built-in barrier models' physics (string_barrier.cpp), registered by
+// barrier_registry.cpp.
+std::unique_ptr<Barrier> build_ideal(const BarrierSite& site);
+std::unique_ptr<Barrier> build_elastic(const BarrierSite& site);
+std::unique_ptr<Barrier> build_rope(const BarrierSite& site);
+
+/// The factory of a registered model (barrier_registry.cpp).
+BarrierFactory barrier_factory(BarrierModel model);
 
 }  // namespace stringnet::physics::detail

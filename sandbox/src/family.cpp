@@ -11,8 +11,8 @@
 #include <tuple>
 
 #include "stringnet/controllers/solver_registry.hpp"
-#include "stringnet/model/names.hpp"
 #include "stringnet/model/random.hpp"
+#include "stringnet/physics/barrier_model.hpp"
 #include "stringnet/sandbox/input_file.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 
@@ -227,9 +227,9 @@ Family family_from_json(const json& doc, const std::string& file) {
   const Field st = root.child("strings");
   st.keys({"max_length", "model"});
   f.string_length = real_range(st.child("max_length"), 1e-3, 1e6);
-  // Every model and solver a scenario accepts, by the one name table and the solver registry.
+  // Every model and solver a scenario accepts, by the barrier-model and solver registries.
   if (st.child("model").present())
-    f.barrier_models = choices(st.child("model"), names_of<BarrierModel>());
+    f.barrier_models = choices(st.child("model"), physics::barrier_model_names());
 
   const Field h = root.child("herding");
   if (h.present()) {

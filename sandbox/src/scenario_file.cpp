@@ -20,6 +20,7 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <utility>
 #include <variant>
@@ -29,6 +30,7 @@
 #include "stringnet/controllers/solver_registry.hpp"
 #include "stringnet/model/names.hpp"
 #include "stringnet/model/terminal_speed.hpp"
+#include "stringnet/physics/barrier_model.hpp"
 
 namespace stringnet {
 namespace {
@@ -455,6 +457,19 @@ Reader registered(Get get, Known known) {
     n.fail("unknown value \"" + name + "\" (expected " + expected + ")");
   };
 }
+/// A barrier model, by its name in the registry (physics/barrier_model.hpp).
+template <class Get>
+Reader barrier_model(Get get) {
+  return [get](Scenario& s, const Node& n) {
+    if (!n.value.is_string()) n.fail("must be a string, got " + describe(n.value));
+    const std::string name = n.value.get<std::string>();
+    const std::optional<BarrierModel> model = physics::find_barrier_model(name);
+    if (!model)
+      n.fail("unknown value \"" + name + "\" (expected " + physics::barrier_model_names_list() +
+             ")");
+    get(s) = *model;
+  };
+}
 template <class Get, class Parse>
 Reader custom(Get get, Parse parse) {
   return [get, parse](Scenario& s, const Node& n) { get(s) = parse(n); };
@@ -527,7 +542,7 @@ const std::vector<Field>& fields() {
       {"defenders.position_jitter", optional, number(AT(defenders.position_jitter), non_negative())},
 
       {"strings.max_length", required, number(AT(strings.max_length), positive())},
-      {"strings.model", required, choice(AT(strings.model), options_of<BarrierModel>())},
+      {"strings.model", required, barrier_model(AT(strings.model))},
       {"strings.attach_distance", optional, unless(AT(strings.attach_distance), any_value(), negative)},  // ≤ R̄_s: check_strings
       {"strings.strict_attach", optional, flag(AT(strings.strict_attach))},
       {"strings.strict_attach_distance", optional, unless(AT(strings.strict_attach_distance), non_negative(), not_positive)},
@@ -862,7 +877,7 @@ void check_strings(const Scenario& s, const std::string& file) {
   if (has_spring(st.model) && st.stiffness <= 0.0)
     throw InputError(
         file, "strings.stiffness",
-        std::string("required (> 0) with strings.model \"") + name_of(st.model) + "\"");
+        "required (> 0) with strings.model \"" + physics::barrier_model_name(st.model) + "\"");
   if (st.strict_attach_distance > st.max_length)
     throw InputError(file, "strings.strict_attach_distance",
                      "must be <= strings.max_length (" + format_number(st.max_length) + "), got " +

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "scene.hpp"
+#include "stringnet/model/names.hpp"
 
 using namespace stringnet;
 using namespace stringnet::physics;
@@ -26,14 +27,7 @@ StringDef string_def(int a, int b, BarrierModel model) {
   return s;
 }
 
-const char* model_name(BarrierModel m) {
-  switch (m) {
-    case BarrierModel::ideal: return "ideal";
-    case BarrierModel::elastic: return "elastic";
-    case BarrierModel::rope: return "rope";
-  }
-  return "?";
-}
+const char* model_name(BarrierModel m) { return name_of(m); }
 
 struct Charge {
   int crossings = 0;           // side flips within the span, or ending on the far side

@@ -35,7 +35,7 @@ void pull(World& w, int a, int b, double f) {
 TEST_CASE("a static string holding a known load reports it as its tension", "[physics][forces]") {
   const double load = 12.5;  // [N]
   for (BarrierModel model : {BarrierModel::ideal, BarrierModel::elastic, BarrierModel::rope}) {
-    DYNAMIC_SECTION("model " << static_cast<int>(model)) {
+    DYNAMIC_SECTION("model " << model.index) {
       World w(world_def(model == BarrierModel::rope ? 4 : 1));
       const int a = w.add_disc(defender({0, 0}));
       const int b = w.add_disc(defender({20, 0}));
@@ -97,7 +97,7 @@ TEST_CASE("an elastic string stretches by F/k under a constant pull", "[physics]
 TEST_CASE("a string breaks at its break tension", "[physics][forces]") {
   const double limit = 15.0;  // [N]
   for (BarrierModel model : {BarrierModel::ideal, BarrierModel::elastic, BarrierModel::rope}) {
-    DYNAMIC_SECTION("model " << static_cast<int>(model) << ", a pull ramped up at 2 N/s") {
+    DYNAMIC_SECTION("model " << model.index << ", a pull ramped up at 2 N/s") {
       World w(world_def(model == BarrierModel::rope ? 4 : 1));
       const int a = w.add_disc(defender({0, 0}));
       const int b = w.add_disc(defender({20, 0}));

@@ -18,9 +18,12 @@
 //    two defenders; attackers collide with the links and pull on the defenders through them. The
 //    rope alone limits the distance (no distance joint); its stretch falls as 1/substeps², use
 //    WorldDef::substeps = 4 for ≤ 1% under heavy loads (docs/benchmarks.md "Physics").
+// These are the built-in models of the barrier-model registry (barrier_model.hpp), where a
+// program registers its own by name, with its traits and its Box2D physics.
 // Every string may break: when its tension stays above a break tension for a duration.
 // Collision filtering: discs collide with discs; barriers collide with attackers only.
-// Nothing outside physics/ sees a Box2D pointer: agents and strings are integer ids.
+// Nothing outside physics/ sees a Box2D pointer (but a registered barrier model's physics):
+// agents and strings are integer ids.
 // Contacts are collected after each step (never state changes inside a Box2D callback).
 #include <cstdint>
 #include <limits>
@@ -57,9 +60,9 @@ struct StringDef {
   int a = -1;  // defender agent ids (World ids, see add_disc)
   int b = -1;
   double max_length = StringParams{}.max_length;  // R̄_s [m]
-  BarrierModel model = StringParams{}.model;
-  double thickness = StringParams{}.thickness;            // collision radius of the barrier [m]
-  int rope_links = StringParams{}.rope_links;             // rope only
+  BarrierModel model = StringParams{}.model;      // a handle of the registry (barrier_model.hpp)
+  double thickness = StringParams{}.thickness;    // collision radius of the barrier [m]
+  int rope_links = StringParams{}.rope_links;     // rope only
   double rope_link_mass = StringParams{}.rope_link_mass;  // [kg], rope only
   double rope_slack = StringParams{}.rope_slack;          // rope length / max_length, rope only
   double rope_damping = StringParams{}.rope_damping;      // link damping [1/s], rope only
@@ -122,8 +125,8 @@ class World {
   /// Velocities of string_polyline's points [m/s]: the two defenders' (ideal, elastic), the
   /// links' at their joint points (rope).
   std::vector<Vec2> string_polyline_velocities(int string_id) const;
-  /// Length of the string [m]: the chord (ideal, elastic), the polyline's length (rope, its
-  /// stretch included).
+  /// Length of the string [m]: the polyline's length, so the chord (ideal, elastic), the links'
+  /// path (rope, its stretch included).
   double string_length(int string_id) const;
   /// Tension after the last step [N], from Box2D's joint reaction forces at its last substep:
   /// the distance joint's pull (ideal: the limit at R̄_s; elastic: the spring and the limit),

@@ -2,6 +2,9 @@
 // The one name table of each named choice of a scenario (the barrier model, the assignment
 // solver): the loader, the command line, the summary, the events and the docs use these names.
 // Adding a value to one of the enums: add its row here (the row is what makes the name known).
+// The barrier models and the assignment solvers are registries that start from their rows here
+// (the built-ins) and take a program's own entries by name (physics/barrier_model.hpp,
+// controllers/solver_registry.hpp): their names, the programs' included, are the registry's.
 #include <array>
 #include <string>
 #include <vector>
@@ -20,6 +23,7 @@ struct NamedValue {
 template <class E>
 struct Names;
 
+/// The built-in barrier models, in registration order (BarrierModel::index).
 template <>
 struct Names<BarrierModel> {
   static constexpr std::array<NamedValue<BarrierModel>, 3> table{

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "stringnet/model/barrier_traits.hpp"
 #include "stringnet/model/vec2.hpp"
 
 namespace stringnet {
@@ -97,47 +98,6 @@ struct DefenderParams {
   std::vector<Vec2> velocities;  // initial velocities [m/s] (empty: at rest)
   double position_jitter = 0.0;  // as AttackerParams::position_jitter [m] [ours]
 };
-
-enum class BarrierModel { ideal, elastic, rope };
-
-// What each barrier model is, physically: every question the code asks about the model is one
-// of these predicates (each a switch without default, so a new model is a compile error here
-// and nowhere else; its name is a row of names.hpp).
-
-/// The barrier is one straight collision rod laid along the chord between the two defenders
-/// (ideal, elastic): the chord is the barrier line and the string's length is the chord. A rope
-/// has no rod: its links are its barrier.
-constexpr bool has_collision_rod(BarrierModel m) {
-  switch (m) {
-    case BarrierModel::ideal:
-    case BarrierModel::elastic: return true;
-    case BarrierModel::rope: return false;
-  }
-  return false;
-}
-
-/// The string is a chain of rigid links (rope): it bends and sags off its chord, its path and
-/// length are the links' polyline, its tension the largest joint reaction, and its ends reach
-/// apart up to the links' total length rope_slack·R̄_s.
-constexpr bool is_link_chain(BarrierModel m) {
-  switch (m) {
-    case BarrierModel::ideal:
-    case BarrierModel::elastic: return false;
-    case BarrierModel::rope: return true;
-  }
-  return false;
-}
-
-/// The string pulls its ends with a spring–damper beyond its rest length (elastic); the other
-/// models pull only at their hard limit.
-constexpr bool has_spring(BarrierModel m) {
-  switch (m) {
-    case BarrierModel::ideal:
-    case BarrierModel::rope: return false;
-    case BarrierModel::elastic: return true;
-  }
-  return false;
-}
 
 /// String-barrier parameters: a string of length ≤ R̄_s joins two defenders [T21 §II].
 struct StringParams {
