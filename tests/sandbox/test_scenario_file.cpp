@@ -10,12 +10,15 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numbers>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "stringnet/physics/barrier_model.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 
 #include "sandbox_files.hpp"
@@ -227,6 +230,25 @@ TEST_CASE("the elastic model and breaking are read into the model", "[sandbox]")
   json no_k = doc;
   no_k["strings"].erase("stiffness");
   check_rejected(no_k, "strings.stiffness", "required (> 0) with strings.model \"elastic\"");
+}
+
+TEST_CASE("a registered barrier model is a strings.model, its traits decide its keys",
+          "[sandbox]") {
+  // Loading never builds a string: a factory that makes none is enough here.
+  const auto none = [](const physics::BarrierSite&) { return std::unique_ptr<physics::Barrier>{}; };
+  const std::optional<BarrierModel> sprung =
+      physics::register_barrier_model("sprung_test", {.spring = true}, none);
+  REQUIRE(sprung);
+  json doc = minimal_doc();
+  doc["strings"]["model"] = "sprung_test";
+  check_rejected(doc, "strings.stiffness", "required (> 0) with strings.model \"sprung_test\"");
+  doc["strings"]["stiffness"] = 50.0;
+  const Scenario s = scenario_from_json(doc, "case.json");
+  CHECK(s.strings.model == *sprung);
+  CHECK(has_spring(s.strings.model));
+  CHECK_FALSE(has_collision_rod(s.strings.model));
+  check_rejected(with(doc, "/strings/model", "chain"), "strings.model",
+                 "unknown value \"chain\" (expected ideal | elastic | rope | sprung_test)");
 }
 
 TEST_CASE("capture.distance is read, defaults to 5 (rho_a + rho_d), and is validated",
