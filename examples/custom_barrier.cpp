@@ -10,7 +10,9 @@
 // strings at 0.95 R̄_s, 20 pushing attackers driving into them for 30 s) with strings.model =
 // "hinged" set as an override of the scenario document (the loader checks the name against the
 // registry), runs it, and prints one line: crossings, largest stretch, peak tension, ticks in
-// contact.
+// contact. Its peak tension (940 N, against the rope's 109 N in examples/barrier_lab.cpp) is the
+// first impact's: two rigid rods pass an attacker's impulse to their joints within one substep,
+// where the rope's 20 light links spread it.
 //
 //   custom_barrier [SCENARIO.json]
 //

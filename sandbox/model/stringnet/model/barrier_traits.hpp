@@ -28,7 +28,9 @@ struct BarrierTraits {
 /// index in the registry and its traits, so that the questions asked per tick and per contact
 /// are a read, not a look-up. The built-in models are the constants below (the first three
 /// rows of the registry; their names are in model/names.hpp); a program's own models get their
-/// handles from physics::register_barrier_model().
+/// handles from physics::register_barrier_model() (or physics::find_barrier_model() by name). A
+/// default-constructed handle names no model (the World asserts on it): StringParams' default is
+/// BarrierModel::ideal.
 struct BarrierModel {
   int index = 0;
   BarrierTraits traits;
