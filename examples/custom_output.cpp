@@ -1,21 +1,22 @@
 // A user's own output format: a RunObserver that writes herding.csv, one row per simulated second
 // with the number of attackers herded and breached and the strings attached, next to the run's
-// other outputs. It runs the reference scenario through run_scenario() with the observer passed
-// in RunOptions::observers, then reads its file back.
+// other outputs. It registers the sink by name (register_output_sink), runs the reference
+// scenario through run_scenario() with the name in RunOptions::sinks, then reads its file back.
 //
 //   custom_output [SCENARIO.json] [T_MAX] [OUT_DIR]
 //
 // Exit status 0 when the file has one row per second plus the last, 1 otherwise, 2 on bad input.
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "stringnet/sandbox/observer.hpp"
 #include "stringnet/sandbox/run.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
 #include "stringnet/sandbox/simulation.hpp"
+#include "stringnet/sandbox/sink_registry.hpp"
 
 using namespace stringnet;
 
@@ -33,10 +34,9 @@ class HerdingCsv final : public RunObserver {
     if (sim.time() + 0.5 * sim.scenario().dt >= next_ || sim.finished()) row(sim);
   }
   void end(const Simulation& /*sim*/, RunRecord& record) override {
-    out_.flush();
+    out_.close();
     record.summary["herding_csv_rows"] = rows_;  // what this output adds to summary.json
   }
-  int rows() const { return rows_; }
 
  private:
   void row(const Simulation& sim) {
@@ -50,6 +50,15 @@ class HerdingCsv final : public RunObserver {
   double next_ = 0.0;  // [s]
   int rows_ = 0;
 };
+
+/// The data rows of a CSV file (its lines but the header); -1 when it cannot be read.
+int data_rows(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return -1;
+  int lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  return lines - 1;
+}
 
 }  // namespace
 
@@ -70,20 +79,36 @@ int main(int argc, char** argv) try {
   }
   scenario.t_max = argc > 2 ? std::atof(argv[2]) : 30.0;
 
+  // The sink by name: its factory gets the folder the run writes into (moved into OUT_DIR at the
+  // end with the run's other files), the scenario, the document and the options.
+  const bool registered =
+      register_output_sink("herding_csv", [](const SinkContext& c) -> std::unique_ptr<RunObserver> {
+        if (c.dir.empty()) return nullptr;  // a run without files
+        return std::make_unique<HerdingCsv>(c.dir + "/herding.csv");
+      });
+  if (!registered || register_output_sink("herding_csv", nullptr)) return 1;  // names are unique
+
+  try {  // an unknown name is bad input, thrown before any folder is made
+    RunOptions unknown;
+    unknown.sinks = {"no_such_sink"};
+    run_scenario(scenario, doc, unknown);
+    return 1;
+  } catch (const InputError& e) {
+    std::printf("%s\n", e.what());
+  }
+
   RunOptions options;
   options.out_dir = out;  // the recorder's files, and ours next to them
   options.quiet = true;
-  std::filesystem::create_directories(out);
-  HerdingCsv csv(out + "/herding.csv");
-  options.observers.push_back(&csv);
+  options.sinks = {"herding_csv"};
   const RunResult r = run_scenario(scenario, doc, options);
+  const int rows = data_rows(out + "/herding.csv");
 
   const int expected = static_cast<int>(r.t_end) + 2;  // t = 0, 1, ..., floor(t_end), the end
   std::printf("%s: %s at t = %.2f s; herding.csv has %d rows (summary says %d)\n",
-              scenario.name.c_str(), outcome_name(r.outcome), r.t_end, csv.rows(),
+              scenario.name.c_str(), outcome_name(r.outcome), r.t_end, rows,
               r.summary.value("herding_csv_rows", -1));
-  return csv.rows() >= expected - 1 && csv.rows() <= expected &&
-                 r.summary.value("herding_csv_rows", -1) == csv.rows()
+  return rows >= expected - 1 && rows <= expected && r.summary.value("herding_csv_rows", -1) == rows
              ? 0
              : 1;
 } catch (const std::exception& e) {  // a failed write, a malformed file, ...

@@ -1,11 +1,11 @@
 // The one place where the built-in controllers are registered by name.
 #include "stringnet/controllers/registry.hpp"
 
-#include "named_registry.hpp"
 #include "stringnet/controllers/attacker_adaptive.hpp"
 #include "stringnet/controllers/attacker_swarm.hpp"
 #include "stringnet/controllers/defender_team.hpp"
 #include "stringnet/controllers/held_line.hpp"
+#include "stringnet/controllers/named_registry.hpp"
 #include "stringnet/controllers/plain.hpp"
 #include "stringnet/controllers/pushing_attackers.hpp"
 

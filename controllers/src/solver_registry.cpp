@@ -1,7 +1,7 @@
 // The one place where the built-in assignment solvers are registered by name.
 #include "stringnet/controllers/solver_registry.hpp"
 
-#include "named_registry.hpp"
+#include "stringnet/controllers/named_registry.hpp"
 #include "stringnet/model/names.hpp"
 
 namespace stringnet {

@@ -18,6 +18,7 @@
 #include "stringnet/sandbox/run.hpp"
 #include "stringnet/sandbox/run_folder.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
+#include "stringnet/sandbox/sink_registry.hpp"
 
 namespace stringnet::cli {
 
@@ -48,6 +49,7 @@ struct RunArgs {
   bool profile = false, quiet = false;
   std::string controllers, defenders, attackers;  // registered names ("": the scenario's)
   std::vector<std::string> sets;                  // key=value overrides
+  std::vector<std::string> sinks;                 // more output sinks by registered name
 };
 
 /// --defenders, --attackers and the shorthand --controllers NAME (the defenders NAME, the
@@ -96,6 +98,9 @@ void refuse_overwriting_input(const std::string& scenario_path, const std::strin
 
 int do_run(const RunArgs& a, const std::string& command_line) {
   try {
+    for (const std::string& name : a.sinks) check_output_sink(name, "command line", "--sink");
+    if (a.no_render && std::find(a.sinks.begin(), a.sinks.end(), "frames") != a.sinks.end())
+      throw InputError("command line", "--sink", "frames contradicts --no-render");
     auto [scenario, doc] = load_scenario_document(a.scenario);
     if (a.seed) doc["seed"] = parse_seed(*a.seed, "--seed");
     if (a.t_max) doc["time"]["t_max"] = *a.t_max;
@@ -122,6 +127,7 @@ int do_run(const RunArgs& a, const std::string& command_line) {
       throw InputError("command line", "--width/--height",
                        "must be even (H.264 yuv420p), got " + std::to_string(opt.width) + "x" +
                            std::to_string(opt.height));
+    opt.sinks = a.sinks;
     opt.profile = a.profile;
     opt.quiet = a.quiet;
     opt.command_line = command_line;
@@ -175,6 +181,9 @@ void register_run(CLI::App& app, int& status) {
   sub->add_option("--log-every", args->log_every, "Override time.log_every [steps]")
       ->check(CLI::PositiveNumber);
   sub->add_option("--set", args->sets, "key=value override of a scenario key (repeatable)");
+  sub->add_option("--sink", args->sinks,
+                  "One more output sink, by registered name: " + output_sink_names_list() +
+                      " (repeatable; frames is --render; the built-in ones the run needs stay on)");
   sub->add_flag("--profile", args->profile, "Print the time spent in each tick stage");
   sub->add_flag("--quiet", args->quiet, "No progress on stderr");
   sub->add_option("--defenders", args->defenders,

@@ -10,12 +10,8 @@
 #include "stringnet/model/random.hpp"
 #include "stringnet/physics/world.hpp"
 #include "stringnet/sandbox/interrupt.hpp"
-#include "stringnet/sandbox/recorder.hpp"
 #include "stringnet/sandbox/run_folder.hpp"
-
-#include "frame_output.hpp"
-#include "progress_line.hpp"
-#include "summary_collector.hpp"
+#include "stringnet/sandbox/sink_registry.hpp"
 
 namespace stringnet {
 
@@ -94,24 +90,6 @@ void print_profile(const StageProfile& p, double wall_s) {
                wall_s);
 }
 
-/// Progress on stderr: simulated time of t_max, percent, elapsed and ETA (progress_line.hpp).
-class Progress final : public RunObserver {
- public:
-  explicit Progress(const Scenario& sc) : line_(sc.name, "s", sc.t_max, 0.1) {}
-  void tick(const Simulation& sim) override {
-    const RunFigures& f = sim.figures();
-    line_.update(sim.time(), "herded " + std::to_string(f.herded) + "/" +
-                                 std::to_string(sim.scenario().num_attackers()) + "  breached " +
-                                 std::to_string(f.breached));
-  }
-  void end(const Simulation& /*sim*/, RunRecord& /*record*/) override {
-    line_.finish();  // `stringnet run` prints the outcome line
-  }
-
- private:
-  ProgressLine line_;
-};
-
 }  // namespace
 
 std::string hash_hex(const std::string& text) {
@@ -129,26 +107,22 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
 
   // The files go to a temporary folder, moved into out_dir at the end (run_folder.hpp); declared
   // first, so that on an exception the outputs close their files before it is removed.
-  const bool files = !options.out_dir.empty();
+  const std::vector<std::string> names = run_sink_names(options);  // before any folder is made
   std::optional<RunFolder> folder;
-  if (files) folder.emplace(options.out_dir);
+  if (!options.out_dir.empty()) folder.emplace(options.out_dir);
   // The outputs, in the order they end: the recorder last (it writes the summary).
+  const SinkContext context{folder ? folder->path() : std::string(), scenario, doc, options};
   std::vector<std::unique_ptr<RunObserver>> owned;
-  owned.push_back(std::make_unique<SummaryCollector>());
-  if (!options.quiet) owned.push_back(std::make_unique<Progress>(scenario));
-  if (files && options.render)
-    owned.push_back(std::make_unique<FrameOutput>(folder->path(), scenario, options.width,
-                                                  options.height, options.fps, options.quiet));
+  owned.reserve(names.size());
+  for (const std::string& name : names)
+    if (std::unique_ptr<RunObserver> o = make_output_sink(name, context))
+      owned.push_back(std::move(o));
+  const bool recorder = !names.empty() && names.back() == "recorder" && folder;
   std::vector<RunObserver*> outputs;
   outputs.reserve(owned.size() + options.observers.size());
   for (auto& o : owned) outputs.push_back(o.get());
-  outputs.insert(outputs.end(), options.observers.begin(), options.observers.end());
-  std::unique_ptr<Recorder> recorder;
-  if (files) {
-    recorder =
-        std::make_unique<Recorder>(folder->path(), doc, scenario.log_every, options.log_files);
-    outputs.push_back(recorder.get());
-  }
+  outputs.insert(recorder ? outputs.end() - 1 : outputs.end(), options.observers.begin(),
+                 options.observers.end());
 
   for (RunObserver* o : outputs) o->begin(sim);
   while (!sim.finished()) {

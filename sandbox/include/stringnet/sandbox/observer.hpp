@@ -2,10 +2,12 @@
 // The output seam: a run's outputs are observers of the loop. run_scenario() (run.hpp) ticks the
 // simulation and notifies each observer: begin() once at t = 0, then after every tick event() for
 // each event of the tick and tick(), and end() once when the outcome is decided. The built-in
-// observers are the summary collector, the frame sink (PNG frames, video.mp4) and the recorder
-// (trajectory.csv, strings.csv, events.jsonl, summary.json, manifest.json), which ends last so
-// that the summary it writes holds what the others added. A new output format is one class
-// deriving from RunObserver, passed in RunOptions::observers.
+// observers are the summary collector, the progress line, the frame sink (PNG frames,
+// video.mp4) and the recorder (trajectory.csv, strings.csv, events.jsonl, summary.json,
+// manifest.json), which ends last so that the summary it writes holds what the others added;
+// each is an output sink registered by name (sink_registry.hpp). A new output format is one file:
+// a class deriving from RunObserver and its factory, registered with register_output_sink() and
+// chosen by name in RunOptions::sinks (or passed as a pointer in RunOptions::observers).
 #include <nlohmann/json.hpp>
 
 #include "stringnet/model/event.hpp"

@@ -25,8 +25,10 @@ struct RunOptions {
   bool quiet = false;                         // no progress on stderr
   std::string command_line;                   // for the manifest
   LogFileFactory log_files = open_stdio_log;  // how the recorder opens its logs
+  std::vector<std::string> sinks;             // more outputs by registered name
+                                              // (sink_registry.hpp: run_sink_names)
   std::vector<RunObserver*> observers;        // more outputs (not owned), notified after the
-                                              // built-in ones and before the recorder
+                                              // named ones and before the recorder
 };
 
 struct RunResult {
@@ -42,7 +44,9 @@ struct RunResult {
 /// Runs a validated scenario to its end, or to the tick in which SIGINT/SIGTERM arrived
 /// (interrupt.hpp: Outcome::interrupted). A write failure throws WriteError, leaving out_dir as it
 /// was; a locked out_dir throws InputError. `doc` is the scenario document as loaded (copied to
-/// DIR/scenario.json). Custom controllers may be passed (nullptr: the scenario's, by name).
+/// DIR/scenario.json). The outputs are the sinks of run_sink_names(options) (sink_registry.hpp),
+/// with options.observers before the recorder; an unknown sink name throws InputError before any
+/// folder is made. Custom controllers may be passed (nullptr: the scenario's, by name).
 RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
                        const RunOptions& options, std::unique_ptr<Controller> attackers = nullptr,
                        std::unique_ptr<Controller> defenders = nullptr);

@@ -1,6 +1,7 @@
 #pragma once
 // A name → factory table, safe to use from several threads (sweeps build controllers and solvers
-// on worker threads): the registries of controllers and of assignment solvers.
+// on worker threads): the registries of controllers, of assignment solvers and of output sinks
+// (sandbox/sink_registry.hpp).
 #include <mutex>
 #include <string>
 #include <utility>
