@@ -1,7 +1,8 @@
 // `stringnet generate`, `stringnet sweep` and `stringnet sweep merge` (docs/evaluation.md).
-// Every run is a child process: this executable (/proc/self/exe) `run INPUT --out DIR --quiet`,
-// whose summary.json and events.jsonl make its row of results.csv. A child
-// that crashes or aborts becomes an `error` row; SIGINT stops the sweep with the rows done.
+// Every run is a child process: this executable (/proc/self/exe) `run INPUT --out DIR --quiet`
+// (with each `--sink NAME` given), whose summary.json and events.jsonl make its row of
+// results.csv. A child that crashes or aborts becomes an `error` row; SIGINT stops the sweep with
+// the rows done.
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -29,6 +30,7 @@
 #include "stringnet/sandbox/input_file.hpp"
 #include "stringnet/sandbox/recorder.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
+#include "stringnet/sandbox/sink_registry.hpp"
 #include "stringnet/sandbox/sweep.hpp"
 
 namespace stringnet::cli {
@@ -197,9 +199,11 @@ struct Child {
   std::chrono::steady_clock::time_point start;
 };
 
-/// Starts the run of `job` in `dir` (its input.json, stderr.txt and the run's outputs). Without
-/// `full_logs` only the first and the last state are logged (a row reads none of them).
-pid_t launch(const Job& job, const std::string& dir, bool full_logs) {
+/// Starts the run of `job` in `dir` (its input.json, stderr.txt and the run's outputs), with the
+/// output sinks `sinks` added (`run --sink`). Without `full_logs` only the first and the last
+/// state are logged (a row reads none of them).
+pid_t launch(const Job& job, const std::string& dir, bool full_logs,
+             const std::vector<std::string>& sinks) {
   fs::create_directories(dir);
   const std::string input = dir + "/input.json", err = dir + "/stderr.txt";
   const std::string log_every = full_logs ? std::to_string(job.doc["time"]["log_every"].get<int>())
@@ -208,6 +212,17 @@ pid_t launch(const Job& job, const std::string& dir, bool full_logs) {
     std::ofstream f(input);
     f << job.doc.dump(1) << "\n";
   }
+  // `--sink frames` renders (and contradicts --no-render, which keeps the scenario's own
+  // render.enabled from rendering every run).
+  const bool frames = std::find(sinks.begin(), sinks.end(), "frames") != sinks.end();
+  std::vector<std::string> args{"stringnet", "run", input, "--out", dir, "--quiet"};
+  if (!frames) args.emplace_back("--no-render");
+  args.insert(args.end(), {"--log-every", log_every});
+  for (const std::string& name : sinks) args.insert(args.end(), {"--sink", name});
+  std::vector<char*> argv;
+  argv.reserve(args.size() + 1);
+  for (std::string& arg : args) argv.push_back(arg.data());
+  argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid != 0) return pid;
   // Child: its own process group (a terminal's Ctrl-C reaches the sweep only), stderr to a file.
@@ -216,8 +231,7 @@ pid_t launch(const Job& job, const std::string& dir, bool full_logs) {
   const int null = open("/dev/null", O_WRONLY);
   if (fd >= 0) dup2(fd, 2);
   if (null >= 0) dup2(null, 1);
-  execl("/proc/self/exe", "stringnet", "run", input.c_str(), "--out", dir.c_str(), "--quiet",
-        "--no-render", "--log-every", log_every.c_str(), static_cast<char*>(nullptr));
+  execv("/proc/self/exe", argv.data());
   std::fprintf(stderr, "exec /proc/self/exe failed: %s\n", std::strerror(errno));
   _exit(127);
 }
@@ -273,6 +287,7 @@ struct SweepArgs {
   std::string scenario, family, seeds, out, shard, compare;
   int jobs = 1;
   std::vector<std::string> sets;
+  std::vector<std::string> sinks;  // output sinks added to every run (with --keep-runs)
   bool resume = false, keep_runs = false;
 };
 
@@ -437,7 +452,7 @@ RunTally run_jobs(const std::vector<const Job*>& todo, const SweepArgs& a,
       c.job = &j;
       c.dir = work + "/" + std::to_string(j.index) + "_seed" + std::to_string(j.seed);
       c.start = std::chrono::steady_clock::now();
-      c.pid = launch(j, c.dir, a.keep_runs);
+      c.pid = launch(j, c.dir, a.keep_runs, a.sinks);
       if (c.pid < 0) throw std::runtime_error("fork failed");
       setpgid(c.pid, c.pid);  // as the child does: no race with kill(-pid) below
       running[c.pid] = c;
@@ -485,6 +500,10 @@ RunTally run_jobs(const std::vector<const Job*>& todo, const SweepArgs& a,
 int do_sweep(const SweepArgs& a, const std::string& command_line) {
   if (a.scenario.empty() == a.family.empty())
     throw InputError("command line", "sweep", "give a SCENARIO or --family FAMILY (one of them)");
+  for (const std::string& name : a.sinks) check_output_sink(name, "command line", "--sink");
+  if (!a.sinks.empty() && !a.keep_runs)
+    throw InputError("command line", "--sink",
+                     "a sink writes into each run's folder, which only --keep-runs keeps");
   const std::vector<std::uint64_t> seeds = sweep::parse_seeds(a.seeds);
   const std::pair<int, int> shard = parse_shard(a.shard);
   const std::vector<sweep::Axis> axes = sweep_axes(a);
@@ -597,6 +616,9 @@ void register_sweep(CLI::App& app, int& status) {
   sub->add_option("--shard", a->shard, "I/N: run only the rows k with k mod N = I");
   sub->add_flag("--resume", a->resume, "Run only the rows missing from DIR/results.csv");
   sub->add_flag("--keep-runs", a->keep_runs, "Keep each run's outputs under DIR/runs/");
+  sub->add_option("--sink", a->sinks,
+                  "One more output sink for every run (run --sink; with --keep-runs): " +
+                      output_sink_names_list() + " (repeatable)");
   sub->add_option("--out", a->out, "Output folder");
   sub->require_subcommand(0, 1);
 

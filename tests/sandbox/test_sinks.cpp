@@ -109,7 +109,7 @@ TEST_CASE("a sink registered by name runs in its run's folder and ends before th
   CHECK_FALSE(fs::exists(bad));  // bad input before any folder is made
 }
 
-TEST_CASE("run --sink: a built-in name adds it, an unknown one is bad input naming the option",
+TEST_CASE("run --sink and sweep --sink: a built-in name adds it, an unknown one is bad input",
           "[sandbox][cli]") {
   const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "sinks" / "cli_unknown";
   fs::remove_all(out);
@@ -130,4 +130,14 @@ TEST_CASE("run --sink: a built-in name adds it, an unknown one is bad input nami
   CHECK(r.status == 0);
   CHECK(fs::exists(ok / "summary.json"));
   CHECK_FALSE(fs::exists(ok / "frames"));
+
+  // sweep --sink: the same names, for every kept run.
+  const fs::path sw = fs::path(STRINGNET_TEST_RUNS) / "sinks" / "sweep";
+  fs::remove_all(sw);
+  const CliResult sw_bad = run_cli(
+      "sweep " + kMinimal + " --seeds 1 --keep-runs --sink no_such_sink --out " + sw.string());
+  CHECK(sw_bad.status == 2);
+  CHECK(sw_bad.output.find("--sink") != std::string::npos);
+  CHECK(run_cli("sweep " + kMinimal + " --seeds 1 --sink frames --out " + sw.string()).status == 2);
+  CHECK_FALSE(fs::exists(sw));
 }
