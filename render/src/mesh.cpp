@@ -261,8 +261,8 @@ void tessellate(const DrawList& list, Font* font, Mesh& out) {
   Emitter e{out.vertices};
   for (std::size_t i : order) {
     const Primitive& item = list.items[i];
-    const bool inset = item.inset >= 0;
-    const View& view = inset ? list.insets.at(static_cast<std::size_t>(item.inset)) : list.view;
+    const bool inset = item.inset.has_value();
+    const View& view = inset ? list.insets.at(static_cast<std::size_t>(*item.inset)) : list.view;
     const std::size_t first = out.vertices.size();
     const Shape& s = item.shape;
     if (const auto* d = std::get_if<Disc>(&s))

@@ -47,7 +47,7 @@ struct Ctx {
   const View& view;
   double s;  // ui scale
   DrawList& out;
-  int inset = -1;
+  std::optional<int> inset = std::nullopt;  // none: the frame's own view
   int z_offset = 0;
 
   void add(int z, Shape shape) { out.add(z + z_offset, std::move(shape), inset); }

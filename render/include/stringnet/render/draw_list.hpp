@@ -5,6 +5,7 @@
 // always in pixels, so strokes look the same at every zoom. Built by build_draw_list (scene.hpp)
 // without OpenGL; tessellated by mesh.hpp and drawn by the Rasterizer.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
@@ -82,12 +83,12 @@ struct Text {
 using Shape = std::variant<Disc, Circle, Segment, Polygon, Text>;
 
 /// One primitive and its z-order: higher z is drawn later (on top); equal z keep insertion order.
-/// `inset` k ≥ 0 puts it in DrawList::insets[k]: world geometry is mapped by that view and the
-/// triangles are clipped to its rectangle; -1 is the frame's own view, unclipped.
+/// `inset` k puts it in DrawList::insets[k]: world geometry is mapped by that view and the
+/// triangles are clipped to its rectangle; none is the frame's own view, unclipped.
 struct Primitive {
   int z = 0;
   Shape shape;
-  int inset = -1;
+  std::optional<int> inset = std::nullopt;
 };
 
 /// The mapping from world coordinates to a rectangle of the image: `width_m` metres across
@@ -140,7 +141,9 @@ struct DrawList {
   Rgba background{255, 255, 255, 255};
   std::vector<Primitive> items;
 
-  void add(int z, Shape s, int inset = -1) { items.push_back({z, std::move(s), inset}); }
+  void add(int z, Shape s, std::optional<int> inset = std::nullopt) {
+    items.push_back({z, std::move(s), inset});
+  }
 
   /// The primitives of type T, in insertion order (for tests and tools).
   template <class T>
