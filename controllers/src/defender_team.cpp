@@ -172,7 +172,7 @@ void DefenderTeam::fill_snapshot(Snapshot& snap) const {
   snap.groups = groups();
   snap.swarms = swarms();
   const int na = p_.num_attackers;
-  const std::vector<int> swarm_of = tracker_.swarm_of_attacker(na);
+  const std::vector<std::optional<int>> swarm_of = tracker_.swarm_of_attacker(na);
   for (AgentSnapshot& a : snap.agents) {
     if (a.team == Team::defender) {
       for (const DefenderGroup& g : groups_)
@@ -180,8 +180,8 @@ void DefenderTeam::fill_snapshot(Snapshot& snap) const {
           a.group = g.id;
           a.phase = g.phase;
         }
-    } else if (a.id >= 0 && a.id < na && swarm_of[a.id] >= 0) {
-      a.group = swarm_of[a.id];
+    } else if (a.id >= 0 && a.id < na && swarm_of[static_cast<std::size_t>(a.id)]) {
+      a.group = swarm_of[static_cast<std::size_t>(a.id)];
     }
   }
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "stringnet/controllers/dbscan.hpp"
 
@@ -62,9 +63,9 @@ const TrackedSwarm* SwarmTracker::find(std::optional<int> id) const {
 std::vector<int> SwarmTracker::descendants(int id, const std::vector<int>& stop) const {
   std::vector<int> out;
   for (const TrackedSwarm& s : swarms_) {
-    int a = s.id;
-    while (a >= 0 && a != id && std::find(stop.begin(), stop.end(), a) == stop.end())
-      a = parent_of_[a];
+    std::optional<int> a = s.id;  // up the line of parents: none past the initial swarm
+    while (a && *a != id && std::find(stop.begin(), stop.end(), *a) == stop.end())
+      a = parent_of_[static_cast<std::size_t>(*a)];
     if (a == id) out.push_back(s.id);
   }
   return out;
@@ -77,11 +78,11 @@ double SwarmTracker::radius_bound(int size) const {
                             params_.num_attackers);
 }
 
-std::vector<int> SwarmTracker::swarm_of_attacker(int num_attackers) const {
-  std::vector<int> out(num_attackers, -1);
+std::vector<std::optional<int>> SwarmTracker::swarm_of_attacker(int num_attackers) const {
+  std::vector<std::optional<int>> out(static_cast<std::size_t>(std::max(0, num_attackers)));
   for (const TrackedSwarm& s : swarms_)
     for (int i : s.members)
-      if (i < num_attackers) out[i] = s.id;
+      if (i < num_attackers) out[static_cast<std::size_t>(i)] = s.id;
   return out;
 }
 
@@ -198,8 +199,8 @@ void SwarmTracker::start(const Observation& obs) {
   // The attackers start as one swarm [C20 §III-1]; it is re-clustered if it is not one.
   TrackedSwarm s;
   s.id = next_id_++;
-  parent_of_.push_back(-1);
-  merged_into_.push_back(-1);
+  parent_of_.emplace_back();  // none: the initial swarm
+  merged_into_.emplace_back();
   for (int i = 0; i < static_cast<int>(obs.attackers.size()); ++i)
     if (in_play(obs, i)) s.members.push_back(i);
   if (!s.members.empty()) swarms_.push_back(std::move(s));
@@ -252,8 +253,8 @@ SwarmSplit SwarmTracker::split_swarm(const TrackedSwarm& s,
     TrackedSwarm c;
     c.id = next_id_++;
     c.parent = s.id;
-    parent_of_.push_back(s.id);
-    merged_into_.push_back(-1);
+    parent_of_.emplace_back(s.id);
+    merged_into_.emplace_back();
     c.members = parts[k];
     measure(c, obs);
     split.children.push_back(c.id);
@@ -264,8 +265,9 @@ SwarmSplit SwarmTracker::split_swarm(const TrackedSwarm& s,
 }
 
 int SwarmTracker::merged_into(int id) const {
-  while (id >= 0 && id < static_cast<int>(merged_into_.size()) && merged_into_[id] >= 0)
-    id = merged_into_[id];
+  while (id >= 0 && id < static_cast<int>(merged_into_.size()) &&
+         merged_into_[static_cast<std::size_t>(id)])
+    id = *merged_into_[static_cast<std::size_t>(id)];
   return id;
 }
 

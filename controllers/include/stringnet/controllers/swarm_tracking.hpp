@@ -93,8 +93,8 @@ class SwarmTracker {
   std::vector<int> descendants(int id, const std::vector<int>& stop = {}) const;
   /// ρ̄_ac,k for a swarm of `size` attackers [C20 §IV-A].
   double radius_bound(int size) const;
-  /// Swarm id per attacker (-1 for attackers out of play).
-  std::vector<int> swarm_of_attacker(int num_attackers) const;
+  /// Swarm id per attacker (none for attackers out of play).
+  std::vector<std::optional<int>> swarm_of_attacker(int num_attackers) const;
   bool initialised() const { return initialised_; }
   /// The next update with attackers runs DBSCAN on every swarm, whatever its radius (large
   /// teams, docs/method.md "Large teams").
@@ -126,8 +126,8 @@ class SwarmTracker {
 
   SwarmTrackingParams params_;
   std::vector<TrackedSwarm> swarms_;
-  std::vector<int> parent_of_;    // parent per id ever used (-1 for the root)
-  std::vector<int> merged_into_;  // per id ever used: the swarm it joined (-1: none)
+  std::vector<std::optional<int>> parent_of_;    // parent per id ever used (none: the root)
+  std::vector<std::optional<int>> merged_into_;  // per id ever used: the swarm it joined, if any
   std::vector<SwarmMerge> merges_;
   int next_id_ = 0;
   bool initialised_ = false;
