@@ -117,6 +117,8 @@ RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
   for (const std::string& name : names)
     if (std::unique_ptr<RunObserver> o = make_output_sink(name, context))
       owned.push_back(std::move(o));
+  // The pointers of RunOptions::observers go just before the recorder (made when there is a
+  // folder: it is run_sink_names()'s last).
   const bool recorder = !names.empty() && names.back() == "recorder" && folder;
   std::vector<RunObserver*> outputs;
   outputs.reserve(owned.size() + options.observers.size());
