@@ -154,9 +154,7 @@ int do_assign(const AssignArgs& a) {
       throw InputError("command line", "--budget", "must be a positive number of seconds");
     // The built-in solvers' memory is estimated up front; a registered user solver gets the
     // common limits only.
-    std::optional<AssignmentSolverKind> builtin;
-    for (const auto& row : Names<AssignmentSolverKind>::table)
-      if (a.solver == row.name) builtin = row.value;
+    const std::optional<AssignmentSolverKind> builtin = value_of<AssignmentSolverKind>(a.solver);
     const AssignmentProblem problem =
         parse_assignment_problem(read_input_file(a.input), a.input, builtin);
     const AssignmentSolver::Outcome out = solver->solve(problem, Budget{a.budget});

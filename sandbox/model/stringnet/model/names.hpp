@@ -6,7 +6,9 @@
 // (the built-ins) and take a program's own entries by name (physics/barrier_model.hpp,
 // controllers/solver_registry.hpp): their names, the programs' included, are the registry's.
 #include <array>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "stringnet/model/scenario.hpp"
@@ -52,6 +54,14 @@ constexpr const char* name_of(E value) {
   for (const auto& row : Names<E>::table)
     if (row.value == value) return row.name;
   return "?";
+}
+
+/// The value named `name` in E's table; nothing when the table has no such name.
+template <class E>
+constexpr std::optional<E> value_of(std::string_view name) {
+  for (const auto& row : Names<E>::table)
+    if (name == row.name) return row.value;
+  return std::nullopt;
 }
 
 /// Every name of E's table, in table order.
