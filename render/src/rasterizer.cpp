@@ -163,6 +163,17 @@ struct Rasterizer::Impl {
   }
 
   void init(const RasterizerOptions& options) {
+    create_context(options);
+    link_program();
+    make_vertex_layout();
+    make_atlas_texture();
+    make_framebuffers();
+    font = Font::open(options.font_path.empty() ? default_font_path() : options.font_path);
+  }
+
+  /// The OSMesa context (made current), the GL entry points, the renderer's name and the sample
+  /// count the driver allows.
+  void create_context(const RasterizerOptions& options) {
     // A core-profile context; OSMesa's compatibility context (GL 4.5 on Mesa 22) as fallback.
     const int attribs[] = {OSMESA_FORMAT,
                            OSMESA_RGBA,
@@ -190,7 +201,10 @@ struct Rasterizer::Impl {
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
     samples = std::clamp(options.samples, 0, std::max(0, static_cast<int>(max_samples)));
     if (samples == 1) samples = 0;
+  }
 
+  /// The shader program and its uniforms.
+  void link_program() {
     const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
     const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
     program = gl.glCreateProgram();
@@ -211,7 +225,10 @@ struct Rasterizer::Impl {
     }
     u_size = gl.glGetUniformLocation(program, "u_size");
     u_atlas = gl.glGetUniformLocation(program, "u_atlas");
+  }
 
+  /// The vertex array and buffer, laid out as Vertex (position, atlas uv, colour).
+  void make_vertex_layout() {
     gl.glGenVertexArrays(1, &vao);
     gl.glBindVertexArray(vao);
     gl.glGenBuffers(1, &vbo);
@@ -224,7 +241,10 @@ struct Rasterizer::Impl {
     gl.glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
                              reinterpret_cast<const void*>(offsetof(Vertex, rgba)));
     for (GLuint i = 0; i < 3; ++i) gl.glEnableVertexAttribArray(i);
+  }
 
+  /// The glyph atlas texture, 1×1 until the first upload_atlas().
+  void make_atlas_texture() {
     glGenTextures(1, &texture);
     glBindTexture(GL_TEXTURE_2D, texture);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -232,7 +252,9 @@ struct Rasterizer::Impl {
     const unsigned char zero = 0;
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, 1, 1, 0, GL_RED, GL_UNSIGNED_BYTE, &zero);
+  }
 
+  void make_framebuffers() {
     // The multisample framebuffer we draw into, and the single-sample one it resolves into.
     auto framebuffer = [&](GLuint& fbo, GLuint& rb, int n) {
       gl.glGenFramebuffers(1, &fbo);
@@ -250,8 +272,6 @@ struct Rasterizer::Impl {
     };
     framebuffer(resolve_fbo, resolve_rb, 0);
     if (samples > 0) framebuffer(ms_fbo, ms_rb, samples);
-
-    font = Font::open(options.font_path.empty() ? default_font_path() : options.font_path);
   }
 
   void upload_atlas() {

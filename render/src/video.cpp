@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -49,6 +50,53 @@ int count_frames(const std::filesystem::path& folder) {
   return n;
 }
 
+/// ffmpeg's arguments: every non-empty phase folder of run_dir/frames as an input at `rate`,
+/// joined in order into one stream written to `out`; `inputs` is set to the folders used.
+std::vector<std::string> ffmpeg_args(const std::filesystem::path& run_dir, const char* rate,
+                                     const std::filesystem::path& out, int& inputs) {
+  std::vector<std::string> args = {"ffmpeg",    "-nostdin", "-hide_banner",
+                                   "-loglevel", "error",    "-y"};
+  inputs = 0;
+  for (const char* name : kFrameFolders) {
+    const std::filesystem::path folder = run_dir / "frames" / name;
+    if (count_frames(folder) == 0) continue;
+    args.insert(args.end(), {"-framerate", rate, "-start_number", "0", "-i",
+                             (folder / "frame_%05d.png").string()});
+    ++inputs;
+  }
+  // The phase folders in order, one stream; yuv420p so that every player can show it.
+  std::string graph;
+  for (int i = 0; i < inputs; ++i) graph.append("[").append(std::to_string(i)).append(":v]");
+  graph += "concat=n=" + std::to_string(inputs) + ":v=1:a=0,format=yuv420p[v]";
+  args.insert(args.end(), {"-filter_complex", graph, "-map", "[v]", "-c:v", "libx264", "-preset",
+                           "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-r", rate, "-movflags",
+                           "+faststart", "-f", "mp4", out.string()});
+  return args;
+}
+
+/// How ffmpeg ended.
+struct FfmpegEnd {
+  bool stopped = false;  // `stop` asked and ffmpeg was sent SIGTERM
+  bool ok = false;       // it exited with status 0
+};
+
+/// Waits for ffmpeg, polled, so that a stop request (SIGINT/SIGTERM in the caller) ends it at
+/// once.
+FfmpegEnd wait_ffmpeg(pid_t pid, const std::function<bool()>& stop) {
+  int status = 0;
+  FfmpegEnd end;
+  pid_t done = 0;
+  while ((done = ::waitpid(pid, &status, WNOHANG)) == 0 || (done < 0 && errno == EINTR)) {
+    if (stop && !end.stopped && stop()) {
+      ::kill(pid, SIGTERM);
+      end.stopped = true;
+    }
+    ::usleep(20000);
+  }
+  end.ok = done >= 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  return end;
+}
+
 }  // namespace
 
 bool ffmpeg_available() {
@@ -83,30 +131,14 @@ VideoResult encode_video(const std::filesystem::path& run_dir, double frames_per
   }
   char rate[32];
   std::snprintf(rate, sizeof rate, "%.6g", fps);
-  std::vector<std::string> args = {"ffmpeg",    "-nostdin", "-hide_banner",
-                                   "-loglevel", "error",    "-y"};
+  const std::filesystem::path tmp = run_dir / "video.mp4.tmp";
+  const std::filesystem::path log = run_dir / "ffmpeg.log";
   int inputs = 0;
-  for (const char* name : kFrameFolders) {
-    const std::filesystem::path folder = run_dir / "frames" / name;
-    if (count_frames(folder) == 0) continue;
-    args.insert(args.end(), {"-framerate", rate, "-start_number", "0", "-i",
-                             (folder / "frame_%05d.png").string()});
-    ++inputs;
-  }
+  std::vector<std::string> args = ffmpeg_args(run_dir, rate, tmp, inputs);
   if (inputs == 0) {
     r.message = "no frames in " + (run_dir / "frames").string() + ": no video";
     return r;
   }
-  // The phase folders in order, one stream; yuv420p so that every player can show it.
-  std::string graph;
-  for (int i = 0; i < inputs; ++i) graph += "[" + std::to_string(i) + ":v]";
-  graph += "concat=n=" + std::to_string(inputs) + ":v=1:a=0,format=yuv420p[v]";
-  const std::filesystem::path tmp = run_dir / "video.mp4.tmp";
-  const std::filesystem::path log = run_dir / "ffmpeg.log";
-  args.insert(args.end(), {"-filter_complex", graph, "-map", "[v]", "-c:v", "libx264", "-preset",
-                           "veryfast", "-crf", "20", "-pix_fmt", "yuv420p", "-r", rate, "-movflags",
-                           "+faststart", "-f", "mp4", tmp.string()});
-
   std::vector<char*> argv;
   argv.reserve(args.size() + 1);
   for (std::string& a : args) argv.push_back(a.data());
@@ -117,24 +149,14 @@ VideoResult encode_video(const std::filesystem::path& run_dir, double frames_per
     r.message = "cannot start ffmpeg";
     return r;
   }
-  // Polled, so that a stop request (SIGINT/SIGTERM in the caller) ends ffmpeg at once.
-  int status = 0;
-  bool stopped = false;
-  pid_t done = 0;
-  while ((done = ::waitpid(pid, &status, WNOHANG)) == 0 || (done < 0 && errno == EINTR)) {
-    if (stop && !stopped && stop()) {
-      ::kill(pid, SIGTERM);
-      stopped = true;
-    }
-    ::usleep(20000);
-  }
-  if (stopped) {
+  const FfmpegEnd end = wait_ffmpeg(pid, stop);
+  if (end.stopped) {
     std::filesystem::remove(tmp, ec);
     std::filesystem::remove(log, ec);
     r.message = "stopped";
     return r;
   }
-  if (done < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (!end.ok) {
     std::filesystem::remove(tmp, ec);
     r.message = "ffmpeg failed (see " + log.string() + ")";
     return r;
