@@ -5,9 +5,9 @@
 #include "stringnet/controllers/attacker_swarm.hpp"
 #include "stringnet/controllers/defender_team.hpp"
 #include "stringnet/controllers/held_line.hpp"
-#include "stringnet/controllers/named_registry.hpp"
 #include "stringnet/controllers/plain.hpp"
 #include "stringnet/controllers/pushing_attackers.hpp"
+#include "stringnet/model/named_registry.hpp"
 
 namespace stringnet {
 namespace {
@@ -33,7 +33,7 @@ Registry& registry(Team team) {
 }  // namespace
 
 bool register_controller(Team team, const std::string& name, ControllerFactory make) {
-  return registry(team).add(name, std::move(make));
+  return registry(team).add(name, std::move(make)).has_value();
 }
 
 std::unique_ptr<Controller> make_controller(Team team, const std::string& name,

@@ -1,7 +1,7 @@
 // The one place where the built-in assignment solvers are registered by name.
 #include "stringnet/controllers/solver_registry.hpp"
 
-#include "stringnet/controllers/named_registry.hpp"
+#include "stringnet/model/named_registry.hpp"
 #include "stringnet/model/names.hpp"
 
 namespace stringnet {
@@ -26,7 +26,7 @@ Registry& registry() {
 }  // namespace
 
 bool register_assignment_solver(const std::string& name, AssignmentSolverFactory make) {
-  return registry().add(name, std::move(make));
+  return registry().add(name, std::move(make)).has_value();
 }
 
 std::unique_ptr<AssignmentSolver> make_assignment_solver(const std::string& name, int leaf_swarms) {

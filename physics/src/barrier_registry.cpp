@@ -1,115 +1,69 @@
 // The barrier-model registry (barrier_model.hpp): the one place where the built-in models are
-// registered by name, through the same add as a program's own.
-#include <cassert>
-#include <mutex>
+// registered by name, as the first rows of the same table a program's own models join. A
+// model's handle is its row's index with its traits (model/barrier_traits.hpp).
 #include <utility>
 
+#include "stringnet/model/named_registry.hpp"
 #include "stringnet/model/names.hpp"
 #include "world_impl.hpp"
 
 namespace stringnet::physics {
 namespace {
 
-struct Entry {
-  std::string name;
-  BarrierModel model;
+struct Row {
+  BarrierTraits traits;
   BarrierFactory build;
 };
 
-// Safe to use from several threads (sweeps attach strings on worker threads).
-class Registry {
- public:
-  Registry() {
-    add_builtin(BarrierModel::ideal, detail::build_ideal);
-    add_builtin(BarrierModel::elastic, detail::build_elastic);
-    add_builtin(BarrierModel::rope, detail::build_rope);
-  }
+using Registry = NamedRegistry<Row>;
 
-  /// The new model's handle: the next index and its traits; nothing when the name is taken (or
-  /// empty, or there is no factory).
-  std::optional<BarrierModel> add(const std::string& name, BarrierTraits traits,
-                                  BarrierFactory build) {
-    if (name.empty() || !build) return std::nullopt;
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (const Entry& e : entries_)
-      if (e.name == name) return std::nullopt;
-    const BarrierModel model{static_cast<int>(entries_.size()), traits};
-    entries_.push_back({name, model, std::move(build)});
-    return model;
-  }
-
-  std::optional<BarrierModel> find(const std::string& name) const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (const Entry& e : entries_)
-      if (e.name == name) return e.model;
-    return std::nullopt;
-  }
-
-  /// The entry of a handle the registry gave; nullptr for any other.
-  const Entry* entry(BarrierModel model) const {
-    if (model.index < 0 || model.index >= static_cast<int>(entries_.size())) return nullptr;
-    const Entry& e = entries_[static_cast<std::size_t>(model.index)];
-    return e.model == model ? &e : nullptr;
-  }
-
-  BarrierFactory factory(BarrierModel model) const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const Entry* e = entry(model);
-    return e != nullptr ? e->build : BarrierFactory{};
-  }
-
-  std::string name(BarrierModel model) const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    const Entry* e = entry(model);
-    return e != nullptr ? e->name : "?";
-  }
-
-  std::vector<std::string> names() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    std::vector<std::string> out;
-    out.reserve(entries_.size());
-    for (const Entry& e : entries_) out.push_back(e.name);
-    return out;
-  }
-
- private:
-  // A built-in: its row of model/names.hpp, at the index its handle names.
-  void add_builtin(BarrierModel model, BarrierFactory build) {
-    [[maybe_unused]] const std::optional<BarrierModel> added =
-        add(name_of(model), model.traits, std::move(build));
-    assert(added == model && "the built-ins are the first rows, in the order of model/names.hpp");
-  }
-
-  mutable std::mutex mutex_;
-  std::vector<Entry> entries_;
-};
-
+// The built-ins at the indices their handles name, in the order of model/names.hpp.
 Registry& registry() {
-  static Registry r;
+  static Registry r(
+      {{name_of(BarrierModel::ideal), {BarrierModel::ideal.traits, detail::build_ideal}},
+       {name_of(BarrierModel::elastic), {BarrierModel::elastic.traits, detail::build_elastic}},
+       {name_of(BarrierModel::rope), {BarrierModel::rope.traits, detail::build_rope}}});
+  static_assert(BarrierModel::ideal.index == 0 && BarrierModel::elastic.index == 1 &&
+                BarrierModel::rope.index == 2);
   return r;
+}
+
+/// The row of a handle the registry gave; nothing for any other.
+std::optional<Registry::Entries::value_type> row_of(BarrierModel model) {
+  if (model.index < 0) return std::nullopt;
+  auto e = registry().at(static_cast<std::size_t>(model.index));
+  if (!e || !(e->second.traits == model.traits)) return std::nullopt;
+  return e;
 }
 
 }  // namespace
 
 std::optional<BarrierModel> register_barrier_model(const std::string& name, BarrierTraits traits,
                                                    BarrierFactory build) {
-  return registry().add(name, traits, std::move(build));
+  if (name.empty() || !build) return std::nullopt;
+  const std::optional<std::size_t> i = registry().add(name, Row{traits, std::move(build)});
+  if (!i) return std::nullopt;
+  return BarrierModel{static_cast<int>(*i), traits};
 }
 
 std::optional<BarrierModel> find_barrier_model(const std::string& name) {
-  return registry().find(name);
+  const std::optional<std::size_t> i = registry().index_of(name);
+  if (!i) return std::nullopt;
+  return BarrierModel{static_cast<int>(*i), registry().at(*i)->second.traits};
 }
 
-std::string barrier_model_name(BarrierModel model) { return registry().name(model); }
+std::string barrier_model_name(BarrierModel model) {
+  const auto row = row_of(model);
+  return row ? row->first : "?";
+}
 
 std::vector<std::string> barrier_model_names() { return registry().names(); }
 
-std::string barrier_model_names_list() {
-  std::string out;
-  for (const std::string& n : barrier_model_names()) out += (out.empty() ? "" : " | ") + n;
-  return out;
-}
+std::string barrier_model_names_list() { return registry().names_list(); }
 
-BarrierFactory detail::barrier_factory(BarrierModel model) { return registry().factory(model); }
+BarrierFactory detail::barrier_factory(BarrierModel model) {
+  const auto row = row_of(model);
+  return row ? row->second.build : BarrierFactory{};
+}
 
 }  // namespace stringnet::physics

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "stringnet/controllers/named_registry.hpp"
+#include "stringnet/model/named_registry.hpp"
 #include "stringnet/sandbox/input_error.hpp"
 #include "stringnet/sandbox/recorder.hpp"
 #include "stringnet/sandbox/simulation.hpp"
@@ -65,7 +65,7 @@ Registry& registry() {
 }  // namespace
 
 bool register_output_sink(const std::string& name, OutputSinkFactory make) {
-  return registry().add(name, std::move(make));
+  return registry().add(name, std::move(make)).has_value();
 }
 
 void check_output_sink(const std::string& name, const std::string& file, const std::string& field) {

@@ -1,8 +1,11 @@
 #pragma once
 // A name → factory table, safe to use from several threads (sweeps build controllers and solvers
-// on worker threads): the registries of controllers, of assignment solvers and of output sinks
-// (sandbox/sink_registry.hpp).
+// on worker threads): the registries of controllers, of assignment solvers, of output sinks
+// (sandbox/sink_registry.hpp) and of barrier models (physics/barrier_model.hpp). Rows are never
+// removed, so a row's index names it for the life of the program.
+#include <cstddef>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,13 +19,26 @@ class NamedRegistry {
   /// The built-in entries.
   explicit NamedRegistry(Entries builtins) : entries_(std::move(builtins)) {}
 
-  /// False (and nothing changed) when the name is taken.
-  bool add(const std::string& name, Factory make) {
+  /// The new row's index; nothing (and nothing changed) when the name is taken.
+  std::optional<std::size_t> add(const std::string& name, Factory make) {
     std::lock_guard<std::mutex> lock(mutex_);
     for (const auto& e : entries_)
-      if (e.first == name) return false;
+      if (e.first == name) return std::nullopt;
     entries_.emplace_back(name, std::move(make));
-    return true;
+    return entries_.size() - 1;
+  }
+  /// The index of the row named `name`; nothing when unknown.
+  std::optional<std::size_t> index_of(const std::string& name) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (std::size_t i = 0; i < entries_.size(); ++i)
+      if (entries_[i].first == name) return i;
+    return std::nullopt;
+  }
+  /// Row `i` (its name and factory); nothing beyond the last row.
+  std::optional<typename Entries::value_type> at(std::size_t i) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (i >= entries_.size()) return std::nullopt;
+    return entries_[i];
   }
   /// The factory registered under `name`; an empty one when unknown.
   Factory find(const std::string& name) const {
