@@ -114,9 +114,7 @@ AdaptiveAttackers::AdaptiveAttackers(const Scenario& scenario)
         return s;
       }()),
       p_(scenario.attackers),
-      goal_(scenario.protected_area.center) {
-  swarm_.enable_pair_braking();
-}
+      goal_(scenario.protected_area.center) {}
 
 std::unique_ptr<Controller> AdaptiveAttackers::clone() const {
   return std::make_unique<AdaptiveAttackers>(*this);

@@ -531,6 +531,7 @@ const std::vector<Field>& fields() {
       {"attackers.string_damping", optional, number(AT(attackers.string_damping), non_negative())},
       {"attackers.repulsion_band", optional, number(AT(attackers.repulsion_band), positive())},
       {"attackers.net_damping", optional, number(AT(attackers.net_damping), non_negative())},
+      {"attackers.pair_braking", optional, flag(AT(attackers.pair_braking))},
       {"attackers.split_lateral_offset", optional, number(AT(attackers.split_lateral_offset), non_negative())},
 
       {"defenders.radius", required, number(AT(defenders.radius), positive())},

@@ -607,9 +607,9 @@ TEST_CASE("pair braking: two split parts flying through each other keep R_lo of 
   s.attackers.positions = block({-50.0, 1000.0}, 8, 8.0);
   for (Vec2 p : block({50.0, 1000.0}, 8, 8.0)) s.attackers.positions.push_back(p);
   auto closest = [&](bool braking) {
+    s.attackers.pair_braking = braking;
     World w(s);
     AttackerSwarm swarm(s);
-    if (braking) swarm.enable_pair_braking();
     swarm.split_towards(0, {ids(0, 8), ids(8, 16)}, {{400.0, 1000.0}, {-400.0, 1000.0}}, w.obs);
     double m = std::numeric_limits<double>::infinity();
     for (int k = 0; k < 4000; ++k) {

@@ -173,6 +173,7 @@ TEST_CASE("optional keys are read into the model", "[sandbox]") {
   json doc = minimal_doc();
   doc["world"]["substeps"] = 4;
   doc["attackers"]["goal_gain"] = 0.25;
+  doc["attackers"]["pair_braking"] = false;
   doc["defenders"]["mass"] = 2.5;
   doc["strings"]["model"] = "rope";
   doc["strings"]["rope_links"] = 12;
@@ -187,6 +188,7 @@ TEST_CASE("optional keys are read into the model", "[sandbox]") {
   const Scenario s = scenario_from_json(doc, "case.json");
   CHECK(s.substeps == 4);
   CHECK(s.attackers.goal_gain == 0.25);
+  CHECK_FALSE(s.attackers.pair_braking);
   CHECK(s.defenders.mass == 2.5);
   CHECK(s.strings.model == BarrierModel::rope);
   CHECK(s.strings.rope_links == 12);
@@ -376,6 +378,8 @@ TEST_CASE("wrong JSON types name the field and what was found", "[sandbox]") {
        "unknown value \"stringnet\" (expected swarm | plain | pushing | adaptive)"},
       {"/render", 5, "render", "must be an object, got number 5"},
       {"/render/enabled", 1, "render.enabled", "must be true or false, got number 1"},
+      {"/attackers/pair_braking", "yes", "attackers.pair_braking",
+       "must be true or false, got string \"yes\""},
       {"/render/view", "wide", "render.view",
        "unknown value \"wide\" (expected follow | fixed | groups)"},
       {"/render/video_speed", 0, "render.video_speed", "must be > 0"},

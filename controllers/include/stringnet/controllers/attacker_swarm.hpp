@@ -24,7 +24,9 @@
 //            eq (11)]), λ clamped to [0, 1];
 //   + C_D‖v_i‖v_i, drag compensation [C19 eq (12), code].
 // Each object's barrier term μ|W'| is clipped at ū_a (the ν clip of [T21 eq (8)]). σ, W and the
-// avoidance band are the shared building blocks of potentials.hpp.
+// avoidance band are the shared building blocks of potentials.hpp. The saturation gives the pair
+// braking (ours, `AttackerParams::pair_braking`, on by default; brake_demand, saturate_with_brake)
+// priority: an attacker closing fast on another stops at R_lo∞ of W whatever the other terms ask.
 //
 // An attacker inside a closed net (inside a cycle of the string graph) drops u_goal and gets
 // k_n (v_net − v_i) instead, v_net the mean velocity of the net's defenders: the risk-averse
@@ -79,10 +81,6 @@ class AttackerSwarm final : public Controller {
   };
 
   explicit AttackerSwarm(const Scenario& scenario);
-
-  /// Turns on the pair braking (pair_brake_demand, saturate_with_brake): the law of the adaptive
-  /// attackers (attacker_adaptive.hpp); the `swarm` attackers keep the papers' saturation.
-  void enable_pair_braking() { pair_braking_ = true; }
 
   /// Writes cmd.u_attackers[i] (‖u‖ ≤ ū_a) for every attacker; fires the split-plan entries whose
   /// trigger holds (events for drain_events).
@@ -156,12 +154,11 @@ class AttackerSwarm final : public Controller {
   static constexpr double kBrakeShare = 0.5;
   Vec2 brake_demand(std::size_t i, const Observation& obs) const;
 
-  bool pair_braking_ = false;  // the adaptive attackers' pair braking (enable_pair_braking)
-  AttackerParams p_;           // the model's parameters (positions and split plan included)
-  DiscArea goal_;              // P
-  double drag_;                // C_D [1/m], the scenario's (set by the constructor)
-  double v_bar_;               // v̄_a = terminal_speed(ū_a, C_D) [m/s] (set by the constructor)
-  int n_ = 0;                  // N_a
+  AttackerParams p_;  // the model's parameters (positions, split plan, pair_braking included)
+  DiscArea goal_;     // P
+  double drag_;       // C_D [1/m], the scenario's (set by the constructor)
+  double v_bar_;      // v̄_a = terminal_speed(ū_a, C_D) [m/s] (set by the constructor)
+  int n_ = 0;         // N_a
   std::vector<int> sub_swarm_of_;
   std::vector<SubSwarm> swarms_;
   std::vector<Mode> modes_;
