@@ -9,3 +9,8 @@ stringnet_add_test(test_attacker_adaptive
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_attacker_adaptive.cpp
   LIBS stringnet::controllers
   LABELS controllers)
+# The thread pool of the attacker control's loops (controllers/parallel_for.hpp).
+stringnet_add_test(test_parallel_for
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_parallel_for.cpp
+  LIBS stringnet::controllers
+  LABELS controllers)
