@@ -79,9 +79,15 @@ class SpatialGrid {
     }
   }
   /// The candidates for the box [lo, hi] in cell order (valid until the next query or reset).
-  const std::vector<int>& candidates(Vec2 lo, Vec2 hi) {
+  const std::vector<int>& candidates(Vec2 lo, Vec2 hi) { return candidates(lo, hi, found_); }
+  /// The candidates for the box [lo, hi], ascending and once each (valid until the next query
+  /// or reset).
+  const std::vector<int>& query(Vec2 lo, Vec2 hi) { return query(lo, hi, found_); }
+  /// The same lists built in the caller's buffer `out` (returned, or the grid's list of all items
+  /// when there are few): a finished grid is only read, so threads may query it at once, each
+  /// with its own buffer (valid until that buffer's next use or the grid's reset).
+  const std::vector<int>& candidates(Vec2 lo, Vec2 hi, std::vector<int>& out) const {
     if (ids_.size() <= kAllItems) return ids_;
-    std::vector<int>& out = found_;
     out.clear();
     const Cell a = cell_of(lo), b = cell_of(hi);
     const std::int64_t x0 = std::max(a.x, lo_.x), x1 = std::min(b.x, hi_.x);
@@ -102,12 +108,9 @@ class SpatialGrid {
     }
     return out;
   }
-  /// The candidates for the box [lo, hi], ascending and once each (valid until the next query
-  /// or reset).
-  const std::vector<int>& query(Vec2 lo, Vec2 hi) {
+  const std::vector<int>& query(Vec2 lo, Vec2 hi, std::vector<int>& out) const {
     if (ids_.size() <= kAllItems) return ids_;
-    std::vector<int>& out = found_;
-    candidates(lo, hi);
+    candidates(lo, hi, out);
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
