@@ -122,6 +122,8 @@ std::unique_ptr<Controller> AdaptiveAttackers::clone() const {
 
 void AdaptiveAttackers::drain_events(EventLog& out) { swarm_.drain_events(out); }
 
+void AdaptiveAttackers::set_threads(int threads) { swarm_.set_threads(threads); }
+
 void AdaptiveAttackers::act(const Observation& obs, Commands& cmd) {
   // The sub-swarms as they are at the start of the tick (splits append new ones, decided later).
   const std::size_t n_swarms = swarm_.sub_swarms().size();

@@ -126,6 +126,12 @@ AttackerSwarm::AttackerSwarm(const Scenario& scenario)
   }
   fired_.assign(p_.split_plan.size(), false);
   fired_at_.assign(p_.split_plan.size(), std::numeric_limits<double>::quiet_NaN());
+  scratch_.resize(1);
+}
+
+void AttackerSwarm::set_threads(int threads) {
+  pool_ = ParallelFor(threads);
+  scratch_.resize(static_cast<std::size_t>(threads));
 }
 
 std::unique_ptr<Controller> AttackerSwarm::clone() const {
@@ -384,7 +390,12 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
   const Terms terms = make_terms();
   index_neighbours(obs, terms);
   pair_attackers(obs, terms);
-  for (std::size_t i = 0; i < n; ++i) cmd.u_attackers[i] = control(i, obs, terms);
+  // Each attacker's command depends only on what the stages above wrote: the chunks of ids are
+  // independent (control() writes modes_[i] and its thread's query buffer).
+  pool_.run(n, [&](int c, std::size_t begin, std::size_t end) {
+    std::vector<int>& found = scratch_[static_cast<std::size_t>(c)].found;
+    for (std::size_t i = begin; i < end; ++i) cmd.u_attackers[i] = control(i, obs, terms, found);
+  });
 }
 
 // Who is out (breached: inactive inside P), and which closed net each attacker is inside. The
@@ -528,8 +539,8 @@ void AttackerSwarm::index_neighbours(const Observation& obs, const Terms& t) {
 // nothing and are dropped. The grid's candidates come cell by cell: those that pass the range
 // cull are sorted by j (as ids, before any term is evaluated), so each attacker's pairs are
 // listed in increasing order of the other.
-void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
-  const std::size_t n = static_cast<std::size_t>(n_);
+void AttackerSwarm::pair_range(std::size_t begin, std::size_t end, const Observation& obs,
+                               const Terms& t, Scratch& s, std::vector<AttackerPair>& pairs) const {
   const std::vector<bool>& out = out_;
   const std::vector<int>& group_of = group_of_;
   const double reach = t.reach, nu_a = t.nu_a;
@@ -539,12 +550,13 @@ void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
   // is zero. W′ is evaluated where its sign could round either way, below R̆_a (1 + 1e-9): there
   // X = (w2 − w1 R)/(R − w0) is below 1 by about 1e-9, far beyond its rounding (a few 1e-16).
   const double flock_repulsive_below = w_flock.rest() * (1.0 + 1e-9);
-  pairs_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     if (out[i]) continue;
     const Vec2 r = obs.attackers[i].r;
-    near_.clear();
-    for (const int c : attacker_grid_.candidates(r - Vec2{reach, reach}, r + Vec2{reach, reach})) {
+    std::vector<NearAttacker>& near = s.near;
+    near.clear();
+    for (const int c :
+         attacker_grid_.candidates(r - Vec2{reach, reach}, r + Vec2{reach, reach}, s.found)) {
       const std::size_t j = static_cast<std::size_t>(c);
       if (j <= i || out[j]) continue;
       const Vec2 delta = r - obs.attackers[j].r;
@@ -555,11 +567,11 @@ void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
       // pairs are dropped before the square root, as σ = 0 would drop them after it.
       const double range = same_group ? p_.neighbour_range : p_.split_gap;
       if (norm2(delta) > range * range * (1.0 + 1e-12)) continue;
-      near_.push_back(NearAttacker{j, norm(delta), same_group});
+      near.push_back(NearAttacker{j, norm(delta), same_group});
     }
-    std::sort(near_.begin(), near_.end(),
+    std::sort(near.begin(), near.end(),
               [](const NearAttacker& a, const NearAttacker& b) { return a.j < b.j; });
-    for (const NearAttacker& q : near_) {
+    for (const NearAttacker& q : near) {
       AttackerPair pr;
       pr.i = i;
       pr.j = q.j;
@@ -577,9 +589,23 @@ void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
           pr.c = pr.sigma * p_.separation_gain *
                  std::min(w_gap.clipped_derivative(pr.dist, nu_a), 0.0);
       }
-      if (pr.sigma > 0.0) pairs_.push_back(pr);
+      if (pr.sigma > 0.0) pairs.push_back(pr);
     }
   }
+}
+
+void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
+  const std::size_t n = static_cast<std::size_t>(n_);
+  // Each chunk of i lists its pairs in (i, j) order; chunk 0 into pairs_, the others into their
+  // scratch, appended in chunk order: the list of one pass over all i.
+  pairs_.clear();
+  pool_.run(n, [&](int c, std::size_t begin, std::size_t end) {
+    Scratch& s = scratch_[static_cast<std::size_t>(c)];
+    if (c > 0) s.pairs.clear();
+    pair_range(begin, end, obs, t, s, c == 0 ? pairs_ : s.pairs);
+  });
+  for (std::size_t c = 1; c < scratch_.size(); ++c)
+    pairs_.insert(pairs_.end(), scratch_[c].pairs.begin(), scratch_[c].pairs.end());
   // The pairs are in (i, j) order, so filling the lists in that order sorts each by the other.
   neighbour_start_.assign(n + 1, 0);
   for (const AttackerPair& pr : pairs_) {
@@ -598,7 +624,8 @@ void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
 // One attacker's control: the goal (or the net's motion when in a net), cohesion, flocking and
 // repulsion from the other attackers, repulsion from sensed defenders and strings, drag
 // compensation, saturation. The terms are summed into u in this order.
-Vec2 AttackerSwarm::control(std::size_t i, const Observation& obs, const Terms& t) {
+Vec2 AttackerSwarm::control(std::size_t i, const Observation& obs, const Terms& t,
+                            std::vector<int>& found) {
   if (out_[i]) {
     modes_[i] = Mode::out;
     return {};
@@ -610,8 +637,8 @@ Vec2 AttackerSwarm::control(std::size_t i, const Observation& obs, const Terms& 
   u += saturate(p_.cohesion_gain * (group_centre_[static_cast<std::size_t>(group_of_[i])] - r),
                 p_.cohesion_max);
   add_attackers(i, obs, u);
-  add_defenders(r, v, obs, t, u);
-  add_strings(r, v, obs, t, u);
+  add_defenders(r, v, obs, t, found, u);
+  add_strings(r, v, obs, t, found, u);
   // Drag compensation, then the saturation Ω_ū_a [T21 eq (6); C19 eq (12)].
   u += drag_ * norm(v) * v;
   u = p_.pair_braking ? saturate_with_brake(u, brake_demand(i, obs), p_.u_max)
@@ -682,11 +709,12 @@ void AttackerSwarm::add_attackers(std::size_t i, const Observation& obs, Vec2& u
 
 // Sensed defenders [C19 eq (10)]. Beyond min(sensing radius, band range) the term is zero: those
 // are skipped on their coordinates.
-void AttackerSwarm::add_defenders(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, Vec2& u) {
+void AttackerSwarm::add_defenders(Vec2 r, Vec2 v, const Observation& obs, const Terms& t,
+                                  std::vector<int>& found, Vec2& u) const {
   const double cull_def = t.cull_def;
   const AvoidanceBand& band_def = t.band_def;
   for (const int j :
-       defender_grid_.query(r - Vec2{cull_def, cull_def}, r + Vec2{cull_def, cull_def})) {
+       defender_grid_.query(r - Vec2{cull_def, cull_def}, r + Vec2{cull_def, cull_def}, found)) {
     const AgentState& d = obs.defenders[static_cast<std::size_t>(j)];
     const Vec2 delta = r - d.r;
     if (std::abs(delta.x) > cull_def || std::abs(delta.y) > cull_def) continue;
@@ -698,11 +726,12 @@ void AttackerSwarm::add_defenders(Vec2 r, Vec2 v, const Observation& obs, const 
 // Sensed strings, through the attacker's projection on each (a β-agent) [C19 eq (11)]; the
 // projection moves with the string's material point, v_a + λ(v_b − v_a). Strings whose bounding
 // box is beyond min(sensing radius, band range) give zero and are skipped.
-void AttackerSwarm::add_strings(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, Vec2& u) {
+void AttackerSwarm::add_strings(Vec2 r, Vec2 v, const Observation& obs, const Terms& t,
+                                std::vector<int>& found, Vec2& u) const {
   const double cull_str = t.cull_str;
   const AvoidanceBand& band_str = t.band_str;
   for (const int k :
-       string_grid_.query(r - Vec2{cull_str, cull_str}, r + Vec2{cull_str, cull_str})) {
+       string_grid_.query(r - Vec2{cull_str, cull_str}, r + Vec2{cull_str, cull_str}, found)) {
     const StringLink& s = obs.strings[static_cast<std::size_t>(k)];  // both ends valid (indexed)
     const AgentState& da = obs.defenders[static_cast<std::size_t>(s.a)];
     const AgentState& db = obs.defenders[static_cast<std::size_t>(s.b)];

@@ -1,11 +1,13 @@
 // The attacker swarm model (controllers/attacker_swarm.hpp): closed nets, free flight, reaction
-// to a line of strings, the split plan, the in-net behaviour and clone(). The attackers are
+// to a line of strings, the split plan, the in-net behaviour, clone() and the same commands on
+// any number of threads (set_threads). The attackers are
 // integrated here as plain point masses, r' = v, v' = u − C_D‖v‖v with dt = 0.01 s (no Box2D,
 // no collisions: whatever keeps them off the strings is the controller).
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <numeric>
 #include <vector>
@@ -625,4 +627,71 @@ TEST_CASE("pair braking: two split parts flying through each other keep R_lo of 
   WARN("closest across the parts: with " << with << " m, without " << without << " m");
   CHECK(with >= 0.95 * s.attackers.attacker_min_distance);
   CHECK(without < 2.0 * s.attackers.radius);  // the papers' saturation lets them touch
+}
+
+TEST_CASE("the pair and control loops give the same commands on any number of threads",
+          "[attacker][threads]") {
+  // 156 attackers (above SpatialGrid::kAllItems, so the grids' cells and each thread's query
+  // buffer are used) split into two sub-swarms at t = 2 s, flying at a moving line of 64 strung
+  // defenders; a moving ring of 10 defenders round the swarm's centre puts some in a net; two are
+  // inactive (one inside P: out).
+  Scenario s = paper_like();
+  s.attackers.positions.clear();
+  for (int i = 0; i < 155; ++i)
+    s.attackers.positions.push_back({(i % 12 - 5.5) * 7.0, 900.0 + (i / 12 - 6.0) * 7.0});
+  s.attackers.positions.push_back(s.protected_area.center);
+  s.attackers.split_plan = {
+      entry(SplitTrigger::Kind::time, 2.0, ids(0, 156), {ids(0, 78), ids(78, 156)})};
+  auto make_world = [&] {
+    World w(s);
+    add_line(w, 64, 650.0, 9.0);
+    for (AgentState& d : w.obs.defenders) d.v = {0.5, -0.2};
+    const int first = static_cast<int>(w.obs.defenders.size());
+    for (int k = 0; k < 10; ++k) {
+      const double a = 2.0 * std::numbers::pi * k / 10.0;
+      w.obs.defenders.push_back({{25.0 * std::cos(a), 900.0 + 25.0 * std::sin(a)}, {0.0, -1.0}});
+      w.obs.strings.push_back({first + k, first + (k + 1) % 10});
+    }
+    w.obs.attacker_active[40] = false;
+    w.obs.attacker_active[155] = false;  // at P's centre: breached
+    return w;
+  };
+  const std::vector<int> counts{1, 2, 3, 7};
+  std::vector<World> worlds;
+  std::vector<AttackerSwarm> swarms;
+  worlds.reserve(counts.size());
+  swarms.reserve(counts.size());
+  for (const int t : counts) {
+    worlds.push_back(make_world());
+    swarms.emplace_back(s);
+    swarms.back().set_threads(t);
+  }
+  std::unique_ptr<Controller> copy;  // a clone of the 3-thread swarm, from t = 3 s
+  World copy_world = worlds[0];
+  bool in_net = false, out = false, two_groups = false;
+  for (int k = 0; k < 800; ++k) {
+    if (k == 300) {
+      copy = swarms[2].clone();
+      copy_world = worlds[2];
+    }
+    for (std::size_t c = 0; c < counts.size(); ++c) worlds[c].step(swarms[c]);
+    if (copy) {
+      copy_world.step(*copy);
+      REQUIRE(copy_world.cmd.u_attackers == worlds[0].cmd.u_attackers);
+    }
+    for (std::size_t c = 1; c < counts.size(); ++c) {
+      REQUIRE(worlds[c].cmd.u_attackers == worlds[0].cmd.u_attackers);
+      REQUIRE(swarms[c].modes() == swarms[0].modes());
+      REQUIRE(swarms[c].sub_swarm_of() == swarms[0].sub_swarm_of());
+    }
+    for (AttackerSwarm::Mode m : swarms[0].modes()) {
+      in_net = in_net || m == AttackerSwarm::Mode::in_net;
+      out = out || m == AttackerSwarm::Mode::out;
+    }
+    two_groups = two_groups || swarms[0].sub_swarms().size() == 2;
+  }
+  CHECK(in_net);
+  CHECK(out);
+  CHECK(two_groups);
+  CHECK(worlds[0].min_string_distance() > 0.0);
 }

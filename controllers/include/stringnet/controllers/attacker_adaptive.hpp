@@ -75,6 +75,8 @@ class AdaptiveAttackers final : public Controller {
   void act(const Observation& obs, Commands& cmd) override;
   std::unique_ptr<Controller> clone() const override;
   void drain_events(EventLog& out) override;
+  /// The inner swarm's loops on `threads` threads (AttackerSwarm::set_threads).
+  void set_threads(int threads) override;
 
   const AttackerSwarm& swarm() const { return swarm_; }
 

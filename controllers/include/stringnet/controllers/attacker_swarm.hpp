@@ -33,12 +33,18 @@
 // attacker keeps away from the strings and moves with the net rather than pressing on it.
 // Breached attackers (inactive and inside P) get u = 0; herded ones (inactive elsewhere) keep the
 // in-net behaviour.
+//
+// With set_threads(T > 1) act() evaluates the attacker pairs and the per-attacker control on T
+// threads (ParallelFor), each over a contiguous range of attacker ids with its own scratch
+// buffers; every value is computed by the same arithmetic in the same order as with one thread,
+// and the pairs are concatenated in range order, so the commands are identical for any T.
 #include <memory>
 #include <utility>
 #include <vector>
 
 #include "stringnet/controllers/controller.hpp"
 #include "stringnet/controllers/net_geometry.hpp"
+#include "stringnet/controllers/parallel_for.hpp"
 #include "stringnet/controllers/potentials.hpp"
 #include "stringnet/controllers/spatial_grid.hpp"
 #include "stringnet/model/scenario.hpp"
@@ -89,6 +95,8 @@ class AttackerSwarm final : public Controller {
   /// {"type": "split", t, data {"entry", "swarm", "into", "sizes", "trigger", "sub_swarms"}} per
   /// fired entry: ground truth of the attackers' plan, for analysis (the defenders never read it).
   void drain_events(EventLog& out) override;
+  /// The pair and control loops of act() on `threads` threads (started here, once).
+  void set_threads(int threads) override;
 
   /// Splits sub-swarm `parent` now into the parts `into` (a partition of its members), part q
   /// steering for waypoints[q] and then for P, with the identity and detour rules of the split
@@ -139,13 +147,23 @@ class AttackerSwarm final : public Controller {
     double cull_def = 0.0, cull_str = 0.0;  // terms vanish beyond these [m]
   };
   Terms make_terms() const;
+  struct Scratch;
   void pair_attackers(const Observation& obs, const Terms& t);
-  Vec2 control(std::size_t i, const Observation& obs, const Terms& t);
+  struct AttackerPair;
+  /// The pairs (i, j), i < j, of the attackers i in [begin, end), appended to `pairs` in (i, j)
+  /// order (`s`: the calling thread's buffers).
+  void pair_range(std::size_t begin, std::size_t end, const Observation& obs, const Terms& t,
+                  Scratch& s, std::vector<AttackerPair>& pairs) const;
+  /// Writes modes_[i] and reads only what act() wrote before; `found` is the caller's buffer
+  /// of grid queries (one per thread).
+  Vec2 control(std::size_t i, const Observation& obs, const Terms& t, std::vector<int>& found);
   void add_goal(std::size_t i, const Observation& obs, const Terms& t, Vec2& u);
   void add_attackers(std::size_t i, const Observation& obs, Vec2& u) const;
   void index_neighbours(const Observation& obs, const Terms& t);
-  void add_defenders(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, Vec2& u);
-  void add_strings(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, Vec2& u);
+  void add_defenders(Vec2 r, Vec2 v, const Observation& obs, const Terms& t,
+                     std::vector<int>& found, Vec2& u) const;
+  void add_strings(Vec2 r, Vec2 v, const Observation& obs, const Terms& t, std::vector<int>& found,
+                   Vec2& u) const;
   int find_group(std::pair<int, int> key) const;
 
   /// Of the pair braking: a pair counts once its demand reaches this share of ū_a (slower
@@ -198,7 +216,15 @@ class AttackerSwarm final : public Controller {
     double dist = 0.0;  // R = ‖r_i − r_j‖ [m]
     bool same_group = false;
   };
-  std::vector<NearAttacker> near_;            // pair_attackers: one attacker's partners in reach
+  /// Per thread (chunk of attacker ids): pair_range's partners in reach of one attacker, the
+  /// pairs of the chunk (chunk 0 writes pairs_ itself) and the grid queries' buffer.
+  struct Scratch {
+    std::vector<NearAttacker> near;
+    std::vector<AttackerPair> pairs;
+    std::vector<int> found;
+  };
+  ParallelFor pool_;              // the threads of act()'s loops (copied: a pool of its own)
+  std::vector<Scratch> scratch_;  // one per thread
   std::vector<std::size_t> neighbour_start_;  // per attacker: its first entry in neighbours_
   std::vector<std::size_t> neighbours_;       // pair indices, per attacker by increasing other id
   std::vector<std::size_t> neighbour_fill_;

@@ -5,7 +5,8 @@
 // per-agent group and phase) to a recorded or rendered state. A simple controller implements act()
 // and clone() only.
 // Controllers are value-like: clone() copies the controller memory, so a copied simulation
-// state steps identically (the determinism test relies on it).
+// state steps identically (the determinism test relies on it). A controller may evaluate act() on
+// several threads (set_threads), with results identical to one thread's.
 #include <memory>
 
 #include "stringnet/model/event.hpp"
@@ -29,6 +30,10 @@ class Controller {
   /// Adds the controller's view to `snap`, whose agents already hold the physical state
   /// (attackers first by id, then defenders by id).
   virtual void fill_snapshot(Snapshot& /*snap*/) const {}
+  /// How many threads act() may use from now on (1..ParallelFor::kMaxThreads, from
+  /// `stringnet run --threads`; 1 by default): called before the first tick. The commands, the
+  /// events and the memory must not depend on it. The default ignores it (one thread).
+  virtual void set_threads(int /*threads*/) {}
 };
 
 /// One tick of a controller on its own (tests and examples that drive a controller without the
