@@ -3,7 +3,9 @@
 
 #include <charconv>
 #include <cmath>
+#include <string>
 
+#include "stringnet/controllers/parallel_for.hpp"
 #include "stringnet/sandbox/input_error.hpp"
 
 namespace stringnet::cli {
@@ -17,6 +19,18 @@ std::uint64_t parse_seed(const std::string& text, const std::string& option) {
     throw InputError("command line", option,
                      "must be an integer in 0..18446744073709551615, got \"" + text + "\"");
   return seed;
+}
+
+int parse_threads(const std::string& text, const std::string& option) {
+  int threads = 0;
+  const char* end = text.data() + text.size();
+  const auto [at, ec] = std::from_chars(text.data(), end, threads);
+  if (text.empty() || text.front() == '-' || ec != std::errc() || at != end || threads < 1 ||
+      threads > ParallelFor::kMaxThreads)
+    throw InputError("command line", option,
+                     "must be an integer in 1.." + std::to_string(ParallelFor::kMaxThreads) +
+                         ", got \"" + text + "\"");
+  return threads;
 }
 
 CLI::Validator finite_positive() {

@@ -43,7 +43,8 @@ struct RunArgs {
   std::optional<double> fps;
   std::optional<double> video_speed;
   std::optional<std::string> view;
-  std::optional<std::string> seed;  // exact decimal digits (parse_seed)
+  std::optional<std::string> seed;     // exact decimal digits (parse_seed)
+  std::optional<std::string> threads;  // 1..64 (parse_threads)
   std::optional<double> t_max;
   std::optional<int> log_every;
   bool profile = false, quiet = false;
@@ -98,6 +99,7 @@ void refuse_overwriting_input(const std::string& scenario_path, const std::strin
 
 int do_run(const RunArgs& a, const std::string& command_line) {
   try {
+    const int threads = a.threads ? parse_threads(*a.threads, "--threads") : 1;
     for (const std::string& name : a.sinks) check_output_sink(name, "command line", "--sink");
     if (a.no_render && std::find(a.sinks.begin(), a.sinks.end(), "frames") != a.sinks.end())
       throw InputError("command line", "--sink", "frames contradicts --no-render");
@@ -129,6 +131,7 @@ int do_run(const RunArgs& a, const std::string& command_line) {
                            std::to_string(opt.height));
     opt.sinks = a.sinks;
     opt.profile = a.profile;
+    opt.threads = threads;
     opt.quiet = a.quiet;
     opt.command_line = command_line;
     install_interrupt_handlers();
@@ -185,6 +188,9 @@ void register_run(CLI::App& app, int& status) {
                   "One more output sink, by registered name: " + output_sink_names_list() +
                       " (repeatable; frames is --render; the built-in ones the run needs stay on)");
   sub->add_flag("--profile", args->profile, "Print the time spent in each tick stage");
+  sub->add_option("--threads", args->threads,
+                  "Threads of the attacker control, 1..64 (default 1; the results do not depend "
+                  "on it)");
   sub->add_flag("--quiet", args->quiet, "No progress on stderr");
   sub->add_option("--defenders", args->defenders,
                   "Defender controller: " + controller_names_list(Team::defender) +

@@ -4,11 +4,14 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "stringnet/controllers/parallel_for.hpp"
 #include "stringnet/controllers/versions.hpp"
 #include "stringnet/model/random.hpp"
 #include "stringnet/physics/world.hpp"
+#include "stringnet/sandbox/input_error.hpp"
 #include "stringnet/sandbox/interrupt.hpp"
 #include "stringnet/sandbox/run_folder.hpp"
 #include "stringnet/sandbox/sink_registry.hpp"
@@ -101,9 +104,14 @@ std::string hash_hex(const std::string& text) {
 RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
                        const RunOptions& options, std::unique_ptr<Controller> attackers,
                        std::unique_ptr<Controller> defenders) {
+  if (options.threads < 1 || options.threads > ParallelFor::kMaxThreads)
+    throw InputError("run options", "threads",
+                     "must be 1.." + std::to_string(ParallelFor::kMaxThreads) + ", got " +
+                         std::to_string(options.threads));
   const auto t0 = std::chrono::steady_clock::now();
   Simulation sim(scenario, std::move(attackers), std::move(defenders));
   sim.set_profiling(options.profile);
+  sim.set_threads(options.threads);
 
   // The files go to a temporary folder, moved into out_dir at the end (run_folder.hpp); declared
   // first, so that on an exception the outputs close their files before it is removed.

@@ -206,6 +206,11 @@ void Simulation::observe() {
   for (int i = 0; i < na; ++i) obs_.attacker_active[i] = !breached_[i] && !captured_[i];
 }
 
+void Simulation::set_threads(int threads) {
+  attackers_->set_threads(threads);
+  defenders_->set_threads(threads);
+}
+
 void Simulation::perceive() {
   attackers_->perceive(obs_);
   defenders_->perceive(obs_);

@@ -15,7 +15,7 @@ from collections import defaultdict
 
 STAGES = ["perceive", "allocate", "control", "act", "step", "observe", "record"]
 FIELDS = ["controller", "agents", "ticks"] + STAGES + [
-    "non_step_over_step", "rtf", "maxrss_mb", "log", "first_tick_s"]
+    "non_step_over_step", "rtf", "maxrss_mb", "log", "first_tick_s", "threads"]
 
 
 def main():

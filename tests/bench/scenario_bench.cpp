@@ -6,6 +6,8 @@
 // DIR: also write trajectory.csv and strings.csv there and time it, ms per tick), one
 // profiled run: ms per tick per stage, the real-time factor and the peak memory (maxrss) of this
 // process, so run one process per size (docs/benchmarks.md "Scale").
+// --threads K (either form, default 1): the controllers' act() on K threads
+// (Simulation::set_threads, as `stringnet run --threads`; the last CSV column).
 // --help, an unknown option or a scenario that does not load: the usage or the error, exit 2.
 #include <sys/resource.h>
 
@@ -18,6 +20,7 @@
 #include <vector>
 
 #include "bench_scenes.hpp"
+#include "stringnet/controllers/parallel_for.hpp"
 #include "stringnet/sandbox/input_error.hpp"
 #include "stringnet/sandbox/recorder.hpp"
 #include "stringnet/sandbox/scenario_file.hpp"
@@ -27,14 +30,17 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: scenario_bench [SCENARIO.json ...]\n"
-    "       scenario_bench --scene N [--t-max T] [--defenders NAME] [--log DIR]\n";
+    "       scenario_bench --scene N [--t-max T] [--defenders NAME] [--log DIR]\n"
+    "       (either form: [--threads K], 1..64, default 1)\n";
 
-int run_scene(int n, double t_max, const std::string& defenders, const std::string& log_dir) {
+int run_scene(int n, double t_max, const std::string& defenders, const std::string& log_dir,
+              int threads) {
   stringnet::Scenario sc = stringnet::bench::scaled_paper_scene(n, t_max);
   if (!defenders.empty()) sc.controllers.defenders = defenders;
   const auto t0 = std::chrono::steady_clock::now();
   stringnet::Simulation sim(sc);
   sim.set_profiling(true);
+  sim.set_threads(threads);
   // The first tick plans the gathering (the slot assignment of the line, run once):
   // it is reported apart from the per-tick figures of the other ticks.
   sim.tick();
@@ -69,17 +75,17 @@ int run_scene(int n, double t_max, const std::string& defenders, const std::stri
   const double non_step = p.total() - p.step;
   std::printf(
       "agents,ticks,perceive,allocate,control,act,step,observe,record,non_step_over_step,rtf,"
-      "maxrss_mb,log,first_tick_s\n");
-  std::printf("%d,%.0f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.1f,%.1f,%.4f,%.3f\n", n, ticks,
+      "maxrss_mb,log,first_tick_s,threads\n");
+  std::printf("%d,%.0f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.1f,%.1f,%.4f,%.3f,%d\n", n, ticks,
               p.perceive * ms, p.allocate * ms, p.control * ms, p.act * ms, p.step * ms,
               p.observe * ms, p.record * ms, non_step / p.step, sim.time() / wall,
-              static_cast<double>(ru.ru_maxrss) / 1024.0, log_s * ms, first.total());
+              static_cast<double>(ru.ru_maxrss) / 1024.0, log_s * ms, first.total(), threads);
   return 0;
 }
 
 int run(int argc, char** argv) {
   std::vector<std::string> files;
-  int scene = 0;
+  int scene = 0, threads = 1;
   double t_max = 20.0;
   std::string defenders, log_dir;
   for (int i = 1; i < argc; ++i) {
@@ -92,17 +98,19 @@ int run(int argc, char** argv) {
       defenders = argv[++i];
     else if (a == "--t-max" && i + 1 < argc)
       t_max = std::atof(argv[++i]);
+    else if (a == "--threads" && i + 1 < argc)
+      threads = std::atoi(argv[++i]);
     else if (a.starts_with('-')) {  // --help, or an option without its value
       std::fputs(kUsage, stderr);
       return 2;
     } else
       files.push_back(a);
   }
-  if (scene < 0 || t_max <= 0.0) {
+  if (scene < 0 || t_max <= 0.0 || threads < 1 || threads > stringnet::ParallelFor::kMaxThreads) {
     std::fputs(kUsage, stderr);
     return 2;
   }
-  if (scene > 0) return run_scene(scene, t_max, defenders, log_dir);
+  if (scene > 0) return run_scene(scene, t_max, defenders, log_dir, threads);
   if (files.empty())
     for (const char* s : {"reference_8v6", "paper_18v18"})
       files.push_back(std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/" + s + ".json");
@@ -118,6 +126,7 @@ int run(int argc, char** argv) {
       const auto t0 = std::chrono::steady_clock::now();
       stringnet::Simulation sim(sc);
       sim.set_profiling(rep == 0);  // the first run gives the profile, the others the time
+      sim.set_threads(threads);
       sim.run_to_end();
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -295,6 +295,27 @@ TEST_CASE("seeds are 64-bit integers on the command line", "[cli]") {
         std::string::npos);
 }
 
+TEST_CASE("run --threads takes 1..64 and nothing else", "[cli]") {
+  const fs::path out = fs::path(STRINGNET_TEST_RUNS) / "cli" / "threads";
+  const auto run_threads = [&](const std::string& threads) {
+    fs::remove_all(out);
+    return run_cli("run " + kMinimal + " --controllers plain --quiet --t-max 1 --threads " +
+                   threads + " --out " + out.string());
+  };
+  for (const std::string threads : {"1", "2", "64"}) {
+    const Result r = run_threads(threads);
+    INFO(r.output);
+    CHECK(r.status == 0);
+  }
+  for (const std::string threads : {"0", "-1", "65", "1.5", "2x", "two", "\"\"", "1e1"}) {
+    const Result r = run_threads(threads);
+    INFO(threads << ": " << r.output);
+    CHECK(r.status == 2);
+    CHECK(r.output.find("--threads: must be an integer in 1..64") != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+  }
+}
+
 TEST_CASE("non-finite and out-of-limit command-line numbers are bad input", "[cli]") {
   const std::string out = std::string(STRINGNET_TEST_RUNS) + "/cli/nan_options";
   for (const std::string option :

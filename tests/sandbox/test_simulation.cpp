@@ -17,6 +17,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kPaper = std::string(STRINGNET_SOURCE_DIR) + "/assets/scenarios/paper_18v18.json";
+constexpr double kThreadsTMax = 240.0;  // [s] of the crowded run compared across thread counts
 
 }  // namespace
 
@@ -74,6 +75,46 @@ TEST_CASE("two runs write bit-identical logs", "[sandbox][determinism]") {
   REQUIRE(timings.size() == 1);
   CHECK(timings[0].at("solver") == "exact");
   CHECK(timings[0].at("solve_ms").get<double>() >= 0.0);
+}
+
+TEST_CASE("any number of controller threads writes the same logs", "[sandbox][determinism]") {
+  // 100 a side (above the grids' all-items size): within the first kThreadsTMax s of
+  // tests/sandbox/fixtures/crowded_100v100.json the attackers' split plan fires (105 s), the
+  // defenders split, intercept, attach strings (152 s) and capture.
+  const std::string path =
+      std::string(STRINGNET_SOURCE_DIR) + "/tests/sandbox/fixtures/crowded_100v100.json";
+  Scenario sc = load_scenario_file(path);
+  sc.t_max = kThreadsTMax;
+  const auto doc = nlohmann::json::parse(slurp(path));
+  const fs::path root = fs::path(STRINGNET_TEST_RUNS) / "threads";
+  for (const int threads : {1, 2, 3}) {
+    RunOptions opt;
+    opt.out_dir = (root / std::to_string(threads)).string();
+    opt.quiet = true;
+    opt.threads = threads;
+    run_scenario(sc, doc, opt);
+  }
+  const std::string events = slurp(root / "1" / "events.jsonl");
+  CHECK(events.find("\"type\":\"string_attach\"") != std::string::npos);
+  CHECK(events.find("\"type\":\"split\"") != std::string::npos);
+  for (const char* t : {"2", "3"}) {
+    INFO(t << " threads");
+    for (const char* f :
+         {"trajectory.csv", "strings.csv", "contacts.csv", "events.jsonl", "manifest.json"})
+      CHECK(slurp(root / "1" / f) == slurp(root / t / f));
+    auto summary = [&](const char* d) {
+      auto j = nlohmann::json::parse(slurp(root / d / "summary.json"));
+      j.erase("wall_time_s");
+      j.erase("timings");
+      return j;
+    };
+    CHECK(summary("1") == summary(t));
+  }
+  RunOptions bad;
+  bad.threads = 0;
+  CHECK_THROWS_AS(run_scenario(sc, doc, bad), InputError);
+  bad.threads = 65;
+  CHECK_THROWS_AS(run_scenario(sc, doc, bad), InputError);
 }
 
 TEST_CASE("strings attach only within the attach distance", "[sandbox]") {

@@ -22,6 +22,8 @@ struct RunOptions {
   int width = 1280, height = 720;             // frame size [px], even
   double fps = 10.0;                          // frames per simulated second
   bool profile = false;                       // print the stage profile to stderr
+  int threads = 1;                            // threads of the controllers' act() (1..64:
+                                              // Simulation::set_threads; same results)
   bool quiet = false;                         // no progress on stderr
   std::string command_line;                   // for the manifest
   LogFileFactory log_files = open_stdio_log;  // how the recorder opens its logs
@@ -46,7 +48,8 @@ struct RunResult {
 /// was; a locked out_dir throws InputError. `doc` is the scenario document as loaded (copied to
 /// DIR/scenario.json). The outputs are the sinks of run_sink_names(options) (sink_registry.hpp),
 /// with options.observers before the recorder; an unknown sink name throws InputError before any
-/// folder is made. Custom controllers may be passed (nullptr: the scenario's, by name).
+/// folder is made; threads outside 1..64 throw InputError("run options", "threads", ...). Custom
+/// controllers may be passed (nullptr: the scenario's, by name).
 RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
                        const RunOptions& options, std::unique_ptr<Controller> attackers = nullptr,
                        std::unique_ptr<Controller> defenders = nullptr);

@@ -105,6 +105,9 @@ class Simulation {
   const StageProfile& profile() const { return profile_; }
   /// Times every stage of every tick into profile() (off by default: clock reads are not free).
   void set_profiling(bool on) { profiling_ = on; }
+  /// How many threads each controller's act() may use (Controller::set_threads; 1 by default):
+  /// the results are the same for any count. Call before the first tick.
+  void set_threads(int threads);
   const std::vector<PhaseMark>& phase_marks() const { return phase_marks_; }
   /// Events raised during the last tick (phase, split, assignment, strings, breach, herded).
   const EventLog& tick_events() const { return tick_events_; }
