@@ -1,8 +1,6 @@
 // The fixed thread pool of a chunked loop (controllers/parallel_for.hpp).
 #include "stringnet/controllers/parallel_for.hpp"
 
-#include <atomic>
-#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -14,37 +12,14 @@
 
 namespace stringnet {
 
-namespace {
-
-/// How long a worker that finished its chunk, or the caller that finished its own, polls for the
-/// next loop or the other chunks before it sleeps: the two loops of one act() come within it, so
-/// the workers wake once per tick, not once per loop; between ticks (the Box2D step) they sleep.
-/// Polling yields the core to any other runnable thread.
-constexpr auto kPoll = std::chrono::microseconds(50);
-
-/// Polls `ready` for up to kPoll; true when it held.
-template <class Ready>
-bool poll(Ready ready) {
-  const auto until = std::chrono::steady_clock::now() + kPoll;
-  while (!ready()) {
-    if (std::chrono::steady_clock::now() >= until) return false;
-    std::this_thread::yield();
-  }
-  return true;
-}
-
-}  // namespace
-
 // The workers wait for a new loop (generation), run their chunk, and the last to finish wakes the
-// caller. The loop's description is written before generation is raised (release) and read after
-// it is seen (acquire); the mutex and the condition variables only put the waits to sleep: a
-// change of generation, pending or stop is made under the mutex before its notify.
+// caller. One mutex guards the loop's description and the counters.
 struct ParallelFor::Workers {
   std::mutex m;
   std::condition_variable start, done;
-  std::atomic<std::uint64_t> generation{0};  // loops started
-  std::atomic<int> pending{0};               // workers still running the current loop
-  std::atomic<bool> stop{false};
+  std::uint64_t generation = 0;  // loops started
+  int pending = 0;               // workers still running the current loop
+  bool stop = false;
   ChunkFn fn = nullptr;
   void* body = nullptr;
   std::size_t n = 0;
@@ -59,7 +34,7 @@ struct ParallelFor::Workers {
   ~Workers() {
     {
       const std::lock_guard<std::mutex> lock(m);
-      stop.store(true, std::memory_order_release);
+      stop = true;
     }
     start.notify_all();
     for (std::thread& t : pool) t.join();
@@ -72,28 +47,23 @@ struct ParallelFor::Workers {
   void work(int c) {
     std::uint64_t seen = 0;
     for (;;) {
-      const auto started = [&] {
-        return stop.load(std::memory_order_acquire) ||
-               generation.load(std::memory_order_acquire) != seen;
-      };
-      if (!poll(started)) {
-        std::unique_lock<std::mutex> lock(m);
-        start.wait(lock, started);
-      }
-      if (stop.load(std::memory_order_acquire)) return;
-      seen = generation.load(std::memory_order_acquire);
+      std::unique_lock<std::mutex> lock(m);
+      start.wait(lock, [&] { return stop || generation != seen; });
+      if (stop) return;
+      seen = generation;
+      const ChunkFn f = fn;
+      void* const b = body;
       const auto [begin, end] = chunk(n, count, c);
+      lock.unlock();
       std::exception_ptr error;
       try {
-        fn(body, c, begin, end);
+        f(b, c, begin, end);
       } catch (...) {
         error = std::current_exception();
       }
+      lock.lock();
       errors[static_cast<std::size_t>(c)] = error;
-      if (pending.fetch_sub(1, std::memory_order_acq_rel) == 1) {
-        const std::lock_guard<std::mutex> lock(m);
-        done.notify_one();
-      }
+      if (--pending == 0) done.notify_one();
     }
   }
 };
@@ -140,13 +110,13 @@ void ParallelFor::run_chunks(std::size_t n, ChunkFn fn, void* body) {
     return;
   }
   Workers& w = *workers_;
-  w.fn = fn;
-  w.body = body;
-  w.n = n;
-  w.pending.store(threads_ - 1, std::memory_order_relaxed);
   {
     const std::lock_guard<std::mutex> lock(w.m);
-    w.generation.fetch_add(1, std::memory_order_release);
+    w.fn = fn;
+    w.body = body;
+    w.n = n;
+    w.pending = threads_ - 1;
+    ++w.generation;
   }
   w.start.notify_all();
   std::exception_ptr first;
@@ -156,13 +126,11 @@ void ParallelFor::run_chunks(std::size_t n, ChunkFn fn, void* body) {
   } catch (...) {
     first = std::current_exception();
   }
-  const auto finished = [&] { return w.pending.load(std::memory_order_acquire) == 0; };
-  if (!poll(finished)) {
-    std::unique_lock<std::mutex> lock(w.m);
-    w.done.wait(lock, finished);
-  }
+  std::unique_lock<std::mutex> lock(w.m);
+  w.done.wait(lock, [&] { return w.pending == 0; });
   for (std::size_t c = 1; c < w.errors.size() && !first; ++c) first = w.errors[c];
   for (std::exception_ptr& e : w.errors) e = nullptr;
+  lock.unlock();
   if (first) std::rethrow_exception(first);
 }
 

@@ -1,10 +1,9 @@
 #pragma once
 // A small fixed pool of threads that runs a loop over an index range in contiguous chunks, one
 // chunk per thread (plain data, std::thread only). The workers are started once, by the
-// constructor, and wait between loops (polling for 50 µs, yielding the core, then asleep on a
-// condition variable); the calling thread runs chunk 0 itself. The chunks depend only on the
-// range and the thread count, so a loop whose iterations write only their own results computes
-// the same values with any number of threads.
+// constructor, and wait between loops; the calling thread runs chunk 0 itself. The chunks depend
+// only on the range and the thread count, so a loop whose iterations write only their own results
+// computes the same values with any number of threads.
 #include <cstddef>
 #include <memory>
 #include <type_traits>
