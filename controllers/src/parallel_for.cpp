@@ -27,7 +27,8 @@ struct ParallelFor::Workers {
   std::vector<std::exception_ptr> errors;  // per chunk, of the current loop
   std::vector<std::thread> pool;
 
-  explicit Workers(int chunks) : count(chunks), errors(static_cast<std::size_t>(chunks)) {
+  explicit Workers(int chunks) : count(chunks) {
+    errors.resize(static_cast<std::size_t>(chunks));
     pool.reserve(static_cast<std::size_t>(chunks - 1));
     for (int c = 1; c < chunks; ++c) pool.emplace_back([this, c] { work(c); });
   }
