@@ -127,11 +127,13 @@ AttackerSwarm::AttackerSwarm(const Scenario& scenario)
   fired_.assign(p_.split_plan.size(), false);
   fired_at_.assign(p_.split_plan.size(), std::numeric_limits<double>::quiet_NaN());
   scratch_.resize(1);
+  block_pairs_.resize(1);
 }
 
 void AttackerSwarm::set_threads(int threads) {
   pool_ = ParallelFor(threads);
   scratch_.resize(static_cast<std::size_t>(threads));
+  block_pairs_.resize(static_cast<std::size_t>(pool_.blocks()));
 }
 
 std::unique_ptr<Controller> AttackerSwarm::clone() const {
@@ -390,10 +392,10 @@ void AttackerSwarm::act(const Observation& obs, Commands& cmd) {
   const Terms terms = make_terms();
   index_neighbours(obs, terms);
   pair_attackers(obs, terms);
-  // Each attacker's command depends only on what the stages above wrote: the chunks of ids are
+  // Each attacker's command depends only on what the stages above wrote: the blocks of ids are
   // independent (control() writes modes_[i] and its thread's query buffer).
-  pool_.run(n, [&](int c, std::size_t begin, std::size_t end) {
-    std::vector<int>& found = scratch_[static_cast<std::size_t>(c)].found;
+  pool_.run(n, [&](int thread, int /*block*/, std::size_t begin, std::size_t end) {
+    std::vector<int>& found = scratch_[static_cast<std::size_t>(thread)].found;
     for (std::size_t i = begin; i < end; ++i) cmd.u_attackers[i] = control(i, obs, terms, found);
   });
 }
@@ -596,16 +598,17 @@ void AttackerSwarm::pair_range(std::size_t begin, std::size_t end, const Observa
 
 void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
   const std::size_t n = static_cast<std::size_t>(n_);
-  // Each chunk of i lists its pairs in (i, j) order; chunk 0 into pairs_, the others into their
-  // scratch, appended in chunk order: the list of one pass over all i.
+  // Each block of i lists its pairs in (i, j) order; block 0 into pairs_, the others into lists
+  // of their own, appended in block order: the list of one pass over all i.
   pairs_.clear();
-  pool_.run(n, [&](int c, std::size_t begin, std::size_t end) {
-    Scratch& s = scratch_[static_cast<std::size_t>(c)];
-    if (c > 0) s.pairs.clear();
-    pair_range(begin, end, obs, t, s, c == 0 ? pairs_ : s.pairs);
+  pool_.run(n, [&](int thread, int block, std::size_t begin, std::size_t end) {
+    std::vector<AttackerPair>& out =
+        block == 0 ? pairs_ : block_pairs_[static_cast<std::size_t>(block)];
+    out.clear();
+    pair_range(begin, end, obs, t, scratch_[static_cast<std::size_t>(thread)], out);
   });
-  for (std::size_t c = 1; c < scratch_.size(); ++c)
-    pairs_.insert(pairs_.end(), scratch_[c].pairs.begin(), scratch_[c].pairs.end());
+  for (std::size_t b = 1; b < block_pairs_.size(); ++b)
+    pairs_.insert(pairs_.end(), block_pairs_[b].begin(), block_pairs_[b].end());
   // The pairs are in (i, j) order, so filling the lists in that order sorts each by the other.
   neighbour_start_.assign(n + 1, 0);
   for (const AttackerPair& pr : pairs_) {

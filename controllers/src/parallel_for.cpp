@@ -1,4 +1,4 @@
-// The fixed thread pool of a chunked loop (controllers/parallel_for.hpp).
+// The fixed thread pool of a loop in blocks (controllers/parallel_for.hpp).
 #include "stringnet/controllers/parallel_for.hpp"
 
 #include <condition_variable>
@@ -12,25 +12,27 @@
 
 namespace stringnet {
 
-// The workers wait for a new loop (generation), run their chunk, and the last to finish wakes the
-// caller. One mutex guards the loop's description and the counters.
+// The loop's description and its counters are guarded by one mutex; a thread takes the next block
+// under it and runs the block outside it. The caller returns only when every block has completed,
+// so a worker that wakes late finds no block left and touches nothing of a finished loop.
 struct ParallelFor::Workers {
   std::mutex m;
   std::condition_variable start, done;
   std::uint64_t generation = 0;  // loops started
-  int pending = 0;               // workers still running the current loop
   bool stop = false;
-  ChunkFn fn = nullptr;
+  BlockFn fn = nullptr;
   void* body = nullptr;
   std::size_t n = 0;
-  int count = 1;                           // chunks (the workers and the caller)
-  std::vector<std::exception_ptr> errors;  // per chunk, of the current loop
+  int blocks = 1;
+  int next = 0;                            // the next block to take
+  int completed = 0;                       // blocks returned
+  std::vector<std::exception_ptr> errors;  // per block, of the current loop
   std::vector<std::thread> pool;
 
-  explicit Workers(int chunks) : count(chunks) {
-    errors.resize(static_cast<std::size_t>(chunks));
-    pool.reserve(static_cast<std::size_t>(chunks - 1));
-    for (int c = 1; c < chunks; ++c) pool.emplace_back([this, c] { work(c); });
+  explicit Workers(int threads, int block_count) : blocks(block_count) {
+    errors.resize(static_cast<std::size_t>(block_count));
+    pool.reserve(static_cast<std::size_t>(threads - 1));
+    for (int t = 1; t < threads; ++t) pool.emplace_back([this, t] { work(t); });
   }
   ~Workers() {
     {
@@ -45,26 +47,35 @@ struct ParallelFor::Workers {
   Workers(Workers&&) = delete;
   Workers& operator=(Workers&&) = delete;
 
-  void work(int c) {
-    std::uint64_t seen = 0;
-    for (;;) {
-      std::unique_lock<std::mutex> lock(m);
-      start.wait(lock, [&] { return stop || generation != seen; });
-      if (stop) return;
-      seen = generation;
-      const ChunkFn f = fn;
-      void* const b = body;
-      const auto [begin, end] = chunk(n, count, c);
+  /// Takes and runs blocks of the current loop until none is left (`lock` held on entry and on
+  /// return).
+  void take_blocks(int thread, std::unique_lock<std::mutex>& lock) {
+    while (next < blocks) {
+      const int b = next++;
+      const BlockFn f = fn;
+      void* const arg = body;
+      const auto [begin, end] = chunk(n, blocks, b);
       lock.unlock();
       std::exception_ptr error;
       try {
-        f(b, c, begin, end);
+        f(arg, thread, b, begin, end);
       } catch (...) {
         error = std::current_exception();
       }
       lock.lock();
-      errors[static_cast<std::size_t>(c)] = error;
-      if (--pending == 0) done.notify_one();
+      errors[static_cast<std::size_t>(b)] = error;
+      if (++completed == blocks) done.notify_one();
+    }
+  }
+
+  void work(int thread) {
+    std::uint64_t seen = 0;
+    std::unique_lock<std::mutex> lock(m);
+    for (;;) {
+      start.wait(lock, [&] { return stop || generation != seen; });
+      if (stop) return;
+      seen = generation;
+      take_blocks(thread, lock);
     }
   }
 };
@@ -73,7 +84,7 @@ ParallelFor::ParallelFor(int threads) : threads_(threads) {
   if (threads < 1 || threads > kMaxThreads)
     throw std::invalid_argument("threads: must be 1.." + std::to_string(kMaxThreads) + ", got " +
                                 std::to_string(threads));
-  if (threads > 1) workers_ = std::make_unique<Workers>(threads);
+  if (threads > 1) workers_ = std::make_unique<Workers>(threads, blocks());
 }
 
 ParallelFor::ParallelFor(const ParallelFor& other) : ParallelFor(other.threads_) {}
@@ -99,38 +110,35 @@ ParallelFor& ParallelFor::operator=(ParallelFor&& other) noexcept {
 
 ParallelFor::~ParallelFor() = default;
 
-std::pair<std::size_t, std::size_t> ParallelFor::chunk(std::size_t n, int threads, int c) {
-  const auto t = static_cast<std::size_t>(threads);
-  const auto k = static_cast<std::size_t>(c);
-  return {n * k / t, n * (k + 1) / t};
+std::pair<std::size_t, std::size_t> ParallelFor::chunk(std::size_t n, int blocks, int b) {
+  const auto m = static_cast<std::size_t>(blocks);
+  const auto k = static_cast<std::size_t>(b);
+  return {n * k / m, n * (k + 1) / m};
 }
 
-void ParallelFor::run_chunks(std::size_t n, ChunkFn fn, void* body) {
+void ParallelFor::run_blocks(std::size_t n, BlockFn fn, void* body) {
   if (!workers_) {
-    fn(body, 0, 0, n);
+    fn(body, 0, 0, 0, n);
     return;
   }
   Workers& w = *workers_;
-  {
-    const std::lock_guard<std::mutex> lock(w.m);
-    w.fn = fn;
-    w.body = body;
-    w.n = n;
-    w.pending = threads_ - 1;
-    ++w.generation;
-  }
-  w.start.notify_all();
-  std::exception_ptr first;
-  try {
-    const auto [begin, end] = chunk(n, threads_, 0);
-    fn(body, 0, begin, end);
-  } catch (...) {
-    first = std::current_exception();
-  }
   std::unique_lock<std::mutex> lock(w.m);
-  w.done.wait(lock, [&] { return w.pending == 0; });
-  for (std::size_t c = 1; c < w.errors.size() && !first; ++c) first = w.errors[c];
-  for (std::exception_ptr& e : w.errors) e = nullptr;
+  w.fn = fn;
+  w.body = body;
+  w.n = n;
+  w.next = 0;
+  w.completed = 0;
+  ++w.generation;
+  lock.unlock();
+  w.start.notify_all();
+  lock.lock();
+  w.take_blocks(0, lock);
+  w.done.wait(lock, [&] { return w.completed == w.blocks; });
+  std::exception_ptr first;
+  for (std::exception_ptr& e : w.errors) {
+    if (!first) first = e;
+    e = nullptr;
+  }
   lock.unlock();
   if (first) std::rethrow_exception(first);
 }

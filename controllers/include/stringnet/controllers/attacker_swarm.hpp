@@ -35,9 +35,10 @@
 // in-net behaviour.
 //
 // With set_threads(T > 1) act() evaluates the attacker pairs and the per-attacker control on T
-// threads (ParallelFor), each over a contiguous range of attacker ids with its own scratch
+// threads (ParallelFor), in blocks of contiguous attacker ids, each thread with its own scratch
 // buffers; every value is computed by the same arithmetic in the same order as with one thread,
-// and the pairs are concatenated in range order, so the commands are identical for any T.
+// and the blocks' pair lists are concatenated in block order, so the commands are identical for
+// any T.
 #include <memory>
 #include <utility>
 #include <vector>
@@ -216,15 +217,15 @@ class AttackerSwarm final : public Controller {
     double dist = 0.0;  // R = ‖r_i − r_j‖ [m]
     bool same_group = false;
   };
-  /// Per thread (chunk of attacker ids): pair_range's partners in reach of one attacker, the
-  /// pairs of the chunk (chunk 0 writes pairs_ itself) and the grid queries' buffer.
+  /// Per thread: pair_range's partners in reach of one attacker and the grid queries' buffer.
   struct Scratch {
     std::vector<NearAttacker> near;
-    std::vector<AttackerPair> pairs;
     std::vector<int> found;
   };
   ParallelFor pool_;              // the threads of act()'s loops (copied: a pool of its own)
   std::vector<Scratch> scratch_;  // one per thread
+  // Per block of attacker ids (ParallelFor::blocks): its pairs (block 0 writes pairs_ itself).
+  std::vector<std::vector<AttackerPair>> block_pairs_;
   std::vector<std::size_t> neighbour_start_;  // per attacker: its first entry in neighbours_
   std::vector<std::size_t> neighbours_;       // pair indices, per attacker by increasing other id
   std::vector<std::size_t> neighbour_fill_;
