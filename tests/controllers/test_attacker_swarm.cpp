@@ -637,9 +637,10 @@ TEST_CASE("the pair and control loops give the same commands on any number of th
   // inactive (one inside P: out).
   Scenario s = paper_like();
   s.attackers.positions.clear();
-  for (int i = 0; i < 155; ++i)
-    s.attackers.positions.push_back(
-        {(i % 12 - 5.5) * 7.0, 900.0 + (static_cast<double>(i / 12) - 6.0) * 7.0});
+  for (int i = 0; i < 155; ++i) {
+    const int row = i / 12, column = i % 12;  // a lattice of 12 columns, 7 m apart
+    s.attackers.positions.push_back({(column - 5.5) * 7.0, 900.0 + (row - 6.0) * 7.0});
+  }
   s.attackers.positions.push_back(s.protected_area.center);
   s.attackers.split_plan = {
       entry(SplitTrigger::Kind::time, 2.0, ids(0, 156), {ids(0, 78), ids(78, 156)})};
