@@ -188,7 +188,8 @@ TEST_CASE("optional keys are read into the model", "[sandbox]") {
   const Scenario s = scenario_from_json(doc, "case.json");
   CHECK(s.substeps == 4);
   CHECK(s.attackers.goal_gain == 0.25);
-  CHECK_FALSE(s.attackers.pair_braking);
+  REQUIRE(s.attackers.pair_braking.has_value());
+  CHECK_FALSE(*s.attackers.pair_braking);
   CHECK(s.defenders.mass == 2.5);
   CHECK(s.strings.model == BarrierModel::rope);
   CHECK(s.strings.rope_links == 12);

@@ -25,8 +25,9 @@
 //   + C_D‖v_i‖v_i, drag compensation [C19 eq (12), code].
 // Each object's barrier term μ|W'| is clipped at ū_a (the ν clip of [T21 eq (8)]). σ, W and the
 // avoidance band are the shared building blocks of potentials.hpp. The saturation gives the pair
-// braking (ours, `AttackerParams::pair_braking`, on by default; brake_demand, saturate_with_brake)
-// priority: an attacker closing fast on another stops at R_lo∞ of W whatever the other terms ask.
+// braking (ours, `AttackerParams::pair_braking`; brake_demand, saturate_with_brake)
+// priority: an attacker closing fast on another stops at R_lo∞ of W whatever the other terms ask
+// (off unless set for these attackers; on for the adaptive ones).
 //
 // An attacker inside a closed net (inside a cycle of the string graph) drops u_goal and gets
 // k_n (v_net − v_i) instead, v_net the mean velocity of the net's defenders: the risk-averse
