@@ -81,7 +81,7 @@ struct ParallelFor::Workers {
 };
 
 ParallelFor::ParallelFor(int threads) : threads_(threads) {
-  if (threads < 1 || threads > kMaxThreads)
+  if (!accepts(threads))
     throw std::invalid_argument("threads: must be 1.." + std::to_string(kMaxThreads) + ", got " +
                                 std::to_string(threads));
   if (threads > 1) workers_ = std::make_unique<Workers>(threads, blocks());

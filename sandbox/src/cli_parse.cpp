@@ -25,8 +25,8 @@ int parse_threads(const std::string& text, const std::string& option) {
   int threads = 0;
   const char* end = text.data() + text.size();
   const auto [at, ec] = std::from_chars(text.data(), end, threads);
-  if (text.empty() || text.front() == '-' || ec != std::errc() || at != end || threads < 1 ||
-      threads > ParallelFor::kMaxThreads)
+  if (text.empty() || text.front() == '-' || ec != std::errc() || at != end ||
+      !ParallelFor::accepts(threads))
     throw InputError("command line", option,
                      "must be an integer in 1.." + std::to_string(ParallelFor::kMaxThreads) +
                          ", got \"" + text + "\"");

@@ -104,7 +104,7 @@ std::string hash_hex(const std::string& text) {
 RunResult run_scenario(const Scenario& scenario, const nlohmann::json& doc,
                        const RunOptions& options, std::unique_ptr<Controller> attackers,
                        std::unique_ptr<Controller> defenders) {
-  if (options.threads < 1 || options.threads > ParallelFor::kMaxThreads)
+  if (!ParallelFor::accepts(options.threads))
     throw InputError("run options", "threads",
                      "must be 1.." + std::to_string(ParallelFor::kMaxThreads) + ", got " +
                          std::to_string(options.threads));

@@ -106,7 +106,7 @@ int run(int argc, char** argv) {
     } else
       files.push_back(a);
   }
-  if (scene < 0 || t_max <= 0.0 || threads < 1 || threads > stringnet::ParallelFor::kMaxThreads) {
+  if (scene < 0 || t_max <= 0.0 || !stringnet::ParallelFor::accepts(threads)) {
     std::fputs(kUsage, stderr);
     return 2;
   }

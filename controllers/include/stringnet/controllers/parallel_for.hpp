@@ -18,6 +18,8 @@ class ParallelFor {
  public:
   static constexpr int kMaxThreads = 64;
   static constexpr int kBlocksPerThread = 4;
+  /// The thread counts a pool takes: 1..kMaxThreads (the one rule the options check against).
+  static constexpr bool accepts(int threads) { return threads >= 1 && threads <= kMaxThreads; }
 
   /// A pool of `threads` (1..kMaxThreads; else std::invalid_argument): threads − 1 workers.
   explicit ParallelFor(int threads = 1);
