@@ -552,24 +552,37 @@ void AttackerSwarm::pair_range(std::size_t begin, std::size_t end, const Observa
   // is zero. W′ is evaluated where its sign could round either way, below R̆_a (1 + 1e-9): there
   // X = (w2 − w1 R)/(R − w0) is below 1 by about 1e-9, far beyond its rounding (a few 1e-16).
   const double flock_repulsive_below = w_flock.rest() * (1.0 + 1e-9);
+  // σ = 0 at R ≥ the pair's range. R = norm(delta) = √(norm2(delta)) rounded; a norm2 above
+  // range²·(1 + 1e-12) gives R > range whatever the roundings (each a few 1e-16), so those
+  // pairs are dropped before the square root, as σ = 0 would drop them after it. The reach is
+  // the larger range, so its bound drops them first without the groups.
+  const double reach2 = reach * reach * (1.0 + 1e-12);
   for (std::size_t i = begin; i < end; ++i) {
     if (out[i]) continue;
     const Vec2 r = obs.attackers[i].r;
+    // The candidates j > i within the reach (the attackers out are not in the grid), written
+    // whether kept or not and counted when kept: the test is a coin toss on j > i, which a branch
+    // would mispredict half the time.
+    std::vector<ReachedAttacker>& reached = s.reached;
+    std::size_t kept = 0;
+    const int id = static_cast<int>(i);
+    attacker_grid_.for_each_candidate(
+        r - Vec2{reach, reach}, r + Vec2{reach, reach}, [&](const int c) {
+          if (kept == reached.size()) reached.resize(2 * kept + 16);
+          const Vec2 delta = r - obs.attackers[static_cast<std::size_t>(c)].r;
+          const double d2 = norm2(delta);
+          reached[kept] = ReachedAttacker{c, d2, delta};
+          kept += static_cast<std::size_t>((c > id) & (std::abs(delta.x) < reach) &
+                                           (std::abs(delta.y) < reach) & (d2 <= reach2));
+        });
     std::vector<NearAttacker>& near = s.near;
     near.clear();
-    for (const int c :
-         attacker_grid_.candidates(r - Vec2{reach, reach}, r + Vec2{reach, reach}, s.found)) {
-      const std::size_t j = static_cast<std::size_t>(c);
-      if (j <= i || out[j]) continue;
-      const Vec2 delta = r - obs.attackers[j].r;
-      if (std::abs(delta.x) >= reach || std::abs(delta.y) >= reach) continue;
+    for (std::size_t k = 0; k < kept; ++k) {
+      const std::size_t j = static_cast<std::size_t>(reached[k].j);
       const bool same_group = group_of[i] == group_of[j];
-      // σ = 0 at R ≥ the pair's range. R = norm(delta) = √(norm2(delta)) rounded; a norm2 above
-      // range²·(1 + 1e-12) gives R > range whatever the roundings (each a few 1e-16), so those
-      // pairs are dropped before the square root, as σ = 0 would drop them after it.
       const double range = same_group ? p_.neighbour_range : p_.split_gap;
-      if (norm2(delta) > range * range * (1.0 + 1e-12)) continue;
-      near.push_back(NearAttacker{j, norm(delta), same_group});
+      if (reached[k].d2 > range * range * (1.0 + 1e-12)) continue;
+      near.push_back(NearAttacker{j, norm(reached[k].delta), same_group});
     }
     std::sort(near.begin(), near.end(),
               [](const NearAttacker& a, const NearAttacker& b) { return a.j < b.j; });
@@ -598,30 +611,31 @@ void AttackerSwarm::pair_range(std::size_t begin, std::size_t end, const Observa
 
 void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
   const std::size_t n = static_cast<std::size_t>(n_);
-  // Each block of i lists its pairs in (i, j) order; block 0 into pairs_, the others into lists
-  // of their own, appended in block order: the list of one pass over all i.
-  pairs_.clear();
+  // Each block of i lists its pairs in (i, j) order in a list of its own; the lists in block
+  // order are the list of one pass over all i (read where they are, not joined).
   pool_.run(n, [&](int thread, int block, std::size_t begin, std::size_t end) {
-    std::vector<AttackerPair>& out =
-        block == 0 ? pairs_ : block_pairs_[static_cast<std::size_t>(block)];
+    std::vector<AttackerPair>& out = block_pairs_[static_cast<std::size_t>(block)].pairs;
     out.clear();
     pair_range(begin, end, obs, t, scratch_[static_cast<std::size_t>(thread)], out);
   });
-  for (std::size_t b = 1; b < block_pairs_.size(); ++b)
-    pairs_.insert(pairs_.end(), block_pairs_[b].begin(), block_pairs_[b].end());
   // The pairs are in (i, j) order, so filling the lists in that order sorts each by the other.
   neighbour_start_.assign(n + 1, 0);
-  for (const AttackerPair& pr : pairs_) {
-    ++neighbour_start_[pr.i + 1];
-    ++neighbour_start_[pr.j + 1];
+  std::size_t pairs = 0;
+  for (const BlockPairs& block : block_pairs_) {
+    pairs += block.pairs.size();
+    for (const AttackerPair& pr : block.pairs) {
+      ++neighbour_start_[pr.i + 1];
+      ++neighbour_start_[pr.j + 1];
+    }
   }
   for (std::size_t i = 0; i < n; ++i) neighbour_start_[i + 1] += neighbour_start_[i];
-  neighbours_.resize(2 * pairs_.size());
+  neighbours_.resize(2 * pairs);
   neighbour_fill_.assign(neighbour_start_.begin(), neighbour_start_.end() - 1);
-  for (std::size_t q = 0; q < pairs_.size(); ++q) {
-    neighbours_[neighbour_fill_[pairs_[q].i]++] = q;
-    neighbours_[neighbour_fill_[pairs_[q].j]++] = q;
-  }
+  for (const BlockPairs& block : block_pairs_)
+    for (const AttackerPair& pr : block.pairs) {
+      neighbours_[neighbour_fill_[pr.i]++] = &pr;
+      neighbours_[neighbour_fill_[pr.j]++] = &pr;
+    }
 }
 
 // One attacker's control: the goal (or the net's motion when in a net), cohesion, flocking and
@@ -666,7 +680,7 @@ Vec2 AttackerSwarm::brake_demand(std::size_t i, const Observation& obs) const {
   const Vec2 v = obs.attackers[i].v;
   Vec2 b;
   for (std::size_t m = neighbour_start_[i]; m < neighbour_start_[i + 1]; ++m) {
-    const AttackerPair& pr = pairs_[neighbours_[m]];
+    const AttackerPair& pr = *neighbours_[m];
     const auto [j, e] = other_of_pair(i, pr, obs);
     const double closing = -dot(v - obs.attackers[j].v, e);
     const double a = pair_brake_demand(pr.dist, closing, p_.attacker_min_distance, p_.u_max);
@@ -701,7 +715,7 @@ void AttackerSwarm::add_goal(std::size_t i, const Observation& obs, const Terms&
 void AttackerSwarm::add_attackers(std::size_t i, const Observation& obs, Vec2& u) const {
   const Vec2 v = obs.attackers[i].v;
   for (std::size_t m = neighbour_start_[i]; m < neighbour_start_[i + 1]; ++m) {
-    const AttackerPair& pr = pairs_[neighbours_[m]];
+    const AttackerPair& pr = *neighbours_[m];
     const auto [j, e] = other_of_pair(i, pr, obs);
     if (pr.same_group)
       u += pr.sigma * (-p_.alignment_gain * (v - obs.attackers[j].v) - pr.c * e);

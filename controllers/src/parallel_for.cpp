@@ -1,6 +1,8 @@
 // The fixed thread pool of a loop in blocks (controllers/parallel_for.hpp).
 #include "stringnet/controllers/parallel_for.hpp"
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -12,14 +14,44 @@
 
 namespace stringnet {
 
+namespace {
+
+// Calls ready() until it holds or kSpin has passed (true if it held): a thread that waits for
+// what another core will do within a few hundred microseconds waits awake. Asleep on a condition
+// variable it would be woken by the kernel, which on a virtual machine can take longer than a
+// block (a halted virtual CPU is rescheduled by the host).
+template <class Ready>
+bool spin_until(Ready&& ready) {
+  constexpr auto kSpin = std::chrono::microseconds(ParallelFor::kSpinMicroseconds);
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  for (;;) {
+    for (int k = 0; k < 64; ++k) {
+      if (ready()) return true;
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    }
+    if (std::chrono::steady_clock::now() >= until) return ready();
+  }
+}
+
+}  // namespace
+
 // The loop's description and its counters are guarded by one mutex; a thread takes the next block
 // under it and runs the block outside it. The caller returns only when every block has completed,
-// so a worker that wakes late finds no block left and touches nothing of a finished loop.
+// so a worker that wakes late finds no block left and touches nothing of a finished loop. The
+// workers and the caller first wait awake (spin_until on copies of the counters, written under
+// the mutex), then asleep; the caller wakes the workers through the condition variable only when
+// one sleeps.
 struct ParallelFor::Workers {
   std::mutex m;
   std::condition_variable start, done;
-  std::uint64_t generation = 0;  // loops started
+  std::uint64_t generation = 0;          // loops started
+  std::atomic<std::uint64_t> posted{0};  // = generation
+  std::atomic<int> finished{0};          // = completed
+  int sleeping = 0;                      // workers waiting on `start`
   bool stop = false;
+  std::atomic<bool> stopping{false};  // = stop
   BlockFn fn = nullptr;
   void* body = nullptr;
   std::size_t n = 0;
@@ -38,6 +70,7 @@ struct ParallelFor::Workers {
     {
       const std::lock_guard<std::mutex> lock(m);
       stop = true;
+      stopping.store(true, std::memory_order_release);
     }
     start.notify_all();
     for (std::thread& t : pool) t.join();
@@ -64,15 +97,22 @@ struct ParallelFor::Workers {
       }
       lock.lock();
       errors[static_cast<std::size_t>(b)] = error;
-      if (++completed == blocks) done.notify_one();
+      finished.store(++completed, std::memory_order_release);
+      if (completed == blocks) done.notify_one();
     }
   }
 
   void work(int thread) {
     std::uint64_t seen = 0;
-    std::unique_lock<std::mutex> lock(m);
     for (;;) {
+      spin_until([&] {
+        return posted.load(std::memory_order_acquire) != seen ||
+               stopping.load(std::memory_order_acquire);
+      });
+      std::unique_lock<std::mutex> lock(m);
+      ++sleeping;
       start.wait(lock, [&] { return stop || generation != seen; });
+      --sleeping;
       if (stop) return;
       seen = generation;
       take_blocks(thread, lock);
@@ -128,11 +168,19 @@ void ParallelFor::run_blocks(std::size_t n, BlockFn fn, void* body) {
   w.n = n;
   w.next = 0;
   w.completed = 0;
+  w.finished.store(0, std::memory_order_relaxed);
   ++w.generation;
+  w.posted.store(w.generation, std::memory_order_release);
+  const bool wake = w.sleeping > 0;
   lock.unlock();
-  w.start.notify_all();
+  if (wake) w.start.notify_all();
   lock.lock();
   w.take_blocks(0, lock);
+  if (w.completed != w.blocks) {
+    lock.unlock();
+    spin_until([&] { return w.finished.load(std::memory_order_acquire) == w.blocks; });
+    lock.lock();
+  }
   w.done.wait(lock, [&] { return w.completed == w.blocks; });
   std::exception_ptr first;
   for (std::exception_ptr& e : w.errors) {

@@ -1,6 +1,7 @@
 // SpatialGrid: every query lists, ascending and once each, a superset of the items whose boxes
 // overlap the query box (checked against a pass over all items), on the cell and all-items paths;
-// candidates() lists the same items (a point item once), unsorted.
+// candidates() lists the same items (a point item once), unsorted, and for_each_candidate() visits
+// them in its order.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <random>
@@ -43,6 +44,10 @@ TEST_CASE("SpatialGrid queries hold every overlapping item, ascending, once") {
       const Box query{c - Vec2{r, r}, c + Vec2{r, r}};
       // candidates(): the same items, in cell order; a point item once.
       std::vector<int> cand = grid.candidates(query.lo, query.hi);
+      // for_each_candidate(): the same list, visited in the same order.
+      std::vector<int> visited;
+      grid.for_each_candidate(query.lo, query.hi, [&](int k) { visited.push_back(k); });
+      REQUIRE(visited == cand);
       for (const int k : cand)
         if (k % 2) REQUIRE(std::count(cand.begin(), cand.end(), k) == 1);
       std::sort(cand.begin(), cand.end());

@@ -212,23 +212,33 @@ class AttackerSwarm final : public Controller {
   /// Attacker i's partner j in pr and ê_ij (from j to i), as the pair terms and the braking use it.
   static std::pair<std::size_t, Vec2> other_of_pair(std::size_t i, const AttackerPair& pr,
                                                     const Observation& obs);
-  std::vector<AttackerPair> pairs_;  // attacker pairs with a non-zero term
   struct NearAttacker {
     std::size_t j = 0;
     double dist = 0.0;  // R = ‖r_i − r_j‖ [m]
     bool same_group = false;
   };
-  /// Per thread: pair_range's partners in reach of one attacker and the grid queries' buffer.
-  struct Scratch {
+  struct ReachedAttacker {
+    int j = 0;
+    double d2 = 0.0;  // norm2(r_i − r_j)
+    Vec2 delta;       // r_i − r_j
+  };
+  /// Per thread: pair_range's candidates and partners in reach of one attacker and the grid
+  /// queries' buffer. A cache line of its own: threads that grow their buffers side by side
+  /// would otherwise write one line between them at every push.
+  struct alignas(64) Scratch {
+    std::vector<ReachedAttacker> reached;
     std::vector<NearAttacker> near;
     std::vector<int> found;
   };
   ParallelFor pool_;              // the threads of act()'s loops (copied: a pool of its own)
   std::vector<Scratch> scratch_;  // one per thread
-  // Per block of attacker ids (ParallelFor::blocks): its pairs (block 0 writes pairs_ itself).
-  std::vector<std::vector<AttackerPair>> block_pairs_;
-  std::vector<std::size_t> neighbour_start_;  // per attacker: its first entry in neighbours_
-  std::vector<std::size_t> neighbours_;       // pair indices, per attacker by increasing other id
+  // Per block of attacker ids (ParallelFor::blocks): its attacker pairs with a non-zero term.
+  struct alignas(64) BlockPairs {  // a cache line of its own, as Scratch
+    std::vector<AttackerPair> pairs;
+  };
+  std::vector<BlockPairs> block_pairs_;
+  std::vector<std::size_t> neighbour_start_;     // per attacker: its first entry in neighbours_
+  std::vector<const AttackerPair*> neighbours_;  // per attacker, by increasing other id
   std::vector<std::size_t> neighbour_fill_;
   // The candidates of the neighbour terms: attackers (cells of the pair reach), defenders and
   // strings (cells of their cull ranges; a string by its bounding box), rebuilt every tick.

@@ -1,12 +1,13 @@
 #pragma once
 // A small fixed pool of threads that runs a loop over an index range in contiguous blocks (plain
-// data, std::thread only). The workers are started once, by the constructor, and sleep between
-// loops. The range is cut into a fixed number of blocks (kBlocksPerThread per thread; one block
-// with one thread), which the calling thread and the workers take in turn until none is left, so
-// a worker that the machine's load keeps off a core delays a loop by one block at most. The blocks
-// depend only on the range and the thread count, never on which thread runs which: a loop whose
-// iterations write only their own results (and whose blocks write their own lists, joined in
-// block order) computes the same values with any number of threads.
+// data, std::thread only). The workers are started once, by the constructor, and wait for the
+// next loop awake for kSpinMicroseconds, then asleep. The range is cut into a fixed number of
+// blocks (kBlocksPerThread per thread; one block with one thread), which the calling thread and the
+// workers take in turn until none is left, so a worker that the machine's load keeps off a core
+// delays a loop by one block at most. The blocks depend only on the range and the thread count,
+// never on which thread runs which: a loop whose iterations write only their own results (and whose
+// blocks write their own lists, joined in block order) computes the same values with any number of
+// threads.
 #include <cstddef>
 #include <memory>
 #include <type_traits>
@@ -18,6 +19,10 @@ class ParallelFor {
  public:
   static constexpr int kMaxThreads = 64;
   static constexpr int kBlocksPerThread = 4;
+  /// How long a worker waits awake for the next loop, and the caller for the last block, before
+  /// it sleeps [µs]: longer than a tick of 1,000 against 1,000 (about 1.3 ms), so the workers of
+  /// a running simulation stay awake (a second core busy) and sleep once it stops.
+  static constexpr int kSpinMicroseconds = 2000;
   /// The thread counts a pool takes: 1..kMaxThreads (the one rule the options check against).
   static constexpr bool accepts(int threads) { return threads >= 1 && threads <= kMaxThreads; }
 

@@ -89,23 +89,8 @@ class SpatialGrid {
   const std::vector<int>& candidates(Vec2 lo, Vec2 hi, std::vector<int>& out) const {
     if (ids_.size() <= kAllItems) return ids_;
     out.clear();
-    const Cell a = cell_of(lo), b = cell_of(hi);
-    const std::int64_t x0 = std::max(a.x, lo_.x), x1 = std::min(b.x, hi_.x);
-    const std::int64_t y0 = std::max(a.y, lo_.y), y1 = std::min(b.y, hi_.y);
-    if (y0 > y1) return out;
-    for (std::int64_t cx = x0; cx <= x1; ++cx) {
-      if (dense_) {  // the column's cells y0..y1 are one run of entries
-        const std::size_t e0 = start_[bucket({cx, y0})], e1 = start_[bucket({cx, y1}) + 1];
-        out.insert(out.end(), sorted_ids_.begin() + static_cast<std::ptrdiff_t>(e0),
-                   sorted_ids_.begin() + static_cast<std::ptrdiff_t>(e1));
-        continue;
-      }
-      for (std::int64_t cy = y0; cy <= y1; ++cy) {
-        const std::size_t k = bucket({cx, cy});
-        for (std::size_t e = start_[k]; e < start_[k + 1]; ++e)
-          if (sorted_[e].cell.x == cx && sorted_[e].cell.y == cy) out.push_back(sorted_ids_[e]);
-      }
-    }
+    for_each_run(lo, hi,
+                 [&](const int* first, const int* last) { out.insert(out.end(), first, last); });
     return out;
   }
   const std::vector<int>& query(Vec2 lo, Vec2 hi, std::vector<int>& out) const {
@@ -114,6 +99,17 @@ class SpatialGrid {
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
+  }
+  /// Calls f(id) for the items of candidates(lo, hi), in the same order, without a list.
+  template <class F>
+  void for_each_candidate(Vec2 lo, Vec2 hi, F&& f) const {
+    if (ids_.size() <= kAllItems) {
+      for (const int id : ids_) f(id);
+      return;
+    }
+    for_each_run(lo, hi, [&](const int* first, const int* last) {
+      for (const int* id = first; id < last; ++id) f(*id);
+    });
   }
 
  private:
@@ -132,6 +128,27 @@ class SpatialGrid {
     return static_cast<std::int64_t>(c >= -kMaxCell ? std::min(c, kMaxCell) : -kMaxCell);
   }
   Cell cell_of(Vec2 p) const { return {index(p.x), index(p.y)}; }
+  /// The candidates of the box [lo, hi] (a grid with more than kAllItems items), cell by cell, as
+  /// runs of ids: run(first, last) per column of dense cells, per entry of a hashed cell.
+  template <class Run>
+  void for_each_run(Vec2 lo, Vec2 hi, Run&& run) const {
+    const Cell a = cell_of(lo), b = cell_of(hi);
+    const std::int64_t x0 = std::max(a.x, lo_.x), x1 = std::min(b.x, hi_.x);
+    const std::int64_t y0 = std::max(a.y, lo_.y), y1 = std::min(b.y, hi_.y);
+    if (y0 > y1) return;
+    const int* ids = sorted_ids_.data();
+    for (std::int64_t cx = x0; cx <= x1; ++cx) {
+      if (dense_) {  // the column's cells y0..y1 are one run of entries
+        run(ids + start_[bucket({cx, y0})], ids + start_[bucket({cx, y1}) + 1]);
+        continue;
+      }
+      for (std::int64_t cy = y0; cy <= y1; ++cy) {
+        const std::size_t k = bucket({cx, cy});
+        for (std::size_t e = start_[k]; e < start_[k + 1]; ++e)
+          if (sorted_[e].cell.x == cx && sorted_[e].cell.y == cy) run(ids + e, ids + e + 1);
+      }
+    }
+  }
   /// Records item `id`, whose box covers the cells a..b, in the extent.
   void add_item(int id, Cell a, Cell b) {
     ids_.push_back(id);
