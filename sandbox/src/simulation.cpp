@@ -38,49 +38,6 @@ std::vector<Vec2> jittered(const std::vector<Vec2>& p, double r, std::mt19937_64
   return out;
 }
 
-/// The smallest ‖p − q‖² below `below` over p in `a` and q in `b` (pairs i < j when `same`), or
-/// `below` when there is none: each p looks only at the points of b within √m of it, m the
-/// smallest found so far. Non-finite positions are left out (their distances are infinite or NaN,
-/// which never lowers a minimum). A minimum does not depend on the order of the candidates, so
-/// they are taken unsorted.
-double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>& b, bool same,
-                double below, SpatialGrid& grid) {
-  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
-  double span_b = 0.0;  // the extent of b
-  for (const auto* team : {&b, &a}) {
-    for (const AgentState& s : *team)
-      if (is_finite(s.r)) {
-        lo = {std::min(lo.x, s.r.x), std::min(lo.y, s.r.y)};
-        hi = {std::max(hi.x, s.r.x), std::max(hi.y, s.r.y)};
-      }
-    if (team == &b) span_b = lo.x > hi.x ? 0.0 : std::max(hi.x - lo.x, hi.y - lo.y);
-  }
-  if (lo.x > hi.x) return below;
-  // The range √m (with a margin over the rounding of √), at most the extent of a and b: then every
-  // point of b is a candidate of every query.
-  const double span = std::max(hi.x - lo.x, hi.y - lo.y);
-  auto range = [&](double m) { return std::min(std::sqrt(m) * (1.0 + 1e-9) + 1e-9, span + 1.0); };
-  // Cells of the range, or finer when b is sparse (about one point of b per cell of its extent):
-  // while a and b are far apart, a query then lists only the points of b in the part of its box
-  // that b occupies.
-  const double r0 = range(below);
-  const double sparse = span_b / std::sqrt(static_cast<double>(std::max<std::size_t>(b.size(), 1)));
-  grid.reset(std::min(r0, std::max(sparse, 1e-3 * r0)));
-  for (std::size_t j = 0; j < b.size(); ++j)
-    if (is_finite(b[j].r)) grid.insert(static_cast<int>(j), b[j].r);
-  grid.finish();
-  double m = below;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const Vec2 p = a[i].r;
-    if (!is_finite(p)) continue;
-    const double r = range(m);
-    for (const int j : grid.candidates(p - Vec2{r, r}, p + Vec2{r, r}))
-      if (!same || static_cast<std::size_t>(j) > i)
-        m = std::min(m, norm2(p - b[static_cast<std::size_t>(j)].r));
-  }
-  return m;
-}
-
 }  // namespace
 
 const char* outcome_name(Outcome o) {
@@ -116,6 +73,15 @@ Simulation::Simulation(const Scenario& scenario, std::unique_ptr<Controller> att
                                scenario.velocity_iterations, scenario.position_iterations}) {
   attackers_ = attackers ? std::move(attackers) : scenario_controller(scenario_, Team::attacker);
   defenders_ = defenders ? std::move(defenders) : scenario_controller(scenario_, Team::defender);
+  // The skin of the minimum distances' pair lists: about kSkinTicks ticks of two agents closing
+  // at the faster team's top speed (any skin gives the same minima; this one keeps a list for
+  // several ticks and short).
+  constexpr double kSkinTicks = 10.0;
+  const double v_top = std::max(terminal_speed(scenario_.attackers.u_max, scenario_.drag),
+                                terminal_speed(scenario_.defenders.u_max, scenario_.drag));
+  const double skin = kSkinTicks * scenario_.dt * 2.0 * v_top;
+  if (std::isfinite(skin) && skin > 0.0)
+    closest_dd_ = closest_da_ = closest_aa_ = ClosestPairs(skin);
 
   // Initial positions, jittered from the seed's "spawn" stream (the only use of that stream).
   std::mt19937_64 spawn = random_stream(scenario_.seed, "spawn");
@@ -386,9 +352,9 @@ void Simulation::check_distances() {
       if (captured_[i]) in_play_[i].r = {std::nan(""), std::nan("")};
   }
   const std::vector<AgentState>& att = figures_.captured > 0 ? in_play_ : obs_.attackers;
-  min_dd2_ = closest2(obs_.defenders, obs_.defenders, true, min_dd2_, grid_);
-  min_da2_ = closest2(obs_.defenders, att, false, min_da2_, grid_);
-  min_aa2_ = closest2(att, att, true, min_aa2_, grid_);
+  min_dd2_ = closest_dd_.update(obs_.defenders, obs_.defenders, true, min_dd2_);
+  min_da2_ = closest_da_.update(obs_.defenders, att, false, min_da2_);
+  min_aa2_ = closest_aa_.update(att, att, true, min_aa2_);
   figures_.ratio_dd = std::max(figures_.ratio_dd, 2 * rd / std::sqrt(min_dd2_));
   figures_.ratio_da = std::max(figures_.ratio_da, (ra + rd) / std::sqrt(min_da2_));
   figures_.ratio_aa = std::max(figures_.ratio_aa, 2 * ra / std::sqrt(min_aa2_));

@@ -9,7 +9,7 @@ set(RUNS ${PROJECT_BINARY_DIR}/test-runs)
 stringnet_add_test(test_sandbox
   SOURCES test_cli.cpp test_cli_tools.cpp test_simulation.cpp test_min_time_box2d.cpp
           test_faults.cpp test_capture.cpp test_barrier_loop.cpp test_outputs.cpp
-          test_crossing_reach.cpp test_sinks.cpp
+          test_crossing_reach.cpp test_sinks.cpp test_closest_pairs.cpp
   LIBS stringnet::sandbox
   LABELS sandbox)
 target_compile_definitions(test_sandbox PRIVATE STRINGNET_EXE="$<TARGET_FILE:stringnet>"

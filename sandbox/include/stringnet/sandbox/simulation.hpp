@@ -18,6 +18,7 @@
 #include "stringnet/model/scenario.hpp"
 #include "stringnet/model/snapshot.hpp"
 #include "stringnet/physics/world.hpp"
+#include "stringnet/sandbox/closest_pairs.hpp"
 
 namespace stringnet {
 
@@ -174,10 +175,10 @@ class Simulation {
   std::vector<bool> captured_;
   std::vector<bool> crossed_;
   // The smallest squared distances seen so far [m²] (the critical ratios are their images:
-  // max over ticks of c/√d² is c/√(min over ticks of d²)), and the grid that finds pairs below
-  // them.
+  // max over ticks of c/√d² is c/√(min over ticks of d²)), and what finds the pairs below them
+  // (defender–defender, defender–attacker, attacker–attacker).
   double min_dd2_ = 1e300, min_da2_ = 1e300, min_aa2_ = 1e300;
-  SpatialGrid grid_;
+  ClosestPairs closest_dd_, closest_da_, closest_aa_;
   SpatialGrid crossing_grid_;                 // the attackers before the step (crossing test)
   std::vector<int> all_attackers_;            // 0 … N_a − 1
   std::vector<AgentState> in_play_;           // the attackers, captured ones at NaN
