@@ -16,22 +16,22 @@ namespace stringnet {
 
 namespace {
 
-// Calls ready() until it holds or kSpin has passed (true if it held): a thread that waits for
-// what another core will do within a few hundred microseconds waits awake. Asleep on a condition
-// variable it would be woken by the kernel, which on a virtual machine can take longer than a
-// block (a halted virtual CPU is rescheduled by the host).
+// Calls ready() until it holds or kSpinMicroseconds have passed: a thread that waits for what
+// another core will do within a tick waits awake. Asleep on a condition variable it would be
+// woken by the kernel, which on a virtual machine can take longer than a block (a halted virtual
+// CPU is rescheduled by the host).
 template <class Ready>
-bool spin_until(Ready&& ready) {
-  constexpr auto kSpin = std::chrono::microseconds(ParallelFor::kSpinMicroseconds);
-  const auto until = std::chrono::steady_clock::now() + kSpin;
+void spin_until(Ready&& ready) {
+  const auto until =
+      std::chrono::steady_clock::now() + std::chrono::microseconds(ParallelFor::kSpinMicroseconds);
   for (;;) {
-    for (int k = 0; k < 64; ++k) {
-      if (ready()) return true;
+    for (int k = 0; k < 64; ++k) {  // the clock is read once per 64 pauses
+      if (ready()) return;
 #if defined(__x86_64__) || defined(__i386__)
       __builtin_ia32_pause();
 #endif
     }
-    if (std::chrono::steady_clock::now() >= until) return ready();
+    if (std::chrono::steady_clock::now() >= until) return;
   }
 }
 
