@@ -611,46 +611,31 @@ void AttackerSwarm::pair_range(std::size_t begin, std::size_t end, const Observa
 
 void AttackerSwarm::pair_attackers(const Observation& obs, const Terms& t) {
   const std::size_t n = static_cast<std::size_t>(n_);
-  own_block_.resize(n);
-  own_first_.resize(n);
-  own_last_.resize(n);
-  // Each block of i lists its pairs in (i, j) order in a list of its own (read where they are,
-  // not joined): attacker i's own pairs (i, j > i) are one run of its block's list, in increasing
-  // j. The block counts its pairs by j as it lists them.
+  // Each block of i lists its pairs in (i, j) order in a list of its own; the lists in block
+  // order are the list of one pass over all i (read where they are, not joined).
   pool_.run(n, [&](int thread, int block, std::size_t begin, std::size_t end) {
-    BlockPairs& bp = block_pairs_[static_cast<std::size_t>(block)];
-    bp.pairs.clear();
-    bp.incoming.assign(n, 0);
-    for (std::size_t i = begin; i < end; ++i) {
-      own_block_[i] = block;
-      own_first_[i] = bp.pairs.size();
-      pair_range(i, i + 1, obs, t, scratch_[static_cast<std::size_t>(thread)], bp.pairs);
-      own_last_[i] = bp.pairs.size();
-    }
-    for (const AttackerPair& pr : bp.pairs) ++bp.incoming[pr.j];
+    std::vector<AttackerPair>& out = block_pairs_[static_cast<std::size_t>(block)].pairs;
+    out.clear();
+    pair_range(begin, end, obs, t, scratch_[static_cast<std::size_t>(thread)], out);
   });
-  // Attacker j's incoming pairs (i < j, j), in increasing i: the blocks' pairs of j in block
-  // order, each block's in its order. Their places, then each block fills its own (a block's
-  // count of j becomes its first place for j).
-  incoming_start_.resize(n + 1);
-  std::size_t place = 0;
-  for (std::size_t j = 0; j < n; ++j) {
-    incoming_start_[j] = place;
-    for (BlockPairs& bp : block_pairs_) {
-      const std::size_t count = bp.incoming[j];
-      bp.incoming[j] = place;
-      place += count;
+  // The pairs are in (i, j) order, so filling the lists in that order sorts each by the other.
+  neighbour_start_.assign(n + 1, 0);
+  std::size_t pairs = 0;
+  for (const BlockPairs& block : block_pairs_) {
+    pairs += block.pairs.size();
+    for (const AttackerPair& pr : block.pairs) {
+      ++neighbour_start_[pr.i + 1];
+      ++neighbour_start_[pr.j + 1];
     }
   }
-  incoming_start_[n] = place;
-  incoming_.resize(place);
-  pool_.run(block_pairs_.size(),
-            [&](int /*thread*/, int /*block*/, std::size_t begin, std::size_t end) {
-              for (std::size_t b = begin; b < end; ++b) {
-                BlockPairs& bp = block_pairs_[b];
-                for (const AttackerPair& pr : bp.pairs) incoming_[bp.incoming[pr.j]++] = &pr;
-              }
-            });
+  for (std::size_t i = 0; i < n; ++i) neighbour_start_[i + 1] += neighbour_start_[i];
+  neighbours_.resize(2 * pairs);
+  neighbour_fill_.assign(neighbour_start_.begin(), neighbour_start_.end() - 1);
+  for (const BlockPairs& block : block_pairs_)
+    for (const AttackerPair& pr : block.pairs) {
+      neighbours_[neighbour_fill_[pr.i]++] = &pr;
+      neighbours_[neighbour_fill_[pr.j]++] = &pr;
+    }
 }
 
 // One attacker's control: the goal (or the net's motion when in a net), cohesion, flocking and
@@ -694,12 +679,13 @@ std::pair<std::size_t, Vec2> AttackerSwarm::other_of_pair(std::size_t i, const A
 Vec2 AttackerSwarm::brake_demand(std::size_t i, const Observation& obs) const {
   const Vec2 v = obs.attackers[i].v;
   Vec2 b;
-  for_each_pair_of(i, [&](const AttackerPair& pr) {
+  for (std::size_t m = neighbour_start_[i]; m < neighbour_start_[i + 1]; ++m) {
+    const AttackerPair& pr = *neighbours_[m];
     const auto [j, e] = other_of_pair(i, pr, obs);
     const double closing = -dot(v - obs.attackers[j].v, e);
     const double a = pair_brake_demand(pr.dist, closing, p_.attacker_min_distance, p_.u_max);
     if (a >= kBrakeShare * p_.u_max) b += a * e;
-  });
+  }
   return saturate(b, p_.u_max);
 }
 
@@ -728,13 +714,14 @@ void AttackerSwarm::add_goal(std::size_t i, const Observation& obs, const Terms&
 // coefficients of pair_attackers, in increasing order of j).
 void AttackerSwarm::add_attackers(std::size_t i, const Observation& obs, Vec2& u) const {
   const Vec2 v = obs.attackers[i].v;
-  for_each_pair_of(i, [&](const AttackerPair& pr) {
+  for (std::size_t m = neighbour_start_[i]; m < neighbour_start_[i + 1]; ++m) {
+    const AttackerPair& pr = *neighbours_[m];
     const auto [j, e] = other_of_pair(i, pr, obs);
     if (pr.same_group)
       u += pr.sigma * (-p_.alignment_gain * (v - obs.attackers[j].v) - pr.c * e);
     else
       u -= pr.c * e;
-  });
+  }
 }
 
 // Sensed defenders [C19 eq (10)]. Beyond min(sensing radius, band range) the term is zero: those

@@ -232,29 +232,14 @@ class AttackerSwarm final : public Controller {
   };
   ParallelFor pool_;              // the threads of act()'s loops (copied: a pool of its own)
   std::vector<Scratch> scratch_;  // one per thread
-  // Per block of attacker ids (ParallelFor::blocks): its attacker pairs with a non-zero term, in
-  // (i, j) order, and per attacker j its count of pairs (i, j), then its first place for them in
-  // incoming_.
+  // Per block of attacker ids (ParallelFor::blocks): its attacker pairs with a non-zero term.
   struct alignas(64) BlockPairs {  // a cache line of its own, as Scratch
     std::vector<AttackerPair> pairs;
-    std::vector<std::size_t> incoming;
   };
   std::vector<BlockPairs> block_pairs_;
-  // Per attacker i: its own pairs (i, j > i), block_pairs_[own_block_[i]].pairs[own_first_[i],
-  // own_last_[i]), and its incoming pairs (i' < i, i), incoming_[incoming_start_[i],
-  // incoming_start_[i + 1]), each in increasing order of the other.
-  std::vector<int> own_block_;
-  std::vector<std::size_t> own_first_, own_last_;
-  std::vector<std::size_t> incoming_start_;
-  std::vector<const AttackerPair*> incoming_;
-  /// Calls f(pair) for attacker i's pairs in increasing order of the other attacker.
-  template <class F>
-  void for_each_pair_of(std::size_t i, F&& f) const {
-    for (std::size_t m = incoming_start_[i]; m < incoming_start_[i + 1]; ++m) f(*incoming_[m]);
-    const std::vector<AttackerPair>& own =
-        block_pairs_[static_cast<std::size_t>(own_block_[i])].pairs;
-    for (std::size_t q = own_first_[i]; q < own_last_[i]; ++q) f(own[q]);
-  }
+  std::vector<std::size_t> neighbour_start_;     // per attacker: its first entry in neighbours_
+  std::vector<const AttackerPair*> neighbours_;  // per attacker, by increasing other id
+  std::vector<std::size_t> neighbour_fill_;
   // The candidates of the neighbour terms: attackers (cells of the pair reach), defenders and
   // strings (cells of their cull ranges; a string by its bounding box), rebuilt every tick.
   SpatialGrid attacker_grid_, defender_grid_, string_grid_;
