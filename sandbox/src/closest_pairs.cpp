@@ -82,6 +82,7 @@ bool ClosestPairs::build(const std::vector<AgentState>& a, const std::vector<Age
       pairs_.emplace_back(static_cast<int>(i), j);
     }
   }
+  built_below_ = below;
   ref_a_.resize(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) ref_a_[i] = a[i].r;
   ref_b_.resize(b.size());
@@ -98,7 +99,7 @@ double ClosestPairs::update(const std::vector<AgentState>& a, const std::vector<
     const double d_b = same ? d_a : moved(b, ref_b_, big);
     // The motions are computed with roundings of a few 1e-16 of the coordinates: the margin
     // 1e-12 of the largest keeps the comparison on the safe side.
-    valid_ = d_a + d_b + 1e-12 * big + 1e-9 < skin_;
+    valid_ = d_a + d_b + 1e-12 * big + 1e-9 < skin_ && below <= built_below_;
   }
   if (!valid_ && below < retry_below_) {
     valid_ = build(a, b, same, below);

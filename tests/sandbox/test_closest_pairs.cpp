@@ -1,7 +1,7 @@
 // ClosestPairs: the running minimum of the squared distances over the ticks of random motions
 // (small steps, jumps, points that become non-finite as captured attackers do, teams far apart
 // that close in) equals a pass over every pair at every tick, exactly, with the list read on most
-// ticks; closest2 (the pass through the grid) equals it too.
+// ticks, and so does a bound that rises; closest2 (the pass through the grid) equals it too.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -55,6 +55,9 @@ TEST_CASE("ClosestPairs keeps the minimum of every pair over the ticks") {
       }
       // The list is what answers most ticks (else the test would not test it).
       CHECK(listed > ticks / 2);
+      // A larger bound than the list was built for (not a running minimum) is answered exactly.
+      const std::vector<AgentState>& other = same ? a : b;
+      REQUIRE(pairs.update(a, other, same, 4.0 * m_all) == all_pairs(a, other, same, 4.0 * m_all));
     }
   }
 }

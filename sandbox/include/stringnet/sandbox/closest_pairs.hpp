@@ -24,10 +24,11 @@ double closest2(const std::vector<AgentState>& a, const std::vector<AgentState>&
 /// (the same minimum, exactly), from a list of the pairs that were within ρ = √below + s (s the
 /// skin) when it was built. A pair left out was farther than ρ apart then; while every point has
 /// moved less than D_a (team a) and D_b since, it is farther than ρ − D_a − D_b, which is above
-/// √below as long as D_a + D_b < s (below only falls), so it cannot lower the minimum. The list is
-/// rebuilt when the points have moved that far, when a point's finiteness or a team's size
-/// changes, and it is not kept when it would hold more than kPairsPerPoint pairs per point (then
-/// closest2 runs, and the list is tried again once the minimum has fallen to a quarter).
+/// √below as long as D_a + D_b < s and below has not risen, so it cannot lower the minimum. The
+/// list is rebuilt when the points have moved that far, when a point's finiteness or a team's
+/// size changes or below rises (a loop's running minimum never does), and it is not kept when it
+/// would hold more than kPairsPerPoint pairs per point (then closest2 runs, and the list is tried
+/// again once the minimum has fallen to a quarter).
 class ClosestPairs {
  public:
   static constexpr std::size_t kPairsPerPoint = 16;
@@ -49,6 +50,7 @@ class ClosestPairs {
   double skin_;
   bool valid_ = false, listed_ = false;
   double retry_below_ = 1e300;              // no list is tried while below is above this
+  double built_below_ = 0.0;                // below at the build (a larger one needs a new list)
   std::vector<Vec2> ref_a_, ref_b_;         // the positions at the build
   std::vector<std::pair<int, int>> pairs_;  // (i in a, j in b) within ρ at the build
   SpatialGrid grid_;
