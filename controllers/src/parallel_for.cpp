@@ -40,24 +40,21 @@ void spin_until(Ready&& ready) {
 // The loop's description and its counters are guarded by one mutex; a thread takes the next block
 // under it and runs the block outside it. The caller returns only when every block has completed,
 // so a worker that wakes late finds no block left and touches nothing of a finished loop. The
-// workers and the caller first wait awake (spin_until on copies of the counters, written under
+// workers and the caller first wait awake (spin_until reads the counters, atomics written under
 // the mutex), then asleep; the caller wakes the workers through the condition variable only when
 // one sleeps.
 struct ParallelFor::Workers {
   std::mutex m;
   std::condition_variable start, done;
-  std::uint64_t generation = 0;          // loops started
-  std::atomic<std::uint64_t> posted{0};  // = generation
-  std::atomic<int> finished{0};          // = completed
-  int sleeping = 0;                      // workers waiting on `start`
-  bool stop = false;
-  std::atomic<bool> stopping{false};  // = stop
+  std::atomic<std::uint64_t> generation{0};  // loops started
+  int sleeping = 0;                          // workers waiting on `start`
+  std::atomic<bool> stop{false};
   BlockFn fn = nullptr;
   void* body = nullptr;
   std::size_t n = 0;
   int blocks = 1;
   int next = 0;                            // the next block to take
-  int completed = 0;                       // blocks returned
+  std::atomic<int> completed{0};           // blocks returned
   std::vector<std::exception_ptr> errors;  // per block, of the current loop
   std::vector<std::thread> pool;
 
@@ -70,7 +67,6 @@ struct ParallelFor::Workers {
     {
       const std::lock_guard<std::mutex> lock(m);
       stop = true;
-      stopping.store(true, std::memory_order_release);
     }
     start.notify_all();
     for (std::thread& t : pool) t.join();
@@ -97,18 +93,14 @@ struct ParallelFor::Workers {
       }
       lock.lock();
       errors[static_cast<std::size_t>(b)] = error;
-      finished.store(++completed, std::memory_order_release);
-      if (completed == blocks) done.notify_one();
+      if (++completed == blocks) done.notify_one();
     }
   }
 
   void work(int thread) {
     std::uint64_t seen = 0;
     for (;;) {
-      spin_until([&] {
-        return posted.load(std::memory_order_acquire) != seen ||
-               stopping.load(std::memory_order_acquire);
-      });
+      spin_until([&] { return stop || generation != seen; });
       std::unique_lock<std::mutex> lock(m);
       ++sleeping;
       start.wait(lock, [&] { return stop || generation != seen; });
@@ -168,9 +160,7 @@ void ParallelFor::run_blocks(std::size_t n, BlockFn fn, void* body) {
   w.n = n;
   w.next = 0;
   w.completed = 0;
-  w.finished.store(0, std::memory_order_relaxed);
   ++w.generation;
-  w.posted.store(w.generation, std::memory_order_release);
   const bool wake = w.sleeping > 0;
   lock.unlock();
   if (wake) w.start.notify_all();
@@ -178,7 +168,7 @@ void ParallelFor::run_blocks(std::size_t n, BlockFn fn, void* body) {
   w.take_blocks(0, lock);
   if (w.completed != w.blocks) {
     lock.unlock();
-    spin_until([&] { return w.finished.load(std::memory_order_acquire) == w.blocks; });
+    spin_until([&] { return w.completed == w.blocks; });
     lock.lock();
   }
   w.done.wait(lock, [&] { return w.completed == w.blocks; });
