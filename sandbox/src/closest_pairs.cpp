@@ -85,8 +85,8 @@ bool ClosestPairs::build(const std::vector<AgentState>& a, const std::vector<Age
   built_below_ = below;
   ref_a_.resize(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) ref_a_[i] = a[i].r;
-  ref_b_.resize(b.size());
-  for (std::size_t j = 0; j < b.size(); ++j) ref_b_[j] = b[j].r;
+  ref_b_.resize(same ? 0 : b.size());  // within one team, update() reads ref_a_ alone
+  for (std::size_t j = 0; j < ref_b_.size(); ++j) ref_b_[j] = b[j].r;
   return true;
 }
 

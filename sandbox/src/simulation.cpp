@@ -77,9 +77,9 @@ Simulation::Simulation(const Scenario& scenario, std::unique_ptr<Controller> att
   // at the faster team's top speed (any skin gives the same minima; this one keeps a list for
   // several ticks and short).
   constexpr double kSkinTicks = 10.0;
-  const double v_top = std::max(terminal_speed(scenario_.attackers.u_max, scenario_.drag),
-                                terminal_speed(scenario_.defenders.u_max, scenario_.drag));
-  const double skin = kSkinTicks * scenario_.dt * 2.0 * v_top;
+  vbar_a_ = terminal_speed(scenario_.attackers.u_max, scenario_.drag);
+  vbar_d_ = terminal_speed(scenario_.defenders.u_max, scenario_.drag);
+  const double skin = kSkinTicks * scenario_.dt * 2.0 * std::max(vbar_a_, vbar_d_);
   if (std::isfinite(skin) && skin > 0.0)
     closest_dd_ = closest_da_ = closest_aa_ = ClosestPairs(skin);
 
@@ -323,18 +323,16 @@ void Simulation::check_invariants(const Observation& before) {
 
 void Simulation::check_speeds() {
   const int na = scenario_.num_attackers(), nd = scenario_.num_defenders();
-  const double vbar_a = terminal_speed(scenario_.attackers.u_max, scenario_.drag);
-  const double vbar_d = terminal_speed(scenario_.defenders.u_max, scenario_.drag);
   for (int i = 0; i < na; ++i) {
     const AgentState& s = obs_.attackers[i];
     figures_.max_speed_ratio_attacker =
-        std::max(figures_.max_speed_ratio_attacker, norm(s.v) / vbar_a);
+        std::max(figures_.max_speed_ratio_attacker, norm(s.v) / vbar_a_);
     figures_.max_u_attacker = std::max(figures_.max_u_attacker, norm(world_.control(i)));
   }
   for (int j = 0; j < nd; ++j) {
     const AgentState& s = obs_.defenders[j];
     figures_.max_speed_ratio_defender =
-        std::max(figures_.max_speed_ratio_defender, norm(s.v) / vbar_d);
+        std::max(figures_.max_speed_ratio_defender, norm(s.v) / vbar_d_);
     figures_.max_u_defender =
         std::max(figures_.max_u_defender, norm(world_.control(first_defender_ + j)));
   }

@@ -51,7 +51,7 @@ class ClosestPairs {
   bool valid_ = false, listed_ = false;
   double retry_below_ = 1e300;              // no list is tried while below is above this
   double built_below_ = 0.0;                // below at the build (a larger one needs a new list)
-  std::vector<Vec2> ref_a_, ref_b_;         // the positions at the build
+  std::vector<Vec2> ref_a_, ref_b_;         // the positions at the build (b's: of another team)
   std::vector<std::pair<int, int>> pairs_;  // (i in a, j in b) within ρ at the build
   SpatialGrid grid_;
 };

@@ -178,6 +178,7 @@ class Simulation {
   // max over ticks of c/√d² is c/√(min over ticks of d²)), and what finds the pairs below them
   // (defender–defender, defender–attacker, attacker–attacker).
   double min_dd2_ = 1e300, min_da2_ = 1e300, min_aa2_ = 1e300;
+  double vbar_a_ = 0.0, vbar_d_ = 0.0;  // v̄ of each team, terminal_speed(ū, C_D) [m/s]
   ClosestPairs closest_dd_, closest_da_, closest_aa_;
   SpatialGrid crossing_grid_;                 // the attackers before the step (crossing test)
   std::vector<int> all_attackers_;            // 0 … N_a − 1
