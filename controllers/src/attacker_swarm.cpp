@@ -572,8 +572,11 @@ void AttackerSwarm::pair_range(std::size_t begin, std::size_t end, const Observa
           const Vec2 delta = r - obs.attackers[static_cast<std::size_t>(c)].r;
           const double d2 = norm2(delta);
           reached[kept] = ReachedAttacker{c, d2, delta};
-          kept += static_cast<std::size_t>((c > id) & (std::abs(delta.x) < reach) &
-                                           (std::abs(delta.y) < reach) & (d2 <= reach2));
+          // Each test as 0 or 1, joined with & (&& would be the branch this avoids).
+          kept += static_cast<std::size_t>(c > id) &
+                  static_cast<std::size_t>(std::abs(delta.x) < reach) &
+                  static_cast<std::size_t>(std::abs(delta.y) < reach) &
+                  static_cast<std::size_t>(d2 <= reach2);
         });
     std::vector<NearAttacker>& near = s.near;
     near.clear();
