@@ -206,6 +206,7 @@ void DefenderTeam::allocate(const Observation& obs) {
   }
   // After the splits, so that a part outside the net goes to a group of its own first.
   take_held_swarms(obs);
+  join_overlapping_nets(obs);
   trap_defenders(obs);
   for (DefenderGroup& g : groups_) check_stall(g, obs);
   allocate_interceptors(obs);

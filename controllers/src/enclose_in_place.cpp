@@ -22,7 +22,7 @@ void DefenderTeam::renet(DefenderGroup& g, const TrackedSwarm& s, const Observat
 }
 
 void DefenderTeam::enclose_in_place(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
-                                    const char* reason, double lead) {
+                                    const char* reason, std::optional<double> lead) {
   // θ^e: the bearing of the swarm's centre from P's, so the semicircle's middle slot, at
   // θ^e + π [C20 §III-3], lies between the swarm and P and its open side faces away from P.
   const Vec2 away = s.center - p_.protected_area.center;

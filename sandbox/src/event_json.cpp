@@ -116,8 +116,9 @@ json fields(const GatheringReplannedEvent& e) {
 }
 
 json fields(const EncloseInPlaceEvent& e) {
-  return {{"group", e.group}, {"swarm", e.swarm},   {"reason", e.reason},
-          {"lead", e.lead},   {"rho_sn", e.rho_sn}, {"members", e.members}};
+  return {{"group", e.group},   {"swarm", e.swarm},
+          {"reason", e.reason}, {"lead", e.lead ? json(*e.lead) : json()},
+          {"rho_sn", e.rho_sn}, {"members", e.members}};
 }
 
 json fields(const SwarmMergeEvent& e) { return {{"kept", e.kept}, {"absorbed", e.absorbed}}; }

@@ -131,20 +131,30 @@ stringnet_scenario_test(merge_near_p_16v16 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --ratios-below-one --attacker-splits 8+8
               --events group_merge,enclose_in_place=merge)
-# A swarm held in another group's net (docs/method.md "A swarm held in another group's net"): the
-# adaptive attackers split 10 + 10, the parts converge 20-25 m apart and group 1's net closes round
-# both; swarm 0 joins group 1's swarm and group 0 is dissolved (before the rule group 0 went on
-# enclosing swarm 0 inside that net, and the net, centred on swarm 1 alone, was never achieved:
-# a timeout). Herded with every invariant.
-stringnet_scenario_test(held_parts_20v20 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/held_parts_20v20.json
+# A swarm held in another group's net (docs/method.md "A swarm held in another group's net"):
+# paper_like seed 158, group 0's net closes round swarm 1 too at 144.7 s; swarm 1 joins group 0's
+# swarm and group 1 is dissolved (before the rule group 1 went on enclosing swarm 1 inside that
+# net: a timeout). Herded with every invariant. (The fixture of the rule's first test, adaptive
+# seed 101, is since "Overlapping nets" a case of that rule, which acts first.)
+stringnet_scenario_test(held_swarm_19v19 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/held_swarm_19v19.json
   CHECK_ARGS "--require-herded"
-  EXPECT_ARGS --outcome herded --ratios-below-one --attacker-splits 10+10 --events swarm_held)
-# The contact speed rule (docs/method.md "Speed bounds in contact"): strings sweep into attackers
-# in about 900 ticks while the nets seek and enclose; every speed stays within 1.02 v̄ (it was
-# 1.37 v̄_a without the rule), no crossing, herded.
-stringnet_scenario_test(contact_sweep_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/contact_sweep_18v18.json
+  EXPECT_ARGS --outcome herded --ratios-below-one --events swarm_held)
+# Overlapping nets (docs/method.md "Overlapping nets"): paper_like seed 36, the 12 split into three
+# parts of 4; groups 2 and 3 enclose two of them side by side on circles that overlap. Before the
+# rule group 2 stalled, group 3's net trapped three of its defenders and swarm 2 reached P at
+# 365.9 s; with it the two groups join at 117.5 s and enclose both parts as one swarm. Herded with
+# every invariant.
+stringnet_scenario_test(overlap_nets_16v16 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/overlap_nets_16v16.json
   CHECK_ARGS "--require-herded"
-  EXPECT_ARGS --outcome herded --min-string-contacts 200)
+  EXPECT_ARGS --outcome herded --ratios-below-one --events group_merge,enclose_in_place=nets_overlap)
+# The contact speed rule (docs/method.md "Speed bounds in contact"): paper_like seed 38, strings
+# sweep into attackers in 334 ticks while the nets seek and enclose; every speed stays within
+# 1.02 v̄, no crossing, herded with every invariant. (The first fixture, seed 2, swept in about 900
+# ticks, 1.37 v̄_a without the rule; since "Overlapping nets" its groups join before their strings
+# sweep.)
+stringnet_scenario_test(contact_sweep_19v19 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/contact_sweep_19v19.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one --min-string-contacts 200)
 # Defenders of different groups (docs/method.md "Defenders of different groups"): two groups'
 # lines seek through each other; the pair part of the contact speed rule keeps their discs apart
 # (0.90 m, Δ_d^d = 1.11 without it); herded with every invariant, the two strays captured.
@@ -155,11 +165,14 @@ stringnet_scenario_test(groups_pass_20v20 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/g
 # re-planned lines of the split at 0.02 s hold 21 each (3 nets' worth, the rest in reserve; at
 # main the lines of 50 never closed) and defenders trapped in another group's closed net ride
 # with it (at the first rule alone group 0's defender 79 was held in group 4's net and swarm 0
-# reached P): herded with every invariant. About 3.5 minutes of wall here, label `large`.
+# reached P), and groups 0 and 4, whose swarms 0 and 3 fly side by side, join when their
+# formation circles overlap (docs/method.md "Overlapping nets"; before that rule herded at
+# 996.0 s, now at 907.5 s): herded with every invariant. About 1.5 minutes of wall here, label
+# `large`.
 stringnet_scenario_test(large_300v300 ${SCENARIOS}/large_300v300.json
   RUN_ARGS "--no-render"
   CHECK_ARGS "--require-herded"
-  EXPECT_ARGS --outcome herded --events trapped,reserve
+  EXPECT_ARGS --outcome herded --events trapped,reserve,enclose_in_place=nets_overlap
   LABELS large
   TIMEOUT 1800)
 # Crowded first lines (docs/method.md "Large teams"): large dev seed 99, 100 a side, the line of

@@ -105,9 +105,10 @@ class DefenderTeam final : public Controller {
   /// can be formed in time, else enclose_in_place (docs/method.md "Merged swarms near P").
   void renet(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs, const char* reason);
   /// Encloses `s` from where g's defenders are: the semicircle opening away from P, the members
-  /// in the order of their bearings round the swarm; `lead` is the line's T_lead it replaces [s].
+  /// in the order of their bearings round the swarm; `lead` is the line's T_lead it replaces [s]
+  /// (none: no line was planned).
   void enclose_in_place(DefenderGroup& g, const TrackedSwarm& s, const Observation& obs,
-                        const char* reason, double lead);
+                        const char* reason, std::optional<double> lead);
   /// Merge rule: the group of a swarm merged into another joins that swarm's group (one new net,
   /// renet), or takes the merged swarm on when no group has it.
   void merge_groups(const Observation& obs);
@@ -115,6 +116,10 @@ class DefenderTeam final : public Controller {
   /// polygon, no closed net of its own) joins that net's swarm; the group that had it gives up
   /// and its defenders are free (docs/method.md "A swarm held in another group's net").
   void take_held_swarms(const Observation& obs);
+  /// Overlapping nets: two enclosing groups whose formation circles overlap join (their swarms
+  /// one swarm, their defenders one group enclosing it in place) when the union fits one net
+  /// (overlapping_nets.cpp; docs/method.md "Overlapping nets").
+  void join_overlapping_nets(const Observation& obs);
   /// Stall rule: a seeking or enclosing group whose progress measure has not improved by b_d
   /// over herding.stall_window re-gathers in front of its swarm, or encloses it in place (renet;
   /// phase_stall.cpp).

@@ -172,8 +172,9 @@ struct EncloseInPlaceEvent {
   int group = 0;
   int swarm = 0;
   std::string reason;
-  double lead = 0.0;         // T_lead of the line it did not gather [s]
-  double rho_sn = 0.0;       // ρ_sn of the net [m]
+  std::optional<double>
+      lead;             // T_lead of the line it did not gather [s] (none: no line, nets_overlap)
+  double rho_sn = 0.0;  // ρ_sn of the net [m]
   std::vector<int> members;  // defender per slot
 };
 
