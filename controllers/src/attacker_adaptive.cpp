@@ -111,7 +111,6 @@ AdaptiveAttackers::AdaptiveAttackers(const Scenario& scenario)
     : swarm_([&] {
         Scenario s = scenario;
         s.attackers.split_plan.clear();  // no scripted plan: the swarm decides
-        s.attackers.pair_braking = s.attackers.pair_braking.value_or(true);  // on unless set
         return s;
       }()),
       p_(scenario.attackers),

@@ -661,8 +661,8 @@ Vec2 AttackerSwarm::control(std::size_t i, const Observation& obs, const Terms& 
   add_strings(r, v, obs, t, found, u);
   // Drag compensation, then the saturation Ω_ū_a [T21 eq (6); C19 eq (12)].
   u += drag_ * norm(v) * v;
-  u = p_.pair_braking.value_or(false) ? saturate_with_brake(u, brake_demand(i, obs), p_.u_max)
-                                      : saturate(u, p_.u_max);
+  u = p_.pair_braking ? saturate_with_brake(u, brake_demand(i, obs), p_.u_max)
+                      : saturate(u, p_.u_max);
   assert(is_finite(u));
   return is_finite(u) ? u : Vec2{};
 }

@@ -134,6 +134,7 @@ TEST_CASE("the minimal fixture loads with its values and the model's defaults", 
   CHECK(s.attackers.velocities[1] == Vec2{0, -1});
   CHECK(s.attackers.u_max == 7.2);
   CHECK(s.attackers.sensing_radius == 150.0);
+  CHECK(s.attackers.pair_braking);  // on unless false (docs/method.md "Pair braking")
   REQUIRE(s.num_defenders() == 4);
   CHECK(s.defenders.positions[3] == Vec2{60, 40});
   CHECK(s.defenders.velocities.empty());
@@ -188,8 +189,7 @@ TEST_CASE("optional keys are read into the model", "[sandbox]") {
   const Scenario s = scenario_from_json(doc, "case.json");
   CHECK(s.substeps == 4);
   CHECK(s.attackers.goal_gain == 0.25);
-  REQUIRE(s.attackers.pair_braking.has_value());
-  CHECK_FALSE(*s.attackers.pair_braking);
+  CHECK_FALSE(s.attackers.pair_braking);
   CHECK(s.defenders.mass == 2.5);
   CHECK(s.strings.model == BarrierModel::rope);
   CHECK(s.strings.rope_links == 12);

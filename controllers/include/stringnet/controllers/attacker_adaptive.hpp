@@ -1,7 +1,7 @@
 #pragma once
 // The adaptive attackers (docs/method.md "Adaptive attackers"): the motion model of the `swarm`
-// controller (attacker_swarm.hpp, every term and bound unchanged, with the pair braking on unless
-// attackers.pair_braking is false) and no scripted split plan; each sub-swarm decides by itself,
+// controller (attacker_swarm.hpp, every term and bound unchanged, the pair braking included) and
+// no scripted split plan; each sub-swarm decides by itself,
 // from the defenders and strings it senses, when and how to split.
 //
 // The rule (ours; the papers give no attacker split law, C20 §II only says the attackers may split

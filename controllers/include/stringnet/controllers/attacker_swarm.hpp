@@ -27,7 +27,7 @@
 // avoidance band are the shared building blocks of potentials.hpp. The saturation gives the pair
 // braking (ours, `AttackerParams::pair_braking`; brake_demand, saturate_with_brake)
 // priority: an attacker closing fast on another stops at R_lo∞ of W whatever the other terms ask
-// (off unless set for these attackers; on for the adaptive ones).
+// (on unless attackers.pair_braking is false, which leaves the papers' saturation alone).
 //
 // An attacker inside a closed net (inside a cycle of the string graph) drops u_goal and gets
 // k_n (v_net − v_i) instead, v_net the mean velocity of the net's defenders: the risk-averse

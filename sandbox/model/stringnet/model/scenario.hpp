@@ -85,9 +85,9 @@ struct AttackerParams {
       10.0;                  // width of the σ band of defender/string repulsion [m] [ours; code 5]
   double net_damping = 0.5;  // k_n: inside a closed net, v → v_net at this rate [1/s] [ours]
   // Pair braking: an attacker closing fast on another brakes to stop at R_lo∞ of W, the demand
-  // ahead of the other terms in the saturation (docs/method.md "Pair braking") [ours]. Unset:
-  // the controller's own, off for `swarm` (the papers' saturation), on for `adaptive`.
-  std::optional<bool> pair_braking;
+  // ahead of the other terms in the saturation (docs/method.md "Pair braking") [ours]; false:
+  // the papers' saturation alone.
+  bool pair_braking = true;
   // Splitting (ours: the papers give no split law).
   double split_lateral_offset =
       150.0;  // how far beyond the defenders on its side a split part aims [m] [ours]
