@@ -656,13 +656,13 @@ Vec2 AttackerSwarm::control(std::size_t i, const Observation& obs, const Terms& 
   // Cohesion towards the group centre.
   u += saturate(p_.cohesion_gain * (group_centre_[static_cast<std::size_t>(group_of_[i])] - r),
                 p_.cohesion_max);
-  add_attackers(i, obs, u);
+  Vec2 brake;
+  add_attackers(i, obs, u, p_.pair_braking ? &brake : nullptr);
   add_defenders(r, v, obs, t, found, u);
   add_strings(r, v, obs, t, found, u);
   // Drag compensation, then the saturation Ω_ū_a [T21 eq (6); C19 eq (12)].
   u += drag_ * norm(v) * v;
-  u = p_.pair_braking ? saturate_with_brake(u, brake_demand(i, obs), p_.u_max)
-                      : saturate(u, p_.u_max);
+  u = p_.pair_braking ? saturate_with_brake(u, brake, p_.u_max) : saturate(u, p_.u_max);
   assert(is_finite(u));
   return is_finite(u) ? u : Vec2{};
 }
@@ -674,22 +674,6 @@ std::pair<std::size_t, Vec2> AttackerSwarm::other_of_pair(std::size_t i, const A
   const std::size_t j = pr.i == i ? pr.j : pr.i;
   return {j, away(obs.attackers[i].r - obs.attackers[j].r, pr.dist,
                   j > i ? Vec2{-1.0, 0.0} : Vec2{1.0, 0.0})};
-}
-
-// The pair braking's demand on attacker i: Σ a_ij ê_ij over the attackers j closing on it whose
-// stop before R_lo∞ needs a_ij ≥ kBrakeShare ū_a (pair_brake_demand), ê_ij from j to i, the sum
-// clipped at ū_a.
-Vec2 AttackerSwarm::brake_demand(std::size_t i, const Observation& obs) const {
-  const Vec2 v = obs.attackers[i].v;
-  Vec2 b;
-  for (std::size_t m = neighbour_start_[i]; m < neighbour_start_[i + 1]; ++m) {
-    const AttackerPair& pr = *neighbours_[m];
-    const auto [j, e] = other_of_pair(i, pr, obs);
-    const double closing = -dot(v - obs.attackers[j].v, e);
-    const double a = pair_brake_demand(pr.dist, closing, p_.attacker_min_distance, p_.u_max);
-    if (a >= kBrakeShare * p_.u_max) b += a * e;
-  }
-  return saturate(b, p_.u_max);
 }
 
 void AttackerSwarm::add_goal(std::size_t i, const Observation& obs, const Terms& t, Vec2& u) {
@@ -714,17 +698,39 @@ void AttackerSwarm::add_goal(std::size_t i, const Observation& obs, const Terms&
 }
 
 // Other attackers: flocking within the group, repulsion only across groups (the pair
-// coefficients of pair_attackers, in increasing order of j).
-void AttackerSwarm::add_attackers(std::size_t i, const Observation& obs, Vec2& u) const {
+// coefficients of pair_attackers, in increasing order of j). With `brake`, the pair braking's
+// demand on attacker i in the same pass: Σ a_ij ê_ij over the attackers j closing on it whose
+// stop before R_lo∞ needs a_ij ≥ kBrakeShare ū_a (pair_brake_demand), ê_ij from j to i, the sum
+// clipped at ū_a.
+void AttackerSwarm::add_attackers(std::size_t i, const Observation& obs, Vec2& u,
+                                  Vec2* brake) const {
   const Vec2 v = obs.attackers[i].v;
+  const double share = kBrakeShare * p_.u_max;
+  // a_ij = w²/(2(R − R_lo∞)) is below the share for sure when w² is below it by more than the
+  // rounding of that quotient: those pairs skip the division (the sum is the same).
+  const double surely_below = (1.0 - 1e-9) * 2.0 * share;
+  Vec2 b;
   for (std::size_t m = neighbour_start_[i]; m < neighbour_start_[i + 1]; ++m) {
     const AttackerPair& pr = *neighbours_[m];
     const auto [j, e] = other_of_pair(i, pr, obs);
+    const Vec2 dv = v - obs.attackers[j].v;
     if (pr.same_group)
-      u += pr.sigma * (-p_.alignment_gain * (v - obs.attackers[j].v) - pr.c * e);
+      u += pr.sigma * (-p_.alignment_gain * dv - pr.c * e);
     else
       u -= pr.c * e;
+    if (!brake) continue;
+    const double w = -dot(dv, e);  // closing speed
+    const double gap = pr.dist - p_.attacker_min_distance;
+    // Not closing, or a_ij < the share: nearly every pair, and w > 0 a coin toss, so the tests
+    // are joined without branches and the one branch is on their (rarely true) result.
+    const int may_bind =
+        static_cast<int>(w > 0.0) &
+        (static_cast<int>(gap <= 0.0) | static_cast<int>(w * w >= surely_below * gap));
+    if (may_bind == 0) continue;
+    const double a = pair_brake_demand(pr.dist, w, p_.attacker_min_distance, p_.u_max);
+    if (a >= share) b += a * e;
   }
+  if (brake) *brake = saturate(b, p_.u_max);
 }
 
 // Sensed defenders [C19 eq (10)]. Beyond min(sensing radius, band range) the term is zero: those

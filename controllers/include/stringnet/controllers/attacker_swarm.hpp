@@ -25,7 +25,7 @@
 //   + C_D‖v_i‖v_i, drag compensation [C19 eq (12), code].
 // Each object's barrier term μ|W'| is clipped at ū_a (the ν clip of [T21 eq (8)]). σ, W and the
 // avoidance band are the shared building blocks of potentials.hpp. The saturation gives the pair
-// braking (ours, `AttackerParams::pair_braking`; brake_demand, saturate_with_brake)
+// braking (ours, `AttackerParams::pair_braking`; add_attackers, saturate_with_brake)
 // priority: an attacker closing fast on another stops at R_lo∞ of W whatever the other terms ask
 // (on unless attackers.pair_braking is false, which leaves the papers' saturation alone).
 //
@@ -160,7 +160,9 @@ class AttackerSwarm final : public Controller {
   /// of grid queries (one per thread).
   Vec2 control(std::size_t i, const Observation& obs, const Terms& t, std::vector<int>& found);
   void add_goal(std::size_t i, const Observation& obs, const Terms& t, Vec2& u);
-  void add_attackers(std::size_t i, const Observation& obs, Vec2& u) const;
+  /// Adds the pair terms to u; with `brake`, writes the pair braking's demand there (the same
+  /// pass over the pairs).
+  void add_attackers(std::size_t i, const Observation& obs, Vec2& u, Vec2* brake) const;
   void index_neighbours(const Observation& obs, const Terms& t);
   void add_defenders(Vec2 r, Vec2 v, const Observation& obs, const Terms& t,
                      std::vector<int>& found, Vec2& u) const;
@@ -172,7 +174,6 @@ class AttackerSwarm final : public Controller {
   /// approaches are left to the pair terms), and the stop distance is R_lo∞ of W between
   /// attackers (`attacker_min_distance`), where the papers' barrier is infinite.
   static constexpr double kBrakeShare = 0.5;
-  Vec2 brake_demand(std::size_t i, const Observation& obs) const;
 
   AttackerParams p_;  // the model's parameters (positions, split plan, pair_braking included)
   DiscArea goal_;     // P
