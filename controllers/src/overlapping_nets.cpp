@@ -6,7 +6,6 @@
 #include <cstddef>
 #include <vector>
 
-#include <cmath>
 #include <optional>
 
 #include "defender_common.hpp"
@@ -42,8 +41,7 @@ void DefenderTeam::join_overlapping_nets(const Observation& obs) {
         const double union_radius = 0.5 * (distance(a->center, b->center) + a->radius + b->radius);
         const int n = static_cast<int>(g.members.size() + h.members.size());
         if (union_radius > tracker_.radius_bound(a->size() + b->size())) continue;
-        const double required = union_radius + p_.h.b_d + p_.h.net_margin;
-        if (n < 3 || required > p_.spacing / (2.0 * std::sin(pi / n))) continue;
+        if (n < 3 || needed_net_radius(union_radius) > max_net_radius(n)) continue;
         // The larger group keeps its id (ties: the smaller id), as the merge rule does; so does
         // its swarm.
         const bool g_keeps = g.members.size() > h.members.size() ||

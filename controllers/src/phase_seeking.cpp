@@ -7,13 +7,20 @@
 
 namespace stringnet {
 
+double DefenderTeam::needed_net_radius(double rho_ac) const {
+  // ρ_sn ≥ ρ_ac + b_d + margin [C20 §III-3: ρ̄_ac,k + b_d < ρ_sn,k] ...
+  return rho_ac + p_.h.b_d + p_.h.net_margin;
+}
+
+double DefenderTeam::max_net_radius(int n) const {
+  // ... with chords 2ρ_sn sin(π/n) below R̄_s (kept at the line spacing, line_spacing·R̄_s).
+  return p_.spacing / (2.0 * std::sin(pi / n));
+}
+
 double DefenderTeam::net_radius(const DefenderGroup& g, double rho_ac, double t, bool log) {
   const int n = static_cast<int>(g.members.size());
-  // ρ_sn ≥ ρ_ac + b_d + margin [C20 §III-3: ρ̄_ac,k + b_d < ρ_sn,k] ...
-  const double required = rho_ac + p_.h.b_d + p_.h.net_margin;
-  // ... with chords 2ρ_sn sin(π/n) below R̄_s (kept at the line spacing, line_spacing·R̄_s).
-  const double chord_max = p_.spacing;
-  const double rho_max = n >= 2 ? chord_max / (2.0 * std::sin(pi / n)) : required;
+  const double required = needed_net_radius(rho_ac);
+  const double rho_max = n >= 2 ? max_net_radius(n) : required;
   if (required <= rho_max) return required;
   if (log) event(t, NetRadiusLimitedEvent{g.id, required, rho_max, rho_ac});
   return rho_max;

@@ -186,6 +186,10 @@ class DefenderTeam final : public Controller {
   TrackingGains gains(double eta_bar, double u_track) const;
   /// ρ_sn for a swarm of radius rho_ac enclosed by n defenders; logs when capped.
   double net_radius(const DefenderGroup& g, double rho_ac, double t, bool log);
+  /// The largest ρ_sn of a net of n ≥ 2 defenders (its chords at the line spacing).
+  double max_net_radius(int n) const;
+  /// The ρ_sn a swarm of radius rho_ac needs: ρ_ac + b_d + margin.
+  double needed_net_radius(double rho_ac) const;
   /// Re-plans an open net's ρ_sn for the swarm's current radius (enclosure recovery).
   void regrow_net(DefenderGroup& g, const TrackedSwarm& s, double t);
   /// Centre-level avoidance of P and of other groups' footprints (herding).
