@@ -2,10 +2,7 @@
 // reach their slots, so the two swarms become one and the two groups one group that encloses
 // the union from where its defenders are. docs/method.md "Overlapping nets" gives the case that
 // needs it and the measured effect.
-#include <algorithm>
 #include <cstddef>
-#include <vector>
-
 #include <optional>
 
 #include "defender_common.hpp"
