@@ -21,8 +21,10 @@ ContactSpeedParams contact_speed_params(const Scenario& s) {
   p.rho_a = s.attackers.radius;
   p.rho_d = s.defenders.radius;
   p.thickness = s.strings.thickness;
+  p.mass_d = s.defenders.mass;
   // A link chain reaches rope_slack·R̄_s, and pulls (taut) at a chord shorter than that.
   const bool chain = is_link_chain(s.strings.model);
+  p.tension_tows = !chain;
   p.max_length = s.strings.max_length * (chain ? s.strings.rope_slack : 1.0);
   if (chain) p.taut_tension = rope_taut_tension(s.defenders.mass, p.u_d);
   return p;
@@ -380,8 +382,14 @@ void ContactSpeedRule::add_taut_limits(const Observation& obs) {
     const double growth = dot(db.v - da.v, e);
     const double rate =
         contact_approach_bound(0.0, slack - p_.dt * std::max(0.0, growth), 0.0, p_.u_d);
-    limits_.push_back({l.b, {e, dot(da.v, e) + rate, true}});
-    limits_.push_back({l.a, {-e, -dot(db.v, e) + rate, true}});
+    // Each end follows the other as it would move untowed (docs/method.md "Taut strings do not
+    // tow"): the tension T of the last step gave each end dt·T/m_d along the chord towards the
+    // other, and an end that keeps up with its towed neighbour keeps pulling it.
+    const double tow = p_.tension_tows && k < obs.string_tensions.size()
+                           ? p_.dt * std::max(0.0, obs.string_tensions[k]) / p_.mass_d
+                           : 0.0;
+    limits_.push_back({l.b, {e, dot(da.v, e) - tow + rate, true}});
+    limits_.push_back({l.a, {-e, -dot(db.v, e) - tow + rate, true}});
   }
 }
 

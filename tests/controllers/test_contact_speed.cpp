@@ -495,6 +495,7 @@ TEST_CASE("a rope pulling at its taut tension stops separating whatever its chor
           "[controllers][contact]") {
   ContactSpeedParams p = params();
   p.taut_tension = rope_taut_tension(1.0, p.u_d);
+  p.tension_tows = false;  // a rope's tension is not taken as a tow (contact_speed_params)
   CHECK(p.taut_tension == Approx(0.25 * p.u_d));
   // A rope bowed by its motion: chord 30 m of 44 m (slack beyond the taut margin), the
   // ends separating at 0.2 m/s and thrusting apart.
@@ -524,6 +525,39 @@ TEST_CASE("a rope pulling at its taut tension stops separating whatever its chor
   u = {{-p.u_d, 0.0}, {p.u_d, 0.0}};
   ideal.apply(obs, u);
   CHECK(u[1].x == p.u_d);
+}
+
+TEST_CASE("a taut string's ends follow each other as they would move untowed",
+          "[controllers][contact]") {
+  const ContactSpeedParams p = params();
+  REQUIRE(p.tension_tows);
+  // An ideal string at R̄_s along x, both ends moving along it at 5 m/s as one: 1 ahead thrusts
+  // on along +x at ū_d, 0 thrusts across (+y). Each end's limit keeps the chord from growing
+  // after the tick against the other end's velocity less the tow dt·T/m_d the string's tension T
+  // gave it (v̇ = u − C_D‖v‖v [T21 eq 1-3] plus T/m_d along the chord).
+  const double v = 5.0;
+  Observation obs;
+  obs.dt = p.dt;
+  obs.defenders = {{{0.0, 0.0}, {v, 0.0}}, {{p.max_length, 0.0}, {v, 0.0}}};
+  obs.strings = {make_link(0, 1)};
+  for (const double tension : {0.0, 10.0}) {
+    obs.string_tensions = {tension};
+    const double tow = p.dt * tension / p.mass_d;
+    ContactSpeedRule rule(p);
+    std::vector<Vec2> u = {{0.0, p.u_d}, {p.u_d, 0.0}};
+    rule.apply(obs, u);
+    // 1 may gain on 0 only what 0 gains untowed: it keeps up and no more (towing nothing).
+    CHECK(v + p.dt * (u[1].x - p.drag * v * v) == Approx(v - tow).margin(1e-9));
+    // 0 keeps up with 1 untowed: it takes over the pull the string gave it.
+    CHECK(v + p.dt * (u[0].x - p.drag * v * v) >= v + tow - 1e-9);
+  }
+  // A rope's tension is not a tow: with tension_tows off the tension changes nothing.
+  ContactSpeedParams rope = p;
+  rope.tension_tows = false;
+  ContactSpeedRule rule(rope);
+  std::vector<Vec2> u = {{0.0, p.u_d}, {p.u_d, 0.0}};
+  rule.apply(obs, u);
+  CHECK(v + p.dt * (u[1].x - p.drag * v * v) == Approx(v).margin(1e-9));
 }
 
 // Two defenders on x, 0 at the origin and 1 at distance d, both thrusting at each other at ū_d,

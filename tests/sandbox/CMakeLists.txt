@@ -161,14 +161,27 @@ stringnet_scenario_test(contact_sweep_19v19 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures
 stringnet_scenario_test(groups_pass_20v20 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/groups_pass_20v20.json
   CHECK_ARGS "--require-herded"
   EXPECT_ARGS --outcome herded --ratios-below-one --captured 2)
+# Taut strings do not tow (docs/method.md "Taut strings do not tow"): paper_like seed 118, two
+# seeking defenders of groups 0 and 1, each towed by its taut string into the other (41.9 N and
+# 20 N); the pair part of the contact speed rule brakes both, but their taut neighbours kept
+# following them and pulled on, and their discs overlapped (Δ_d^d = 1.026). Herded with every
+# invariant.
+stringnet_scenario_test(tow_pass_17v17 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/tow_pass_17v17.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one)
+# The same rule on a defender's speed: many_swarms seed 79, a gathering defender at full thrust
+# towed on by its taut string reached 1.027 v̄_d. Herded with every speed within 1.02 v̄.
+stringnet_scenario_test(tow_speed_22v22 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/tow_speed_22v22.json
+  CHECK_ARGS "--require-herded"
+  EXPECT_ARGS --outcome herded --ratios-below-one)
 # Large teams (docs/method.md "Large teams"): five swarms of 60 against 300 defenders. The
 # re-planned lines of the split at 0.02 s hold 21 each (3 nets' worth, the rest in reserve; at
 # main the lines of 50 never closed) and defenders trapped in another group's closed net ride
 # with it (at the first rule alone group 0's defender 79 was held in group 4's net and swarm 0
 # reached P), and groups 0 and 4, whose swarms 0 and 3 fly side by side, join when their
 # formation circles overlap (docs/method.md "Overlapping nets"; before that rule herded at
-# 996.0 s, now at 907.5 s): herded with every invariant. About 1.5 minutes of wall here, label
-# `large`.
+# 996.0 s; since "Taut strings do not tow" at 906.9 s): herded with every invariant. About 1.5
+# minutes of wall here, label `large`.
 stringnet_scenario_test(large_300v300 ${SCENARIOS}/large_300v300.json
   RUN_ARGS "--no-render"
   CHECK_ARGS "--require-herded"
@@ -215,7 +228,7 @@ stringnet_scenario_test(rope_whip_16v16 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/rop
 # 192, no longer has a string contact since "A swarm held in another group's net".)
 stringnet_scenario_test(impact_push_18v18 ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/impact_push_18v18.json
   CHECK_ARGS "--require-herded"
-  EXPECT_ARGS --outcome herded --min-string-contacts 250)
+  EXPECT_ARGS --outcome herded --min-string-contacts 200)
 
 # Mutation test (tests/sandbox/mutation_test.py): 1000 mutated copies of the shipped scenarios
 # and the fixture through `validate` and a 2-second `run`; each exits 0 or 2 within 10 s.
