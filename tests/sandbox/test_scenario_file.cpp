@@ -368,8 +368,10 @@ TEST_CASE("wrong JSON types name the field and what was found", "[sandbox]") {
       {"/attackers/split_plan/0/into/1", 1, "attackers.split_plan[0].into[1]", "must be an array"},
       {"/attackers/split_plan/0/trigger", 80, "attackers.split_plan[0].trigger",
        "must be an object"},
+      // The built-in models first; a model another test case registered in this process
+      // (sprung_test) may follow them.
       {"/strings/model", "chain", "strings.model",
-       "unknown value \"chain\" (expected ideal | elastic | rope)"},
+       "unknown value \"chain\" (expected ideal | elastic | rope"},
       {"/strings/model", 1, "strings.model", "must be a string"},
       {"/herding/assignment", "greedy", "herding.assignment",
        "unknown value \"greedy\" (expected exact | milp | hierarchical)"},
