@@ -1,7 +1,11 @@
 // Agent dynamics: r' = v, v' = u − C_D‖v‖v with ‖u‖ ≤ ū [T21 eq (1)-(3)].
 #include <catch2/catch.hpp>
 
+#include <box2d/box2d.h>
+
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "scene.hpp"
 
@@ -115,4 +119,27 @@ TEST_CASE("time and step counters", "[physics][dynamics]") {
   CHECK(w.time() == Approx(2.5));
   CHECK(w.num_agents() == 1);
   CHECK(std::string(box2d_version()) == "2.4.1");
+}
+
+TEST_CASE("Box2D's profile clock is stopped: the program's b2Timer takes the library's place",
+          "[physics]") {
+  // Box2D times each step and island through b2Timer; the World's definitions (world.cpp, in
+  // every program that links the World, as this one does) make it read 0 without the clock
+  // (docs/benchmarks.md "Box2D's profile clock"). With Box2D's own, 20 steps of 400 discs read
+  // well over 0 ms.
+  b2World raw(b2Vec2(0.0f, 0.0f));
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  b2CircleShape disc;
+  disc.m_radius = 0.5f;
+  for (int j = 0; j < 400; ++j) {
+    def.position.Set(static_cast<float>(j) * 3.0f, 0.0f);
+    raw.CreateBody(&def)->CreateFixture(&disc, 1.0f);
+  }
+  for (int k = 0; k < 20; ++k) raw.Step(0.02f, 8, 3);
+  CHECK(raw.GetProfile().step == 0.0f);
+  CHECK(raw.GetProfile().solve == 0.0f);
+  const b2Timer t;
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  CHECK(t.GetMilliseconds() == 0.0f);
 }
