@@ -350,10 +350,11 @@ std::uint64_t World::state_hash() const {
 // Box2D's profile clock, stopped (docs/benchmarks.md "Box2D's profile clock"). Box2D 2.4.1 times
 // every step and every island's solve for b2Profile with b2Timer, which reads the clock
 // (gettimeofday) at each Reset and GetMilliseconds. Agents never sleep and seldom touch, so each
-// disc is an island of its own, and at 1000 v 1000 a fifth of the run was spent reading the
-// clock. Nothing here reads b2Profile (`--profile` has its own clocks). The library calls these
-// three through its PLT, so the program's definitions take the place of its own (ELF symbol
-// interposition); b2Profile then reads 0 ms. The simulation does not depend on them.
+// disc is an island of its own, and at 1000 v 1000 reading the clock was half of the step (0.64
+// → 0.30 ms per tick without it). Nothing here reads b2Profile (`--profile` has its own clocks).
+// The library calls these three through its PLT, so the program's definitions take the place of its
+// own (ELF symbol interposition); b2Profile then reads 0 ms. The simulation does not depend on
+// them.
 b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
 void b2Timer::Reset() {}
 float b2Timer::GetMilliseconds() const { return 0.0f; }

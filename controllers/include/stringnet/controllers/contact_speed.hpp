@@ -34,8 +34,8 @@ struct ContactSpeedParams {
   /// a defender's thrust, rope_taut_tension; infinite: the chord alone decides).
   double taut_tension = std::numeric_limits<double>::infinity();
   /// m_d [kg], and whether a string's tension T tows its ends at T/m_d [m/s²] (ideal and
-  /// elastic strings: T is the length limit's pull on the two ends; not a rope, whose tension at
-  /// an end also carries its links' own motion).
+  /// elastic strings: T is the pull of the joint between the two ends; not a rope, whose tension
+  /// at an end also carries its links' own motion).
   double mass_d = 1.0;
   bool tension_tows = true;
 };
