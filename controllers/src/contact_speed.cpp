@@ -367,27 +367,25 @@ void ContactSpeedRule::add_taut_limits(const Observation& obs) {
   const double taut = taut_margin(p_);
   for (std::size_t k = 0; k < obs.strings.size(); ++k) {
     const StringLink& l = obs.strings[k];
-    const Vec2 a = obs.defenders[static_cast<std::size_t>(l.a)].r;
-    const Vec2 b = obs.defenders[static_cast<std::size_t>(l.b)].r;
-    // Taut: e from a to b; the chord grows at (v_b − v_a)·e. A rope pulling at taut_tension is
-    // at its limit whatever its chord (no slack left).
-    const double L = distance(a, b);
-    const bool pulling =
-        k < obs.string_tensions.size() && obs.string_tensions[k] >= p_.taut_tension;
-    const double slack = pulling ? 0.0 : p_.max_length - L;
-    if (slack >= taut || L < 1e-9) continue;
-    const Vec2 e = (b - a) / L;
     const AgentState &da = obs.defenders[static_cast<std::size_t>(l.a)],
                      &db = obs.defenders[static_cast<std::size_t>(l.b)];
+    // The string's tension after the last step, when the observation has it.
+    const bool sensed = k < obs.string_tensions.size();
+    const double tension = sensed ? obs.string_tensions[k] : 0.0;
+    // Taut: e from a to b; the chord grows at (v_b − v_a)·e. A rope pulling at taut_tension is
+    // at its limit whatever its chord (no slack left).
+    const double L = distance(da.r, db.r);
+    const bool pulling = sensed && tension >= p_.taut_tension;
+    const double slack = pulling ? 0.0 : p_.max_length - L;
+    if (slack >= taut || L < 1e-9) continue;
+    const Vec2 e = (db.r - da.r) / L;
     const double growth = dot(db.v - da.v, e);
     const double rate =
         contact_approach_bound(0.0, slack - p_.dt * std::max(0.0, growth), 0.0, p_.u_d);
     // Each end follows the other as it would move untowed (docs/method.md "Taut strings do not
     // tow"): the tension T of the last step gave each end dt·T/m_d along the chord towards the
     // other, and an end that keeps up with its towed neighbour keeps pulling it.
-    const double tow = p_.tension_tows && k < obs.string_tensions.size()
-                           ? p_.dt * std::max(0.0, obs.string_tensions[k]) / p_.mass_d
-                           : 0.0;
+    const double tow = p_.tension_tows ? p_.dt * std::max(0.0, tension) / p_.mass_d : 0.0;
     limits_.push_back({l.b, {e, dot(da.v, e) - tow + rate, true}});
     limits_.push_back({l.a, {-e, -dot(db.v, e) - tow + rate, true}});
   }
